@@ -1,0 +1,78 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.20)
+project(robomech VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROBOMECH_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# ---- the core: Legnani's notation, the model, kinematics, dynamics. Eigen only. ----------------
+file(GLOB ROBOMECH_CORE_SOURCES CONFIGURE_DEPENDS
+  src/math/*.cpp src/model/*.cpp src/kinematics/*.cpp src/velocity/*.cpp
+  src/trajectory/*.cpp src/dynamics/*.cpp)
+add_library(robomech_core STATIC ${ROBOMECH_CORE_SOURCES})
+target_include_directories(robomech_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(robomech_core PUBLIC Eigen3::Eigen)
+
+# ---- I/O: robot files (YAML), JSON output, atomic writes. The course robot is embedded. -------
+set(ROBOMECH_EMBEDDED_ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/robots/cylindrical.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ROBOMECH_EMBEDDED_ROBOT})
+file(READ ${ROBOMECH_EMBEDDED_ROBOT} ROBOMECH_EMBEDDED_ROBOT_TEXT)
+configure_file(src/io/embedded_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
+  @ONLY)
+file(GLOB ROBOMECH_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
+add_library(robomech_io STATIC ${ROBOMECH_IO_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp)
+# yaml-cpp 0.7 headers trip GCC 12's -Wdangling-pointer (a known false positive in its iterators).
+target_compile_options(robomech_io PRIVATE -Wno-dangling-pointer)
+target_link_libraries(robomech_io PUBLIC robomech_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json
+  fmt::fmt)
+
+# ---- the Simbody twin. Debian's Simbody is built without NDEBUG and some of its class layouts
+# depend on it (platform-notes.md), so everything that includes a Simbody header is compiled with
+# -UNDEBUG. The twin's public header is Eigen-only, so nothing above it sees Simbody. -----------
+file(GLOB ROBOMECH_SIMBODY_SOURCES CONFIGURE_DEPENDS src/simbody/*.cpp)
+add_library(robomech_simbody STATIC ${ROBOMECH_SIMBODY_SOURCES})
+target_include_directories(robomech_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(robomech_simbody PRIVATE -UNDEBUG)
+target_link_libraries(robomech_simbody PUBLIC robomech_core PRIVATE ${Simbody_LIBRARIES})
+
+# ---- what lessons share: command line, narration, cross-check tables. --------------------------
+file(GLOB ROBOMECH_LESSON_SOURCES CONFIGURE_DEPENDS src/lesson/*.cpp)
+add_library(robomech_lesson STATIC ${ROBOMECH_LESSON_SOURCES})
+target_link_libraries(robomech_lesson PUBLIC robomech_core robomech_io robomech_simbody fmt::fmt
+  nlohmann_json::nlohmann_json)
+target_link_libraries(robomech_lesson PUBLIC CLI11::CLI11)
+
+# ---- lessons: lessons/NN_topic.cpp -> lessonNN_topic ------------------------------------------
+file(GLOB ROBOMECH_LESSONS CONFIGURE_DEPENDS lessons/[0-9][0-9]_*.cpp)
+set(ROBOMECH_LESSON_TARGETS "")
+foreach(lesson_file ${ROBOMECH_LESSONS})
+  get_filename_component(stem ${lesson_file} NAME_WE)
+  set(target lesson${stem})
+  add_executable(${target} ${lesson_file})
+  target_link_libraries(${target} PRIVATE robomech_lesson)
+  list(APPEND ROBOMECH_LESSON_TARGETS ${target})
+endforeach()
+
+# ---- tests ----------------------------------------------------------------------------------
+if(ROBOMECH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#include "dynamics/pseudo_inertia.hpp"
+
+#include <stdexcept>
+
+namespace robomech {
+namespace {
+
+// Second moments ∫ r rᵀ dm from an inertia tensor ∫ (|r|² 1 - r rᵀ) dm about the same point.
+Eigen::Matrix3d second_moments_from_tensor(const Eigen::Matrix3d& I) {
+    return 0.5 * I.trace() * Eigen::Matrix3d::Identity() - I;
+}
+
+Eigen::Matrix3d tensor_from_second_moments(const Eigen::Matrix3d& S) {
+    return S.trace() * Eigen::Matrix3d::Identity() - S;
+}
+
+}  // namespace
+
+Eigen::Matrix4d to_pseudo_inertia(const LinkInertia& inertia) {
+    const double m = inertia.mass;
+    const Eigen::Vector3d& c = inertia.com_in_link;
+    Eigen::Matrix4d J;
+    const Eigen::Matrix3d second_moments =
+        second_moments_from_tensor(inertia.inertia_about_com) + m * (c * c.transpose());
+    // Exactly symmetric, whatever round-off the tensor carries: J enters trace products whose
+    // symmetry the dynamics tests check bit for bit.
+    J.topLeftCorner<3, 3>() = 0.5 * (second_moments + second_moments.transpose());
+    J.topRightCorner<3, 1>() = m * c;
+    J.bottomLeftCorner<1, 3>() = m * c.transpose();
+    J(3, 3) = m;
+    return J;
+}
+
+LinkInertia from_pseudo_inertia(const Eigen::Matrix4d& J) {
+    LinkInertia inertia;
+    inertia.mass = J(3, 3);
+    if (!(inertia.mass > 0.0))
+        throw std::invalid_argument("from_pseudo_inertia: the mass J(4,4) must be > 0");
+    inertia.com_in_link = J.topRightCorner<3, 1>() / inertia.mass;
+    const Eigen::Vector3d& c = inertia.com_in_link;
+    const Eigen::Matrix3d about_com =
+        J.topLeftCorner<3, 3>() - inertia.mass * c * c.transpose();
+    inertia.inertia_about_com = tensor_from_second_moments(about_com);
+    return inertia;
+}
+
+}  // namespace robomech

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#include "io/course_units.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "model/dh.hpp"
+#include "model/input_error.hpp"
+
+namespace robomech {
+namespace {
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+}
+
+double to_course_units(JointType type, double si_value) {
+    return type == JointType::Revolute ? si_value * kDegreesPerRadian : si_value;
+}
+
+double from_course_units(JointType type, double course_value) {
+    return type == JointType::Revolute ? course_value / kDegreesPerRadian : course_value;
+}
+
+Eigen::VectorXd to_course_units(const Robot& robot, const Eigen::VectorXd& si_values) {
+    Eigen::VectorXd course(si_values.size());
+    for (int i = 0; i < si_values.size(); ++i)
+        course[i] = to_course_units(robot.joints[i].dh.type, si_values[i]);
+    return course;
+}
+
+std::string course_unit(JointType type, const std::string& per) {
+    return (type == JointType::Revolute ? "°" : " m") + per;
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const double value = std::strtod(begin, &end);
+    const bool whole_text = end != begin && *end == '\0';
+    if (!whole_text || errno == ERANGE || !std::isfinite(value))
+        throw InputError(what + ": '" + text + "' is not a finite number");
+    return value;
+}
+
+Eigen::VectorXd parse_joint_values(const Robot& robot, const std::vector<std::string>& values,
+                                   const std::string& option, RangePolicy range_policy) {
+    const int n = robot.dof();
+    if (static_cast<int>(values.size()) != n)
+        throw InputError(fmt::format(
+            "{}: expected {} values (one per joint of '{}': degrees for revolute, metres for "
+            "prismatic), got {}",
+            option, n, robot.name, values.size()));
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) {
+        const Joint& joint = robot.joints[i];
+        const double typed = parse_number(values[i], fmt::format("{} value {}", option, i + 1));
+        q[i] = from_course_units(joint.dh.type, typed);
+        const bool inside = q[i] >= joint.limits.q_min - 1e-12 && q[i] <= joint.limits.q_max + 1e-12;
+        if (range_policy == RangePolicy::Reject && !inside)
+            throw InputError(fmt::format(
+                "{}: joint {} ({}) value {:g}{} is outside its range [{:g}, {:g}]{}", option,
+                i + 1, to_string(joint.dh.type), typed, course_unit(joint.dh.type),
+                to_course_units(joint.dh.type, joint.limits.q_min),
+                to_course_units(joint.dh.type, joint.limits.q_max), course_unit(joint.dh.type)));
+    }
+    return q;
+}
+
+std::string format_joint_values(const Robot& robot, const Eigen::VectorXd& si_values,
+                                int precision) {
+    std::string text;
+    for (int i = 0; i < si_values.size(); ++i) {
+        const JointType type = robot.joints[i].dh.type;
+        text += fmt::format("{}q{} = {:.{}f}{}", i ? ", " : "", i + 1,
+                            to_course_units(type, si_values[i]), precision, course_unit(type));
+    }
+    return text;
+}
+
+}  // namespace robomech

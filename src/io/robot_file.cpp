@@ -1,0 +1,400 @@
+// SPDX-License-Identifier: MIT
+// Robot description files (docs/robot-file.md): read, check every value, convert to SI.
+#include "io/robot_file.hpp"
+
+#include "io/embedded_robot.hpp"
+#include "io/yaml_fields.hpp"
+#include "model/input_error.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <vector>
+
+namespace robomech {
+namespace {
+
+namespace fs = std::filesystem;
+using yaml_fields::Field;
+using yaml_fields::FieldMap;
+using yaml_fields::format_number;
+using yaml_fields::NumberRule;
+using yaml_fields::read_number;
+using yaml_fields::read_numbers;
+using yaml_fields::read_string;
+using yaml_fields::read_vector3;
+
+constexpr double kPi = 3.14159265358979323846;
+// A principal moment may exceed the sum of the other two by this fraction of the trace:
+// typed decimals round, and a flat plate sits exactly on the bound.
+constexpr double kTriangleRelativeTolerance = 1e-9;
+const char* const kEmbeddedSource = "<embedded robots/cylindrical.yaml>";
+
+// What every value of one file is read with.
+struct Context {
+    fs::path base_directory;  // absolute; relative mesh paths start here
+    bool degrees = true;      // angle_unit: deg
+
+    // An angle, angular rate or angular acceleration as written -> rad, rad/s, rad/s^2.
+    // Dividing first keeps 90, 180, 270 degrees exact multiples of pi.
+    double to_si_angle(double value) const { return degrees ? value / 180.0 * kPi : value; }
+};
+
+std::string axis_name(const Eigen::Vector3d& axis) {
+    static const char* const kNames[] = {"x", "y", "z"};
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    if (std::abs(axis[largest]) >= 1.0 - 1e-12) return fmt::format("the {} axis", kNames[largest]);
+    Eigen::Vector3d shown = axis[largest] < 0.0 ? Eigen::Vector3d(-axis) : axis;
+    for (int k = 0; k < 3; ++k)
+        if (std::abs(shown[k]) < 1e-9) shown[k] = 0.0;  // no "-0" or "1e-17" in a message
+    return fmt::format("axis [{:.3g}, {:.3g}, {:.3g}]", shown.x(), shown.y(), shown.z());
+}
+
+// A computed value (an eigenvalue) for a message: 6 significant digits, not the rounding noise.
+std::string format_computed(double value) {
+    if (value == 0.0) return "0";
+    return fmt::format("{:.6g}", value);
+}
+
+enum class InertiaRule { PositiveDefinite, PositiveSemidefinite };
+
+// The tensor must belong to a rigid body: principal moments (eigenvalues) > 0 (>= 0 for a
+// point-mass payload), and each no larger than the sum of the other two.
+void check_inertia(const Field& field, const Eigen::Matrix3d& inertia, InertiaRule rule) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+    const Eigen::Vector3d moments = solver.eigenvalues();  // ascending
+    const double trace = moments.sum();
+    const double largest_magnitude = moments.cwiseAbs().maxCoeff();
+    for (int k = 0; k < 3; ++k) {
+        const bool bad = rule == InertiaRule::PositiveDefinite
+                             ? !(moments[k] > 0.0)
+                             : moments[k] < -kTriangleRelativeTolerance * largest_magnitude;
+        if (bad) {
+            field.fail(fmt::format(
+                "not positive {}: principal moment {} kg m² about {} is {}; every principal "
+                "moment (eigenvalue) of an inertia tensor must be {}",
+                rule == InertiaRule::PositiveDefinite ? "definite" : "semidefinite",
+                format_computed(moments[k]), axis_name(solver.eigenvectors().col(k)),
+                rule == InertiaRule::PositiveDefinite ? "<= 0" : "< 0",
+                rule == InertiaRule::PositiveDefinite ? "> 0" : ">= 0"));
+        }
+    }
+    const double others = moments[0] + moments[1];
+    if (moments[2] > others + kTriangleRelativeTolerance * trace) {
+        field.fail(fmt::format(
+            "breaks the triangle inequality: principal moment {} kg m² about {} is larger than "
+            "the sum of the other two, {} + {} = {}; no rigid body has such an inertia",
+            format_computed(moments[2]), axis_name(solver.eigenvectors().col(2)),
+            format_computed(moments[0]), format_computed(moments[1]), format_computed(others)));
+    }
+}
+
+// {xx, yy, zz, xy, xz, yz}: tensor entries (Ixy = -∫xy dm), kg m²; off-diagonals default 0.
+Eigen::Matrix3d read_inertia_tensor(const Field& field) {
+    const FieldMap map(field, {"xx", "yy", "zz", "xy", "xz", "yz"});
+    const auto off_diagonal = [&](const char* key) {
+        const std::optional<Field> value = map.optional(key);
+        return value ? read_number(*value) : 0.0;
+    };
+    const double xx = read_number(map.required("xx"));
+    const double yy = read_number(map.required("yy"));
+    const double zz = read_number(map.required("zz"));
+    const double xy = off_diagonal("xy");
+    const double xz = off_diagonal("xz");
+    const double yz = off_diagonal("yz");
+    Eigen::Matrix3d inertia;
+    inertia << xx, xy, xz,  //
+        xy, yy, yz,         //
+        xz, yz, zz;
+    return inertia;
+}
+
+// {xyz, rpy} -> [R p; 0 1] with R = Rz(yaw) Ry(pitch) Rx(roll); both default to zero.
+Eigen::Matrix4d read_placement(const FieldMap& map, const Context& context) {
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
+    if (const std::optional<Field> value = map.optional("xyz")) xyz = read_vector3(*value);
+    if (const std::optional<Field> value = map.optional("rpy")) {
+        const Eigen::Vector3d written = read_vector3(*value);
+        for (int k = 0; k < 3; ++k) rpy[k] = context.to_si_angle(written[k]);
+    }
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    Eigen::Matrix4d placement = Eigen::Matrix4d::Identity();
+    placement.topLeftCorner<3, 3>() = R;
+    placement.topRightCorner<3, 1>() = xyz;
+    return placement;
+}
+
+// A mesh path relative to the file's folder (or absolute) -> absolute, normalised, existing.
+std::string read_mesh_path(const Field& field, const Context& context) {
+    fs::path path(read_string(field));
+    const bool relative = path.is_relative();
+    if (relative) path = context.base_directory / path;
+    path = path.lexically_normal();
+    std::error_code error;
+    const fs::file_status status = fs::status(path, error);
+    if (status.type() == fs::file_type::not_found || (error && !fs::exists(status))) {
+        const std::string hint = relative ? fmt::format(
+                                                " (a relative path is resolved against "
+                                                "the robot file's folder, {})",
+                                                context.base_directory.string())
+                                          : "";
+        field.fail(fmt::format("mesh file '{}' does not exist{}", path.string(), hint));
+    }
+    if (fs::is_directory(status))
+        field.fail(fmt::format("mesh file '{}' is a folder, expected a mesh file", path.string()));
+    if (!fs::is_regular_file(status))
+        field.fail(fmt::format("mesh file '{}' is not a regular file", path.string()));
+    return path.string();
+}
+
+VisualMesh read_visual(const Field& field, const Context& context) {
+    const FieldMap map(field, {"mesh", "xyz", "rpy", "scale", "colour"});
+    VisualMesh visual;
+    visual.file = read_mesh_path(map.required("mesh"), context);
+    visual.placement_in_link = read_placement(map, context);
+    if (const std::optional<Field> scale = map.optional("scale")) {
+        if (scale->node().IsScalar()) {
+            visual.scale = Eigen::Vector3d::Constant(read_number(*scale, NumberRule::Positive));
+        } else if (scale->node().IsSequence() && scale->node().size() == 3) {
+            visual.scale = read_vector3(*scale, NumberRule::Positive);
+        } else {
+            scale->fail("expected a number > 0 or a list of 3 numbers > 0, got " +
+                        scale->describe());
+        }
+    }
+    if (const std::optional<Field> colour = map.optional("colour")) {
+        const std::vector<double> rgba = read_numbers(*colour, 3, 4, NumberRule::UnitInterval);
+        visual.colour =
+            Eigen::Vector4d(rgba[0], rgba[1], rgba[2], rgba.size() == 4 ? rgba[3] : 1.0);
+    }
+    return visual;
+}
+
+std::vector<VisualMesh> read_visuals(const std::optional<Field>& field, const Context& context) {
+    std::vector<VisualMesh> visuals;
+    if (!field) return visuals;
+    for (const Field& item : yaml_fields::read_list(*field, 0, yaml_fields::kUnlimited, "visuals"))
+        visuals.push_back(read_visual(item, context));
+    return visuals;
+}
+
+// mass > 0 kg, com in m (link frame), inertia about the com; positive definite for a link.
+LinkInertia read_mass_properties(const FieldMap& map, NumberRule mass_rule, InertiaRule rule) {
+    LinkInertia body;
+    body.mass = read_number(map.required("mass"), mass_rule);
+    body.com_in_link = read_vector3(map.required("com"));
+    const Field inertia = map.required("inertia");
+    body.inertia_about_com = read_inertia_tensor(inertia);
+    check_inertia(inertia, body.inertia_about_com, rule);
+    return body;
+}
+
+Link read_link(const Field& field, int number, const Context& context) {
+    const FieldMap map(field, {"name", "mass", "com", "inertia", "visual"});
+    Link link;
+    const std::optional<Field> name = map.optional("name");
+    link.name = name ? read_string(*name) : fmt::format("link {}", number);
+    link.inertia = read_mass_properties(map, NumberRule::Positive, InertiaRule::PositiveDefinite);
+    link.visuals = read_visuals(map.optional("visual"), context);
+    return link;
+}
+
+// One DH row with its limits, and the link the joint moves. `number` is 1-based (joint i).
+void read_joint(const Field& field, int number, const Context& context, Joint* joint, Link* link) {
+    const FieldMap map(field, {"name", "type", "theta", "d", "a", "alpha", "range", "v_max",
+                               "a_max", "d_max", "armature", "link"});
+    const std::optional<Field> name = map.optional("name");
+    joint->name = name ? read_string(*name) : fmt::format("joint {}", number);
+    const bool revolute =
+        yaml_fields::read_choice(map.required("type"), {"revolute", "prismatic"}) == "revolute";
+    joint->dh.type = revolute ? JointType::Revolute : JointType::Prismatic;
+    joint->dh.theta = context.to_si_angle(read_number(map.required("theta")));
+    joint->dh.d = read_number(map.required("d"));
+    joint->dh.a = read_number(map.required("a"));
+    joint->dh.alpha = context.to_si_angle(read_number(map.required("alpha")));
+
+    // Joint-space values are angles for a revolute joint, lengths for a prismatic one.
+    const auto to_si_joint = [&](double value) {
+        return revolute ? context.to_si_angle(value) : value;
+    };
+    const Field range = map.required("range");
+    const std::vector<double> bounds = read_numbers(range, 2, 2);
+    if (bounds[0] > bounds[1]) {
+        range.fail(fmt::format("expected [min, max] with min <= max, got [{}, {}]",
+                               format_number(bounds[0]), format_number(bounds[1])));
+    }
+    JointLimits& limits = joint->limits;
+    limits.q_min = to_si_joint(bounds[0]);
+    limits.q_max = to_si_joint(bounds[1]);
+    limits.v_max = to_si_joint(read_number(map.required("v_max"), NumberRule::Positive));
+    limits.a_max = to_si_joint(read_number(map.required("a_max"), NumberRule::Positive));
+    const std::optional<Field> d_max = map.optional("d_max");
+    limits.d_max = d_max ? to_si_joint(read_number(*d_max, NumberRule::Positive)) : limits.a_max;
+    const std::optional<Field> armature = map.optional("armature");
+    joint->armature = armature ? read_number(*armature, NumberRule::NonNegative) : 0.0;
+    *link = read_link(map.required("link"), number, context);
+}
+
+Payload read_payload(const Field& field) {
+    const FieldMap map(field, {"mass", "com", "inertia", "ratio"});
+    Payload payload;
+    // A payload may be a point mass (zero inertia); a massless one must have no inertia.
+    payload.full_load =
+        read_mass_properties(map, NumberRule::NonNegative, InertiaRule::PositiveSemidefinite);
+    if (payload.full_load.mass == 0.0 && !payload.full_load.inertia_about_com.isZero(0.0)) {
+        map.required("inertia").fail(
+            "a payload of mass 0 cannot have inertia; set every entry "
+            "to 0 or give the payload a mass");
+    }
+    const std::optional<Field> ratio = map.optional("ratio");
+    payload.ratio = ratio ? read_number(*ratio, NumberRule::UnitInterval) : 1.0;
+    return payload;
+}
+
+Robot read_robot(const YAML::Node& root, const std::string& source, const fs::path& base) {
+    const Field top(source, root, "", yaml_fields::line_of(root, 1));
+    const FieldMap map(top, {"name", "description", "dh_convention", "angle_unit", "gravity",
+                             "joints", "base", "tool", "payload"});
+    Robot robot;
+    robot.source = source;
+    robot.name = read_string(map.required("name"));
+    if (const std::optional<Field> description = map.optional("description"))
+        read_string(*description);  // for people; checked to be text, not kept
+    robot.convention = yaml_fields::read_choice(map.required("dh_convention"),
+                                                {"standard", "modified"}) == "standard"
+                           ? DhConvention::Standard
+                           : DhConvention::Modified;
+    Context context;
+    context.base_directory = base;
+    context.degrees = yaml_fields::read_choice(map.required("angle_unit"), {"deg", "rad"}) == "deg";
+    if (const std::optional<Field> gravity = map.optional("gravity"))
+        robot.gravity_in_0 = read_vector3(*gravity);
+
+    const std::vector<Field> joints =
+        yaml_fields::read_list(map.required("joints"), 1, kMaxJoints, "joints");
+    robot.joints.resize(joints.size());
+    robot.links.resize(joints.size());
+    for (std::size_t k = 0; k < joints.size(); ++k)
+        read_joint(joints[k], static_cast<int>(k) + 1, context, &robot.joints[k], &robot.links[k]);
+
+    if (const std::optional<Field> base_field = map.optional("base")) {
+        const FieldMap base_map(*base_field, {"visual"});
+        robot.base_visuals = read_visuals(base_map.optional("visual"), context);
+    }
+    if (const std::optional<Field> tool = map.optional("tool"))
+        robot.M_n_t = read_placement(FieldMap(*tool, {"xyz", "rpy"}), context);
+    if (const std::optional<Field> payload = map.optional("payload"))
+        robot.payload = read_payload(*payload);
+    return robot;
+}
+
+std::string size_limit_text() {
+    return fmt::format("at most 16 MiB ({} bytes)", kMaxRobotFileBytes);
+}
+
+// The whole file as text, after checking it is a regular file of at most 16 MiB.
+std::string read_robot_text(const std::string& path) {
+    if (path.empty()) throw InputError("robot file: the path is empty");
+    std::error_code error;
+    const fs::file_status status = fs::status(path, error);
+    if (status.type() == fs::file_type::not_found)
+        throw InputError(fmt::format("{}: cannot open the robot file: no such file", path));
+    if (error)
+        throw InputError(fmt::format("{}: cannot open the robot file: {}", path, error.message()));
+    if (fs::is_directory(status))
+        throw InputError(fmt::format("{}: is a folder, not a robot file", path));
+    if (!fs::is_regular_file(status))
+        throw InputError(
+            fmt::format("{}: is not a regular file; a robot file is a YAML text file", path));
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (error)
+        throw InputError(fmt::format("{}: cannot read the robot file: {}", path, error.message()));
+    if (size > kMaxRobotFileBytes) {
+        throw InputError(fmt::format("{}: the file is {} bytes; a robot file may hold {}", path,
+                                     size, size_limit_text()));
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw InputError(
+            fmt::format("{}: cannot read the robot file: {}", path, std::strerror(errno)));
+    }
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    if (in.bad()) throw InputError(fmt::format("{}: cannot read the robot file", path));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    return text;
+}
+
+}  // namespace
+
+Robot load_robot_from_text(const std::string& yaml_text, const std::string& source_name,
+                           const std::string& base_directory) {
+    if (yaml_text.size() > kMaxRobotFileBytes) {
+        throw InputError(fmt::format("{}: the text is {} bytes; a robot description may hold {}",
+                                     source_name, yaml_text.size(), size_limit_text()));
+    }
+    std::vector<YAML::Node> documents;
+    try {
+        documents = YAML::LoadAll(yaml_text);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(fmt::format("{}:{}: not valid YAML: {} (column {})", source_name,
+                                     e.mark.line + 1, e.msg, e.mark.column + 1));
+    } catch (const YAML::Exception& e) {
+        throw InputError(fmt::format("{}: not valid YAML: {}", source_name, e.msg));
+    }
+    const std::string wanted =
+        "expected a robot description: a map with name, dh_convention, angle_unit and joints";
+    if (documents.empty() || (documents.size() == 1 && documents[0].IsNull()))
+        throw InputError(fmt::format("{}:1: the file is empty; {}", source_name, wanted));
+    if (documents.size() > 1) {
+        throw InputError(
+            fmt::format("{}:{}: a second YAML document starts here; a robot file holds exactly one",
+                        source_name, yaml_fields::line_of(documents[1], 1)));
+    }
+    fs::path base;
+    try {
+        base = base_directory.empty() ? fs::current_path() : fs::absolute(base_directory);
+    } catch (const fs::filesystem_error& e) {
+        throw InputError(fmt::format("{}: cannot resolve the folder '{}': {}", source_name,
+                                     base_directory, e.code().message()));
+    }
+    base = base.lexically_normal();
+    if (base.has_relative_path() && base.filename().empty()) base = base.parent_path();  // "a/"
+    try {
+        return read_robot(documents[0], source_name, base);
+    } catch (const YAML::Exception& e) {
+        // Every access above is checked first; this only keeps a yaml-cpp surprise readable.
+        throw InputError(
+            fmt::format("{}: cannot read the robot description: {}", source_name, e.msg));
+    }
+}
+
+Robot load_robot(const std::string& path) {
+    const std::string text = read_robot_text(path);
+    fs::path folder = fs::path(path).parent_path();
+    if (folder.empty()) folder = ".";
+    return load_robot_from_text(text, path, folder.string());
+}
+
+Robot load_default_robot() {
+    return load_robot_from_text(embedded_robot_yaml(), kEmbeddedSource, embedded_robot_directory());
+}
+
+Robot load_robot_or_default(const std::string& path_or_empty) {
+    return path_or_empty.empty() ? load_default_robot() : load_robot(path_or_empty);
+}
+
+}  // namespace robomech

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// The course notes' own printed formulas, transcribed as printed (slips included), so a lesson
+// can evaluate them next to the library's result and say in one line where the notes differ.
+// They describe the course robot only: is_course_robot() tells whether a robot has its DH table.
+// In the notes h and w stand for the carriage height d2 = q2 + 0.80 m and the arm length
+// d3 = q3 + 0.50 m; we read them so.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+
+namespace robomech {
+
+struct PrintedFrame {
+    std::string name;  // "M12", "M04", ...
+    int from = 0;      // the matrix is the pose of frame `to` in frame `from`
+    int to = 0;
+    std::function<Eigen::Matrix4d(const Eigen::VectorXd& q)> printed;  // q in SI
+    std::string slip;  // what differs from the DH table, in one line; empty when it is right
+};
+
+// Part 1: M01 ... M56 and M02 ... M06 as printed.
+std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot);
+
+// The worked example's initial configuration Qin = [-90°, 0.10 m, 0.40 m, 60°, 50°, 20°] (SI).
+Eigen::VectorXd worked_example_q_initial();
+
+// The configuration a lesson starts from without --q: Qin for the course robot; for any other
+// robot each q = 0 where its range allows it, else the middle of the range.
+Eigen::VectorXd default_lesson_configuration(const Robot& robot);
+
+// True when the robot has the course robot's joint types and DH constants (1e-12).
+bool is_course_robot(const Robot& robot);
+
+}  // namespace robomech

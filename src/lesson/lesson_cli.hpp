@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// The command line every lesson shares (CLI11): --robot FILE, --json FILE, --help with the units
+// note, and one policy for failure: bad input prints one clear line and exits with 2, a failed
+// cross-check exits with 1, success with 0. Lessons add their own options before run().
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+
+namespace robomech {
+
+class LessonCli {
+public:
+    LessonCli(std::string program, std::string description);
+
+    CLI::App& app() { return app_; }
+
+    // --NAME V1 ... Vn: one value per joint, in course units (degrees for revolute, metres for
+    // prismatic). The texts are parsed after the robot is known (see parse_joint_values).
+    void add_joint_values_option(const std::string& name, std::vector<std::string>& texts,
+                                 const std::string& description);
+
+    // Parses argv, loads the robot (--robot or the embedded course robot), checks that --json
+    // can be written, then calls `body`. Returns the process exit code.
+    int run(int argc, char** argv, const std::function<int(const Robot&)>& body);
+
+    // Writes the document to --json (atomically) when the option was given.
+    void write_json(const nlohmann::json& document) const;
+
+    const std::string& program() const { return program_; }
+
+private:
+    std::string program_;
+    CLI::App app_;
+    std::string robot_file_;
+    std::string json_path_;
+};
+
+}  // namespace robomech

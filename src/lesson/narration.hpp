@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// How a lesson talks: chapter and step banners, wrapped paragraphs, matrices and tables laid out
+// as the course notes print them. Formatting only: no mathematics lives here.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace robomech {
+
+void print_chapter(const std::string& title, const std::string& subtitle);
+void print_step(int step, const std::string& title);
+// Wrapped at 96 columns; a blank line in the text starts a new paragraph.
+void print_paragraph(const std::string& text);
+// "name = " followed by the matrix, aligned, `precision` decimals.
+void print_matrix(const std::string& name, const Eigen::MatrixXd& M, int precision = 4);
+std::string format_matrix(const std::string& name, const Eigen::MatrixXd& M, int precision = 4);
+
+// A plain text table: a header row, a rule, the rows; columns sized to fit.
+void print_table(const std::vector<std::string>& header,
+                 const std::vector<std::vector<std::string>>& rows);
+
+}  // namespace robomech

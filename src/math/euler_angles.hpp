@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+// Euler angles in the three conventions the course uses (Part 2):
+//   XYZ: R = Rx(φ) Ry(θ) Rz(ψ)     ZXZ: R = Rz(φ) Rx(θ) Rz(ψ)     ZYZ: R = Rz(φ) Ry(θ) Rz(ψ)
+// (rotations about the moving axes, composed left to right). Each rotation has two angle sets:
+// branch 1 with θ in [-90°, 90°] (XYZ) or [0, 180°] (ZXZ, ZYZ), branch 2 with φ + 180°.
+// At the convention's singularity (θ = ±90° for XYZ, θ = 0 or 180° for ZXZ/ZYZ) only φ ± ψ is
+// defined; we report it in φ and set ψ = 0, and raise `singular`.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+namespace robomech {
+
+enum class EulerConvention { XYZ, ZXZ, ZYZ };
+
+constexpr std::array<EulerConvention, 3> kEulerConventions = {
+    EulerConvention::XYZ, EulerConvention::ZXZ, EulerConvention::ZYZ};
+
+std::string to_string(EulerConvention convention);
+
+// "XYZ", "ZXZ" or "ZYZ" (case-insensitive); throws InputError naming the allowed values.
+EulerConvention parse_euler_convention(const std::string& name);
+
+// The rotation R for angles (φ, θ, ψ) in rad.
+Eigen::Matrix3d make_rotation_from_euler(EulerConvention convention, const Eigen::Vector3d& angles);
+
+struct EulerAngles {
+    Eigen::Vector3d branch_1;  // (φ, θ, ψ), rad, each in (-π, π]
+    Eigen::Vector3d branch_2;
+    bool singular = false;      // θ at the convention's singularity (within the tolerance)
+    double singularity_distance = 0.0;  // |cos θ| (XYZ) or |sin θ| (ZXZ, ZYZ)
+};
+
+// Default distance from the singularity below which it is flagged: |cos θ| or |sin θ| < 1e-9.
+constexpr double kEulerSingularTolerance = 1e-9;
+
+// Both angle sets of a rotation matrix. R must be a rotation (orthonormal, det +1).
+// Every set returned rebuilds R to round-off, also at and near the singularity, because ψ is
+// recovered from R after φ has been taken out (so an ill-defined φ never spoils R).
+EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
+                            double singular_tolerance = kEulerSingularTolerance);
+
+}  // namespace robomech

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "model/robot.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace robomech {
+namespace {
+
+// Two bodies fixed to the same frame as one: the combined centre of mass, and both inertias
+// shifted to it by the parallel-axis theorem (I_c = I + m (|r|² 1 - r rᵀ)).
+LinkInertia combine(const LinkInertia& a, const LinkInertia& b) {
+    const double mass = a.mass + b.mass;
+    if (mass <= 0.0) return a;
+    LinkInertia sum;
+    sum.mass = mass;
+    sum.com_in_link = (a.mass * a.com_in_link + b.mass * b.com_in_link) / mass;
+    const auto shifted = [&](const LinkInertia& part) {
+        const Eigen::Vector3d r = part.com_in_link - sum.com_in_link;
+        return Eigen::Matrix3d(part.inertia_about_com +
+                               part.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                            r * r.transpose()));
+    };
+    sum.inertia_about_com = shifted(a) + shifted(b);
+    return sum;
+}
+
+}  // namespace
+
+LinkInertia make_last_link_with_payload(const Robot& robot) {
+    LinkInertia payload = robot.payload.full_load;
+    payload.mass *= robot.payload.ratio;
+    payload.inertia_about_com *= robot.payload.ratio;
+    return combine(robot.links.back().inertia, payload);
+}
+
+Robot with_payload_ratio(const Robot& robot, double ratio) {
+    if (!(ratio >= 0.0 && ratio <= 1.0))
+        throw std::invalid_argument("payload ratio must be in [0, 1], got " +
+                                    std::to_string(ratio));
+    Robot copy = robot;
+    copy.payload.ratio = ratio;
+    return copy;
+}
+
+LinkInertia make_link_inertia(const Robot& robot, int i) {
+    if (i < 1 || i > robot.dof())
+        throw std::out_of_range("link index " + std::to_string(i) + " outside 1.." +
+                                std::to_string(robot.dof()));
+    if (i == robot.dof()) return make_last_link_with_payload(robot);
+    return robot.links[i - 1].inertia;
+}
+
+}  // namespace robomech

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// The robot model: a serial chain of revolute and prismatic joints described by one
+// Denavit-Hartenberg row per joint, with each link's mass properties, limits and visuals.
+// It is built once (by io/robot_file) and never changes during a computation (Pinocchio's Model).
+// Everything here is SI: metres, radians, kilograms, seconds.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace robomech {
+
+enum class JointType { Revolute, Prismatic };
+
+// standard (distal, the course's):  M(i-1,i) = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)
+// modified (Craig's, proximal):     M(i-1,i) = Rx(alpha_i-1) Tx(a_i-1) Rz(theta_i) Tz(d_i)
+// In the modified convention a row's `a` and `alpha` are a_(i-1) and alpha_(i-1), as printed
+// in Craig's tables, so a table is typed in row by row as the textbook shows it.
+enum class DhConvention { Standard, Modified };
+
+// The constant parts of one DH row. For a revolute joint theta_i = q_i + theta, d_i = d;
+// for a prismatic joint theta_i = theta, d_i = q_i + d. Radians and metres.
+struct DhRow {
+    JointType type = JointType::Revolute;
+    double theta = 0.0;
+    double d = 0.0;
+    double a = 0.0;
+    double alpha = 0.0;
+};
+
+// Joint-space limits: rad, rad/s, rad/s^2 for revolute joints; m, m/s, m/s^2 for prismatic.
+struct JointLimits {
+    double q_min = 0.0;
+    double q_max = 0.0;
+    double v_max = 0.0;
+    double a_max = 0.0;  // acceleration limit
+    double d_max = 0.0;  // deceleration limit
+};
+
+struct Joint {
+    std::string name;
+    DhRow dh;
+    JointLimits limits;
+    double armature = 0.0;  // reflected rotor inertia: kg m^2 (revolute) or kg (prismatic)
+};
+
+// Mass properties of a rigid body in the frame of its link.
+struct LinkInertia {
+    double mass = 0.0;                                          // kg
+    Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();      // m, in the link frame
+    Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero(); // kg m^2, axes of the link
+                                                                 // frame; off-diagonals are the
+                                                                 // tensor's (Ixy = -∫xy dm)
+};
+
+struct VisualMesh {
+    std::string file;                                        // absolute path, checked to exist
+    Eigen::Matrix4d placement_in_link = Eigen::Matrix4d::Identity();  // mesh -> link frame
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+    Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);     // RGBA in [0, 1]
+};
+
+struct Link {
+    std::string name;
+    LinkInertia inertia;
+    std::vector<VisualMesh> visuals;
+};
+
+// A payload carried by the last link. `ratio` in [0, 1] scales its mass and inertia
+// (1 = full load, 0 = none); the full-load values stay as given in the file.
+struct Payload {
+    LinkInertia full_load;
+    double ratio = 1.0;
+};
+
+struct Robot {
+    std::string name;
+    std::string source;  // the file it was loaded from, or "<embedded ...>"
+    DhConvention convention = DhConvention::Standard;
+    std::vector<Joint> joints;  // joints[k] is joint k+1 of the course, moving link k+1
+    std::vector<Link> links;    // links[k] is link k+1 (the base, link 0, is fixed)
+    std::vector<VisualMesh> base_visuals;
+    Eigen::Matrix4d M_n_t = Eigen::Matrix4d::Identity();  // tool frame t in the last frame n
+    Payload payload;
+    Eigen::Vector3d gravity_in_0 = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2, frame 0
+
+    int dof() const { return static_cast<int>(joints.size()); }
+};
+
+// The mass properties of the last link with the payload at the robot's ratio added.
+LinkInertia make_last_link_with_payload(const Robot& robot);
+
+// A copy of the robot carrying the payload at `ratio` in [0, 1].
+Robot with_payload_ratio(const Robot& robot, double ratio);
+
+// The mass properties of link i (1..n) as the dynamics sees them: the last link with payload.
+LinkInertia make_link_inertia(const Robot& robot, int i);
+
+}  // namespace robomech

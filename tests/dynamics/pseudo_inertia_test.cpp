@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#include "dynamics/pseudo_inertia.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "support/random_states.hpp"
+#include "support/tolerances.hpp"
+
+using namespace robomech;
+using robomech::test::kInertiaRoundTripTol;
+
+TEST_CASE("Pseudo-inertia of a point mass is m (p, 1)(p, 1)ᵀ", "[pseudo_inertia]") {
+    LinkInertia point;
+    point.mass = 2.0;
+    point.com_in_link = Eigen::Vector3d(0.1, -0.2, 0.3);
+    Eigen::Vector4d p;
+    p << point.com_in_link, 1.0;
+    CHECK((to_pseudo_inertia(point) - 2.0 * p * p.transpose()).cwiseAbs().maxCoeff() < 1e-16);
+}
+
+TEST_CASE("Pseudo-inertia of a box centred at the origin, worked by hand", "[pseudo_inertia]") {
+    // Solid box of sides (x, y, z): ∫x² dm = m x²/12, and Ixx = m (y² + z²)/12.
+    const double m = 3.0, x = 0.4, y = 0.2, z = 0.6;
+    LinkInertia box;
+    box.mass = m;
+    box.inertia_about_com.diagonal() << m * (y * y + z * z) / 12, m * (x * x + z * z) / 12,
+        m * (x * x + y * y) / 12;
+    const Eigen::Matrix4d J = to_pseudo_inertia(box);
+    CHECK(J(0, 0) == Approx(m * x * x / 12).epsilon(1e-15));
+    CHECK(J(1, 1) == Approx(m * y * y / 12).epsilon(1e-15));
+    CHECK(J(2, 2) == Approx(m * z * z / 12).epsilon(1e-15));
+    CHECK(J(3, 3) == m);
+    CHECK(J.topRightCorner<3, 1>().norm() == 0.0);
+}
+
+TEST_CASE("The course's relations hold: Ixx = Jyy + Jzz, Ixy = -Jxy (about the origin)",
+          "[pseudo_inertia]") {
+    test::RandomStates random(61);
+    for (int k = 0; k < 200; ++k) {
+        LinkInertia link;
+        link.mass = random.uniform(0.1, 30);
+        link.com_in_link = random.uniform_vector(3, -1, 1);
+        link.inertia_about_com = random.inertia_about_com(link.mass);
+        const Eigen::Matrix4d J = to_pseudo_inertia(link);
+        const Eigen::Vector3d& c = link.com_in_link;
+        // The tensor about the frame origin, by the parallel-axis theorem.
+        const Eigen::Matrix3d I_origin =
+            link.inertia_about_com +
+            link.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+        const double scale = I_origin.cwiseAbs().maxCoeff();
+        CAPTURE(k);
+        CHECK(std::abs(I_origin(0, 0) - (J(1, 1) + J(2, 2))) < 1e-14 * scale);
+        CHECK(std::abs(I_origin(1, 1) - (J(0, 0) + J(2, 2))) < 1e-14 * scale);
+        CHECK(std::abs(I_origin(2, 2) - (J(0, 0) + J(1, 1))) < 1e-14 * scale);
+        CHECK(std::abs(I_origin(0, 1) + J(0, 1)) < 1e-14 * scale);
+        CHECK(std::abs(I_origin(0, 2) + J(0, 2)) < 1e-14 * scale);
+        CHECK(std::abs(I_origin(1, 2) + J(1, 2)) < 1e-14 * scale);
+        CHECK((J - J.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    }
+}
+
+TEST_CASE("Mass properties <-> pseudo-inertia round-trip", "[pseudo_inertia]") {
+    test::RandomStates random(62);
+    for (int k = 0; k < 1000; ++k) {
+        LinkInertia link;
+        link.mass = random.uniform(0.1, 30);
+        link.com_in_link = random.uniform_vector(3, -1, 1);
+        link.inertia_about_com = random.inertia_about_com(link.mass);
+        const LinkInertia back = from_pseudo_inertia(to_pseudo_inertia(link));
+        const double scale = std::max(link.inertia_about_com.cwiseAbs().maxCoeff(),
+                                      link.mass * link.com_in_link.squaredNorm());
+        CAPTURE(k, link.mass, link.com_in_link);
+        CHECK(std::abs(back.mass - link.mass) == 0.0);
+        CHECK((back.com_in_link - link.com_in_link).cwiseAbs().maxCoeff() < kInertiaRoundTripTol);
+        CHECK((back.inertia_about_com - link.inertia_about_com).cwiseAbs().maxCoeff() <
+              10 * kInertiaRoundTripTol * scale);
+    }
+}
+
+TEST_CASE("A pseudo-inertia without mass is refused", "[pseudo_inertia]") {
+    CHECK_THROWS_AS(from_pseudo_inertia(Eigen::Matrix4d::Zero()), std::invalid_argument);
+}

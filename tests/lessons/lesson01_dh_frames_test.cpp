@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+// Lesson 1 run as a student runs it: its output, its JSON, its errors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/robot_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "support/random_states.hpp"
+#include "support/run_program.hpp"
+#include "support/tolerances.hpp"
+
+using namespace robomech;
+using Catch::Matchers::Contains;
+
+namespace {
+const std::string kLesson = LESSON01_DH_FRAMES_EXE;
+constexpr double kPi = 3.14159265358979323846;
+
+nlohmann::json read_json(const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+Eigen::Matrix4d to_matrix(const nlohmann::json& rows) {
+    Eigen::Matrix4d M;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) M(r, c) = rows.at(r).at(c).get<double>();
+    return M;
+}
+}  // namespace
+
+TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses",
+          "[lesson01]") {
+    const std::string folder = test::make_temporary_folder("lesson01");
+    const std::string json_path = folder + "/lesson01.json";
+    const auto result = test::run_program(kLesson, {"--json", json_path});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("The DH table of the robot"));
+    CHECK_THAT(result.out, Contains("q4 + 270°"));
+    CHECK_THAT(result.out, Contains("Cross-check against the Simbody twin"));
+    CHECK_THAT(result.out, Contains("All cross-checks pass."));
+    CHECK_THAT(result.out, Contains("Course notes, Part 1, M34"));
+
+    const nlohmann::json json = read_json(json_path);
+    REQUIRE(json.at("q").size() == 6);
+    CHECK(json.at("q").at(0).get<double>() == Approx(-kPi / 2).epsilon(1e-15));
+    CHECK(json.at("q").at(1).get<double>() == Approx(0.10).epsilon(1e-15));
+    REQUIRE(json.at("M0i").size() == 6);
+    CHECK(json.at("euler").at("XYZ").size() == 3);
+    CHECK(json.at("euler").at("ZXZ").size() == 3);
+    CHECK(json.at("euler").at("ZYZ").size() == 3);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+
+    // The JSON's matrices are the library's, in SI, row-major.
+    const Robot robot = load_default_robot();
+    Eigen::VectorXd q(6);
+    for (int i = 0; i < 6; ++i) q[i] = json.at("q").at(i).get<double>();
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    for (int i = 1; i <= 6; ++i)
+        CHECK((to_matrix(json.at("M0i").at(i - 1)) - poses.M_0[i]).cwiseAbs().maxCoeff() < 1e-15);
+    CHECK((to_matrix(json.at("M0t")) - poses.M_0_t).cwiseAbs().maxCoeff() < 1e-15);
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 1 at random --q inside the ranges stays within 1e-12 of Simbody", "[lesson01]") {
+    const Robot robot = load_default_robot();
+    test::RandomStates random(81);
+    const std::string folder = test::make_temporary_folder("lesson01-q");
+    for (int k = 0; k < 5; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        std::vector<std::string> arguments = {"--json", folder + "/out.json", "--q"};
+        for (int i = 0; i < 6; ++i)
+            arguments.push_back(std::to_string(
+                robot.joints[i].dh.type == JointType::Revolute ? q[i] * 180 / kPi : q[i]));
+        const auto result = test::run_program(kLesson, arguments);
+        CAPTURE(q);
+        INFO(result.err);
+        REQUIRE(result.exit_code == 0);
+        const nlohmann::json json = read_json(folder + "/out.json");
+        CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+        CHECK(json.at("q").at(0).get<double>() == Approx(q[0]).margin(1e-6));
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 1 refuses bad arguments with exit code 2 and says why", "[lesson01][errors]") {
+    struct Case {
+        std::vector<std::string> arguments;
+        std::string says;
+    };
+    const std::vector<Case> cases = {
+        {{"--q", "0", "0.1", "0.2"}, "expected 6 values"},
+        {{"--q", "0", "abc", "0.2", "0", "0", "0"}, "'abc' is not a finite number"},
+        {{"--q", "0", "nan", "0.2", "0", "0", "0"}, "not a finite number"},
+        {{"--q", "0", "inf", "0.2", "0", "0", "0"}, "not a finite number"},
+        {{"--q", "0", "1.5", "0.2", "0", "0", "0"}, "joint 2 (prismatic) value 1.5 m is outside its range [0, 1] m"},
+        {{"--q", "200", "0.1", "0.2", "0", "0", "0"}, "joint 1 (revolute) value 200° is outside its range [-180, 180]°"},
+        {{"--frobnicate"}, "frobnicate"},
+        {{"--json", "/no/such/folder/out.json"}, "--json: folder '/no/such/folder'"},
+        {{"--robot", "/no/such/robot.yaml"}, "/no/such/robot.yaml"},
+    };
+    for (const Case& c : cases) {
+        const auto result = test::run_program(kLesson, c.arguments);
+        CAPTURE(c.arguments, result.err);
+        CHECK(result.exit_code == 2);
+        CHECK_THAT(result.err, Contains(c.says));
+        CHECK(result.out.find("Step 1") == std::string::npos);
+    }
+}
+
+TEST_CASE("Lesson 1 --help names the units", "[lesson01]") {
+    const auto result = test::run_program(kLesson, {"--help"});
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("degrees for revolute"));
+    CHECK_THAT(result.out, Contains("metres for prismatic"));
+    CHECK_THAT(result.out, Contains("--robot"));
+}
+
+TEST_CASE("Lesson 1 runs on a 3-joint robot file written by hand", "[lesson01]") {
+    const std::string folder = test::make_temporary_folder("lesson01-3r");
+    const std::string robot_file = folder + "/my_robot.yaml";
+    std::ofstream(robot_file) << R"(name: my RPR arm
+dh_convention: standard
+angle_unit: deg
+gravity: [0, 0, -9.81]
+joints:
+  - {type: revolute, theta: 0, d: 0.4, a: 0.2, alpha: 90, range: [-170, 170], v_max: 90, a_max: 180,
+     link: {mass: 4, com: [0, 0, -0.1], inertia: {xx: 0.05, yy: 0.05, zz: 0.02}}}
+  - {type: prismatic, theta: 0, d: 0.1, a: 0, alpha: -90, range: [0, 0.5], v_max: 0.3, a_max: 1,
+     link: {mass: 2, com: [0, 0, -0.2], inertia: {xx: 0.02, yy: 0.02, zz: 0.004}}}
+  - {type: revolute, theta: 0, d: 0, a: 0.15, alpha: 0, range: [-120, 120], v_max: 120, a_max: 240,
+     link: {mass: 1, com: [-0.07, 0, 0], inertia: {xx: 0.001, yy: 0.003, zz: 0.003}}}
+)";
+    const auto result =
+        test::run_program(kLesson, {"--robot", robot_file, "--q", "30", "0.25", "-45", "--json",
+                                    folder + "/out.json"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("my RPR arm"));
+    CHECK(result.out.find("Course notes") == std::string::npos);
+    const nlohmann::json json = read_json(folder + "/out.json");
+    CHECK(json.at("M0i").size() == 3);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+    std::filesystem::remove_all(folder);
+}

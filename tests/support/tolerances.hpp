@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+// The published tolerances (README, "Tolerances"). Every comparison in the suite uses one of
+// these names, so tightening one tightens every test that relies on it.
+#pragma once
+
+namespace robomech::test {
+
+// Kinematics against Simbody, finite differences and identities: max abs difference.
+constexpr double kKinematicsTol = 1e-12;
+// Rigidity of a homogeneous matrix: |RᵀR - I| and |det R - 1|.
+constexpr double kRigidityTol = 1e-14;
+// Euler angles: rotation rebuilt from the angles against the original, max abs difference.
+constexpr double kEulerRoundTripTol = 1e-14;
+// Mass properties <-> pseudo-inertia round trip, relative to the largest entry.
+constexpr double kInertiaRoundTripTol = 1e-14;
+// Dynamics (mass matrix, joint actions, accelerations, energy) relative to the magnitude.
+constexpr double kDynamicsTol = 1e-9;
+
+}  // namespace robomech::test
