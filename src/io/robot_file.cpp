@@ -146,11 +146,11 @@ std::string read_mesh_path(const Field& field, const Context& context) {
     std::error_code error;
     const fs::file_status status = fs::status(path, error);
     if (status.type() == fs::file_type::not_found || (error && !fs::exists(status))) {
-        const std::string hint = relative ? fmt::format(
-                                                " (a relative path is resolved against "
-                                                "the robot file's folder, {})",
-                                                context.base_directory.string())
-                                          : "";
+        std::string hint;
+        if (relative) {
+            hint = " (a relative path is resolved against the robot file's folder, " +
+                   context.base_directory.string() + ")";
+        }
         field.fail(fmt::format("mesh file '{}' does not exist{}", path.string(), hint));
     }
     if (fs::is_directory(status))

@@ -25,7 +25,7 @@ namespace {
 // Central differences with step h have an error of order h² f''' + ε/h; at h = 1e-5 on these
 // chains that is about 1e-9, so 1e-6 is loose but still fails on any wrong term. Used ONLY for
 // finite differences.
-constexpr double kFiniteDifferenceTol = 1e-6;
+using robomech::test::kFiniteDifferenceTol;
 constexpr double kStep = 1e-5;
 constexpr int kStatesPerChain = 4;
 

@@ -16,4 +16,7 @@ constexpr double kInertiaRoundTripTol = 1e-14;
 // Dynamics (mass matrix, joint actions, accelerations, energy) relative to the magnitude.
 constexpr double kDynamicsTol = 1e-9;
 
+// Finite differences (central, step 1e-5): only where a derivative is checked by differences.
+constexpr double kFiniteDifferenceTol = 1e-6;
+
 }  // namespace robomech::test
