@@ -18,6 +18,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(PNG REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -42,7 +47,7 @@ add_library(robomech_io STATIC ${ROBOMECH_IO_SOURCES}
 # yaml-cpp 0.7 headers trip GCC 12's -Wdangling-pointer (a known false positive in its iterators).
 target_compile_options(robomech_io PRIVATE -Wno-dangling-pointer)
 target_link_libraries(robomech_io PUBLIC robomech_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-  fmt::fmt)
+  fmt::fmt PkgConfig::MATIO)
 
 # ---- the Simbody twin. Debian's Simbody is built without NDEBUG and some of its class layouts
 # depend on it (platform-notes.md), so everything that includes a Simbody header is compiled with
@@ -53,12 +58,35 @@ target_include_directories(robomech_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR
 target_compile_options(robomech_simbody PRIVATE -UNDEBUG)
 target_link_libraries(robomech_simbody PUBLIC robomech_core PRIVATE ${Simbody_LIBRARIES})
 
+# ---- rendering: meshes loaded with assimp become Simbody decorations on the twin's bodies, and
+# an OSMesa renderer draws the twin's decorations to PNG. Sees Simbody, so -UNDEBUG too. --------
+file(GLOB ROBOMECH_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+if(ROBOMECH_RENDER_SOURCES)
+  add_library(robomech_render STATIC ${ROBOMECH_RENDER_SOURCES})
+  target_include_directories(robomech_render SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+  target_compile_options(robomech_render PRIVATE -UNDEBUG)
+  target_link_libraries(robomech_render PUBLIC robomech_core robomech_simbody
+    PRIVATE ${Simbody_LIBRARIES} assimp::assimp PkgConfig::OSMESA PNG::PNG)
+endif()
+
+# ---- figures: CSV data and gnuplot line plots (PNG and SVG). ----------------------------------
+file(GLOB ROBOMECH_FIGURES_SOURCES CONFIGURE_DEPENDS src/figures/*.cpp)
+if(ROBOMECH_FIGURES_SOURCES)
+  add_library(robomech_figures STATIC ${ROBOMECH_FIGURES_SOURCES})
+  target_link_libraries(robomech_figures PUBLIC robomech_core robomech_io PRIVATE fmt::fmt)
+endif()
+
 # ---- what lessons share: command line, narration, cross-check tables. --------------------------
 file(GLOB ROBOMECH_LESSON_SOURCES CONFIGURE_DEPENDS src/lesson/*.cpp)
 add_library(robomech_lesson STATIC ${ROBOMECH_LESSON_SOURCES})
 target_link_libraries(robomech_lesson PUBLIC robomech_core robomech_io robomech_simbody fmt::fmt
   nlohmann_json::nlohmann_json)
 target_link_libraries(robomech_lesson PUBLIC CLI11::CLI11)
+foreach(optional robomech_render robomech_figures)
+  if(TARGET ${optional})
+    target_link_libraries(robomech_lesson PUBLIC ${optional})
+  endif()
+endforeach()
 
 # ---- lessons: lessons/NN_topic.cpp -> lessonNN_topic ------------------------------------------
 file(GLOB ROBOMECH_LESSONS CONFIGURE_DEPENDS lessons/[0-9][0-9]_*.cpp)

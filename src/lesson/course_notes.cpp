@@ -3,6 +3,9 @@
 
 #include <cmath>
 
+#include "math/euler_angles.hpp"
+#include "math/homogeneous.hpp"
+
 namespace robomech {
 namespace {
 
@@ -51,6 +54,12 @@ Eigen::VectorXd worked_example_q_initial() {
     return q;
 }
 
+Eigen::Matrix4d worked_example_goal_pose() {
+    const Eigen::Vector3d angles(kPi, 0.0, 11.0 * kPi / 180.0);
+    return make_homogeneous(make_rotation_from_euler(EulerConvention::XYZ, angles),
+                            Eigen::Vector3d(0.12, 1.23, 1.30));
+}
+
 Eigen::VectorXd default_lesson_configuration(const Robot& robot) {
     if (is_course_robot(robot)) return worked_example_q_initial();
     Eigen::VectorXd q(robot.dof());
@@ -60,6 +69,32 @@ Eigen::VectorXd default_lesson_configuration(const Robot& robot) {
                                                             : 0.5 * (limits.q_min + limits.q_max);
     }
     return q;
+}
+
+std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_robot,
+                                                          const Eigen::Matrix4d& M_0_6) {
+    const double h = course_robot.joints[1].dh.d, w = course_robot.joints[2].dh.d;
+    // The notes index from 1: R06(2,4) is M_0_6(1, 3).
+    const double x = M_0_6(0, 3), y = M_0_6(1, 3), z = M_0_6(2, 3);
+    const double q1 = std::atan2(y, x);  // the same in all four columns, as printed
+    const double C1 = std::cos(q1), S1 = std::sin(q1);
+    Eigen::Matrix3d R_0_3_inverse;  // as printed: [-S1 C1 0; 0 0 1; C1 S1 0]
+    R_0_3_inverse << -S1, C1, 0, 0, 0, 1, C1, S1, 0;
+    const Eigen::Matrix3d R36 = R_0_3_inverse * M_0_6.topLeftCorner<3, 3>();
+    const double radius = std::sqrt(x * x + y * y);
+    std::vector<Eigen::VectorXd> columns;
+    for (int k = 0; k < 4; ++k) {
+        const bool odd = k % 2 == 0;  // NS1 and NS3 share their formulas, as do NS2 and NS4
+        Eigen::VectorXd q(6);
+        q[0] = q1;
+        q[1] = z - h;
+        q[2] = (odd ? radius : -radius) - w;
+        q[3] = std::atan2(R36(0, 2), -R36(1, 2));
+        q[4] = std::atan2(R36(2, 2), (odd ? -1.0 : 1.0) * std::sqrt(1.0 - R36(2, 2)));
+        q[5] = std::atan2(-R36(2, 1), (odd ? 1.0 : -1.0) * R36(2, 0));
+        columns.push_back(q);
+    }
+    return columns;
 }
 
 std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {

@@ -29,9 +29,18 @@ std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot);
 // The worked example's initial configuration Qin = [-90°, 0.10 m, 0.40 m, 60°, 50°, 20°] (SI).
 Eigen::VectorXd worked_example_q_initial();
 
+// The worked example's goal pose of the tool: position (0.12, 1.23, 1.30) m, orientation
+// XYZ = (180°, 0°, 11°), i.e. R = Rx(180°) Ry(0°) Rz(11°).
+Eigen::Matrix4d worked_example_goal_pose();
+
 // The configuration a lesson starts from without --q: Qin for the course robot; for any other
 // robot each q = 0 where its range allows it, else the middle of the range.
 Eigen::VectorXd default_lesson_configuration(const Robot& robot);
+
+// Part 2: the four columns NS1..NS4 of the notes' hand table of inverse-kinematics solutions,
+// evaluated as printed from the goal of frame 6 (M06 = M0t·M6t⁻¹) with R36 = R03⁻¹ R06.
+std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_robot,
+                                                          const Eigen::Matrix4d& M_0_6);
 
 // True when the robot has the course robot's joint types and DH constants (1e-12).
 bool is_course_robot(const Robot& robot);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/lesson_cli.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "io/atomic_file.hpp"
@@ -15,6 +16,10 @@ LessonCli::LessonCli(std::string program, std::string description)
                     "Robot description file (YAML, see docs/robot-file.md). Default: the course "
                     "robot, robots/cylindrical.yaml, built into the program");
     app_.add_option("--json", json_path_, "Write the results to this JSON file (SI units)");
+    output_folder_ = "output/" + program_;
+    app_.add_option("--output", output_folder_,
+                    "Folder for this lesson's figures and pictures (default output/<lesson>)");
+    app_.add_flag("--no-figures", no_figures_, "Skip figures and rendering (fast runs)");
     app_.footer(
         "Units: joint values on the command line are in degrees for revolute joints and in\n"
         "metres for prismatic joints, as in the course tables. Every JSON output is SI (rad, m).\n"
@@ -51,6 +56,14 @@ int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>
         std::cerr << program_ << ": internal error: " << e.what() << '\n';
         return kExitInternalError;
     }
+}
+
+std::string LessonCli::output_folder() const {
+    std::error_code ec;
+    std::filesystem::create_directories(output_folder_, ec);
+    if (ec || !std::filesystem::is_directory(output_folder_))
+        throw InputError("--output: cannot create folder '" + output_folder_ + "': " + ec.message());
+    return output_folder_;
 }
 
 void LessonCli::write_json(const nlohmann::json& document) const {

@@ -34,11 +34,18 @@ public:
 
     const std::string& program() const { return program_; }
 
+    // Where figures and pictures go: --output DIR (default output/<program>), created on first
+    // use. figures_enabled() is false with --no-figures.
+    std::string output_folder() const;
+    bool figures_enabled() const { return !no_figures_; }
+
 private:
     std::string program_;
     CLI::App app_;
     std::string robot_file_;
     std::string json_path_;
+    std::string output_folder_;
+    bool no_figures_ = false;
 };
 
 }  // namespace robomech

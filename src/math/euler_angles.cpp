@@ -35,9 +35,11 @@ double wrap_to_pi(double angle) {
     return wrapped;
 }
 
+}  // namespace
+
 // Given φ, the rest R' = R1(φ)ᵀ R = R2(θ) R3(ψ) determines θ and ψ exactly.
-Eigen::Vector3d complete_from_first_angle(EulerConvention convention, const Eigen::Matrix3d& R,
-                                          double phi) {
+Eigen::Vector3d complete_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
+                                      double phi) {
     const auto axes = axes_of(convention);
     const Eigen::Matrix3d rest = rotation_about(axes[0], phi).transpose() * R;
     double theta = 0.0, psi = 0.0;
@@ -52,8 +54,6 @@ Eigen::Vector3d complete_from_first_angle(EulerConvention convention, const Eige
     }
     return Eigen::Vector3d(wrap_to_pi(phi), theta, wrap_to_pi(psi));
 }
-
-}  // namespace
 
 std::string to_string(EulerConvention convention) {
     const auto axes = axes_of(convention);
@@ -100,8 +100,8 @@ EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R
             phi = result.singular ? std::atan2(-R(0, 1), R(1, 1)) : std::atan2(R(1, 2), R(0, 2));
             break;
     }
-    result.branch_1 = complete_from_first_angle(convention, R, phi);
-    result.branch_2 = complete_from_first_angle(convention, R, phi + kPi);
+    result.branch_1 = complete_euler_angles(convention, R, phi);
+    result.branch_2 = complete_euler_angles(convention, R, phi + kPi);
     return result;
 }
 

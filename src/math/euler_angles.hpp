@@ -42,4 +42,10 @@ constexpr double kEulerSingularTolerance = 1e-9;
 EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
                             double singular_tolerance = kEulerSingularTolerance);
 
+// Given the first angle φ, the other two follow exactly from R1(φ)ᵀ R = R2(θ) R3(ψ): the set
+// (φ, θ, ψ) rebuilds R whenever such a θ, ψ exist (always, if φ came from to_euler_angles or
+// R is at the singularity). Used where φ is chosen, e.g. to keep a wrist joint still.
+Eigen::Vector3d complete_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
+                                      double phi);
+
 }  // namespace robomech

@@ -83,3 +83,25 @@ TEST_CASE("Without --q a lesson starts at Qin on the course robot, in range else
         CHECK(q[i] <= other.joints[i].limits.q_max);
     }
 }
+
+TEST_CASE("Course notes Part 2: the hand table's right parts agree, its slips differ",
+          "[course_notes]") {
+    const Robot robot = load_default_robot();
+    test::RandomStates random(95);
+    for (int k = 0; k < 200; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        const ChainPoses poses = compute_forward_kinematics(robot, q);
+        const auto columns = course_notes_part2_solutions(robot, poses.M_0[6]);
+        REQUIRE(columns.size() == 4);
+        CAPTURE(q);
+        // NS3 repeats NS1 and NS4 repeats NS2, as printed.
+        CHECK((columns[0] - columns[2]).norm() == 0.0);
+        CHECK((columns[1] - columns[3]).norm() == 0.0);
+        // q1, q2 and q3 of the positive-radius column are right.
+        CHECK(std::abs(std::remainder(columns[0][0] - q[0], 2 * 3.14159265358979323846)) < 1e-9);
+        CHECK(std::abs(columns[0][1] - q[1]) < 1e-12);
+        CHECK(std::abs(columns[0][2] - q[2]) < 1e-12);
+        // The negative-radius column keeps q1: its arm points away from the wrist centre.
+        CHECK(std::abs(columns[1][2] + q[2] + 2 * 0.5) < 1e-12);
+    }
+}

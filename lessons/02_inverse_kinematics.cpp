@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: MIT
+// Lesson 2 — Inverse kinematics by Paul's method: all four solutions (course notes Part 2).
+//
+// What you learn: how the goal pose of the tool is turned back into joint values. Removing the
+// tool offset gives the pose of frame 6 and the wrist centre, where the wrist's three axes meet;
+// its height gives q2, its distance from the column and its direction give q3 and q1 (twice: with
+// a positive radius, or with the base turned by 180° and a negative one); the wrist's rotation
+// R36 = R03⁻¹ R06 then gives q4, q5, q6 (twice again: the two branches of q5). Each of the four
+// solutions is checked by forward kinematics, against the joint ranges, and on the Simbody twin.
+//
+// Run: lesson02_inverse_kinematics [--pose x y z a b c --euler XYZ|ZXZ|ZYZ | --matrix m11 .. m44]
+//      [--q V1 .. V6] [--robot FILE] [--json FILE]
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "io/course_units.hpp"
+#include "io/pose_input.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/paul_inverse_kinematics.hpp"
+#include "lesson/course_notes.hpp"
+#include "lesson/cross_check.hpp"
+#include "lesson/json_values.hpp"
+#include "lesson/lesson_cli.hpp"
+#include "lesson/narration.hpp"
+#include "math/euler_angles.hpp"
+#include "math/homogeneous.hpp"
+#include "model/input_error.hpp"
+#include "simbody/simbody_twin.hpp"
+
+namespace {
+
+using namespace robomech;
+
+constexpr double kPoseTolerance = 1e-10;  // issue 3: every solution reproduces the goal
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+std::string show_value(const Robot& robot, int i, double value) {
+    const JointType type = robot.joints[i].dh.type;
+    return fmt::format("{:.4f}{}", to_course_units(type, value), course_unit(type));
+}
+
+void print_solution_table(const Robot& robot, const std::vector<IkSolution>& solutions, int nearest) {
+    std::vector<std::string> header = {""};
+    for (std::size_t k = 0; k < solutions.size(); ++k)
+        header.push_back(fmt::format("NS{}{}", k + 1, static_cast<int>(k) == nearest ? " (chosen)" : ""));
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i) {
+        std::vector<std::string> row = {fmt::format("q{}", i + 1)};
+        for (const auto& solution : solutions) row.push_back(show_value(robot, i, solution.q[i]));
+        rows.push_back(row);
+    }
+    std::vector<std::string> admissible = {"admissible"}, error = {"pose error"};
+    for (const auto& solution : solutions) {
+        std::string text = solution.admissible ? "yes" : "no: q";
+        for (std::size_t v = 0; v < solution.violations.size(); ++v)
+            text += (v ? ", q" : "") + std::to_string(solution.violations[v].joint);
+        admissible.push_back(text);
+        error.push_back(fmt::format("{:.1e}", solution.pose_error));
+    }
+    rows.push_back(admissible);
+    rows.push_back(error);
+    print_table(header, rows);
+}
+
+// Where the notes' hand table gives another answer, one line per column: how far its tool pose
+// is from the goal, in which joints it differs from the correct solution of the same arm branch,
+// and why.
+void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
+    constexpr double kTwoPi = 2 * 3.14159265358979323846;
+    const auto printed = course_notes_part2_solutions(robot, result.steps.M_0_n);
+    const auto joint_gap = [&](int i, double a, double b) {
+        return robot.joints[i].dh.type == JointType::Revolute ? std::remainder(a - b, kTwoPi) : a - b;
+    };
+    for (std::size_t k = 0; k < printed.size(); ++k) {
+        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, printed[k]).M_0_t;
+        const double miss = (reached - result.steps.M_0_t).cwiseAbs().maxCoeff();
+        if (miss <= 1e-9) {
+            std::cout << fmt::format("Course notes, Part 2, NS{}: the printed formulas reach the goal.\n", k + 1);
+            continue;
+        }
+        // The printed NS1, NS3 take +r and NS2, NS4 take -r: compare with our solutions of that arm.
+        const std::size_t first = k % 2 == 0 ? 0 : 2;
+        std::size_t closest = first;
+        double closest_gap = 1e300;
+        for (std::size_t j = first; j < first + 2; ++j) {
+            double gap = 0.0;
+            for (int i = 0; i < robot.dof(); ++i)
+                gap += std::abs(joint_gap(i, result.solutions[j].q[i], printed[k][i]));
+            if (gap < closest_gap) closest_gap = gap, closest = j;
+        }
+        std::string differences;
+        bool base_differs = false, wrist_differs = false;
+        for (int i = 0; i < robot.dof(); ++i) {
+            if (std::abs(joint_gap(i, result.solutions[closest].q[i], printed[k][i])) <= 1e-9) continue;
+            differences += fmt::format("{}q{} = {} instead of {}", differences.empty() ? "" : ", ",
+                                       i + 1, show_value(robot, i, printed[k][i]),
+                                       show_value(robot, i, result.solutions[closest].q[i]));
+            base_differs |= i == 0;
+            wrist_differs |= i >= 3;
+        }
+        std::string why;
+        if (base_differs) why += "the table keeps q1 for a negative radius, where the base must turn by 180°";
+        if (wrist_differs)
+            why += std::string(why.empty() ? "" : "; ") +
+                   "its wrist formulas drop the DH offsets (θ4 = q4 + 270°, θ5 = q5 + 90°) and the "
+                   "square in sqrt(1 - R36(3,3)²)";
+        std::cout << fmt::format(
+            "Course notes, Part 2, NS{}: the printed formulas give {} (correct: NS{}); its tool "
+            "pose misses the goal by {:.3f} in M0t's largest entry, because {}.\n",
+            k + 1, differences, closest + 1, miss, why);
+    }
+    std::cout << "(The printed NS3 repeats NS1's formulas and NS4 repeats NS2's, so the table has "
+                 "two distinct columns, not four.)\n";
+}
+
+int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::string& euler_name,
+        const std::vector<std::string>& matrix_text, const std::vector<std::string>& q_text,
+        const Robot& robot) {
+    const int n = robot.dof();
+    const std::string mismatch = describe_paul_family_mismatch(robot);
+    if (!mismatch.empty())
+        throw InputError("lesson 2 solves the course robot's family in closed form; '" + robot.name +
+                         "' is not of it: " + mismatch);
+    if (!pose_text.empty() && !matrix_text.empty())
+        throw InputError("--pose and --matrix: give the goal one way, not both");
+    const bool course = is_course_robot(robot);
+    if (pose_text.empty() && matrix_text.empty() && !course)
+        throw InputError("--pose or --matrix: the worked example's goal is for the course robot; "
+                         "give a goal pose for '" + robot.name + "'");
+    const Eigen::Matrix4d goal =
+        !matrix_text.empty() ? parse_pose_matrix(matrix_text, "--matrix")
+        : !pose_text.empty() ? parse_pose_with_euler_angles(pose_text, euler_name, "--pose")
+                             : worked_example_goal_pose();
+    const Eigen::VectorXd q_current =
+        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
+
+    print_chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
+                  fmt::format("Robot '{}' ({} joints), from {}", robot.name, n, robot.source));
+
+    // Step 1: the goal.
+    print_step(1, "The goal pose of the tool, M0t");
+    print_matrix("M0t", goal);
+    const EulerAngles goal_euler = to_euler_angles(EulerConvention::XYZ, goal.topLeftCorner<3, 3>());
+    std::cout << fmt::format("Euler XYZ of the goal: ({:.4f}°, {:.4f}°, {:.4f}°)\n",
+                             goal_euler.branch_1[0] * kDegreesPerRadian,
+                             goal_euler.branch_1[1] * kDegreesPerRadian,
+                             goal_euler.branch_1[2] * kDegreesPerRadian);
+    std::cout << "Current configuration (decides the free joints at a singularity, and which "
+                 "solution the motion takes): "
+              << format_joint_values(robot, q_current) << '\n';
+
+    const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, q_current);
+    const PaulSteps& steps = result.steps;
+
+    // Step 2: remove the tool.
+    print_step(2, "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
+    print_matrix("M6t", robot.M_n_t);
+    print_matrix("M06", steps.M_0_n);
+    std::cout << fmt::format(
+        "Wrist centre Pw = ({:.4f}, {:.4f}, {:.4f}) m: radius r = sqrt(x² + y²) = {:.4f} m, "
+        "height z = {:.4f} m\n",
+        steps.wrist_centre.x(), steps.wrist_centre.y(), steps.wrist_centre.z(), steps.radius,
+        steps.height);
+    if (result.on_base_axis)
+        std::cout << "The wrist centre lies on Z0: q1 is free and keeps its current value.\n";
+
+    // Step 3: the arm.
+    print_step(3, "q1, q2, q3 from the wrist centre");
+    const double h = robot.joints[1].dh.d, w = robot.joints[2].dh.d;
+    print_paragraph(fmt::format(
+        "Joint 2 lifts the carriage along Z0 from h = {:.2f} m and joint 3 slides the arm "
+        "radially from w = {:.2f} m, so z = q2 + h and ±r = q3 + w, while q1 points the arm at "
+        "the wrist centre: q1 = atan2(y, x) for +r, and atan2(y, x) + 180° for -r.",
+        h, w));
+    for (const PaulArmBranch& arm : steps.arm)
+        std::cout << fmt::format("  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m, "
+                                 "q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
+                                 arm.radius_sign > 0 ? "positive" : "negative",
+                                 arm.q_arm[0] * kDegreesPerRadian, steps.height, h, arm.q_arm[1],
+                                 arm.radius_sign > 0 ? "" : "-", steps.radius, w, arm.q_arm[2]);
+
+    // Step 4: the wrist.
+    print_step(4, "q4, q5, q6 from R36 = R03⁻¹ R06");
+    print_paragraph(
+        "With q1, q2, q3 known, R03 is known, and what the wrist must still turn is "
+        "R36 = R03⁻¹ R06 = R03ᵀ R06. For this wrist R36 = Rz(θ4) Ry(-θ5) Rz(-θ6) Rx(180° + α6): "
+        "ZYZ Euler angles, with θ4 = q4 + 270° and θ5 = q5 + 90° from the DH table, and two "
+        "branches (θ5 and -θ5).");
+    for (const PaulArmBranch& arm : steps.arm) {
+        std::cout << (arm.radius_sign > 0 ? "Positive radius:\n" : "Negative radius:\n");
+        print_matrix("R03⁻¹", arm.R_0_3.transpose());
+        print_matrix("R36", arm.R_3_6);
+    }
+    if (result.wrist_singular)
+        std::cout << "The wrist is singular (q5 = ±90°: joints 4 and 6 aligned): only q4 ± q6 is "
+                     "defined; q4 keeps its current value and q6 takes the rest.\n";
+
+    // Step 5: the four solutions.
+    print_step(5, "The four solutions");
+    const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
+    print_solution_table(robot, result.solutions, nearest);
+    if (nearest >= 0)
+        std::cout << fmt::format("\nThe motion of lesson 5 goes to NS{}: of the admissible "
+                                 "solutions, the one the slowest joint reaches first from the "
+                                 "current configuration.\n",
+                                 nearest + 1);
+
+    if (course) {
+        print_step(6, "The course notes' hand table");
+        print_course_table_slips(robot, result);
+    }
+
+    // Step 7: the cross-check.
+    print_step(course ? 7 : 6, "Cross-check: each solution on the Simbody twin");
+    const SimbodyTwin twin(robot);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    CrossCheckTable checks;
+    nlohmann::json solutions_json = nlohmann::json::array();
+    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+        const IkSolution& solution = result.solutions[k];
+        const double simbody_error =
+            (twin.calc_motion(solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
+        checks.add(fmt::format("NS{}: FK(q) - goal", k + 1), "our forward kinematics",
+                   solution.pose_error, kPoseTolerance);
+        checks.add(fmt::format("NS{}: X_GT(q) - goal", k + 1), "Simbody tool frame", simbody_error,
+                   kPoseTolerance);
+        solutions_json.push_back({{"q", to_json_array(solution.q)},
+                                  {"admissible", solution.admissible},
+                                  {"pose_error", solution.pose_error},
+                                  {"simbody_pose_error", simbody_error},
+                                  {"singular", solution.singular}});
+    }
+    checks.print("");
+    cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
+                    {"robot", robot.name},
+                    {"units", "SI: rad, m"},
+                    {"goal", to_json_rows(goal)},
+                    {"q_current", to_json_array(q_current)},
+                    {"wrist_centre", to_json_array(steps.wrist_centre)},
+                    {"wrist_singular", result.wrist_singular},
+                    {"on_base_axis", result.on_base_axis},
+                    {"solutions", solutions_json},
+                    {"nearest", nearest},
+                    {"cross_checks", checks.to_json()},
+                    {"all_passed", checks.all_passed()}});
+
+    if (nearest < 0) {
+        std::string reasons;
+        for (const IkSolution& solution : result.solutions)
+            for (const JointViolation& violation : solution.violations)
+                if (reasons.find(describe_violation(robot, violation)) == std::string::npos)
+                    reasons += "\n  " + describe_violation(robot, violation);
+        throw InputError("the goal pose cannot be reached inside the joint ranges:" + reasons);
+    }
+    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    LessonCli cli("lesson02_inverse_kinematics",
+                  "Lesson 2: inverse kinematics by Paul's method, all four solutions, checked on "
+                  "the Simbody twin.");
+    std::vector<std::string> pose_text, matrix_text, q_text;
+    std::string euler_name = "XYZ";
+    cli.app().add_option("--pose", pose_text,
+                         "Goal of the tool: x y z (m) and three Euler angles (degrees) "
+                         "(default: the worked example's goal)")
+        ->expected(1, 6)
+        ->allow_extra_args();
+    cli.app().add_option("--euler", euler_name, "Euler convention of --pose: XYZ, ZXZ or ZYZ")
+        ->capture_default_str();
+    cli.app().add_option("--matrix", matrix_text, "Goal of the tool as a 4x4 matrix, 16 numbers row by row")
+        ->expected(1, 16)
+        ->allow_extra_args();
+    cli.add_joint_values_option("--q", q_text, "Current configuration (default: the worked example's Qin)");
+    return cli.run(argc, argv, [&](const Robot& robot) {
+        return run(cli, pose_text, euler_name, matrix_text, q_text, robot);
+    });
+}

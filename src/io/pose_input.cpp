@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#include "io/pose_input.hpp"
+
+#include "io/course_units.hpp"
+#include "kinematics/ik_solution.hpp"
+#include "math/euler_angles.hpp"
+#include "math/homogeneous.hpp"
+#include "model/input_error.hpp"
+
+namespace robomech {
+namespace {
+constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+
+std::vector<double> parse_numbers(const std::vector<std::string>& values, std::size_t count,
+                                  const std::string& option, const std::string& meaning) {
+    if (values.size() != count)
+        throw InputError(option + ": expected " + std::to_string(count) + " values (" + meaning +
+                         "), got " + std::to_string(values.size()));
+    std::vector<double> numbers;
+    for (std::size_t k = 0; k < count; ++k)
+        numbers.push_back(parse_number(values[k], option + " value " + std::to_string(k + 1)));
+    return numbers;
+}
+}  // namespace
+
+Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& values,
+                                             const std::string& convention,
+                                             const std::string& option) {
+    const std::vector<double> v =
+        parse_numbers(values, 6, option, "x y z in m, then three Euler angles in degrees");
+    const EulerConvention euler = parse_euler_convention(convention);
+    const Eigen::Vector3d angles(v[3] * kRadiansPerDegree, v[4] * kRadiansPerDegree,
+                                 v[5] * kRadiansPerDegree);
+    return make_homogeneous(make_rotation_from_euler(euler, angles), Eigen::Vector3d(v[0], v[1], v[2]));
+}
+
+Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values, const std::string& option) {
+    const std::vector<double> v = parse_numbers(values, 16, option, "a 4x4 matrix, row by row");
+    Eigen::Matrix4d M;
+    for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
+    check_goal_pose(M, option);
+    return M;
+}
+
+}  // namespace robomech

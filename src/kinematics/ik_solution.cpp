@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "kinematics/ik_solution.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "kinematics/forward_kinematics.hpp"
+#include "math/homogeneous.hpp"
+#include "model/input_error.hpp"
+
+namespace robomech {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRangeMargin = 1e-12;
+constexpr double kRigidityLimit = 1e-9;
+
+std::string format_value(JointType type, double value) {
+    std::ostringstream text;
+    text.setf(std::ios::fixed);
+    text.precision(4);
+    if (type == JointType::Revolute)
+        text << value * 180.0 / kPi << "°";
+    else
+        text << value << " m";
+    return text.str();
+}
+
+}  // namespace
+
+Eigen::VectorXd wrap_into_ranges(const Robot& robot, const Eigen::VectorXd& q) {
+    Eigen::VectorXd wrapped = q;
+    for (int i = 0; i < robot.dof(); ++i) {
+        if (robot.joints[i].dh.type != JointType::Revolute) continue;
+        const JointLimits& limits = robot.joints[i].limits;
+        for (const double shift : {0.0, 2 * kPi, -2 * kPi, 4 * kPi, -4 * kPi}) {
+            const double candidate = q[i] + shift;
+            if (candidate >= limits.q_min - kRangeMargin && candidate <= limits.q_max + kRangeMargin) {
+                wrapped[i] = candidate;
+                break;
+            }
+        }
+    }
+    return wrapped;
+}
+
+IkSolution make_ik_solution(const Robot& robot, const Eigen::VectorXd& q,
+                            const Eigen::Matrix4d& M_0_t_goal, bool singular) {
+    IkSolution solution;
+    solution.q = q;
+    solution.singular = singular;
+    for (int i = 0; i < robot.dof(); ++i) {
+        const JointLimits& limits = robot.joints[i].limits;
+        const double below = limits.q_min - q[i], above = q[i] - limits.q_max;
+        if (below > kRangeMargin) solution.violations.push_back({i + 1, q[i], below});
+        if (above > kRangeMargin) solution.violations.push_back({i + 1, q[i], above});
+    }
+    solution.admissible = solution.violations.empty() && q.allFinite();
+    solution.pose_error =
+        (compute_forward_kinematics(robot, q).M_0_t - M_0_t_goal).cwiseAbs().maxCoeff();
+    return solution;
+}
+
+int choose_nearest_admissible(const Robot& robot, const std::vector<IkSolution>& solutions,
+                              const Eigen::VectorXd& q_from) {
+    int best = -1;
+    double best_time = std::numeric_limits<double>::infinity();
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < solutions.size(); ++k) {
+        if (!solutions[k].admissible) continue;
+        const Eigen::VectorXd delta = solutions[k].q - q_from;
+        double time = 0.0;
+        for (int i = 0; i < robot.dof(); ++i)
+            time = std::max(time, std::abs(delta[i]) / robot.joints[i].limits.v_max);
+        const double distance = delta.norm();
+        if (time < best_time - 1e-12 || (std::abs(time - best_time) <= 1e-12 && distance < best_distance)) {
+            best = static_cast<int>(k);
+            best_time = time;
+            best_distance = distance;
+        }
+    }
+    return best;
+}
+
+std::string describe_violation(const Robot& robot, const JointViolation& violation) {
+    const Joint& joint = robot.joints[violation.joint - 1];
+    const JointType type = joint.dh.type;
+    return "joint " + std::to_string(violation.joint) + " (" +
+           (type == JointType::Revolute ? "revolute" : "prismatic") + ") would need q" +
+           std::to_string(violation.joint) + " = " + format_value(type, violation.value) + ", " +
+           format_value(type, violation.excess) + " beyond its range [" +
+           format_value(type, joint.limits.q_min) + ", " + format_value(type, joint.limits.q_max) +
+           "]";
+}
+
+void check_goal_pose(const Eigen::Matrix4d& M, const std::string& what) {
+    if (!M.allFinite()) throw InputError(what + ": the pose has a non-finite entry");
+    const double error = measure_rigidity_error(M);
+    if (error > kRigidityLimit) {
+        std::ostringstream text;
+        text << what << ": the rotation is not orthonormal with det +1 (largest deviation "
+             << error << ", allowed " << kRigidityLimit << ")";
+        throw InputError(text.str());
+    }
+}
+
+}  // namespace robomech
