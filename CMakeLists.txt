@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(PNG REQUIRED)
+find_package(Boost 1.74 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -48,6 +49,11 @@ add_library(robomech_io STATIC ${ROBOMECH_IO_SOURCES}
 target_compile_options(robomech_io PRIVATE -Wno-dangling-pointer)
 target_link_libraries(robomech_io PUBLIC robomech_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json
   fmt::fmt PkgConfig::MATIO)
+
+# ---- simulation: forward dynamics integrated in time with Boost.Odeint (header-only). ----------
+file(GLOB ROBOMECH_SIMULATION_SOURCES CONFIGURE_DEPENDS src/simulation/*.cpp)
+add_library(robomech_simulation STATIC ${ROBOMECH_SIMULATION_SOURCES})
+target_link_libraries(robomech_simulation PUBLIC robomech_core PRIVATE robomech_io Boost::headers)
 
 # ---- the Simbody twin. Debian's Simbody is built without NDEBUG and some of its class layouts
 # depend on it (platform-notes.md), so everything that includes a Simbody header is compiled with
@@ -79,7 +85,8 @@ endif()
 # ---- what lessons share: command line, narration, cross-check tables. --------------------------
 file(GLOB ROBOMECH_LESSON_SOURCES CONFIGURE_DEPENDS src/lesson/*.cpp)
 add_library(robomech_lesson STATIC ${ROBOMECH_LESSON_SOURCES})
-target_link_libraries(robomech_lesson PUBLIC robomech_core robomech_io robomech_simbody fmt::fmt
+target_link_libraries(robomech_lesson PUBLIC robomech_core robomech_io robomech_simbody
+  robomech_simulation fmt::fmt
   nlohmann_json::nlohmann_json)
 target_link_libraries(robomech_lesson PUBLIC CLI11::CLI11)
 foreach(optional robomech_render robomech_figures)

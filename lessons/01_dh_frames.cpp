@@ -7,8 +7,12 @@
 // M0t = M06 M6t yields the TCP position and the tool's Euler angles (XYZ, ZXZ, ZYZ).
 // Every matrix is then compared with the pose of the same body in an independent Simbody model
 // whose motion comes from Simbody's own mobilizers.
+// The figure, output/lesson01_dh_frames/robot_dh_frames.png, shows the robot at the configuration
+// with every DH frame drawn (x red, y green, z blue) and labelled, frames sharing an origin (the
+// wrist's) enlarged in an inset.
 //
-// Run: lesson01_dh_frames [--q V1 ... Vn] [--robot FILE] [--json FILE]
+// Run: lesson01_dh_frames [--q V1 ... Vn] [--robot FILE] [--json FILE] [--output DIR]
+//      [--no-figures]
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,6 +29,7 @@
 #include "math/homogeneous.hpp"
 #include "model/dh.hpp"
 #include "model/input_error.hpp"
+#include "render/robot_renderer.hpp"
 #include "simbody/simbody_twin.hpp"
 
 namespace {
@@ -201,6 +206,19 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
                kFrameTolerance);
     checks.print("");
 
+    // The picture: the robot at q with every DH frame, drawn from the Simbody twin's bodies.
+    nlohmann::json figures = nlohmann::json::array();
+    if (cli.figures_enabled()) {
+        Scene scene;
+        scene.title = fmt::format("Lesson 1: the DH frames of the robot '{}'\n{}", robot.name,
+                                  format_joint_values(robot, q, 2));
+        scene.add_robot(q).show_all_frames();
+        const std::string picture = cli.output_folder() + "/robot_dh_frames.png";
+        RobotRenderer(robot).render(scene).write_png(picture);
+        std::cout << "\nPicture of the frames: " << picture << '\n';
+        figures.push_back(picture);
+    }
+
     nlohmann::json M_0_i = nlohmann::json::array(), M_prev = nlohmann::json::array();
     for (int i = 1; i <= n; ++i) {
         M_0_i.push_back(to_json_rows(poses.M_0[i]));
@@ -218,7 +236,8 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
                     {"euler_both_branches", euler_details},
                     {"simbody_max_abs_diff", simbody_max},
                     {"cross_checks", checks.to_json()},
-                    {"all_passed", checks.all_passed()}});
+                    {"all_passed", checks.all_passed()},
+                    {"figures", figures}});
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 

@@ -14,10 +14,12 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
@@ -115,14 +117,54 @@ void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
                  "two distinct columns, not four.)\n";
 }
 
+// A robot outside the closed form's family: damped least squares from the current configuration.
+int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
+                  const Eigen::VectorXd& q_current, const std::string& mismatch) {
+    print_step(1, "Paul's closed form does not apply: numerical inverse kinematics");
+    print_paragraph("Paul's method is written for the course robot's family (R-P-P with a "
+                    "spherical wrist); for this robot " + mismatch +
+                    ". The goal is solved numerically instead: damped least squares on the tool "
+                    "Jacobian, q ← q + Jᵀ(J Jᵀ + λ²1)⁻¹ e, starting from the current configuration, "
+                    "inside the joint ranges.");
+    print_matrix("M0t goal", goal);
+    const NumericalIkResult result = solve_numerical_inverse_kinematics(robot, goal, q_current);
+    std::cout << fmt::format("{} after {} iterations ({} restarts): pose error {:.2e}\n",
+                             result.converged ? "Converged" : "Did NOT converge", result.iterations,
+                             result.restarts_used, result.solution.pose_error);
+    std::cout << "q = " << format_joint_values(robot, result.solution.q) << '\n';
+    print_step(2, "Cross-check on the Simbody twin");
+    const SimbodyTwin twin(robot);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
+    const double simbody_error =
+        (twin.calc_motion(result.solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
+    CrossCheckTable checks;
+    checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame", simbody_error, kPoseTolerance);
+    checks.print("");
+    cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
+                    {"robot", robot.name},
+                    {"units", "SI: rad, m"},
+                    {"method", "numerical (damped least squares)"},
+                    {"goal", to_json_rows(goal)},
+                    {"converged", result.converged},
+                    {"solutions", {{{"q", to_json_array(result.solution.q)},
+                                    {"admissible", result.solution.admissible},
+                                    {"pose_error", result.solution.pose_error},
+                                    {"simbody_pose_error", simbody_error},
+                                    {"singular", false}}}},
+                    {"nearest", result.converged && result.solution.admissible ? 0 : -1},
+                    {"cross_checks", checks.to_json()},
+                    {"all_passed", checks.all_passed()}});
+    if (!result.converged)
+        throw InputError("the numerical inverse kinematics found no configuration for the goal (" +
+                         result.reason + ")");
+    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
 int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::string& euler_name,
         const std::vector<std::string>& matrix_text, const std::vector<std::string>& q_text,
         const Robot& robot) {
     const int n = robot.dof();
     const std::string mismatch = describe_paul_family_mismatch(robot);
-    if (!mismatch.empty())
-        throw InputError("lesson 2 solves the course robot's family in closed form; '" + robot.name +
-                         "' is not of it: " + mismatch);
     if (!pose_text.empty() && !matrix_text.empty())
         throw InputError("--pose and --matrix: give the goal one way, not both");
     const bool course = is_course_robot(robot);
@@ -138,6 +180,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
 
     print_chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
                   fmt::format("Robot '{}' ({} joints), from {}", robot.name, n, robot.source));
+    if (!mismatch.empty()) return run_numerical(cli, robot, goal, q_current, mismatch);
 
     // Step 1: the goal.
     print_step(1, "The goal pose of the tool, M0t");
@@ -232,10 +275,25 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                                   {"simbody_pose_error", simbody_error},
                                   {"singular", solution.singular}});
     }
+    // The numerical solver, started from the current configuration, must land on one of them.
+    const NumericalIkResult numerical = solve_numerical_inverse_kinematics(robot, goal, q_current);
+    double numerical_gap = numerical.converged ? 1e300 : std::numeric_limits<double>::infinity();
+    for (const IkSolution& solution : result.solutions) {
+        double gap = 0.0;
+        for (int i = 0; i < n; ++i) {
+            const double d = solution.q[i] - numerical.solution.q[i];
+            gap = std::max(gap, std::abs(robot.joints[i].dh.type == JointType::Revolute
+                                             ? std::remainder(d, 2 * 3.14159265358979323846)
+                                             : d));
+        }
+        numerical_gap = std::min(numerical_gap, gap);
+    }
+    checks.add("numerical IK from the current q", "nearest of NS1..NS4 (joint values)", numerical_gap, 1e-8);
     checks.print("");
     cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
+                    {"method", "closed form (Paul)"},
                     {"goal", to_json_rows(goal)},
                     {"q_current", to_json_array(q_current)},
                     {"wrist_centre", to_json_array(steps.wrist_centre)},

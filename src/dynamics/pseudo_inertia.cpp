@@ -45,4 +45,16 @@ LinkInertia from_pseudo_inertia(const Eigen::Matrix4d& J) {
     return inertia;
 }
 
+Eigen::Matrix4d to_frame_pseudo_inertia(const Eigen::Matrix4d& M_a_b, const Eigen::Matrix4d& J_in_b) {
+    const Eigen::Matrix4d J = M_a_b * J_in_b * M_a_b.transpose();
+    return 0.5 * (J + J.transpose());  // exactly symmetric, as in to_pseudo_inertia
+}
+
+std::vector<Eigen::Matrix4d> compute_pseudo_inertias_in_0(const Robot& robot, const ChainPoses& poses) {
+    std::vector<Eigen::Matrix4d> J_in_0(robot.dof() + 1, Eigen::Matrix4d::Zero());
+    for (int i = 1; i <= robot.dof(); ++i)
+        J_in_0[i] = to_frame_pseudo_inertia(poses.M_0[i], to_pseudo_inertia(make_link_inertia(robot, i)));
+    return J_in_0;
+}
+
 }  // namespace robomech

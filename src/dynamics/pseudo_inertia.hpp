@@ -7,7 +7,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
+#include "kinematics/forward_kinematics.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -18,5 +20,12 @@ Eigen::Matrix4d to_pseudo_inertia(const LinkInertia& inertia);
 
 // Mass, centre of mass and inertia tensor about the centre of mass from J. J(3,3) must be > 0.
 LinkInertia from_pseudo_inertia(const Eigen::Matrix4d& J);
+
+// A pseudo-inertia J given in frame b, expressed in frame a: J_a = M_a_b · J_b · M_a_bᵀ.
+Eigen::Matrix4d to_frame_pseudo_inertia(const Eigen::Matrix4d& M_a_b, const Eigen::Matrix4d& J_in_b);
+
+// J0i = M0i J(i) M0iᵀ for every link i = 1..n (index 0, the fixed base, is zero); the last link
+// carries the payload at the robot's ratio (make_link_inertia). kg, kg m, kg m².
+std::vector<Eigen::Matrix4d> compute_pseudo_inertias_in_0(const Robot& robot, const ChainPoses& poses);
 
 }  // namespace robomech

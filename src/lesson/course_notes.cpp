@@ -181,3 +181,145 @@ std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {
 }
 
 }  // namespace robomech
+
+// ---- Part 3: velocity and acceleration, as printed ------------------------------------------
+#include "math/homogeneous.hpp"
+#include "velocity/dh_derivatives.hpp"
+
+namespace robomech {
+
+std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot) {
+    const Eigen::Matrix4d M_6_t = course_robot.M_n_t;  // the TCP, 0.10 m along Z6
+    const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
+    std::vector<PrintedPart3Formula> formulas;
+    formulas.push_back(
+        {"screw matrices in frame 0", "L0i = M0,i-1 · Li · M(i-1,0)", "the same", "",
+         [](const Part3State& s) {
+             Eigen::MatrixXd stacked(24, 4);
+             for (int i = 1; i <= 6; ++i)
+                 stacked.middleRows<4>(4 * (i - 1)) =
+                     s.poses.M_0[i - 1] * make_screw_matrix_in_own_frame(s.screws.types[i]) *
+                     invert_homogeneous(s.poses.M_0[i - 1]);
+             return stacked;
+         },
+         [](const Part3State& s) {
+             Eigen::MatrixXd stacked(24, 4);
+             for (int i = 1; i <= 6; ++i) stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_in_0[i];
+             return stacked;
+         }});
+    formulas.push_back(
+        {"a screw seen from another frame", "L(2) = M21 · L(1) · M12", "the same", "",
+         // The screw of joint 6 seen from frame 1, carried to frame 2 by the printed rule.
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             const Eigen::Matrix4d L_in_1 =
+                 to_frame(invert_homogeneous(s.poses.M_0[1]), s.screws.L_in_0[6]);
+             const Eigen::Matrix4d M_2_1 = invert_homogeneous(s.poses.M_prev[2]);
+             return M_2_1 * L_in_1 * invert_homogeneous(M_2_1);
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return to_frame(invert_homogeneous(s.poses.M_0[2]), s.screws.L_in_0[6]);
+         }});
+    formulas.push_back(
+        {"velocity matrix of the hand", "W01 = L01·q̇1, W12 = L12·q̇2, W0i = W0,i-1 + W(i-1,i)",
+         "W(i-1,i) = L0i·q̇i",
+         "W12 = L12·q̇2 takes joint 2's screw in frame 1; added to W01 it must be in frame 0: "
+         "W(1,2) = L02·q̇2",
+         // Each joint's screw in its own frame (L12 = joint 2 in frame 1, ...), summed.
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             Eigen::Matrix4d W = Eigen::Matrix4d::Zero();
+             for (int i = 1; i <= 6; ++i)
+                 W += make_screw_matrix_in_own_frame(s.screws.types[i]) * s.qd[i - 1];
+             return W;
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6]; }});
+    formulas.push_back(
+        {"velocity of the wrist centre O6", "W0i = [ω V_O(i)], \"linear velocity of that joint\"",
+         "v(O_i) = W0i · O_i",
+         "the last column of W0i is the velocity of the point of link i passing through the "
+         "origin of frame 0, not of O_i",
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return s.velocities.W_0[6].topRightCorner<3, 1>();
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return make_origin_velocity(s.velocities.W_0[6], s.poses.M_0[6]);
+         }});
+    formulas.push_back(
+        {"position of the TCP", "P(0) = W0i · P(i)", "P(0) = M0i · P(i)",
+         "W0i gives the velocity of a point, not its position: P(0) = M06 · P(6)",
+         [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
+             return (s.velocities.W_0[6] * tcp_in_6()).head<3>();
+         },
+         [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
+             return (s.poses.M_0[6] * tcp_in_6()).head<3>();
+         }});
+    formulas.push_back(
+        {"velocity of the TCP", "Ṗ(0) = W06 · P(0)", "the same", "",
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return (s.velocities.W_0[6] * s.poses.M_0_t.col(3)).head<3>();
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return make_point_velocity(s.velocities.W_0.back(), s.poses.M_0_t.col(3).head<3>());
+         }});
+    formulas.push_back({"size of the Jacobian", "\"number of joint x number of joint\"", "6 × n",
+                        "J has 6 rows (3 angular, 3 linear) and one column per joint: 6 × n, "
+                        "square here only because this robot has 6 joints",
+                        {}, {}});
+    formulas.push_back({"inverse velocity", "det J < tiny: J⁻¹; det J > tiny: \"divide by J\"",
+                        "|det J| ≥ tiny: q̇ = J⁻¹ v; below: damped least squares",
+                        "the test is reversed, and 'divide by J' (MATLAB's J\\v) is J⁻¹ v "
+                        "again: below tiny J⁻¹ must not be used at all",
+                        {}, {}});
+    return formulas;
+}
+
+std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& course_robot) {
+    std::vector<PrintedPart3Formula> formulas;
+    formulas.push_back(
+        {"acceleration matrices", "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
+         "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",
+         [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
+             const DhDerivativeRoute route =
+                 compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
+             return route.accelerations.H_0[6];
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[6]; }});
+    formulas.push_back(
+        {"acceleration matrix of link 1", "H01 = d²M01/dt²", "H01 = (d²M01/dt²) · M(1,0)",
+         "the general formula with M00 = I gives H01 = M̈01 · M10; M̈01 alone equals it only at "
+         "q1 = 0",
+         [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
+             const DhRow& row = robot.joints[0].dh;
+             return make_dh_transform_second_derivative(robot.convention, row, s.q[0]) * s.qd[0] *
+                        s.qd[0] +
+                    make_dh_transform_derivative(robot.convention, row, s.q[0]) * s.qdd[0];
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[1]; }});
+    formulas.push_back(
+        {"second derivative of M(i-1,i)",
+         "d²M/dt² = (d²(dM(i-1,i))/d²t)·(dQ/dt)² + (dM(i-1,i)/dt)·(d²Q/dt²)",
+         "M̈ = (∂²M/∂q²)·q̇² + (∂M/∂q)·q̈",
+         "the derivatives of M in the chain rule are taken with respect to q, not t",
+         {}, {}});
+    formulas.push_back(
+        {"angular acceleration of the hand", "H0i - W0i² = [ω̇ ...]", "α = axial(H06 - W06²)", "",
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             const Eigen::Matrix4d D =
+                 s.accelerations.H_0[6] - s.velocities.W_0[6] * s.velocities.W_0[6];
+             return Eigen::Vector3d(D(2, 1), D(0, 2), D(1, 0));
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return make_angular_acceleration(s.accelerations.H_0[6], s.velocities.W_0[6]);
+         }});
+    formulas.push_back(
+        {"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return (s.accelerations.H_0[6] * s.poses.M_0_t.col(3)).head<3>();
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd {
+             return make_point_acceleration(s.accelerations.H_0.back(),
+                                            s.poses.M_0_t.col(3).head<3>());
+         }});
+    return formulas;
+}
+
+}  // namespace robomech

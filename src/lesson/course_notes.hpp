@@ -46,3 +46,40 @@ std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_ro
 bool is_course_robot(const Robot& robot);
 
 }  // namespace robomech
+
+// ---- Part 3: velocity and acceleration, as printed ------------------------------------------
+// (Appended; the velocity headers are included here so the parts above stay as they were.)
+#include "velocity/acceleration.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
+
+namespace robomech {
+
+// The library's results at one state of the course robot, against which the printed Part 3
+// formulas are evaluated. `accelerations` may be left empty for the velocity formulas.
+struct Part3State {
+    Eigen::VectorXd q, qd, qdd;  // SI
+    ChainPoses poses;
+    ChainScrews screws;
+    ChainVelocities velocities;
+    ChainAccelerations accelerations;
+};
+
+// One Part 3 formula as printed next to the one the library uses. `printed_value` and
+// `correct_value` evaluate both at a state (as matrices of the same size); both are empty when
+// the slip is in the words rather than in a formula that can be evaluated.
+struct PrintedPart3Formula {
+    std::string name;     // what it computes
+    std::string printed;  // as printed in the notes
+    std::string correct;  // as the library computes it
+    std::string slip;     // one line; empty when the printed formula is right
+    std::function<Eigen::MatrixXd(const Part3State&)> printed_value;
+    std::function<Eigen::MatrixXd(const Part3State&)> correct_value;
+};
+
+// Part 3, screw and velocity matrices, the TCP's velocity, the Jacobian and its inverse.
+std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot);
+// Part 3, acceleration matrices and the TCP's acceleration.
+std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& course_robot);
+
+}  // namespace robomech

@@ -13,10 +13,19 @@ namespace {
 
 constexpr std::size_t kWidth = 96;
 
-// Display width of UTF-8 text: count the bytes that start a code point.
+// Display width of UTF-8 text: the code points, less the combining marks U+0300..U+036F
+// (the dots of q̇ and Ṗ), which sit on the letter before them.
 std::size_t display_width(const std::string& text) {
-    return static_cast<std::size_t>(std::count_if(
-        text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+    std::size_t width = 0;
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const auto byte = static_cast<unsigned char>(text[k]);
+        if ((byte & 0xC0) == 0x80) continue;
+        const auto next = k + 1 < text.size() ? static_cast<unsigned char>(text[k + 1]) : 0;
+        const bool combining = (byte == 0xCC && next >= 0x80 && next <= 0xBF) ||
+                               (byte == 0xCD && next >= 0x80 && next <= 0xAF);
+        if (!combining) ++width;
+    }
+    return width;
 }
 
 std::string pad(const std::string& text, std::size_t width) {

@@ -8,6 +8,7 @@
 
 #include "simbody/conversions.hpp"
 #include "simbody/dh_frames.hpp"
+#include "simbody/twin_internals.hpp"
 
 namespace robomech {
 
@@ -43,7 +44,26 @@ struct SimbodyTwin::Impl {
     std::vector<int> q_index, u_index;         // joint i-1 -> Simbody's q and u slots
     SimTK::Transform X_BT;                     // tool frame in body n
     mutable SimTK::State state;
+    // The joint actions of a simulate() run, applied by a Force::Custom element; empty the rest
+    // of the time, so that element adds nothing to the twin's other queries.
+    mutable SimbodyTwin::ActionLaw action_law;
 };
+
+namespace {
+
+// φ(t, q, q̇) as mobility forces, for Simbody's integrator. Adds no body force and no energy.
+class JointActionForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit JointActionForce(const SimbodyTwin::Impl& twin) : twin_(twin) {}
+    void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    const SimbodyTwin::Impl& twin_;
+};
+
+}  // namespace
 
 SimbodyTwin::Impl::Impl(const Robot& robot)
     : n(robot.dof()),
@@ -71,12 +91,25 @@ SimbodyTwin::Impl::Impl(const Robot& robot)
                 SimTK::MobilizedBody::Slider(bodies.back(), frames.X_PF, link, frames.X_BM));
     }
     X_BT = bridge::to_simtk_transform(robot.M_n_t);
+    SimTK::Force::Custom(forces, new JointActionForce(*this));
     state = system.realizeTopology();
     system.realizeModel(state);
     for (int i = 1; i <= n; ++i) {
         q_index.push_back(bodies[i].getFirstQIndex(state));
         u_index.push_back(bodies[i].getFirstUIndex(state));
     }
+}
+
+void JointActionForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
+                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
+    if (!twin_.action_law) return;
+    Eigen::VectorXd q(twin_.n), qd(twin_.n);
+    for (int i = 0; i < twin_.n; ++i) {
+        q[i] = state.getQ()[twin_.q_index[i]];
+        qd[i] = state.getU()[twin_.u_index[i]];
+    }
+    const Eigen::VectorXd phi = twin_.action_law(state.getTime(), q, qd);
+    for (int i = 0; i < twin_.n; ++i) mobility_forces[twin_.u_index[i]] += phi[i];
 }
 
 void SimbodyTwin::Impl::check_joint_vector(const Eigen::VectorXd& x, const char* name) const {
@@ -270,6 +303,86 @@ double SimbodyTwin::calc_kinetic_energy(const Eigen::VectorXd& q, const Eigen::V
 double SimbodyTwin::calc_potential_energy(const Eigen::VectorXd& q) const {
     impl_->set_q(q);
     return impl_->gravity.getPotentialEnergy(impl_->state);
+}
+
+// ---- bridge::TwinAccess: the SimTK side, for the renderer -------------------------------------
+// Bodies are added in chain order, so body i of the twin is MobilizedBodyIndex i of Simbody.
+
+namespace bridge {
+
+const SimTK::MultibodySystem& TwinAccess::system(const SimbodyTwin& twin) {
+    return twin.impl_->system;
+}
+
+const SimTK::SimbodyMatterSubsystem& TwinAccess::matter(const SimbodyTwin& twin) {
+    return twin.impl_->matter;
+}
+
+const SimTK::MobilizedBody& TwinAccess::body(const SimbodyTwin& twin, int body) {
+    return twin.impl_->body(body);
+}
+
+const SimTK::Transform& TwinAccess::X_BT(const SimbodyTwin& twin) { return twin.impl_->X_BT; }
+
+const SimTK::State& TwinAccess::realize_position(const SimbodyTwin& twin,
+                                                 const Eigen::VectorXd& q) {
+    twin.impl_->set_q(q);
+    return twin.impl_->state;
+}
+
+void TwinAccess::add_body_decorations(SimbodyTwin& twin,
+                                      const std::vector<BodyDecoration>& decorations) {
+    SimbodyTwin::Impl& s = *twin.impl_;
+    for (const BodyDecoration& d : decorations) s.body(d.body);  // check every index first
+    s.matter.setShowDefaultGeometry(false);
+    for (const BodyDecoration& d : decorations)
+        s.bodies[d.body].updBody().addDecoration(d.X_BD, d.geometry);
+    // Changing a body is a topology change: a new default state, with the same q and u slots.
+    s.state = s.system.realizeTopology();
+    s.system.realizeModel(s.state);
+}
+
+SimTK::Array_<SimTK::DecorativeGeometry> TwinAccess::generate_decorations(
+    const SimbodyTwin& twin, const SimTK::State& state) {
+    SimTK::Array_<SimTK::DecorativeGeometry> geometry;
+    for (SimTK::Stage stage = SimTK::Stage::Topology; stage <= SimTK::Stage::Position; ++stage)
+        twin.impl_->system.calcDecorativeGeometryAndAppend(state, stage, geometry);
+    return geometry;
+}
+
+}  // namespace bridge
+
+Eigen::MatrixXd SimbodyTwin::simulate(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                                      const ActionLaw& actions, const Eigen::VectorXd& times,
+                                      double accuracy) const {
+    Impl& s = *impl_;
+    s.check_joint_vector(q0, "q0");
+    s.check_joint_vector(qd0, "qd0");
+    if (times.size() < 1 || times[0] != 0.0)
+        throw std::invalid_argument("simulate: times must start at 0");
+    // The law is only installed for this run, whatever happens in it.
+    struct Uninstall {
+        Impl& twin;
+        ~Uninstall() { twin.action_law = nullptr; }
+    } uninstall{s};
+    s.action_law = actions;
+    SimTK::State start = s.system.getDefaultState();
+    start.setTime(0.0);
+    for (int i = 0; i < s.n; ++i) {
+        start.updQ()[s.q_index[i]] = q0[i];
+        start.updU()[s.u_index[i]] = qd0[i];
+    }
+    SimTK::RungeKuttaMersonIntegrator integrator(s.system);
+    integrator.setAccuracy(accuracy);
+    SimTK::TimeStepper stepper(s.system, integrator);
+    stepper.initialize(start);
+    Eigen::MatrixXd Q(s.n, times.size());
+    for (int k = 0; k < times.size(); ++k) {
+        if (k > 0) stepper.stepTo(times[k]);
+        const SimTK::State& now = stepper.getState();
+        for (int i = 0; i < s.n; ++i) Q(i, k) = now.getQ()[s.q_index[i]];
+    }
+    return Q;
 }
 
 }  // namespace robomech

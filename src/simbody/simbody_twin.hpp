@@ -5,17 +5,24 @@
 // Names follow Simbody: G = Ground (= our frame 0), B = a body (= DH frame i), S = a station
 // (a point fixed in B), T = the tool frame. Tests: tests/simbody/simbody_twin_test.cpp (by
 // hand) and tests/simbody/simbody_twin_identities_test.cpp (identities on random chains).
+// Its bodies can also carry Simbody decorations (the robot's meshes), which the renderer draws for
+// a state: simbody/twin_internals.hpp, for code that is compiled with -UNDEBUG only.
 #pragma once
 
 // Eigen only: code built with -DNDEBUG includes this header, and Simbody's headers must not be
 // seen there (platform-notes.md, "The NDEBUG trap").
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "model/robot.hpp"
 
 namespace robomech {
+
+namespace bridge {
+struct TwinAccess;  // simbody/twin_internals.hpp: the SimTK system, for code built with -UNDEBUG
+}
 
 // The motion of one body, all measured and expressed in Ground (frame 0).
 struct TwinBodyMotion {
@@ -89,8 +96,20 @@ public:
     // -Σ m g·p_com over the links (J): zero with every centre of mass at the ground origin.
     double calc_potential_energy(const Eigen::VectorXd& q) const;
 
+    // Joint actions as a function of time and state (N m or N per joint).
+    using ActionLaw = std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q,
+                                                    const Eigen::VectorXd& qd)>;
+    // Integrates the twin from (q0, q̇0) at t = 0 under gravity and the actions, with Simbody's
+    // own RungeKuttaMersonIntegrator at the given accuracy, and returns q at each of `times`
+    // (which start at 0 and increase): n x times.size().
+    Eigen::MatrixXd simulate(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                             const ActionLaw& actions, const Eigen::VectorXd& times,
+                             double accuracy = 1e-10) const;
+
+    struct Impl;  // public so that the bridge's force element can read the state layout
+
 private:
-    struct Impl;
+    friend struct bridge::TwinAccess;
     std::unique_ptr<Impl> impl_;
 };
 

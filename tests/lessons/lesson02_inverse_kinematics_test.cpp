@@ -113,7 +113,7 @@ TEST_CASE("Lesson 2 refuses bad goals with exit code 2", "[lesson02][errors]") {
         {{"--pose", "0.1", "0.2", "1.0", "0", "0", "0", "--matrix", "1", "0", "0", "0", "0", "1", "0",
           "0", "0", "0", "1", "1", "0", "0", "0", "1"},
          "not both"},
-        {{"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml"}, "is not of it"},
+        {{"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml"}, "give a goal pose"},
     };
     for (const Case& c : cases) {
         const auto result = test::run_program(kLesson, c.arguments);
@@ -121,4 +121,24 @@ TEST_CASE("Lesson 2 refuses bad goals with exit code 2", "[lesson02][errors]") {
         CHECK(result.exit_code == 2);
         CHECK_THAT(result.err, Contains(c.says));
     }
+}
+
+TEST_CASE("Lesson 2 falls back to numerical IK for a robot outside the family", "[lesson02]") {
+    // A reachable goal of the planar arm: its tool at q = (30°, -45°, 60°).
+    const Robot robot = load_robot(ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml");
+    Eigen::VectorXd q(3);
+    q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
+    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+    std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
+                                          "--matrix"};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
+    const auto result = test::run_program(kLesson, arguments);
+    INFO(result.out << result.err);
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("Paul's closed form does not apply"));
+    CHECK_THAT(result.out, Contains("Converged"));
+    const nlohmann::json json = run_and_read(arguments, 0);
+    CHECK(json.at("solutions").at(0).at("pose_error").get<double>() <= 1e-10);
+    CHECK(json.at("solutions").at(0).at("simbody_pose_error").get<double>() <= 1e-10);
 }

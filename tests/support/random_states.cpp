@@ -101,4 +101,29 @@ Robot RandomStates::chain(int n, DhConvention convention) {
     return robot;
 }
 
+std::vector<Robot> RandomStates::robots_under_test(const Robot& course_robot) {
+    std::vector<Robot> robots = {course_robot};
+    for (int n = 2; n <= 12; ++n) {
+        robots.push_back(chain(n, DhConvention::Standard));
+        robots.push_back(chain(n, DhConvention::Modified));
+    }
+    return robots;
+}
+
+Robot make_single_joint_robot(JointType type, double mass, const Eigen::Vector3d& com) {
+    Robot robot;
+    robot.name = std::string("single ") + (type == JointType::Revolute ? "revolute" : "prismatic");
+    Joint joint;
+    joint.dh.type = type;
+    joint.limits = {-100, 100, 1, 1, 1};
+    Link link;
+    link.inertia.mass = mass;
+    link.inertia.com_in_link = com;
+    link.inertia.inertia_about_com = 0.01 * Eigen::Matrix3d::Identity();
+    robot.joints = {joint};
+    robot.links = {link};
+    robot.payload.full_load.mass = 0.0;
+    return robot;
+}
+
 }  // namespace robomech::test

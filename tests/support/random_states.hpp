@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "model/robot.hpp"
 
@@ -35,8 +36,17 @@ public:
     // random mass properties, random tool and payload, in the given convention.
     Robot chain(int n, DhConvention convention = DhConvention::Standard);
 
+    // The robots most cross-checks run on: the course robot, then one random chain per size
+    // n = 2..12 in each DH convention.
+    std::vector<Robot> robots_under_test(const Robot& course_robot);
+
 private:
     std::mt19937_64 engine_;
 };
+
+// One joint on a fixed base (DH row all zero but its type), carrying one link of `mass` with its
+// centre of mass at `com` and inertia 0.01 1 about it; no payload, no armature. Hand cases.
+Robot make_single_joint_robot(JointType type, double mass,
+                              const Eigen::Vector3d& com = Eigen::Vector3d::Zero());
 
 }  // namespace robomech::test

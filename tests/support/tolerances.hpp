@@ -19,4 +19,19 @@ constexpr double kDynamicsTol = 1e-9;
 // Finite differences (central, step 1e-5): only where a derivative is checked by differences.
 constexpr double kFiniteDifferenceTol = 1e-6;
 
+// Velocity and acceleration matrices W, H and what is read from them, against Simbody and
+// between the two routes to H: max abs.
+constexpr double kMotionTol = 1e-11;
+// Inverse velocity / acceleration round trips away from singularities.
+constexpr double kInverseRoundTripTol = 1e-9;
+
+// Trajectories (published in the README).
+// A peak may exceed its limit by rounding only: peak/limit <= 1 + kTrajectoryLimitTol, and the
+// limit a minimum-time motion reaches is reached to within it.
+constexpr double kTrajectoryLimitTol = 1e-9;
+// Closed forms that should agree to rounding (a few ulps of the result), relative.
+constexpr double kTrajectoryExactTol = 1e-12;
+// ∫q̇ dt = DQ by 5-point Gauss-Legendre on 64 graded panels, relative to |DQ|.
+constexpr double kTrajectoryQuadratureTol = 1e-10;
+
 }  // namespace robomech::test

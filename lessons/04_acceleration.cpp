@@ -1,0 +1,370 @@
+// SPDX-License-Identifier: MIT
+// Lesson 4 — Acceleration: the acceleration matrices H, two ways (course notes Part 3).
+//
+// What you learn: how the acceleration matrices H0i (M̈0i = H0i M0i, H = Ẇ + W²) build up joint by
+// joint from the screw matrices,
+//   H(i-1,i) = L0i q̈i + (L0i q̇i)²,   H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i),
+// and by the course's own route through the first and second derivatives of each DH matrix,
+//   H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i);
+// how the angular acceleration α = axial(H - W²) and the acceleration of a point P̈ = H P are read
+// from them; how the TCP's acceleration is also J q̈ + J̇ q̇; and how the joint accelerations are
+// recovered, q̈ = J⁻¹ ((ω̇, P̈) - J̇ q̇). Every acceleration is compared with Simbody's body
+// accelerations for the same q̈ (calcBodyAccelerationFromUDot) and its tool station acceleration.
+//
+// Run: lesson04_acceleration [--q V1 ... Vn] [--qd V1 ... Vn] [--qdd V1 ... Vn] [--tiny T]
+//                            [--damping L] [--robot FILE] [--json FILE]
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "io/course_units.hpp"
+#include "io/joint_rates.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "lesson/course_notes.hpp"
+#include "lesson/cross_check.hpp"
+#include "lesson/json_values.hpp"
+#include "lesson/lesson_cli.hpp"
+#include "lesson/narration.hpp"
+#include "model/dh.hpp"
+#include "model/input_error.hpp"
+#include "simbody/simbody_twin.hpp"
+#include "velocity/acceleration.hpp"
+#include "velocity/dh_derivatives.hpp"
+#include "velocity/inverse_velocity.hpp"
+#include "velocity/jacobian.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/tcp_motion.hpp"
+#include "velocity/velocity.hpp"
+
+namespace {
+
+using namespace robomech;
+
+constexpr double kMotionTolerance = 1e-11;    // README: accelerations against Simbody, max abs
+constexpr double kRoundTripTolerance = 1e-9;  // README: inverse acceleration round trip, max abs
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegreesPerRadian = 180.0 / kPi;
+
+// The lesson's q̇ and q̈ without --qd / --qdd: on the course robot the q̇ of lesson 3 and a q̈
+// well inside every a_max; on another robot half of each limit, alternating in sign.
+Eigen::VectorXd default_joint_velocities(const Robot& robot) {
+    if (is_course_robot(robot)) {
+        Eigen::VectorXd qd(6);
+        qd << 30.0 / kDegreesPerRadian, 0.20, -0.10, 45.0 / kDegreesPerRadian,
+            -60.0 / kDegreesPerRadian, 90.0 / kDegreesPerRadian;
+        return qd;
+    }
+    Eigen::VectorXd qd(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i)
+        qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
+    return qd;
+}
+
+Eigen::VectorXd default_joint_accelerations(const Robot& robot) {
+    if (is_course_robot(robot)) {
+        Eigen::VectorXd qdd(6);
+        qdd << 60.0 / kDegreesPerRadian, 0.30, -0.20, 90.0 / kDegreesPerRadian,
+            -120.0 / kDegreesPerRadian, 150.0 / kDegreesPerRadian;
+        return qdd;
+    }
+    Eigen::VectorXd qdd(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i)
+        qdd[i] = (i % 2 ? 0.5 : -0.5) * robot.joints[i].limits.a_max;
+    return qdd;
+}
+
+double parse_positive(const std::string& text, const std::string& option) {
+    const double value = parse_number(text, option);
+    if (!(value > 0.0)) throw InputError(option + ": '" + text + "' must be a positive number");
+    return value;
+}
+
+// "(x, y, z)"; a -0.0000 of round-off is shown as 0.
+std::string show(const Eigen::VectorXd& v, int precision = 4) {
+    std::string text = "(";
+    for (Eigen::Index k = 0; k < v.size(); ++k) {
+        const double x = std::abs(v[k]) < 0.5 * std::pow(10.0, -precision) ? 0.0 : v[k];
+        text += fmt::format("{}{:.{}f}", k ? ", " : "", x, precision);
+    }
+    return text + ")";
+}
+
+double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
+
+// Step 8: each Part 3 acceleration formula of the notes evaluated at this state, slips named.
+nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
+    nlohmann::json notes_json = nlohmann::json::array();
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> slips;
+    for (const PrintedPart3Formula& f : course_notes_part3_acceleration(robot)) {
+        std::string verdict = "wording";
+        double gap = 0.0;
+        if (f.printed_value) {
+            gap = max_abs(f.printed_value(state) - f.correct_value(state));
+            verdict = gap <= 1e-9 ? "agrees" : fmt::format("off by {:.4f}", gap);
+        }
+        rows.push_back({f.name, f.printed, verdict});
+        if (!f.slip.empty() && (!f.printed_value || gap > 1e-9))
+            slips.push_back(fmt::format("Course notes, Part 3, {}: {}.", f.name, f.slip));
+        notes_json.push_back({{"name", f.name},
+                              {"printed", f.printed},
+                              {"correct", f.correct},
+                              {"slip", f.slip},
+                              {"difference", gap}});
+    }
+    print_table({"quantity", "as printed", "here"}, rows);
+    std::cout << '\n';
+    for (const std::string& slip : slips) print_paragraph(slip);
+    return notes_json;
+}
+
+int run(LessonCli& cli, const std::vector<std::string>& q_text,
+        const std::vector<std::string>& qd_text, const std::vector<std::string>& qdd_text,
+        const std::string& tiny_text, const std::string& damping_text, const Robot& robot) {
+    const int n = robot.dof();
+    const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
+                                             : parse_joint_values(robot, q_text, "--q");
+    const Eigen::VectorXd qd = qd_text.empty()
+                                   ? default_joint_velocities(robot)
+                                   : parse_joint_rates(robot, qd_text, "--qd", JointRate::Velocity);
+    const Eigen::VectorXd qdd =
+        qdd_text.empty() ? default_joint_accelerations(robot)
+                         : parse_joint_rates(robot, qdd_text, "--qdd", JointRate::Acceleration);
+    InverseKinematicsOptions options;
+    if (!tiny_text.empty()) options.tiny = parse_positive(tiny_text, "--tiny");
+    if (!damping_text.empty()) options.max_damping = parse_positive(damping_text, "--damping");
+    const bool course = is_course_robot(robot);
+
+    print_chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
+                  fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
+                              to_string(robot.convention), robot.source));
+
+    // Step 1: the state.
+    print_step(1, "The state: q, q̇ and q̈");
+    std::cout << "q  = " << format_joint_values(robot, q) << '\n'
+              << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n'
+              << "q̈  = " << format_joint_rates(robot, qdd, JointRate::Acceleration) << '\n';
+    if (qd_text.empty() || qdd_text.empty())
+        std::cout << "(Defaults of the lesson where --qd / --qdd were not given.)\n";
+
+    // Step 2: what lesson 3 gave.
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainVelocities velocities = compute_velocities(screws, qd);
+    print_step(2, "From lesson 3: the screw matrices L0i and the velocity matrices W0i");
+    print_paragraph(
+        fmt::format("L0i = M0,i-1 · L(i) · M(i-1,0) and W0i = W0,i-1 + L0i q̇i, all in frame 0 "
+                    "(lesson03_velocity prints every one). The hand's, for reference:"));
+    print_matrix(fmt::format("W0{}", n), velocities.W_0[n]);
+
+    // Step 3: route 1.
+    print_step(
+        3, "Acceleration matrices from the screws: H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)");
+    print_paragraph(
+        "H(i-1,i) = L0i q̈i + (L0i q̇i)² is joint i's own acceleration of link i relative to link "
+        "i-1 (the square is the centripetal part). Added in frame 0 it needs the Coriolis term "
+        "2 W0,i-1 W(i-1,i): link i-1 is itself moving while joint i moves link i on it.");
+    const ChainAccelerations accelerations = compute_accelerations(screws, velocities, qdd);
+    for (int i = 1; i <= n; ++i) {
+        print_matrix(fmt::format("H0{}", i), accelerations.H_0[i]);
+        std::cout << '\n';
+    }
+
+    // Step 4: route 2, the course's.
+    print_step(4,
+               "The course's route: H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i)");
+    print_paragraph(
+        "Differentiate each DH matrix by its joint value, entry by entry: Ṁ(i-1,i) = (∂M/∂q) q̇ and "
+        "M̈(i-1,i) = (∂²M/∂q²) q̇² + (∂M/∂q) q̈. Carried into frame 0 on both sides — on the right "
+        "by M(i,0) = M0i⁻¹, as the notes print it — they give W(i-1,i) = M0,i-1 Ṁ(i-1,i) M(i,0) "
+        "and the same H0i as step 3, without any screw matrix.");
+    const DhDerivativeRoute route = compute_motion_by_dh_derivatives(robot, poses, q, qd, qdd);
+    std::vector<std::vector<std::string>> route_rows;
+    double route_gap = 0.0;
+    for (int i = 1; i <= n; ++i) {
+        print_matrix(fmt::format("Ṁ{}{}", i - 1, i), route.M_dot_prev[i]);
+        std::cout << '\n';
+        print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_prev[i]);
+        std::cout << '\n';
+        const double gap_W = max_abs(route.velocities.W_0[i] - velocities.W_0[i]);
+        const double gap_H = max_abs(route.accelerations.H_0[i] - accelerations.H_0[i]);
+        route_gap = std::max({route_gap, gap_W, gap_H});
+        route_rows.push_back(
+            {std::to_string(i), fmt::format("{:.3e}", gap_W), fmt::format("{:.3e}", gap_H)});
+    }
+    print_table({"frame i", "max |W0i(route 2) - W0i|", "max |H0i(route 2) - H0i(route 1)|"},
+                route_rows);
+
+    // Step 5: what H says about each link.
+    print_step(5, "Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
+    print_paragraph(
+        "H0i = [[α]× + [ω]×²  a; 0 0], so H - W² = Ẇ leaves [α]× in its upper-left block. Like "
+        "W's, H's last column belongs to the point of link i at the origin of frame 0; the origin "
+        "O_i of frame i accelerates with H0i · O_i.");
+    std::vector<std::vector<std::string>> link_rows;
+    for (int i = 1; i <= n; ++i)
+        link_rows.push_back(
+            {std::to_string(i),
+             show(make_angular_acceleration(accelerations.H_0[i], velocities.W_0[i])),
+             show(make_origin_acceleration(accelerations.H_0[i], poses.M_0[i]))});
+    print_table({"link", "α (rad/s², frame 0)", "acceleration of O_i (m/s², frame 0)"}, link_rows);
+
+    // Step 6: the TCP.
+    print_step(6, "The tool centre point: P̈ = H0t · P, and (ω̇, P̈) = J q̈ + J̇ q̇");
+    const TcpVelocity tcp_velocity = make_tcp_velocity(poses, velocities);
+    const TcpAcceleration tcp = make_tcp_acceleration(poses, velocities, accelerations);
+    const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
+    const Eigen::MatrixXd J_dot = compute_tool_jacobian_derivative(poses, screws, velocities);
+    const Eigen::VectorXd J_dot_qd = J_dot * qd;
+    const Eigen::VectorXd twist_rate = to_twist_rate(tcp);
+    std::cout << "P (m)          = " << show(tcp_velocity.P_0) << '\n'
+              << "P̈ (m/s²)       = " << show(tcp.P_ddot_0) << '\n'
+              << "ω̇ (rad/s²)     = " << show(tcp.omega_dot_0) << "\n\n";
+    print_paragraph(
+        "The same from the Jacobian: J̇ has columns [axial(L̇0i); L̇0i P + L0i Ṗ] with L̇0i = W0,i-1 "
+        "L0i - L0i W0,i-1 (the axis of joint i moves with link i-1), and J̇ q̇ is what the TCP "
+        "accelerates by with q̈ = 0 — the centripetal and Coriolis parts.");
+    print_matrix("J̇", J_dot);
+    std::cout << "\nJ̇ q̇ = " << show(J_dot_qd) << '\n'
+              << "J q̈ + J̇ q̇ = " << show(J * qdd + J_dot_qd) << " = (ω̇, P̈) above\n";
+
+    // Step 7: inverse acceleration.
+    print_step(7, "Inverse acceleration: q̈ = J⁻¹ · ((ω̇, P̈) - J̇ q̇)");
+    const InverseSolution inverse = compute_inverse_acceleration(J, J_dot_qd, twist_rate, options);
+    print_paragraph(fmt::format(
+        "Given the tool's (ω̇, P̈) and the current q̇, remove the part J̇ q̇ that the motion gives "
+        "by itself and invert J as in lesson 3: exactly while |det J| ≥ tiny = {:g}, damped "
+        "least squares below (λ up to {:g}), the pseudo-inverse when n ≠ 6.",
+        options.tiny, options.max_damping));
+    std::cout << fmt::format("{} = {:.6g} → method: {}{}\n", n == 6 ? "|det J|" : "manipulability",
+                             inverse.measure, to_string(inverse.method),
+                             inverse.singular() ? fmt::format(" (λ = {:.3g}) — SINGULAR "
+                                                              "configuration",
+                                                              inverse.damping)
+                                                : "")
+              << "q̈ = " << format_joint_rates(robot, inverse.x, JointRate::Acceleration) << '\n'
+              << fmt::format("round trip: max |q̈ - q̈ given| = {:.3e}, residual = {:.3e}\n",
+                             max_abs(inverse.x - qdd), inverse.residual);
+    if (inverse.singular())
+        print_paragraph(
+            "At a singularity J has a null space (lesson 3, step 8): the damped q̈ is "
+            "the smallest that gives nearly the same (ω̇, P̈), not the q̈ given.");
+
+    // Step 8: the course notes.
+    int next_step = 8;
+    nlohmann::json notes_json = nlohmann::json::array();
+    if (course) {
+        print_step(next_step++, "The course notes' Part 3 acceleration formulas at this state");
+        notes_json =
+            print_course_notes(robot, {q, qd, qdd, poses, screws, velocities, accelerations});
+    }
+
+    // Step 9: Simbody.
+    print_step(next_step, "Cross-check against the Simbody twin");
+    print_paragraph(
+        "Simbody's calcBodyAccelerationFromUDot gives each body's spatial acceleration A_GB = (α, "
+        "acceleration of the body origin) for the same q, q̇, q̈, from its mobilizers alone.");
+    const SimbodyTwin twin(robot);
+    const TwinMotion motion = twin.calc_motion(q, qd, qdd);
+    CrossCheckTable checks;
+    double simbody_max = 0.0;
+    for (int i = 1; i <= n; ++i) {
+        const TwinBodyMotion& body = motion.bodies[i];
+        const double gap = std::max(
+            max_abs(make_angular_acceleration(accelerations.H_0[i], velocities.W_0[i]) - body.b_GB),
+            max_abs(make_origin_acceleration(accelerations.H_0[i], poses.M_0[i]) - body.a_GB));
+        simbody_max = std::max(simbody_max, gap);
+        checks.add(fmt::format("α, a(O{}) from H0{}", i, i),
+                   fmt::format("Simbody A_GB of body {}", i), gap, kMotionTolerance);
+    }
+    const double tool_gap = std::max(max_abs(tcp.P_ddot_0 - motion.a_GT),
+                                     max_abs(tcp.omega_dot_0 - motion.bodies[n].b_GB));
+    simbody_max = std::max(simbody_max, tool_gap);
+    checks.add("P̈ = H0t · P, ω̇", "Simbody tool station acceleration", tool_gap, kMotionTolerance);
+    checks.add("H0i, route 2", "H0i, route 1 (and W0i)", route_gap, kMotionTolerance);
+    checks.add("J q̈ + J̇ q̇", "(ω̇, P̈) from H0t", max_abs(J * qdd + J_dot_qd - twist_rate),
+               kMotionTolerance);
+    if (!inverse.singular())
+        checks.add(n > 6   ? "J · q̈ from J⁺"
+                   : n < 6 ? "q̈ from J⁺"
+                           : "q̈ from J⁻¹",
+                   n > 6 ? "(ω̇, P̈) - J̇ q̇" : "q̈ given",
+                   n > 6 ? inverse.residual : max_abs(inverse.x - qdd), kRoundTripTolerance);
+    else
+        checks.add("damped q̈ (singular)", "bound |rhs| / 2λ",
+                   std::max(0.0, inverse.x.norm() -
+                                     (twist_rate - J_dot_qd).norm() / (2 * inverse.damping)),
+                   0.0);
+    checks.print("");
+
+    nlohmann::json H_json = nlohmann::json::array(), H_route_json = nlohmann::json::array();
+    nlohmann::json M_dot_json = nlohmann::json::array(), M_ddot_json = nlohmann::json::array();
+    for (int i = 1; i <= n; ++i) {
+        H_json.push_back(to_json_rows(accelerations.H_0[i]));
+        H_route_json.push_back(to_json_rows(route.accelerations.H_0[i]));
+        M_dot_json.push_back(to_json_rows(route.M_dot_prev[i]));
+        M_ddot_json.push_back(to_json_rows(route.M_ddot_prev[i]));
+    }
+    cli.write_json({{"lesson", "lesson04_acceleration"},
+                    {"robot", robot.name},
+                    {"units", "SI: rad, m, s"},
+                    {"q", to_json_array(q)},
+                    {"qd", to_json_array(qd)},
+                    {"qdd", to_json_array(qdd)},
+                    {"H0i", H_json},
+                    {"H0i_course_route", H_route_json},
+                    {"M_dot_prev_i", M_dot_json},
+                    {"M_ddot_prev_i", M_ddot_json},
+                    {"routes_max_abs_diff", route_gap},
+                    {"tcp_acceleration", to_json_array(tcp.P_ddot_0)},
+                    {"tcp_angular_acceleration", to_json_array(tcp.omega_dot_0)},
+                    {"jdot_qd", to_json_array(J_dot_qd)},
+                    {"inverse_acceleration",
+                     {{"method", to_string(inverse.method)},
+                      {"singular", inverse.singular()},
+                      {"measure", inverse.measure},
+                      {"tiny", options.tiny},
+                      {"damping", inverse.damping},
+                      {"qdd", to_json_array(inverse.x)},
+                      {"residual", inverse.residual}}},
+                    {"course_notes", notes_json},
+                    {"simbody_max_abs_diff", simbody_max},
+                    {"cross_checks", checks.to_json()},
+                    {"all_passed", checks.all_passed()}});
+    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    LessonCli cli("lesson04_acceleration",
+                  "Lesson 4: acceleration matrices H0i by the screw matrices and by the course's "
+                  "derivatives of M(i-1,i), the TCP's acceleration, J̇ q̇ and the inverse "
+                  "acceleration, cross-checked against Simbody.");
+    std::vector<std::string> q_text, qd_text, qdd_text;
+    std::string tiny_text, damping_text;
+    cli.add_joint_values_option("--q", q_text, "Configuration (default: the worked example's Qin)");
+    cli.app()
+        .add_option("--qd", qd_text,
+                    "Joint velocities (one value per joint: °/s for revolute, m/s for prismatic; "
+                    "default: the lesson's, inside every v_max)")
+        ->expected(1, 50)
+        ->allow_extra_args();
+    cli.app()
+        .add_option("--qdd", qdd_text,
+                    "Joint accelerations (one value per joint: °/s² for revolute, m/s² for "
+                    "prismatic; default: the lesson's, inside every a_max)")
+        ->expected(1, 50)
+        ->allow_extra_args();
+    cli.app().add_option("--tiny", tiny_text,
+                         fmt::format("Below this |det J| the inverse becomes damped least squares "
+                                     "(default {:g})",
+                                     kDefaultTiny));
+    cli.app().add_option("--damping", damping_text,
+                         fmt::format("Damping λ at det J = 0 (default {:g})", kDefaultMaxDamping));
+    return cli.run(argc, argv, [&](const Robot& robot) {
+        return run(cli, q_text, qd_text, qdd_text, tiny_text, damping_text, robot);
+    });
+}

@@ -1,0 +1,751 @@
+// SPDX-License-Identifier: MIT
+// Lesson 5 — Trajectory planning: the trapezoid's three cases, polynomial laws, synchronisation
+// (course notes Part 4).
+//
+// What you learn: how a joint gets from Qin to Qfin = Qin + DQ as fast as its limits allow. The
+// trapezoidal velocity profile speeds up at a, cruises at v_max and slows down at d; whether it
+// reaches v_max depends on DQ against the limiting displacement S_lim = v_max²/2·(1/a + 1/d)
+// (case 1 above it, case 2 below, case 3 on it). The smooth laws q = Qin + DQ·s(t/T) — the
+// course's 5th-order polynomial and asymmetric law, and the cubic, cycloid and 7th-order
+// polynomial — take T = max(T_v, T_a, T_d) from the peaks of s', s''. Every joint gets its own
+// minimum time T_i; the slowest sets T = max T_i and the others are stretched to end with it.
+// The figures show q, q̇, q̈ of the three trapezoid cases and of every joint of the worked example;
+// Trajectory.mat holds Q, Qd, Qdd, t and execution_time as the course's MATLAB code writes them.
+// With --cartesian the tool also moves on a straight line (beyond the course). The Simbody twin,
+// driven along the motion, gives the same tool path and velocity.
+//
+// Run: lesson05_trajectory [--profile quintic] [--frames N] [--cartesian] [--q V1..Vn]
+//      [--q-final V1..Vn | --pose x y z a b c --euler XYZ] [--robot FILE] [--json FILE]
+//      [--output DIR] [--no-figures]
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+
+#include "figures/line_plot.hpp"
+#include "io/course_units.hpp"
+#include "io/pose_input.hpp"
+#include "io/trajectory_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "lesson/course_notes.hpp"
+#include "lesson/cross_check.hpp"
+#include "lesson/json_values.hpp"
+#include "lesson/lesson_cli.hpp"
+#include "lesson/lesson_motion.hpp"
+#include "lesson/narration.hpp"
+#include "model/input_error.hpp"
+#include "simbody/simbody_twin.hpp"
+#include "trajectory/cartesian_line.hpp"
+#include "trajectory/course_notes_part4.hpp"
+#include "trajectory/sampling.hpp"
+#include "trajectory/synchronise.hpp"
+#include "trajectory/trapezoid.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/tcp_motion.hpp"
+#include "velocity/velocity.hpp"
+
+namespace {
+
+using namespace robomech;
+
+constexpr double kKinematicsTolerance = 1e-12;  // README: kinematics against Simbody, max abs
+constexpr double kLimitTolerance = 1e-9;    // README: a peak may pass its limit by rounding only
+constexpr double kSettingTolerance = 1e-6;  // issue 5: the joint that sets T reaches a limit
+constexpr double kExactTolerance = 1e-12;   // closed forms that agree to rounding, relative
+constexpr double kLineTolerance = 1e-10;    // issue 3: inverse kinematics reproduces a pose
+constexpr int kMaxFrames = 100000;
+
+std::string show(const Robot& robot, int i, double value, const std::string& per = "") {
+    const JointType type = robot.joints[i].dh.type;
+    return fmt::format("{:.4f}{}", to_course_units(type, value), course_unit(type, per));
+}
+
+std::string joint_label(const Robot& robot, int i) {
+    return fmt::format("{} ({})", i + 1, robot.joints[i].name);
+}
+
+std::vector<double> to_vector(const Eigen::RowVectorXd& row) {
+    return std::vector<double>(row.data(), row.data() + row.size());
+}
+
+const char* quantity_unit(Part4Quantity quantity) {
+    switch (quantity) {
+        case Part4Quantity::LimitingDisplacement:
+            return " m";
+        case Part4Quantity::TriangularAcceleration:
+        case Part4Quantity::QuinticAcceleration:
+        case Part4Quantity::AsymmetricAcceleration:
+            return " m/s²";
+        case Part4Quantity::TriangularVelocity:
+        case Part4Quantity::QuinticVelocity:
+        case Part4Quantity::AsymmetricVelocity:
+            return " m/s";
+        case Part4Quantity::QuinticJerk:
+        case Part4Quantity::AsymmetricJerk:
+            return " m/s³";
+        case Part4Quantity::QuinticAccelerationInstant:
+        case Part4Quantity::AsymmetricAccelerationInstant:
+            return "";
+        default:
+            return " s";
+    }
+}
+
+// Where the figures and data files of one run go, and what was written.
+struct Outputs {
+    const LessonCli& cli;
+    nlohmann::json figures = nlohmann::json::array();
+
+    void report(const FigureFiles& files) {
+        for (const std::string& path : files.written()) figures.push_back(path);
+        std::cout << "Figure: " << (files.png.empty() ? files.csv : files.png)
+                  << (files.plotted ? "" : "  (" + files.message + ")") << '\n';
+    }
+    void joint_plots(const Robot& robot, const std::string& stem, const std::string& title,
+                     const Eigen::RowVectorXd& t, const Eigen::MatrixXd& series, const char* prefix,
+                     JointQuantity quantity) {
+        if (!cli.figures_enabled()) return;
+        report(write_joint_plots(cli.output_folder(), stem, title, to_vector(t), series.transpose(),
+                                 make_joint_labels(robot, prefix),
+                                 make_joint_units(robot, quantity)));
+    }
+};
+
+// ---- Step 1: the trapezoid's three cases on one joint ------------------------------------------
+
+struct TrapezoidExample {
+    TrapezoidCase intended;
+    double S = 0.0;
+    TrapezoidCase recognised;
+    Profile profile;
+};
+
+nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
+                                   CrossCheckTable& checks) {
+    const int j = std::min(2, robot.dof()) - 1;  // the course's joint 2, the carriage lift
+    const Joint& joint = robot.joints[j];
+    const std::string name = "joint " + joint_label(robot, j);
+    check_joint_limits(joint.limits, name);
+    const JointLimits& limits = joint.limits;
+    const double S_lim = make_limiting_displacement(limits);
+
+    print_paragraph(
+        "The trapezoidal velocity profile speeds up at a, cruises at v_max and slows down at d. "
+        "Each ramp to v_max covers v_max²/(2·its rate), so the profile reaches v_max only when "
+        "the displacement S = |DQ| is at least the limiting displacement S_lim = v_max²/2·(1/a + "
+        "1/d). Case 1, S > S_lim: T = S/v_max + v_max/2·(1/a + 1/d). Case 2, S < S_lim (a "
+        "triangle, v_max never reached): T = sqrt(2S·(1/a + 1/d)), 2·sqrt(S/a) when a = d. Case "
+        "3, S = S_lim: T = v_max·(1/a + 1/d). At the minimum time A = a_max and D = d_max.");
+    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}  →  S_lim = {}\n",
+                             joint_label(robot, j), show(robot, j, limits.v_max, "/s"),
+                             show(robot, j, limits.a_max, "/s²"),
+                             show(robot, j, limits.d_max, "/s²"), show(robot, j, S_lim));
+
+    std::vector<TrapezoidExample> examples = {{TrapezoidCase::CruiseReached, 2.4 * S_lim, {}, {}},
+                                              {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
+                                              {TrapezoidCase::Borderline, S_lim, {}, {}}};
+    const std::vector<std::string> S_choice = {"2.4·S_lim", "0.4·S_lim", "S_lim"};
+    std::vector<std::vector<std::string>> rows;
+    double formula_gap = 0.0, case_mismatch = 0.0, limit_gap = 0.0;
+    const std::vector<PrintedFormula> part4 = course_notes_part4_formulas();
+    const auto hand_formula = [&](Part4Quantity quantity) -> const PrintedFormula& {
+        const auto found = std::find_if(part4.begin(), part4.end(), [&](const PrintedFormula& f) {
+            return f.quantity == quantity;
+        });
+        if (found == part4.end())
+            throw std::logic_error("course_notes_part4: a case time is missing");
+        return *found;
+    };
+    nlohmann::json json = nlohmann::json::array();
+    double T_longest = 0.0;
+    for (std::size_t c = 0; c < examples.size(); ++c) {
+        TrapezoidExample& e = examples[c];
+        e.recognised = classify_trapezoid(e.S, limits);
+        e.profile = plan_minimum_time(ProfileKind::Trapezoidal, 0.0, e.S, limits, name);
+        const TrapezoidRamps& r = e.profile.ramps;
+        T_longest = std::max(T_longest, r.T);
+        rows.push_back({trapezoid_case_name(e.recognised),
+                        fmt::format("{} = {}", S_choice[c], show(robot, j, e.S)),
+                        fmt::format("{:.4f} s", r.T), show(robot, j, r.V, "/s"),
+                        show(robot, j, r.A, "/s²"), show(robot, j, r.D, "/s²"),
+                        fmt::format("{:.4f} s", r.t_a), fmt::format("{:.4f} s", r.t_c),
+                        fmt::format("{:.4f} s", r.t_d)});
+        // The time against the course's formula of the same case, evaluated by hand.
+        const Part4Quantity quantity =
+            e.intended == TrapezoidCase::CruiseReached ? Part4Quantity::CruiseTime
+            : e.intended == TrapezoidCase::Triangular  ? Part4Quantity::TriangularTime
+                                                       : Part4Quantity::BorderlineTime;
+        const Part4Example at{e.S, limits.v_max, limits.a_max, limits.d_max, 0.0, 0.0};
+        formula_gap =
+            std::max(formula_gap, std::abs(r.T - hand_formula(quantity).correct_value(at)) / r.T);
+        case_mismatch = std::max(case_mismatch, e.recognised == e.intended ? 0.0 : 1.0);
+        const double reached_v =
+            e.intended == TrapezoidCase::Triangular ? 0.0 : std::abs(r.V / limits.v_max - 1.0);
+        limit_gap = std::max({limit_gap, std::abs(r.A / limits.a_max - 1.0),
+                              std::abs(r.D / limits.d_max - 1.0), reached_v});
+        json.push_back({{"case", trapezoid_case_name(e.recognised)},
+                        {"S", e.S},
+                        {"S_lim", S_lim},
+                        {"T", r.T},
+                        {"V_r", r.V},
+                        {"A_r", r.A},
+                        {"D_r", r.D},
+                        {"t_a", r.t_a},
+                        {"t_c", r.t_c},
+                        {"t_d", r.t_d}});
+    }
+    print_table({"case", "S", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}, rows);
+    std::cout << fmt::format(
+        "In case 2 the profile never cruises (t_c = 0) and tops out at "
+        "V_r = {} < v_max; case 3 just touches v_max.\n",
+        show(robot, j, examples[1].profile.ramps.V, "/s"));
+    checks.add("trapezoid T, three cases (relative)", "the Part 4 formula of each case, by hand",
+               formula_gap, kExactTolerance);
+    checks.add("trapezoid case of 2.4, 0.4 and 1·S_lim", "classify_trapezoid (1 = a mismatch)",
+               case_mismatch, 0.0);
+    checks.add("trapezoid A_r, D_r (and V_r in cases 1, 3) at T", "a_max, d_max, v_max (ratio − 1)",
+               limit_gap, kLimitTolerance);
+
+    if (outputs.cli.figures_enabled()) {
+        LinePlot plot;
+        plot.title = fmt::format("Lesson 5: the trapezoid's three cases, joint {} (S_lim = {})",
+                                 joint_label(robot, j), show(robot, j, S_lim));
+        const std::string unit = joint.dh.type == JointType::Revolute ? "rad" : "m";
+        PlotPanel q{"", "q − Qin [" + unit + "]", {}}, qd{"", "q̇ [" + unit + "/s]", {}},
+            qdd{"", "q̈ [" + unit + "/s²]", {}};
+        for (std::size_t c = 0; c < examples.size(); ++c) {
+            const SampledTrajectory frames = sample_profiles({examples[c].profile}, T_longest, nf);
+            if (plot.x.empty()) plot.x = to_vector(frames.t);
+            const std::string label =
+                fmt::format("{}, S = {}", trapezoid_case_name(examples[c].recognised),
+                            show(robot, j, examples[c].S));
+            q.curves.push_back({label, to_vector(frames.Q.row(0))});
+            qd.curves.push_back({label, to_vector(frames.Qd.row(0))});
+            qdd.curves.push_back({label, to_vector(frames.Qdd.row(0))});
+        }
+        plot.panels = {q, qd, qdd};
+        plot.columns = 1;
+        outputs.report(write_line_plot(outputs.cli.output_folder(), "trapezoid_cases", plot));
+    }
+    return json;
+}
+
+// ---- Step 3: each joint's minimum time -------------------------------------------------------
+
+void print_minimum_times(const Robot& robot, ProfileKind kind, const LessonMotion& motion) {
+    const int n = robot.dof();
+    std::vector<std::vector<std::string>> rows;
+    const bool trapezoid = kind == ProfileKind::Trapezoidal;
+    std::optional<ShapeExtrema> extrema;
+    if (!trapezoid) {
+        extrema = make_shape_extrema(kind);
+        print_paragraph(fmt::format(
+            "The {} law q = Qin + DQ·s(τ), τ = t/T, has q̇ = DQ/T·s'(τ) and q̈ = DQ/T²·s''(τ). Its "
+            "peaks c_v = max s' = {:.6f} (at τ = {:.4f}), c_a = max s'' = {:.6f} (τ = {:.4f}) and "
+            "c_d = max −s'' = {:.6f} (τ = {:.4f}) give each joint T_v = c_v·|DQ|/v_max, T_a = "
+            "sqrt(c_a·|DQ|/a_max), T_d = sqrt(c_d·|DQ|/d_max), and its minimum time T_i = "
+            "max(T_v, T_a, T_d). Times come from |DQ|, signs from DQ.",
+            profile_kind_name(kind), extrema->velocity, extrema->tau_velocity,
+            extrema->acceleration, extrema->tau_acceleration, extrema->deceleration,
+            extrema->tau_deceleration));
+    } else {
+        print_paragraph(
+            "Each joint's S = |DQ| against its own S_lim decides its case, and the "
+            "case's formula gives T_i (Step 1).");
+    }
+    for (int i = 0; i < n; ++i) {
+        const JointPlan& plan = motion.plan.joints[i];
+        const JointLimits& limits = robot.joints[i].limits;
+        const double DQ = motion.q_final[i] - motion.q_initial[i];
+        std::vector<std::string> row = {joint_label(robot, i), show(robot, i, DQ),
+                                        show(robot, i, limits.v_max, "/s"),
+                                        show(robot, i, limits.a_max, "/s²")};
+        if (trapezoid) {
+            row.push_back(show(robot, i, make_limiting_displacement(limits)));
+        } else {
+            const ShapeMinimumTimes times =
+                make_shape_minimum_times(*extrema, std::abs(DQ), limits);
+            row.push_back(fmt::format("{:.4f} s", times.T_v));
+            row.push_back(fmt::format("{:.4f} s", times.T_a));
+            row.push_back(fmt::format("{:.4f} s", times.T_d));
+        }
+        row.push_back(fmt::format("{:.4f} s", plan.T_min));
+        row.push_back(timing_case_name(plan.timing_case));
+        rows.push_back(row);
+    }
+    if (trapezoid)
+        print_table({"joint", "DQ", "v_max", "a_max", "S_lim", "T_i", "case"}, rows);
+    else
+        print_table({"joint", "DQ", "v_max", "a_max", "T_v", "T_a", "T_d", "T_i", "set by"}, rows);
+    const int k = motion.plan.setting_joint;
+    if (k >= 0)
+        std::cout << fmt::format("T = max T_i = {:.4f} s, set by joint {}: {}.\n", motion.plan.T,
+                                 joint_label(robot, k),
+                                 timing_case_name(motion.plan.joints[k].timing_case));
+    else
+        std::cout << "Every joint is already at its goal: T = 0.\n";
+}
+
+// ---- Step 4: synchronised ---------------------------------------------------------------------
+
+void print_synchronised(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan,
+                        const SampledPeakRatios& sampled) {
+    const int n = robot.dof();
+    if (kind == ProfileKind::Trapezoidal)
+        print_paragraph(
+            "Every joint is re-planned to last T. A stretched trapezoid has a whole "
+            "family of ramps to choose from; the course takes the one that minimises "
+            "the product A·V (peak power per unit inertia): t_a = t_d = T/3 when a = d "
+            "(ramps together 2T/3, t_a : t_d = d : a otherwise), or the feasible ramps "
+            "nearest to it where T/3 would break the joint's own v_max or a_max.");
+    else
+        print_paragraph(
+            fmt::format("Every joint is re-planned to last T: the {} law is only "
+                        "stretched in time, so V_r falls as T_i/T and A_r as (T_i/T)².",
+                        profile_kind_name(kind)));
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < n; ++i) {
+        const JointPlan& joint = plan.joints[i];
+        std::vector<std::string> row = {
+            joint_label(robot, i),
+            fmt::format("{:.4f} s", joint.T_min),
+            show(robot, i, joint.V_r, "/s"),
+            show(robot, i, joint.A_r, "/s²"),
+            show(robot, i, joint.D_r, "/s²"),
+            fmt::format("{:.9f}", joint.velocity_ratio),
+            fmt::format("{:.9f}", joint.acceleration_ratio),
+            fmt::format("{:.6f} / {:.6f}", sampled.velocity[i], sampled.acceleration[i])};
+        if (kind == ProfileKind::Trapezoidal) {
+            const TrapezoidRamps& r = joint.profile.ramps;
+            row.push_back(fmt::format("{:.4f} / {:.4f} / {:.4f} s", r.t_a, r.t_c, r.t_d));
+            row.push_back(ramp_choice_name(r.choice));
+        }
+        rows.push_back(row);
+    }
+    std::vector<std::string> header = {"joint",
+                                       "T_i",
+                                       "V_r",
+                                       "A_r",
+                                       "D_r",
+                                       "V_r/v_max",
+                                       "max(A_r/a, D_r/d)",
+                                       "on the frames (v / a)"};
+    if (kind == ProfileKind::Trapezoidal) {
+        header.push_back("t_a / t_c / t_d");
+        header.push_back("ramps");
+    }
+    print_table(header, rows);
+    if (plan.setting_joint >= 0) {
+        const JointPlan& setting = plan.joints[plan.setting_joint];
+        std::cout << fmt::format(
+            "Joint {} sets T and keeps its minimum-time motion: V_r/v_max = {:.9f}, "
+            "max(A_r/a_max, D_r/d_max) = {:.9f}. The frames sample the law, so their peaks can "
+            "only fall short of the exact ones.\n",
+            joint_label(robot, plan.setting_joint), setting.velocity_ratio,
+            setting.acceleration_ratio);
+    }
+}
+
+// ---- Step 7: the course notes' slips ----------------------------------------------------------
+
+nlohmann::json print_course_notes_slips() {
+    nlohmann::json json = nlohmann::json::array();
+    std::string right;
+    for (const PrintedFormula& f : course_notes_part4_formulas()) {
+        const double printed = f.printed_value(f.example), correct = f.correct_value(f.example);
+        json.push_back({{"name", f.name},
+                        {"printed", f.printed},
+                        {"correct", f.correct},
+                        {"slip", f.slip},
+                        {"printed_value", printed},
+                        {"correct_value", correct}});
+        if (f.slip.empty()) {
+            right += (right.empty() ? "" : "; ") + f.name;
+            continue;
+        }
+        const char* unit = quantity_unit(f.quantity);
+        const Part4Example& e = f.example;
+        const std::string at =
+            fmt::format("{}v_max = {:g} m/s, a = {:g} m/s², d = {:g} m/s²{}",
+                        e.S > 0.0 ? fmt::format("S = {:g} m, ", e.S) : "", e.v_max, e.a_max,
+                        e.d_max, e.T > 0.0 ? fmt::format(", T_i = {:.4f} s", e.T) : "");
+        std::cout << fmt::format(
+            "Course notes, Part 4, {}: printed {} gives {:.6f}{}, right {} "
+            "gives {:.6f}{} (at {}) — {}.\n",
+            f.name, f.printed, printed, unit, f.correct, correct, unit, at, f.slip);
+    }
+    print_paragraph("Checked and right (each agrees with the library across its domain): " + right +
+                    ".");
+    return json;
+}
+
+// ---- Step 8: the tool on a straight line -------------------------------------------------------
+
+struct LineReport {
+    nlohmann::json json;
+    double tcp_gap = 0.0;       // Simbody X_GT against the line's pose
+    double velocity_gap = 0.0;  // Simbody v_GT against dP/ds·ṡ
+    double worst_ratio = 0.0;
+    std::optional<double> setting_ratio;  // none for a rest (the goal is the start)
+    bool planned = false;
+};
+
+LineReport report_line(const Robot& robot, const SimbodyTwin& twin, const CartesianLine& line,
+                       const std::string& title, const std::string& stem, Outputs& outputs) {
+    const int n = robot.dof();
+    LineReport report;
+    std::cout << fmt::format(
+        "{}: {:.4f} m and {:.4f}° of turn about a fixed axis; inverse "
+        "kinematics: {}.\n",
+        title, line.path.length, line.path.angle * 180.0 / 3.14159265358979323846, line.ik_method);
+    report.json = {{"length", line.path.length},
+                   {"angle", line.path.angle},
+                   {"ik_method", line.ik_method},
+                   {"refused", line.refused()}};
+    if (line.refused()) {
+        std::cout << "  Refused, " << line_refusal_name(line.refusal) << ": " << line.message
+                  << '\n';
+        report.json["refusal"] = line_refusal_name(line.refusal);
+        report.json["refused_sample"] = line.refused_sample;
+        report.json["refused_s"] = line.refused_s;
+        report.json["message"] = line.message;
+        return report;
+    }
+    report.planned = true;
+    const SampledTrajectory& frames = line.joints;
+    const int nf = static_cast<int>(frames.t.size());
+    if (line.setting_joint >= 0)
+        std::cout << fmt::format("  T = {:.4f} s, set by joint {} reaching its {} at one sample.\n",
+                                 line.T, joint_label(robot, line.setting_joint),
+                                 line.setting_limit);
+    else
+        std::cout << "  The goal is the start pose: nothing moves, T = 0.\n";
+    std::cout << "  ends at " << format_joint_values(robot, frames.Q.col(nf - 1)) << '\n';
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < n; ++i)
+        rows.push_back({joint_label(robot, i), show(robot, i, frames.Q.row(i).minCoeff()),
+                        show(robot, i, frames.Q.row(i).maxCoeff()),
+                        fmt::format("{:.6f}", line.velocity_ratio[i]),
+                        fmt::format("{:.6f}", line.acceleration_ratio[i])});
+    print_table({"joint", "lowest q", "highest q", "max |q̇|/v_max", "max |q̈|/(a or d)"}, rows);
+    for (int k = 0; k < nf; ++k) {
+        const TwinMotion motion =
+            twin.calc_motion(frames.Q.col(k), frames.Qd.col(k), frames.Qdd.col(k));
+        const Eigen::Matrix4d expected = make_line_pose(line.path, line.s[k]);
+        report.tcp_gap = std::max(report.tcp_gap, (motion.X_GT - expected).cwiseAbs().maxCoeff());
+        const Eigen::Vector3d v = line.path.dP_ds * line.s_dot[k];
+        const Eigen::Vector3d w = line.path.omega_ds * line.s_dot[k];
+        report.velocity_gap =
+            std::max({report.velocity_gap, (motion.v_GT - v).cwiseAbs().maxCoeff(),
+                      (motion.bodies[n].w_GB - w).cwiseAbs().maxCoeff()});
+    }
+    report.worst_ratio =
+        std::max(line.velocity_ratio.maxCoeff(), line.acceleration_ratio.maxCoeff());
+    if (line.setting_joint >= 0)
+        report.setting_ratio = std::max(line.velocity_ratio[line.setting_joint],
+                                        line.acceleration_ratio[line.setting_joint]);
+    report.json.update({{"T", line.T},
+                        {"setting_joint", line.setting_joint + 1},
+                        {"setting_limit", line.setting_limit},
+                        {"q_final", to_json_array(frames.Q.col(nf - 1))},
+                        {"max_velocity_ratio", to_json_array(line.velocity_ratio)},
+                        {"max_acceleration_ratio", to_json_array(line.acceleration_ratio)},
+                        {"simbody_pose_max_abs_diff", report.tcp_gap},
+                        {"simbody_velocity_max_abs_diff", report.velocity_gap}});
+    outputs.joint_plots(robot, stem + "_Q", "Lesson 5: " + title + ", joint positions", frames.t,
+                        frames.Q, "q", JointQuantity::Position);
+    outputs.joint_plots(robot, stem + "_Qd", "Lesson 5: " + title + ", joint velocities", frames.t,
+                        frames.Qd, "qd", JointQuantity::Velocity);
+    return report;
+}
+
+nlohmann::json run_cartesian(const Robot& robot, ProfileKind kind, const LessonMotion& motion,
+                             const Eigen::Matrix4d& goal, int nf, const SimbodyTwin& twin,
+                             Outputs& outputs, CrossCheckTable& checks) {
+    print_paragraph(
+        "Beyond the course: the tool on a straight line, P(s) = (1 − s)·P_A + s·P_B, turning "
+        "from R_A to R_B about one fixed axis (slerp), with s = σ(t/T) following the same law "
+        "(the trapezoid with ramps of T/3). At every frame the inverse kinematics gives the "
+        "joints (the solution nearest to the previous frame), q̇ = J⁻¹(θu, P_B − P_A)·ṡ and "
+        "q̈ = J⁻¹((θu, P_B − P_A)·s̈ − J̇q̇); T is the shortest time that keeps every joint within "
+        "its v_max and a_max (d_max while slowing down) at every frame. A line that leaves the "
+        "workspace or crosses a singularity is refused at the first frame where it does.");
+    CartesianLineOptions options;
+    options.samples = nf;
+    const CartesianLine direct = plan_cartesian_line(robot, kind, motion.q_initial, goal, options);
+    LineReport first = report_line(robot, twin, direct, "From Qin's tool pose to the goal",
+                                   "cartesian_line", outputs);
+    nlohmann::json json = {{"from_q_initial", first.json}};
+    std::vector<LineReport> planned;
+    if (first.planned) planned.push_back(first);
+    if (direct.refused()) {
+        print_paragraph(
+            "The joint-space motion is bound to no path: each joint goes its own way "
+            "and the tool sweeps round the robot. A straight line between the same "
+            "two poses must be followed frame by frame, and this one cannot be. The "
+            "second half of the trip as a straight line:");
+        const PlannedState half = evaluate_plan(motion.plan, 0.5 * motion.plan.T);
+        const CartesianLine second = plan_cartesian_line(robot, kind, half.q, goal, options);
+        LineReport report = report_line(robot, twin, second,
+                                        "From the joint-space motion's pose at T/2 to the goal",
+                                        "cartesian_line_second_half", outputs);
+        json["from_half_way"] = report.json;
+        if (report.planned) planned.push_back(report);
+    }
+    for (const LineReport& report : planned) {
+        checks.add("straight line: Simbody X_GT along the frames",
+                   "the line's pose P(s), slerp R(s)", report.tcp_gap, kLineTolerance);
+        checks.add("straight line: Simbody v_GT and ω", "(P_B − P_A)·ṡ and θu·ṡ",
+                   report.velocity_gap, kLineTolerance);
+        checks.add("straight line: every joint's peak ratio − 1 (if > 0)", "v_max, a_max, d_max",
+                   std::max(0.0, report.worst_ratio - 1.0), kLimitTolerance);
+        if (report.setting_ratio)
+            checks.add("straight line: the setting joint's ratio", "1",
+                       std::abs(*report.setting_ratio - 1.0), kSettingTolerance);
+    }
+    return json;
+}
+
+// ---- the lesson --------------------------------------------------------------------------------
+
+int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int frames,
+        bool cartesian, const std::vector<std::string>& q_text,
+        const std::vector<std::string>& q_final_text, const std::vector<std::string>& pose_text,
+        const std::string& euler_name) {
+    if (frames < 2 || frames > kMaxFrames)
+        throw InputError(fmt::format("--frames: must be a whole number from 2 to {}, got {}",
+                                     kMaxFrames, frames));
+    const int n = robot.dof();
+    const ProfileKind kind = parse_profile_kind(profile_name, "--profile");
+    const Eigen::VectorXd q_initial = q_text.empty() ? default_lesson_configuration(robot)
+                                                     : parse_joint_values(robot, q_text, "--q");
+    std::optional<Eigen::Matrix4d> goal;
+    if (!pose_text.empty()) goal = parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
+    std::optional<Eigen::VectorXd> q_final;
+    if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
+    if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
+    const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
+    const SynchronisedPlan& plan = motion.plan;
+    Outputs outputs{cli};
+    CrossCheckTable checks;
+
+    print_chapter(
+        "Lesson 5 — Trajectory planning: the trapezoid's three cases, polynomial laws, "
+        "synchronisation",
+        fmt::format("Robot '{}' ({} joints), {} profile, {} frames", robot.name, n,
+                    profile_kind_name(kind), frames));
+
+    // Step 1: one joint, the trapezoid's three cases.
+    print_step(1, "One joint, the trapezoidal velocity profile's three cases");
+    const nlohmann::json trapezoid_json = run_trapezoid_cases(robot, frames, outputs, checks);
+
+    // Step 2: where the motion goes.
+    print_step(2, "The worked example: from Qin to the goal");
+    std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
+              << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
+              << ")\n";
+
+    // Step 3: each joint on its own.
+    print_step(3, fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
+    print_minimum_times(robot, kind, motion);
+
+    // Step 4: synchronised.
+    print_step(4, "All joints synchronised to T: the reached V_r, A_r and the peak ratios");
+    const SampledTrajectory samples = sample_trajectory(plan, frames);
+    std::vector<JointLimits> limits;
+    for (const Joint& joint : robot.joints) limits.push_back(joint.limits);
+    const SampledPeakRatios sampled = measure_peak_ratios(samples, limits);
+    print_synchronised(robot, kind, plan, sampled);
+
+    // Step 5: sampled, and written for MATLAB / Octave.
+    print_step(5, "Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
+    const std::string folder = cli.output_folder();
+    const std::string mat_path = folder + "/Trajectory.mat", csv_path = folder + "/Trajectory.csv";
+    write_trajectory_mat(mat_path, samples, "--output (Trajectory.mat)");
+    write_trajectory_csv(csv_path, samples, "--output (Trajectory.csv)");
+    std::cout << fmt::format(
+        "Q, Qd, Qdd are {} × {} arrays (joints × frames) at t_k = T·k/{}, SI units.\n"
+        "MATLAB / Octave: load('{}') gives Q, Qd, Qdd, t and execution_time = {:.4f} s.\n"
+        "The same frames as CSV: {}\n",
+        n, frames, frames - 1, mat_path, samples.execution_time, csv_path);
+    const std::string law = profile_kind_name(kind);
+    outputs.joint_plots(robot, "trajectory_Q", "Lesson 5: Q, " + law + " profile, synchronised",
+                        samples.t, samples.Q, "q", JointQuantity::Position);
+    outputs.joint_plots(robot, "trajectory_Qd", "Lesson 5: Qd, " + law + " profile, synchronised",
+                        samples.t, samples.Qd, "qd", JointQuantity::Velocity);
+    outputs.joint_plots(robot, "trajectory_Qdd", "Lesson 5: Qdd, " + law + " profile, synchronised",
+                        samples.t, samples.Qdd, "qdd", JointQuantity::Acceleration);
+
+    // Step 6: the same motion with every law.
+    print_step(6, "The same motion with every law");
+    std::vector<std::vector<std::string>> laws;
+    nlohmann::json laws_json = nlohmann::json::array();
+    for (const ProfileKind other : all_profile_kinds()) {
+        const SynchronisedPlan p =
+            plan_synchronised(robot, other, motion.q_initial, motion.q_final);
+        const std::string setter = p.setting_joint >= 0 ? joint_label(robot, p.setting_joint) : "-";
+        const std::string why =
+            p.setting_joint >= 0 ? timing_case_name(p.joints[p.setting_joint].timing_case) : "";
+        laws.push_back({profile_kind_name(other), fmt::format("{:.4f} s", p.T), setter, why});
+        laws_json.push_back({{"profile", profile_kind_name(other)},
+                             {"T", p.T},
+                             {"setting_joint", p.setting_joint + 1}});
+    }
+    print_table({"law", "T", "set by joint", "its limit"}, laws);
+    print_paragraph(
+        "The trapezoid is the fastest: it holds each limit for as long as it can. The "
+        "smooth laws pay for their continuous acceleration (and the septic for its "
+        "zero jerk at both ends) with a longer T.");
+
+    // Step 7: the course notes.
+    print_step(7, "The course notes, Part 4: the printed formulas");
+    const nlohmann::json notes_json = print_course_notes_slips();
+
+    // Step 8 (optional): the tool on a straight line.
+    const SimbodyTwin twin(robot);
+    nlohmann::json cartesian_json;
+    int step = 8;
+    if (cartesian) {
+        print_step(step++, "Beyond the course: the tool on a straight line");
+        const Eigen::Matrix4d line_goal = goal ? *goal
+                                          : q_final
+                                              ? compute_forward_kinematics(robot, *q_final).M_0_t
+                                              : worked_example_goal_pose();
+        cartesian_json =
+            run_cartesian(robot, kind, motion, line_goal, frames, twin, outputs, checks);
+    }
+
+    // Step 9: the Simbody twin driven along the motion.
+    print_step(step, "Cross-checks: the Simbody twin driven along the motion, and the limits");
+    print_paragraph(
+        "At every frame the twin is set to (q, q̇) and asked for its tool frame X_GT and "
+        "the velocity of the tool point v_GT; ours are M0t by forward kinematics and "
+        "Ṗ = W0t·P from the velocity matrices.");
+    double position_gap = 0.0, velocity_gap = 0.0, frame_gap = 0.0, omega_gap = 0.0;
+    for (int k = 0; k < frames; ++k) {
+        const Eigen::VectorXd q = samples.Q.col(k), qd = samples.Qd.col(k);
+        const ChainPoses poses = compute_forward_kinematics(robot, q);
+        const ChainVelocities velocities =
+            compute_velocities(compute_screw_matrices(robot, poses), qd);
+        const TcpVelocity tcp = make_tcp_velocity(poses, velocities);
+        const TwinMotion twin_motion = twin.calc_motion(q, qd, samples.Qdd.col(k));
+        position_gap =
+            std::max(position_gap,
+                     (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
+        frame_gap = std::max(frame_gap, (twin_motion.X_GT - poses.M_0_t).cwiseAbs().maxCoeff());
+        velocity_gap =
+            std::max(velocity_gap, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
+        omega_gap =
+            std::max(omega_gap, (twin_motion.bodies[n].w_GB - tcp.omega_0).cwiseAbs().maxCoeff());
+    }
+    const double tcp_gap = std::max(position_gap, velocity_gap);
+    Eigen::VectorXd T_joint(n), V_r(n), A_r(n), D_r(n), velocity_ratio(n), acceleration_ratio(n);
+    nlohmann::json cases = nlohmann::json::array();
+    for (int i = 0; i < n; ++i) {
+        const JointPlan& joint = plan.joints[i];
+        T_joint[i] = joint.T_min;
+        V_r[i] = joint.V_r;
+        A_r[i] = joint.A_r;
+        D_r[i] = joint.D_r;
+        velocity_ratio[i] = joint.velocity_ratio;
+        acceleration_ratio[i] = joint.acceleration_ratio;
+        cases.push_back(timing_case_name(joint.timing_case));
+    }
+    const double worst_ratio = std::max(velocity_ratio.maxCoeff(), acceleration_ratio.maxCoeff());
+    const double sampled_excess = std::max((sampled.velocity - velocity_ratio).maxCoeff(),
+                                           (sampled.acceleration - acceleration_ratio).maxCoeff());
+    const double end_gap = (samples.Q.col(frames - 1) - motion.q_final).cwiseAbs().maxCoeff();
+    checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin",
+               position_gap, kKinematicsTolerance);
+    checks.add("tool frame M0t", "Simbody X_GT", frame_gap, kKinematicsTolerance);
+    checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", velocity_gap, kKinematicsTolerance);
+    checks.add("tool angular velocity ω of W0n", "Simbody w_GB of link n", omega_gap,
+               kKinematicsTolerance);
+    checks.add("every joint's peak ratio − 1 (if > 0)", "v_max, a_max, d_max",
+               std::max(0.0, worst_ratio - 1.0), kLimitTolerance);
+    if (plan.setting_joint >= 0)
+        checks.add(fmt::format("joint {}'s ratio (it sets T)", plan.setting_joint + 1), "1",
+                   std::abs(std::max(velocity_ratio[plan.setting_joint],
+                                     acceleration_ratio[plan.setting_joint]) -
+                            1.0),
+                   kSettingTolerance);
+    checks.add("peak ratios on the frames − exact peaks (if > 0)", "each law's exact peaks",
+               std::max(0.0, sampled_excess), kExactTolerance);
+    checks.add("Q at the last frame", "the goal configuration", end_gap, 0.0);
+    checks.print("");
+
+    nlohmann::json json = {{"lesson", "lesson05_trajectory"},
+                           {"robot", robot.name},
+                           {"units", "SI: rad, m, s"},
+                           {"profile", profile_kind_name(kind)},
+                           {"frames", frames},
+                           {"q_initial", to_json_array(motion.q_initial)},
+                           {"q_final", to_json_array(motion.q_final)},
+                           {"q_final_origin", motion.q_final_origin},
+                           {"T_joint", to_json_array(T_joint)},
+                           {"T", plan.T},
+                           {"setting_joint", plan.setting_joint + 1},
+                           {"V_r", to_json_array(V_r)},
+                           {"A_r", to_json_array(A_r)},
+                           {"D_r", to_json_array(D_r)},
+                           {"case", cases},
+                           {"max_velocity_ratio", to_json_array(velocity_ratio)},
+                           {"max_acceleration_ratio", to_json_array(acceleration_ratio)},
+                           {"sampled_velocity_ratio", to_json_array(sampled.velocity)},
+                           {"sampled_acceleration_ratio", to_json_array(sampled.acceleration)},
+                           {"simbody_tcp_max_abs_diff", tcp_gap},
+                           {"simbody_tcp_position_max_abs_diff", position_gap},
+                           {"simbody_tcp_velocity_max_abs_diff", velocity_gap},
+                           {"simbody_tool_frame_max_abs_diff", frame_gap},
+                           {"trapezoid_cases", trapezoid_json},
+                           {"all_profiles", laws_json},
+                           {"course_notes_part4", notes_json},
+                           {"mat_file", mat_path},
+                           {"csv_file", csv_path},
+                           {"figures", outputs.figures},
+                           {"cross_checks", checks.to_json()},
+                           {"all_passed", checks.all_passed()}};
+    if (cartesian) json["cartesian"] = cartesian_json;
+    cli.write_json(json);
+    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    LessonCli cli("lesson05_trajectory",
+                  "Lesson 5: trajectory planning — the trapezoid's three cases, the polynomial, "
+                  "asymmetric and cycloidal laws, synchronisation, Trajectory.mat; checked on "
+                  "Simbody.");
+    std::string profile = "quintic", euler_name = "XYZ";
+    int frames = 501;
+    bool cartesian = false;
+    std::vector<std::string> q_text, q_final_text, pose_text;
+    cli.app()
+        .add_option("--profile", profile,
+                    "Motion law: trapezoidal, quintic, asymmetric, cubic, cycloidal or septic")
+        ->capture_default_str();
+    cli.app()
+        .add_option("--frames", frames,
+                    fmt::format("Frames along the motion (2 to {})", kMaxFrames))
+        ->capture_default_str();
+    cli.app().add_flag("--cartesian", cartesian,
+                       "Also move the tool on a straight line to the goal (beyond the course)");
+    cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
+    cli.add_joint_values_option("--q-final", q_final_text,
+                                "Final configuration (default: from the goal pose)");
+    cli.app()
+        .add_option("--pose", pose_text, "Goal of the tool: x y z (m) and Euler angles (degrees)")
+        ->expected(1, 6)
+        ->allow_extra_args();
+    cli.app()
+        .add_option("--euler", euler_name, "Euler convention of --pose")
+        ->capture_default_str();
+    return cli.run(argc, argv, [&](const Robot& robot) {
+        return run(cli, robot, profile, frames, cartesian, q_text, q_final_text, pose_text,
+                   euler_name);
+    });
+}

@@ -1,0 +1,271 @@
+// SPDX-License-Identifier: MIT
+// Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time (course notes Part 5).
+//
+// What you learn: the course's example run. The actions that lesson 6 computed for the worked
+// example's motion are fed, open loop, to the robot's equation of motion, which an ODE solver
+// integrates from Qin; if the matrix method is right, the robot follows the planned motion. You
+// see M and F at the start, how closely each joint tracks the plan, how well a free motion keeps
+// its energy, and the same run integrated by Simbody's own integrator on the twin.
+//
+// Run: lesson07_forward_dynamics [--solver dopri5|rkck54|rkf78|abm|rk4|euler] [--step-ratio R]
+//      [--frames N] [--feedback] [--payload P] [--no-motors] [--robot FILE] [--json FILE]
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include "dynamics/energy.hpp"
+#include "dynamics/joint_space_dynamics.hpp"
+#include "dynamics/pseudo_inertia.hpp"
+#include "figures/line_plot.hpp"
+#include "io/course_units.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "lesson/course_notes.hpp"
+#include "lesson/cross_check.hpp"
+#include "lesson/json_values.hpp"
+#include "lesson/lesson_cli.hpp"
+#include "lesson/lesson_motion.hpp"
+#include "lesson/narration.hpp"
+#include "model/input_error.hpp"
+#include "simbody/simbody_twin.hpp"
+#include "simulation/action_laws.hpp"
+#include "simulation/forward_dynamics_integration.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
+
+namespace {
+
+using namespace robomech;
+
+constexpr double kTrackingTolerance = 1e-5;       // issue 6: open loop with dopri5
+constexpr double kFeedbackTolerance = 1e-6;       // with the computed-torque loop
+constexpr double kEnergyDriftTolerance = 1e-8;    // free motion, relative
+constexpr double kSimbodyMotionTolerance = 1e-6;  // our integration against Simbody's
+constexpr double kFeedbackFrequency = 20.0;       // rad/s: Kp = ω², Kd = 2ω
+
+// Links' kinetic and potential energy, plus the rotors' when the motors are modelled.
+double total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, bool motors) {
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainVelocities velocities = compute_velocities(compute_screw_matrices(robot, poses), qd);
+    const ChainEnergy energy = compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses));
+    return energy.kinetic_total + energy.potential_total +
+           (motors ? compute_rotor_kinetic_energy(robot, qd) : 0.0);
+}
+
+Eigen::VectorXd tracking_error(const Robot& robot, const SynchronisedPlan& plan, const IntegratedMotion& motion) {
+    Eigen::VectorXd error = Eigen::VectorXd::Zero(robot.dof());
+    for (int k = 0; k < motion.t.size(); ++k)
+        error = error.cwiseMax((motion.Q.col(k) - evaluate_plan(plan, motion.t[k]).q).cwiseAbs());
+    return error;
+}
+
+void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i)
+        rows.push_back({fmt::format("q{}", i + 1),
+                        fmt::format("{:.3e} {}", error[i],
+                                    robot.joints[i].dh.type == JointType::Revolute ? "rad" : "m")});
+    print_table({"joint", "max |q_integrated - q_planned|"}, rows);
+}
+
+int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name, double step_ratio,
+        int frames, bool feedback, double payload, bool no_motors) {
+    if (!(payload >= 0.0 && payload <= 1.0))
+        throw InputError("--payload: the payload ratio must lie in [0, 1], got " + std::to_string(payload));
+    if (frames < 2) throw InputError("--frames: must be at least 2, got " + std::to_string(frames));
+    if (!(step_ratio > 0.0 && step_ratio <= 1.0))
+        throw InputError("--step-ratio: must lie in (0, 1], got " + std::to_string(step_ratio));
+    const Robot robot = with_payload_ratio(robot_file, payload);
+    const int n = robot.dof();
+    IntegrationOptions options;
+    options.solver = parse_ode_solver(solver_name);
+    options.step_ratio = step_ratio;
+    options.frames = frames;
+    options.progress_bar = true;
+    InverseDynamicsOptions dynamics;
+    dynamics.armature = !no_motors;
+
+    const Eigen::VectorXd q_initial = default_lesson_configuration(robot);
+    const LessonMotion motion = plan_lesson_motion(robot, ProfileKind::Quintic, q_initial, std::nullopt, std::nullopt);
+    const SynchronisedPlan& plan = motion.plan;
+    const double T = plan.T;
+    const PlannedMotion planned = [&plan](double t) { return evaluate_plan(plan, t); };
+
+    print_chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
+                  fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames",
+                              robot.name, n, to_string(options.solver),
+                              options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
+                              step_ratio, frames));
+
+    // Step 1: the equation of motion at the start.
+    print_step(1, "The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
+    print_paragraph("m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
+                    "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
+                    "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
+    const JointSpaceDynamics at_start = compute_joint_space_dynamics(robot, motion.q_initial,
+                                                                     Eigen::VectorXd::Zero(n), dynamics);
+    print_matrix("M", at_start.M);
+    print_matrix("F", at_start.F);
+    std::cout << fmt::format("The motion: {} from Qin to {}, T = {:.4f} s.\n", "quintic, synchronised",
+                             motion.q_final_origin, T);
+
+    // Step 2: open loop.
+    print_step(2, "The planned actions, open loop, integrated from Qin");
+    const IntegratedMotion open_loop = integrate_forward_dynamics(
+        robot, motion.q_initial, Eigen::VectorXd::Zero(n), make_open_loop_actions(robot, planned, dynamics), T,
+        options, dynamics);
+    if (!open_loop.completed) throw InputError("the open-loop integration failed: " + open_loop.failure);
+    const Eigen::VectorXd open_error = tracking_error(robot, plan, open_loop);
+    std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n", open_loop.steps);
+    print_tracking(robot, open_error);
+
+    CrossCheckTable checks;
+    const bool adaptive = is_adaptive(options.solver);
+    // A fixed-step solver's accuracy is set by its step, not a tolerance: its numbers are shown
+    // for comparison, and only the adaptive solvers are held to the tolerances.
+    if (adaptive)
+        checks.add("open-loop tracking, every joint", "the planned motion", open_error.maxCoeff(),
+                   kTrackingTolerance);
+    Eigen::VectorXd feedback_error;
+    if (feedback) {
+        print_step(3, "The same motion with a computed-torque loop");
+        print_paragraph(fmt::format(
+            "φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)) with Kp = {0:g}² and Kd = 2·{0:g}: the "
+            "robot's own dynamics cancel and the error obeys ë + Kd ė + Kp e = 0.",
+            kFeedbackFrequency));
+        const IntegratedMotion closed = integrate_forward_dynamics(
+            robot, motion.q_initial, Eigen::VectorXd::Zero(n),
+            make_computed_torque_actions(robot, planned, kFeedbackFrequency, 1.0, dynamics), T, options, dynamics);
+        if (!closed.completed) throw InputError("the closed-loop integration failed: " + closed.failure);
+        feedback_error = tracking_error(robot, plan, closed);
+        print_tracking(robot, feedback_error);
+        if (adaptive)
+            checks.add("computed-torque tracking", "the planned motion", feedback_error.maxCoeff(),
+                       kFeedbackTolerance);
+    }
+
+    // Step 4: free motion keeps its energy.
+    print_step(feedback ? 4 : 3, "Free motion without gravity or actions keeps its energy");
+    Robot weightless = robot;
+    weightless.gravity_in_0.setZero();
+    const Eigen::VectorXd qd_free = evaluate_plan(plan, 0.5 * T).qd;
+    IntegrationOptions free_options = options;
+    free_options.frames = std::min(frames, 201);
+    const IntegratedMotion free_motion = integrate_forward_dynamics(
+        weightless, motion.q_initial, qd_free, make_zero_actions(n), T, free_options, dynamics);
+    if (!free_motion.completed) throw InputError("the free-motion integration failed: " + free_motion.failure);
+    const double E0 = total_energy(weightless, motion.q_initial, qd_free, dynamics.armature);
+    double drift = 0.0;
+    for (int k = 0; k < free_motion.t.size(); ++k)
+        drift = std::max(drift, std::abs(total_energy(weightless, free_motion.Q.col(k), free_motion.Qd.col(k), dynamics.armature) - E0));
+    const double relative_drift = drift / std::max(E0, 1e-300);
+    std::cout << fmt::format("Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
+                             "drift over {:.3f} s: {:.3e} (relative).\n",
+                             E0, T, relative_drift);
+    if (adaptive)
+        checks.add("free-motion energy drift (relative)", "energy conservation", relative_drift,
+                   kEnergyDriftTolerance);
+    else
+        std::cout << "(" << to_string(options.solver)
+                  << " is a fixed-step solver: its accuracy is set by the step, so its tracking and "
+                     "drift are shown above but not held to the adaptive solvers' tolerances.)\n";
+
+    // Step 5: Simbody integrates the same run.
+    print_step(feedback ? 5 : 4, "Simbody's own integrator on the twin");
+    print_paragraph("The twin has no rotor model, so both runs leave the armature out here: the "
+                    "same open-loop actions drive the twin through a Force::Custom element, "
+                    "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
+    InverseDynamicsOptions links_only;
+    const ActionLaw open_loop_links = make_open_loop_actions(robot, planned, links_only);
+    IntegrationOptions compare_options = options;
+    compare_options.solver = OdeSolver::DormandPrince45;
+    compare_options.frames = std::min(frames, 201);
+    const IntegratedMotion ours = integrate_forward_dynamics(robot, motion.q_initial, Eigen::VectorXd::Zero(n),
+                                                            open_loop_links, T, compare_options, links_only);
+    const SimbodyTwin twin(robot);
+    const Eigen::MatrixXd Q_simbody = twin.simulate(motion.q_initial, Eigen::VectorXd::Zero(n),
+                                                    open_loop_links, ours.t, 1e-10);
+    const double simbody_gap = (ours.Q - Q_simbody).cwiseAbs().maxCoeff();
+    checks.add("integrated motion (dopri5, ours)", "Simbody RungeKuttaMerson on the twin", simbody_gap,
+               kSimbodyMotionTolerance);
+    checks.print("");
+
+    // The figures: planned against integrated, and the tracking error.
+    nlohmann::json figures = nlohmann::json::array();
+    if (cli.figures_enabled()) {
+        print_step(feedback ? 6 : 5, "Figures");
+        const std::string folder = cli.output_folder();
+        // At most ~1000 points per curve: enough for the eye, small files.
+        const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);
+        std::vector<double> time;
+        std::vector<int> picked;
+        for (int k = 0; k < open_loop.t.size(); k += stride) picked.push_back(k), time.push_back(open_loop.t[k]);
+        Eigen::MatrixXd planned_q(picked.size(), n), integrated_q(picked.size(), n), error(picked.size(), n);
+        for (std::size_t r = 0; r < picked.size(); ++r) {
+            const Eigen::VectorXd q_plan = evaluate_plan(plan, time[r]).q;
+            planned_q.row(r) = q_plan.transpose();
+            integrated_q.row(r) = open_loop.Q.col(picked[r]).transpose();
+            error.row(r) = (open_loop.Q.col(picked[r]) - q_plan).transpose();
+        }
+        std::vector<FigureFiles> written;
+        written.push_back(write_joint_comparison_plots(
+            folder, "planned_vs_integrated", "Planned and integrated motion (" + to_string(options.solver) + ")",
+            time, {{"planned", planned_q}, {"integrated", integrated_q}}, make_joint_labels(robot, "q"),
+            make_joint_units(robot, JointQuantity::Position)));
+        written.push_back(write_joint_plots(folder, "tracking_error", "Tracking error, integrated - planned",
+                                            time, error, make_joint_labels(robot, "e"),
+                                            make_joint_units(robot, JointQuantity::Position)));
+        for (const FigureFiles& files : written) {
+            for (const std::string& path : files.written()) {
+                std::cout << "  " << path << '\n';
+                figures.push_back(path);
+            }
+            if (!files.plotted) std::cout << "  (" << files.message << ")\n";
+        }
+    }
+
+    nlohmann::json json = {{"lesson", "lesson07_forward_dynamics"},
+                           {"robot", robot.name},
+                           {"units", "SI: rad, m, s, N m, N, J"},
+                           {"solver", to_string(options.solver)},
+                           {"step_ratio", step_ratio},
+                           {"frames", frames},
+                           {"T", T},
+                           {"steps", open_loop.steps},
+                           {"tracking_error_max", to_json_array(open_error)},
+                           {"free_motion_energy_drift", relative_drift},
+                           {"simbody_motion_max_abs_diff", simbody_gap},
+                           {"mass_matrix_start", to_json_rows(at_start.M)},
+                           {"F_start", to_json_array(at_start.F)},
+                           {"figures", figures},
+                           {"cross_checks", checks.to_json()},
+                           {"all_passed", checks.all_passed()}};
+    if (feedback) json["feedback_tracking_error_max"] = to_json_array(feedback_error);
+    cli.write_json(json);
+    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    LessonCli cli("lesson07_forward_dynamics",
+                  "Lesson 7: forward dynamics M(q) q̈ = F + φ integrated with Boost.Odeint, open loop "
+                  "along the worked example, checked against the plan, energy and Simbody's integrator.");
+    std::string solver = "dopri5";
+    double step_ratio = 0.01, payload = 1.0;
+    int frames = 5000;
+    bool feedback = false, no_motors = false;
+    cli.app().add_option("--solver", solver,
+                         "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
+        ->capture_default_str();
+    cli.app().add_option("--step-ratio", step_ratio, "Maximum step as a ratio of the motion's duration")
+        ->capture_default_str();
+    cli.app().add_option("--frames", frames, "Samples of the integrated motion")->capture_default_str();
+    cli.app().add_flag("--feedback", feedback, "Also run the plan with a computed-torque PD loop");
+    cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1]")->capture_default_str();
+    cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
+    return cli.run(argc, argv, [&](const Robot& robot) {
+        return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors);
+    });
+}

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#include "dynamics/equivalent_inertia.hpp"
+
+#include "dynamics/pseudo_inertia.hpp"
+#include "velocity/screw.hpp"
+
+namespace robomech {
+
+Eigen::VectorXd compute_equivalent_inertias(const Robot& robot, const ChainPoses& poses,
+                                            bool with_armature) {
+    const int n = robot.dof();
+    Eigen::VectorXd inertia = Eigen::VectorXd::Zero(n);
+    for (int i = 1; i <= n; ++i) {
+        // The frame whose z axis is joint i's axis (i-1 standard, i modified).
+        const int a = joint_axis_frame(robot.convention, i);
+        for (int k = i; k <= n; ++k) {
+            const Eigen::Matrix4d J_k = to_pseudo_inertia(make_link_inertia(robot, k));
+            const Eigen::Matrix4d I_ak = to_frame_pseudo_inertia(compute_relative_pose(poses, a, k), J_k);
+            inertia[i - 1] += robot.joints[i - 1].dh.type == JointType::Revolute
+                                  ? I_ak(0, 0) + I_ak(1, 1)
+                                  : I_ak(3, 3);
+        }
+        if (with_armature) inertia[i - 1] += robot.joints[i - 1].armature;
+    }
+    return inertia;
+}
+
+}  // namespace robomech

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "figures/gnuplot_runner.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+extern char** environ;
+
+namespace robomech::figures {
+
+namespace {
+bool is_executable_file(const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
+}
+}  // namespace
+
+std::string find_program(const std::string& program) {
+    if (program.empty()) return "";
+    if (program.find('/') != std::string::npos) return is_executable_file(program) ? program : "";
+    const char* path = std::getenv("PATH");
+    std::stringstream folders(path ? path : "/usr/bin:/bin");
+    std::string folder;
+    while (std::getline(folders, folder, ':')) {
+        const std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
+        if (is_executable_file(candidate)) return candidate;
+    }
+    return "";
+}
+
+RunResult run_script(const std::string& program, const std::string& script) {
+    RunResult result;
+    char log_name[] = "/tmp/robomech-gnuplot-XXXXXX";
+    const int log = ::mkstemp(log_name);
+    if (log < 0) return result;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    std::vector<char*> argv = {const_cast<char*>(program.c_str()),
+                               const_cast<char*>(script.c_str()), nullptr};
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned == 0) {
+        int status = 0;
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+        if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    }
+    ::close(log);
+    std::ifstream in(log_name);
+    std::stringstream text;
+    text << in.rdbuf();
+    result.output = text.str();
+    std::remove(log_name);
+    return result;
+}
+
+}  // namespace robomech::figures

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: MIT
+#include "figures/line_plot.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "figures/gnuplot_runner.hpp"
+#include "io/atomic_file.hpp"
+#include "model/input_error.hpp"
+
+namespace robomech {
+
+namespace {
+
+// A gnuplot single-quoted string: no escapes inside, a quote written twice.
+std::string quoted(const std::string& text) {
+    std::string out = "'";
+    for (const char c : text) {
+        if (c == '\'') out += '\'';
+        out += c;
+    }
+    return out + "'";
+}
+
+// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\n") == std::string::npos) return text;
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + "\"";
+}
+
+void check_plot(const LinePlot& plot) {
+    if (plot.panels.empty()) throw std::invalid_argument("a line plot needs at least one panel");
+    for (const PlotPanel& panel : plot.panels) {
+        if (panel.curves.empty())
+            throw std::invalid_argument("panel '" + panel.y_label + "' has no curve");
+        for (const PlotCurve& curve : panel.curves)
+            if (curve.y.size() != plot.x.size())
+                throw std::invalid_argument(
+                    fmt::format("curve '{}' of panel '{}' has {} values for {} x samples",
+                                curve.name, panel.y_label, curve.y.size(), plot.x.size()));
+    }
+}
+
+std::string make_csv(const LinePlot& plot) {
+    std::string text = csv_field(plot.x_label);
+    for (const PlotPanel& panel : plot.panels)
+        for (const PlotCurve& curve : panel.curves)
+            text += "," + csv_field(curve.name.empty() ? panel.y_label
+                                                       : panel.y_label + " " + curve.name);
+    text += "\n";
+    for (std::size_t k = 0; k < plot.x.size(); ++k) {
+        text += fmt::format("{:.10g}", plot.x[k]);
+        for (const PlotPanel& panel : plot.panels)
+            for (const PlotCurve& curve : panel.curves) text += fmt::format(",{:.10g}", curve.y[k]);
+        text += "\n";
+    }
+    return text;
+}
+
+// The plotting commands, the same for every terminal.
+std::string make_plot_commands(const LinePlot& plot, const std::string& csv, int rows,
+                               int columns) {
+    std::string text = fmt::format("set multiplot layout {},{} title {} noenhanced\n", rows,
+                                   columns, quoted(plot.title));
+    int column = 2;  // gnuplot counts CSV columns from 1; x is the first
+    for (const PlotPanel& panel : plot.panels) {
+        text += fmt::format(
+            "set title {} noenhanced\nset xlabel {} noenhanced\n"
+            "set ylabel {} noenhanced\n",
+            quoted(panel.title), quoted(plot.x_label), quoted(panel.y_label));
+        const bool key = panel.curves.size() > 1 ||
+                         (panel.curves.size() == 1 && !panel.curves.front().name.empty());
+        text += key ? "set key top right opaque noenhanced\n" : "unset key\n";
+        text += "plot ";
+        for (std::size_t c = 0; c < panel.curves.size(); ++c, ++column)
+            text +=
+                fmt::format("{}{} using 1:{} with lines linestyle {} title {}", c == 0 ? "" : ", ",
+                            quoted(csv), column, c + 1, quoted(panel.curves[c].name));
+        text += "\n";
+    }
+    return text + "unset multiplot\nset output\n";
+}
+
+std::string make_script(const LinePlot& plot, const std::string& csv, const std::string& png,
+                        const std::string& svg, const PlotOptions& options) {
+    const int n = static_cast<int>(plot.panels.size());
+    const int columns = plot.columns > 0 ? plot.columns : (n <= 3 ? 1 : 2);
+    const int rows = (n + columns - 1) / columns;
+    const int width = options.width_px, height = rows * options.row_height_px;
+    std::string text =
+        "# Written by robomech (src/figures/line_plot.cpp). Run: gnuplot THIS_FILE\n"
+        "set encoding utf8\nset datafile separator ','\n"
+        "set grid lc rgb '#d0d0d0'\nset border lc rgb '#404040'\n"
+        "set style line 1 lc rgb '#0060ad' lw 2\nset style line 2 lc rgb '#dd181f' lw 2 dt 2\n"
+        "set style line 3 lc rgb '#2ca02c' lw 2 dt 3\nset style line 4 lc rgb '#9467bd' lw 2\n";
+    const std::string commands = make_plot_commands(plot, csv, rows, columns);
+    if (!png.empty())
+        text += fmt::format(
+            "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {{\n"
+            "    set terminal pngcairo size {0},{1} font 'sans,10' noenhanced\n"
+            "}} else {{\n"
+            "    set terminal png size {0},{1} noenhanced\n"
+            "}}\n"
+            "set output {2}\n{3}",
+            width, height, quoted(png), commands);
+    if (!svg.empty())
+        text += fmt::format(
+            "set terminal svg size {},{} font 'sans,10' noenhanced\n"
+            "set output {}\n{}",
+            width, height, quoted(svg), commands);
+    return text;
+}
+
+std::string temporary_name(const std::string& path) { return path + ".tmp"; }
+
+}  // namespace
+
+std::vector<std::string> FigureFiles::written() const {
+    std::vector<std::string> out;
+    for (const std::string* path : {&csv, &script, &png, &svg})
+        if (!path->empty()) out.push_back(*path);
+    return out;
+}
+
+FigureFiles write_line_plot(const std::string& folder, const std::string& stem,
+                            const LinePlot& plot, const PlotOptions& options) {
+    check_plot(plot);
+    const std::string base = (std::filesystem::path(folder) / stem).string();
+    FigureFiles files;
+    files.csv = base + ".csv";
+    write_file_atomically(files.csv, make_csv(plot), "figure data");
+    const std::string png = options.png ? base + ".png" : "";
+    const std::string svg = options.svg ? base + ".svg" : "";
+    // The script kept for the student draws both images straight into the final names; the
+    // run below draws the requested ones into temporary names, renamed once gnuplot succeeded.
+    files.script = base + ".gp";
+    write_file_atomically(files.script,
+                          make_script(plot, files.csv, base + ".png", base + ".svg", options),
+                          "figure script");
+    if (png.empty() && svg.empty()) return files;
+
+    const std::string gnuplot = figures::find_program(options.gnuplot);
+    if (gnuplot.empty()) {
+        files.message = "gnuplot ('" + options.gnuplot +
+                        "') not found, so no plot was drawn; install gnuplot (Debian: "
+                        "gnuplot-nox) and run 'gnuplot " +
+                        files.script + "'. The data is in " + files.csv;
+        std::cerr << "warning: " << files.message << '\n';
+        return files;
+    }
+    const std::string run_script_path = base + ".gp.tmp";
+    write_file_atomically(run_script_path,
+                          make_script(plot, files.csv, png.empty() ? "" : temporary_name(png),
+                                      svg.empty() ? "" : temporary_name(svg), options),
+                          "figure script");
+    const figures::RunResult run = figures::run_script(gnuplot, run_script_path);
+    std::remove(run_script_path.c_str());
+    bool complete = run.exit_code == 0;
+    for (const std::string& target : {png, svg}) {
+        if (target.empty()) continue;
+        const std::string drawn = temporary_name(target);
+        std::error_code ec;
+        if (complete && std::filesystem::file_size(drawn, ec) > 0 && !ec &&
+            std::rename(drawn.c_str(), target.c_str()) == 0)
+            continue;
+        complete = false;
+        std::remove(drawn.c_str());
+    }
+    if (!complete) {
+        files.message = fmt::format("gnuplot failed on {} (exit code {}): {}", files.script,
+                                    run.exit_code, run.output);
+        std::cerr << "warning: " << files.message << '\n';
+        return files;
+    }
+    files.png = png;
+    files.svg = svg;
+    files.plotted = true;
+    return files;
+}
+
+FigureFiles write_joint_comparison_plots(
+    const std::string& folder, const std::string& stem, const std::string& title,
+    const std::vector<double>& t, const std::vector<std::pair<std::string, Eigen::MatrixXd>>& sets,
+    const std::vector<std::string>& labels, const std::vector<std::string>& units,
+    const PlotOptions& options) {
+    if (sets.empty()) throw std::invalid_argument("no data to plot");
+    const Eigen::Index n = sets.front().second.cols();
+    if (static_cast<Eigen::Index>(labels.size()) != n ||
+        static_cast<Eigen::Index>(units.size()) != n)
+        throw std::invalid_argument(
+            fmt::format("{} joints but {} labels and {} units", n, labels.size(), units.size()));
+    LinePlot plot;
+    plot.title = title;
+    plot.x = t;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        PlotPanel panel;
+        panel.title = "joint " + std::to_string(j + 1);
+        panel.y_label = labels[j] + " [" + units[j] + "]";
+        for (const auto& [name, values] : sets) {
+            if (values.cols() != n || values.rows() != static_cast<Eigen::Index>(t.size()))
+                throw std::invalid_argument(
+                    fmt::format("set '{}' is {} x {}, expected {} samples x {} joints", name,
+                                values.rows(), values.cols(), t.size(), n));
+            PlotCurve curve;
+            curve.name = name;
+            curve.y.assign(values.col(j).data(), values.col(j).data() + values.rows());
+            panel.curves.push_back(curve);
+        }
+        plot.panels.push_back(panel);
+    }
+    return write_line_plot(folder, stem, plot, options);
+}
+
+FigureFiles write_joint_plots(const std::string& folder, const std::string& stem,
+                              const std::string& title, const std::vector<double>& t,
+                              const Eigen::MatrixXd& series, const std::vector<std::string>& labels,
+                              const std::vector<std::string>& units, const PlotOptions& options) {
+    return write_joint_comparison_plots(folder, stem, title, t, {{"", series}}, labels, units,
+                                        options);
+}
+
+std::vector<std::string> make_joint_labels(const Robot& robot, const std::string& prefix) {
+    std::vector<std::string> out;
+    for (int i = 1; i <= robot.dof(); ++i) out.push_back(prefix + std::to_string(i));
+    return out;
+}
+
+std::vector<std::string> make_joint_units(const Robot& robot, JointQuantity quantity) {
+    std::vector<std::string> out;
+    for (const Joint& joint : robot.joints) {
+        const bool revolute = joint.dh.type == JointType::Revolute;
+        switch (quantity) {
+            case JointQuantity::Position:
+                out.push_back(revolute ? "rad" : "m");
+                break;
+            case JointQuantity::Velocity:
+                out.push_back(revolute ? "rad/s" : "m/s");
+                break;
+            case JointQuantity::Acceleration:
+                out.push_back(revolute ? "rad/s²" : "m/s²");
+                break;
+            case JointQuantity::Action:
+                out.push_back(revolute ? "N m" : "N");
+                break;
+        }
+    }
+    return out;
+}
+
+}  // namespace robomech

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#include "render/mesh_file.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+#include <system_error>
+
+#include "model/input_error.hpp"
+
+namespace robomech {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+    throw InputError("mesh file '" + path + "': " + why);
+}
+
+// Appends the triangles of every mesh below `node`, placed by the node transforms down to it.
+void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_file_parent,
+                 TriangleMesh& out) {
+    const aiMatrix4x4 X_file_node = X_file_parent * node.mTransformation;
+    for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+        const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+        const int first = static_cast<int>(out.vertices.size());
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+            const aiVector3D p = X_file_node * mesh.mVertices[v];
+            out.vertices.emplace_back(p.x, p.y, p.z);
+        }
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+            const aiFace& face = mesh.mFaces[f];
+            if (face.mNumIndices != 3) continue;  // points and lines: nothing to shade
+            out.triangles.push_back({first + static_cast<int>(face.mIndices[0]),
+                                     first + static_cast<int>(face.mIndices[1]),
+                                     first + static_cast<int>(face.mIndices[2])});
+        }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+        append_node(scene, *node.mChildren[c], X_file_node, out);
+}
+
+}  // namespace
+
+TriangleMesh load_mesh_file(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) fail(path, "no such file");
+    if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
+    if (std::filesystem::file_size(path, ec) == 0 || ec) fail(path, "the file is empty");
+
+    Assimp::Importer importer;
+    // Join corners equal in position and normal; keep normals so that sharp edges stay split.
+    const aiScene* scene = importer.ReadFile(
+        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+    if (scene == nullptr)
+        fail(path,
+             std::string("cannot be read as a mesh (assimp: ") + importer.GetErrorString() + ")");
+    if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
+        fail(path, "cannot be read as a mesh (assimp: incomplete scene)");
+
+    TriangleMesh mesh;
+    append_node(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+    if (mesh.triangles.empty()) fail(path, "holds no triangles");
+    return mesh;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> compute_bounding_box(const TriangleMesh& mesh) {
+    if (mesh.vertices.empty()) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    Eigen::Vector3d lo = mesh.vertices.front(), hi = mesh.vertices.front();
+    for (const Eigen::Vector3d& p : mesh.vertices) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return {lo, hi};
+}
+
+}  // namespace robomech

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Mesh files: any format assimp reads (OBJ, STL, PLY, glTF, ...) as one triangle mesh. A file
+// holding several meshes (OBJ groups, scene nodes) is merged into one, each part placed by its
+// node transforms; polygons are triangulated; points and lines are dropped. Corners that share a
+// position and a normal in the file share a vertex here, so a smooth surface stays connected and
+// a sharp edge stays split (the renderer's shading follows that). Units are the file's (metres
+// for robomech's meshes). Tested in tests/render/mesh_file_test.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace robomech {
+
+struct TriangleMesh {
+    std::vector<Eigen::Vector3d> vertices;      // in the file's frame and units
+    std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside
+};
+
+// Throws InputError naming the path when the file is missing, empty, unreadable or holds no
+// triangle ("mesh file '/.../arm.obj': ...").
+TriangleMesh load_mesh_file(const std::string& path);
+
+// The axis-aligned bounding box of the vertices: (min, max), m. Zero for an empty mesh.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> compute_bounding_box(const TriangleMesh& mesh);
+
+}  // namespace robomech

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: MIT
+#include "simulation/forward_dynamics_integration.hpp"
+
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "dynamics/joint_space_dynamics.hpp"
+#include "io/progress_bar.hpp"
+#include "model/input_error.hpp"
+
+namespace robomech {
+namespace odeint = boost::numeric::odeint;
+
+namespace {
+
+using State = std::vector<double>;
+
+struct NonFiniteState : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct SolverName {
+    const char* name;
+    OdeSolver solver;
+};
+constexpr SolverName kSolverNames[] = {
+    {"dopri5", OdeSolver::DormandPrince45},    {"ode45", OdeSolver::DormandPrince45},
+    {"rkck54", OdeSolver::CashKarp54},         {"ode23", OdeSolver::CashKarp54},
+    {"rkf78", OdeSolver::Fehlberg78},          {"abm", OdeSolver::AdamsBashforthMoulton},
+    {"ode113", OdeSolver::AdamsBashforthMoulton}, {"rk4", OdeSolver::RungeKutta4},
+    {"euler", OdeSolver::Euler}};
+
+std::string describe_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    std::ostringstream text;
+    text << "q = [" << q.transpose() << "], q̇ = [" << qd.transpose() << "]";
+    return text.str();
+}
+
+}  // namespace
+
+OdeSolver parse_ode_solver(const std::string& name) {
+    for (const auto& entry : kSolverNames)
+        if (name == entry.name) return entry.solver;
+    throw InputError("unknown ODE solver '" + name +
+                     "': expected dopri5 (ode45), rkck54 (ode23), rkf78, abm (ode113), rk4 or euler");
+}
+
+std::string to_string(OdeSolver solver) {
+    switch (solver) {
+        case OdeSolver::DormandPrince45: return "dopri5";
+        case OdeSolver::CashKarp54: return "rkck54";
+        case OdeSolver::Fehlberg78: return "rkf78";
+        case OdeSolver::AdamsBashforthMoulton: return "abm";
+        case OdeSolver::RungeKutta4: return "rk4";
+        default: return "euler";
+    }
+}
+
+bool is_adaptive(OdeSolver solver) {
+    return solver == OdeSolver::DormandPrince45 || solver == OdeSolver::CashKarp54 ||
+           solver == OdeSolver::Fehlberg78;
+}
+
+IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q0,
+                                            const Eigen::VectorXd& qd0, const ActionLaw& actions,
+                                            double t_end, const IntegrationOptions& options,
+                                            const InverseDynamicsOptions& dynamics) {
+    const int n = robot.dof();
+    if (q0.size() != n || qd0.size() != n)
+        throw std::invalid_argument("integrate_forward_dynamics: q0, qd0 sized for another robot");
+    if (!(t_end > 0.0) || !std::isfinite(t_end))
+        throw InputError("integration: the time span must be a finite number > 0");
+    if (!(options.step_ratio > 0.0 && options.step_ratio <= 1.0))
+        throw InputError("--step-ratio: must lie in (0, 1], got " + std::to_string(options.step_ratio));
+    if (options.frames < 2) throw InputError("--frames: must be at least 2");
+
+    IntegratedMotion motion;
+    motion.t = Eigen::VectorXd::LinSpaced(options.frames, 0.0, t_end);
+    motion.Q = Eigen::MatrixXd::Zero(n, options.frames);
+    motion.Qd = Eigen::MatrixXd::Zero(n, options.frames);
+
+    long evaluations = 0;
+    const auto right_hand_side = [&](const State& x, State& dxdt, double t) {
+        const Eigen::Map<const Eigen::VectorXd> q(x.data(), n), qd(x.data() + n, n);
+        const Eigen::VectorXd phi = actions(t, q, qd);
+        const Eigen::VectorXd qdd = compute_forward_dynamics(robot, q, qd, phi, dynamics);
+        if (!qdd.allFinite() || !phi.allFinite() || !q.allFinite() || !qd.allFinite()) {
+            std::ostringstream text;
+            text << "the state became non-finite at t = " << t << " s: " << describe_state(q, qd);
+            throw NonFiniteState(text.str());
+        }
+        for (int i = 0; i < n; ++i) {
+            dxdt[i] = qd[i];
+            dxdt[n + i] = qdd[i];
+        }
+        ++evaluations;
+    };
+
+    ProgressBar progress("integrating (" + to_string(options.solver) + ")", options.progress_bar);
+    int recorded = 0;
+    const auto observer = [&](const State& x, double t) {
+        if (recorded >= options.frames) return;
+        for (int i = 0; i < n; ++i) {
+            motion.Q(i, recorded) = x[i];
+            motion.Qd(i, recorded) = x[n + i];
+        }
+        ++recorded;
+        progress.update(t / t_end);
+    };
+
+    State x(2 * n);
+    for (int i = 0; i < n; ++i) {
+        x[i] = q0[i];
+        x[n + i] = qd0[i];
+    }
+    const std::vector<double> times(motion.t.data(), motion.t.data() + motion.t.size());
+    const double step = options.step_ratio * t_end;
+    const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
+    odeint::max_step_checker checker(static_cast<int>(std::min<long>(options.max_steps, 2'000'000'000)));
+    try {
+        switch (options.solver) {
+            case OdeSolver::DormandPrince45:
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    odeint::make_dense_output(abs_tol, rel_tol, step, odeint::runge_kutta_dopri5<State>()),
+                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+                break;
+            case OdeSolver::CashKarp54:
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_cash_karp54<State>()),
+                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+                break;
+            case OdeSolver::Fehlberg78:
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_fehlberg78<State>()),
+                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+                break;
+            case OdeSolver::AdamsBashforthMoulton: {
+                odeint::adams_bashforth_moulton<5, State> stepper;
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    stepper, right_hand_side, x, times.begin(), times.end(),
+                    std::min(step, t_end / (options.frames - 1)), observer, checker));
+                break;
+            }
+            case OdeSolver::RungeKutta4:
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    odeint::runge_kutta4<State>(), right_hand_side, x, times.begin(), times.end(),
+                    std::min(step, t_end / (options.frames - 1)), observer, checker));
+                break;
+            case OdeSolver::Euler:
+                motion.steps = static_cast<long>(odeint::integrate_times(
+                    odeint::euler<State>(), right_hand_side, x, times.begin(), times.end(),
+                    std::min(step, t_end / (options.frames - 1)), observer, checker));
+                break;
+        }
+        motion.completed = recorded == options.frames;
+        if (!motion.completed) motion.failure = "the integrator stopped before the end";
+    } catch (const NonFiniteState& e) {
+        motion.failure = e.what();
+    } catch (const odeint::no_progress_error& e) {
+        motion.failure = std::string("the step size collapsed (") + e.what() + ")";
+    } catch (const odeint::step_adjustment_error& e) {
+        motion.failure = std::string("the step size collapsed (") + e.what() + ")";
+    } catch (const std::runtime_error& e) {
+        motion.failure = e.what();  // e.g. a mass matrix that stopped being positive definite
+    }
+    if (!motion.completed && recorded > 0 && recorded < options.frames) {
+        motion.t.conservativeResize(recorded);
+        motion.Q.conservativeResize(n, recorded);
+        motion.Qd.conservativeResize(n, recorded);
+        if (motion.failure.find("t = ") == std::string::npos)
+            motion.failure += " after t = " + std::to_string(motion.t[recorded - 1]) + " s";
+    }
+    if (motion.steps == 0) motion.steps = evaluations;
+    return motion;
+}
+
+}  // namespace robomech

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Forward dynamics integrated in time (course notes Part 5, "Forward Dynamics"): the state
+// x = (q, q̇) obeys ẋ = (q̇, M(q)⁻¹ (F(q, q̇) + φ(t, q, q̇))), integrated with Boost.Odeint.
+// The course's MATLAB solvers map to: ode45 → Dormand-Prince 4(5); ode23 (a cheaper adaptive
+// step) → Cash-Karp 5(4) stands in for it (Odeint has no Bogacki-Shampine 2(3)); ode113 →
+// Adams-Bashforth-Moulton; plus Fehlberg 7(8), classical Runge-Kutta 4 and explicit Euler (not
+// reliable, as the course says). The maximum step is a ratio of the time span (the course's stepX).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "dynamics/inverse_dynamics.hpp"
+#include "model/robot.hpp"
+
+namespace robomech {
+
+enum class OdeSolver { DormandPrince45, CashKarp54, Fehlberg78, AdamsBashforthMoulton, RungeKutta4, Euler };
+
+// "dopri5" (or "ode45"), "rkck54" ("ode23"), "rkf78", "abm" ("ode113"), "rk4", "euler".
+// Throws InputError naming the allowed names.
+OdeSolver parse_ode_solver(const std::string& name);
+std::string to_string(OdeSolver solver);
+bool is_adaptive(OdeSolver solver);
+
+struct IntegrationOptions {
+    OdeSolver solver = OdeSolver::DormandPrince45;
+    double step_ratio = 0.01;     // max step (adaptive) or the step (fixed) = ratio × time span
+    double absolute_tolerance = 1e-10;
+    double relative_tolerance = 1e-10;
+    int frames = 101;             // samples returned, t = 0 .. t_end evenly
+    bool progress_bar = false;
+    long max_steps = 10'000'000;  // a step-size collapse stops the run instead of hanging it
+};
+
+// The motors' actions as a function of time and state (N m or N per joint).
+using ActionLaw =
+    std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+
+struct IntegratedMotion {
+    Eigen::VectorXd t;   // frames
+    Eigen::MatrixXd Q;   // n x frames
+    Eigen::MatrixXd Qd;  // n x frames
+    long steps = 0;      // integrator steps taken (right-hand-side evaluations for Euler/RK4/ABM)
+    bool completed = false;
+    std::string failure;  // why it stopped early, with the time and state where it did
+};
+
+// Integrates from (q0, qd0) at t = 0 to t_end > 0. A non-finite state or a step-size collapse
+// ends the run with completed = false and the samples reached so far (never a hang).
+IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q0,
+                                            const Eigen::VectorXd& qd0, const ActionLaw& actions,
+                                            double t_end, const IntegrationOptions& options,
+                                            const InverseDynamicsOptions& dynamics = {});
+
+}  // namespace robomech

@@ -1,0 +1,440 @@
+// SPDX-License-Identifier: MIT
+#include "trajectory/cartesian_line.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/ik_solution.hpp"
+#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "kinematics/paul_inverse_kinematics.hpp"
+#include "model/input_error.hpp"
+#include "velocity/jacobian.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/singularities.hpp"
+#include "velocity/velocity.hpp"
+
+namespace robomech {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegreesPerRadian = 180.0 / kPi;
+// Limits so generous that the unit duration is never shorter than the law's minimum time over a
+// unit displacement, so plan_with_duration keeps the law's own shape (the trapezoid: ramps of
+// T/3, the minimum-power choice).
+constexpr double kGenerousLimit = 1e6;
+// n ≠ 6: a least-squares q' that leaves this much of the twist (relative to |x'|) is refused.
+constexpr double kTwistResidualTolerance = 1e-9;
+
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+    char text[256];
+    std::snprintf(text, sizeof text, pattern, a, b, c, d);
+    return text;
+}
+
+std::string joint_amount(const Robot& robot, int i, double value) {
+    return robot.joints[i].dh.type == JointType::Revolute
+               ? format("%.4f°", value * kDegreesPerRadian)
+               : format("%.4f m", value);
+}
+
+// The unit law σ over τ ∈ [0, 1]: s, s' = ds/dτ, s'' = d²s/dτ².
+Profile make_unit_law(ProfileKind kind) {
+    JointLimits generous;
+    generous.q_min = 0.0;
+    generous.q_max = 1.0;
+    generous.v_max = generous.a_max = generous.d_max = kGenerousLimit;
+    return plan_with_duration(kind, 0.0, 1.0, generous, 1.0, "path parameter s");
+}
+
+// What inverse kinematics gives at one sample: the joints, or why there are none.
+struct SampleIk {
+    Eigen::VectorXd q;
+    LineRefusal refusal = LineRefusal::None;
+    std::string reason;
+};
+
+SampleIk solve_closed_form(const Robot& robot, const Eigen::Matrix4d& M_0_t,
+                           const Eigen::VectorXd& q_previous) {
+    const PaulIkResult ik = solve_paul_inverse_kinematics(robot, M_0_t, q_previous);
+    SampleIk sample;
+    const int nearest = choose_nearest_admissible(robot, ik.solutions, q_previous);
+    if (nearest < 0) {
+        // Name what the solution the motion would continue on lacks.
+        std::vector<IkSolution> all = ik.solutions;
+        for (IkSolution& solution : all) solution.admissible = true;
+        const IkSolution& closest = ik.solutions[choose_nearest_admissible(robot, all, q_previous)];
+        sample.refusal = LineRefusal::OutsideWorkspace;
+        sample.reason = "no admissible inverse-kinematics solution";
+        for (std::size_t v = 0; v < closest.violations.size(); ++v)
+            sample.reason += (v ? "; " : ": ") + describe_violation(robot, closest.violations[v]);
+        return sample;
+    }
+    const IkSolution& solution = ik.solutions[nearest];
+    if (ik.on_base_axis) {
+        sample.refusal = LineRefusal::BaseAxis;
+        sample.reason = "the wrist centre is on the base axis Z0, where q1 is undefined";
+        return sample;
+    }
+    if (solution.singular) {
+        sample.refusal = LineRefusal::WristSingular;
+        sample.reason = "the wrist is singular (joints 4 and 6 aligned): only q4 ± q6 is defined";
+        return sample;
+    }
+    sample.q = solution.q;
+    return sample;
+}
+
+SampleIk solve_numerically(const Robot& robot, const Eigen::Matrix4d& M_0_t,
+                           const Eigen::VectorXd& q_previous) {
+    NumericalIkOptions options;
+    options.restarts = 0;  // a restart elsewhere would be a jump: follow the previous sample only
+    const NumericalIkResult ik =
+        solve_numerical_inverse_kinematics(robot, M_0_t, q_previous, options);
+    SampleIk sample;
+    if (!ik.converged || !ik.solution.admissible) {
+        sample.refusal = LineRefusal::OutsideWorkspace;
+        sample.reason =
+            "the numerical inverse kinematics, started from the previous sample, "
+            "reaches no admissible configuration (" +
+            ik.reason + format(", pose error %.2e)", ik.solution.pose_error);
+        for (const JointViolation& violation : ik.solution.violations)
+            sample.reason += "; " + describe_violation(robot, violation);
+        return sample;
+    }
+    sample.q = ik.solution.q;
+    return sample;
+}
+
+// The joint's first and second derivatives along the path at one sample, or why it has none.
+struct SampleRates {
+    Eigen::VectorXd q_s;   // q'(s) = J⁻¹ x'
+    Eigen::VectorXd q_ss;  // q''(s) = −J⁻¹ (J̇(q') q')
+    // Signed singularity measures: a sign change between two samples is a singularity crossed
+    // between them. det J (n = 6, else 0) and, for a spherical wrist, its two factors.
+    double determinant = 0.0;
+    bool spherical_wrist = false;
+    double arm_factor = 0.0;
+    double wrist_factor = 0.0;
+    LineRefusal refusal = LineRefusal::None;
+    std::string reason;
+};
+
+SampleRates compute_rates(const Robot& robot, const Eigen::VectorXd& q,
+                          const Eigen::Matrix<double, 6, 1>& x_s,
+                          const InverseKinematicsOptions& options) {
+    SampleRates rates;
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
+    const InverseSolution velocity = compute_inverse_velocity(J, x_s, options);
+    const WristDecoupling wrist = compute_wrist_decoupling(screws);
+    if (J.rows() == J.cols()) rates.determinant = J.determinant();
+    rates.spherical_wrist = wrist.spherical_wrist;
+    rates.arm_factor = wrist.arm_factor;
+    rates.wrist_factor = wrist.wrist_factor;
+    if (velocity.singular()) {
+        rates.refusal = LineRefusal::SingularJacobian;
+        rates.reason = format(robot.dof() == 6 ? "the tool Jacobian is singular there (|det J| = "
+                                                 "%.2e below tiny = %.0e)"
+                                               : "the tool Jacobian is singular there "
+                                                 "(manipulability %.2e below tiny = %.0e)",
+                              velocity.measure, options.tiny);
+        if (wrist.spherical_wrist)
+            rates.reason += format(": arm factor det C = %.2e, wrist factor det B = %.2e",
+                                   wrist.arm_factor, wrist.wrist_factor);
+        return rates;
+    }
+    if (velocity.residual > kTwistResidualTolerance * std::max(1.0, x_s.norm())) {
+        rates.refusal = LineRefusal::TwistUnreachable;
+        rates.reason = format(
+            "no joint rates give the line's tool twist (least-squares residual "
+            "%.2e)",
+            velocity.residual);
+        return rates;
+    }
+    rates.q_s = velocity.x;
+    const ChainVelocities velocities = compute_velocities(screws, rates.q_s);
+    const Eigen::VectorXd bias =
+        compute_tool_jacobian_derivative(poses, screws, velocities) * rates.q_s;
+    rates.q_ss = compute_jacobian_solution(J, -bias, options).x;
+    return rates;
+}
+
+// A singularity crossed between two samples: a singularity measure that changes sign. For a
+// spherical wrist its factors tell which (on Paul's family the arm factor is the radius d3 of the
+// wrist centre: a crossing of the base axis); otherwise det J (n = 6). None when no sign changes.
+LineRefusal check_crossing(const SampleRates& before, const SampleRates& after, bool closed_form,
+                           std::string& reason) {
+    const auto crosses = [](double a, double b) { return a * b < 0.0; };
+    if (before.spherical_wrist && after.spherical_wrist) {
+        if (crosses(before.wrist_factor, after.wrist_factor)) {
+            reason = format(
+                "the wrist passes its singularity since the previous sample (the wrist "
+                "factor det B changes sign, %.2e to %.2e: joints 4 and 6 align)",
+                before.wrist_factor, after.wrist_factor);
+            return LineRefusal::WristSingular;
+        }
+        if (crosses(before.arm_factor, after.arm_factor)) {
+            reason = format(
+                "the arm passes a singularity since the previous sample (the arm "
+                "factor det C changes sign, %.2e to %.2e)",
+                before.arm_factor, after.arm_factor);
+            if (closed_form) reason += ": the wrist centre crosses the base axis Z0";
+            return closed_form ? LineRefusal::BaseAxis : LineRefusal::SingularJacobian;
+        }
+        return LineRefusal::None;
+    }
+    if (crosses(before.determinant, after.determinant)) {
+        reason = format(
+            "the line passes a singularity since the previous sample (det J changes "
+            "sign, %.2e to %.2e)",
+            before.determinant, after.determinant);
+        return LineRefusal::SingularJacobian;
+    }
+    return LineRefusal::None;
+}
+
+// A step from sample k − 1 to k that the joints' rates do not explain: None when smooth, else
+// the refusal with its reason.
+LineRefusal check_step(const Robot& robot, const Eigen::VectorXd& q_before,
+                       const Eigen::VectorXd& q_after, const Eigen::VectorXd& q_s_before,
+                       const Eigen::VectorXd& q_s_after, double ds,
+                       const CartesianLineOptions& options, std::string& reason) {
+    for (int i = 0; i < robot.dof(); ++i) {
+        const bool revolute = robot.joints[i].dh.type == JointType::Revolute;
+        const double step = q_after[i] - q_before[i];
+        const double explained = 0.5 * (q_s_before[i] + q_s_after[i]) * ds;
+        const double allowed = revolute ? options.revolute_jump : options.prismatic_jump;
+        if (std::abs(step - explained) <= allowed) continue;
+        if (revolute && std::abs(std::remainder(step - explained, 2 * kPi)) <= allowed) {
+            reason = "joint " + std::to_string(i + 1) +
+                     " would have to cross the end of its range to stay on the line (the "
+                     "inverse kinematics wraps it from " +
+                     joint_amount(robot, i, q_before[i]) + " to " +
+                     joint_amount(robot, i, q_after[i]) + ")";
+            return LineRefusal::OutsideWorkspace;
+        }
+        reason = "joint " + std::to_string(i + 1) + " jumps by " + joint_amount(robot, i, step) +
+                 " from the previous sample, where its rate accounts for " +
+                 joint_amount(robot, i, explained) +
+                 ": the inverse kinematics changes branch, or the joint turns faster than the "
+                 "samples resolve; the line passes at or near a singularity (more samples tell "
+                 "which)";
+        return LineRefusal::JointJump;
+    }
+    return LineRefusal::None;
+}
+
+// The limit a joint's q̈ is measured against: a_max while speeding up (q̈ along q̇), d_max while
+// slowing down, the stricter where q̇ = 0.
+struct AccelerationLimit {
+    double value = 0.0;
+    const char* name = "";
+};
+AccelerationLimit acceleration_limit(const JointLimits& limits, double qd, double qdd) {
+    const bool undecided = qd == 0.0 || qdd == 0.0;  // at rest q̈ may start either way
+    const bool slowing_down = qd * qdd < 0.0;
+    if (undecided ? limits.d_max < limits.a_max : slowing_down) return {limits.d_max, "d_max"};
+    return {limits.a_max, "a_max"};
+}
+
+}  // namespace
+
+LinePath make_line_path(const Eigen::Matrix4d& M_0_t_start, const Eigen::Matrix4d& M_0_t_goal) {
+    check_goal_pose(M_0_t_start, "Cartesian line: start pose");
+    check_goal_pose(M_0_t_goal, "Cartesian line: goal pose");
+    LinePath path;
+    path.M_0_t_start = M_0_t_start;
+    path.M_0_t_goal = M_0_t_goal;
+    // As Eigen's slerp sees them (no renormalisation): its choice of the shorter arc, d < 0 →
+    // −q_goal, is made here once, so ω below turns the way the slerp does, even at θ = π.
+    path.q_start = Eigen::Quaterniond(Eigen::Matrix3d(M_0_t_start.topLeftCorner<3, 3>()));
+    path.q_goal = Eigen::Quaterniond(Eigen::Matrix3d(M_0_t_goal.topLeftCorner<3, 3>()));
+    if (path.q_start.dot(path.q_goal) < 0.0) path.q_goal.coeffs() = -path.q_goal.coeffs();
+    path.dP_ds = M_0_t_goal.topRightCorner<3, 1>() - M_0_t_start.topRightCorner<3, 1>();
+    path.length = path.dP_ds.norm();
+    // R(s) = exp(s·θ[u]×) R_A with q_goal·q_start⁻¹ = (cos θ/2, sin θ/2·u): ω = θu·ṡ in frame 0.
+    const Eigen::Quaterniond relative = path.q_goal * path.q_start.conjugate();
+    const double sine = relative.vec().norm();
+    path.angle = 2.0 * std::atan2(sine, relative.w());
+    if (sine > 0.0) path.omega_ds = path.angle / sine * relative.vec();
+    return path;
+}
+
+Eigen::Matrix4d make_line_pose(const LinePath& path, double s) {
+    if (!(s >= 0.0 && s <= 1.0))
+        throw InputError("Cartesian line: the path parameter s must lie in [0, 1]");
+    if (s == 0.0) return path.M_0_t_start;
+    if (s == 1.0) return path.M_0_t_goal;
+    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+    M.topLeftCorner<3, 3>() = path.q_start.slerp(s, path.q_goal).normalized().toRotationMatrix();
+    M.topRightCorner<3, 1>() = (1.0 - s) * path.M_0_t_start.topRightCorner<3, 1>() +
+                               s * path.M_0_t_goal.topRightCorner<3, 1>();
+    return M;
+}
+
+const char* line_refusal_name(LineRefusal refusal) {
+    switch (refusal) {
+        case LineRefusal::None:
+            return "";
+        case LineRefusal::OutsideWorkspace:
+            return "outside the workspace";
+        case LineRefusal::BaseAxis:
+            return "on the base axis";
+        case LineRefusal::WristSingular:
+            return "wrist singularity";
+        case LineRefusal::SingularJacobian:
+            return "singular Jacobian";
+        case LineRefusal::JointJump:
+            return "joint jump";
+        case LineRefusal::TwistUnreachable:
+            return "tool twist unreachable";
+    }
+    return "";
+}
+
+CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
+                                  const Eigen::VectorXd& q_initial,
+                                  const Eigen::Matrix4d& M_0_t_goal,
+                                  const CartesianLineOptions& options) {
+    const int n = robot.dof();
+    if (q_initial.size() != n)
+        throw InputError("Cartesian line: q_initial has " + std::to_string(q_initial.size()) +
+                         " values, the robot has " + std::to_string(n) + " joints");
+    if (!q_initial.allFinite()) throw InputError("Cartesian line: q_initial is not finite");
+    for (int i = 0; i < n; ++i)
+        check_joint_limits(robot.joints[i].limits,
+                           "joint " + std::to_string(i + 1) + ": " + robot.joints[i].name);
+    const IkSolution start = make_ik_solution(robot, q_initial, M_0_t_goal, false);  // the ranges
+    if (!start.admissible)
+        throw InputError("Cartesian line: the initial configuration is outside the ranges: " +
+                         describe_violation(robot, start.violations.front()));
+    if (options.samples < 2)
+        throw InputError("Cartesian line: at least 2 samples are needed, got " +
+                         std::to_string(options.samples));
+    if (!(options.revolute_jump > 0.0) || !(options.prismatic_jump > 0.0) ||
+        !std::isfinite(options.revolute_jump) || !std::isfinite(options.prismatic_jump))
+        throw InputError("Cartesian line: the jump thresholds must be finite numbers > 0");
+
+    CartesianLine line;
+    line.kind = kind;
+    line.path = make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t, M_0_t_goal);
+    line.law = make_unit_law(kind);
+    const bool closed_form = describe_paul_family_mismatch(robot).empty();
+    line.ik_method = closed_form ? "closed form (Paul)" : "numerical (damped least squares)";
+
+    const int N = options.samples;
+    Eigen::RowVectorXd tau(N), s(N), s_tau(N), s_tautau(N);
+    for (int k = 0; k < N; ++k) {
+        tau[k] = k == N - 1 ? 1.0 : static_cast<double>(k) / (N - 1);
+        const ProfileState law = evaluate_profile(line.law, tau[k]);
+        s[k] = std::clamp(law.q, 0.0, 1.0);
+        s_tau[k] = law.qd;
+        s_tautau[k] = law.qdd;
+    }
+    line.s = s;
+    line.s_dot = Eigen::RowVectorXd::Zero(N);
+    line.s_ddot = Eigen::RowVectorXd::Zero(N);
+    SampledTrajectory& joints = line.joints;
+    joints.Q = q_initial.replicate(1, N);
+    joints.Qd = Eigen::MatrixXd::Zero(n, N);
+    joints.Qdd = Eigen::MatrixXd::Zero(n, N);
+    joints.t = Eigen::RowVectorXd::Zero(N);
+    line.velocity_ratio = Eigen::VectorXd::Zero(n);
+    line.acceleration_ratio = Eigen::VectorXd::Zero(n);
+    if (line.path.length == 0.0 && line.path.angle == 0.0) return line;  // a rest, T = 0
+
+    Eigen::Matrix<double, 6, 1> x_s;
+    x_s << line.path.omega_ds, line.path.dP_ds;
+    const auto refuse = [&](int k, LineRefusal refusal, const std::string& reason) {
+        line.refusal = refusal;
+        line.refused_sample = k;
+        line.refused_tau = tau[k];
+        line.refused_s = s[k];
+        line.message = "sample " + std::to_string(k) + " of 0.." + std::to_string(N - 1) +
+                       format(" (t = %.4f·T, s = %.4f, %.4f m along the line): ", tau[k], s[k],
+                              s[k] * line.path.length) +
+                       reason;
+        line.joints = SampledTrajectory{};
+        line.s.resize(0);
+        line.s_dot.resize(0);
+        line.s_ddot.resize(0);
+        return line;
+    };
+
+    Eigen::MatrixXd Q_s(n, N), Q_ss(n, N);
+    SampleRates previous;
+    for (int k = 0; k < N; ++k) {
+        if (k > 0) {
+            const Eigen::Matrix4d M = make_line_pose(line.path, s[k]);
+            const SampleIk ik = closed_form ? solve_closed_form(robot, M, joints.Q.col(k - 1))
+                                            : solve_numerically(robot, M, joints.Q.col(k - 1));
+            if (ik.refusal != LineRefusal::None) return refuse(k, ik.refusal, ik.reason);
+            joints.Q.col(k) = ik.q;
+        }
+        const SampleRates rates = compute_rates(robot, joints.Q.col(k), x_s, options.jacobian);
+        if (rates.refusal != LineRefusal::None) return refuse(k, rates.refusal, rates.reason);
+        Q_s.col(k) = rates.q_s;
+        Q_ss.col(k) = rates.q_ss;
+        if (k > 0) {
+            std::string reason;
+            const LineRefusal crossing = check_crossing(previous, rates, closed_form, reason);
+            if (crossing != LineRefusal::None) return refuse(k, crossing, reason);
+            const LineRefusal jump =
+                check_step(robot, joints.Q.col(k - 1), joints.Q.col(k), Q_s.col(k - 1), Q_s.col(k),
+                           s[k] - s[k - 1], options, reason);
+            if (jump != LineRefusal::None) return refuse(k, jump, reason);
+        }
+        previous = rates;
+    }
+
+    // T from the bounds of every joint at every sample (in units of s, at T = 1).
+    const Eigen::MatrixXd V = Q_s.array().rowwise() * s_tau.array();  // q̇·T
+    const Eigen::MatrixXd A = Q_ss.array().rowwise() * s_tau.array().square() +
+                              Q_s.array().rowwise() * s_tautau.array();  // q̈·T²
+    double T = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const JointLimits& limits = robot.joints[i].limits;
+        for (int k = 0; k < N; ++k) {
+            const AccelerationLimit a_limit = acceleration_limit(limits, V(i, k), A(i, k));
+            const double T_v = std::abs(V(i, k)) / limits.v_max;
+            const double T_a = std::sqrt(std::abs(A(i, k)) / a_limit.value);
+            if (T_v > T) {
+                T = T_v;
+                line.setting_joint = i;
+                line.setting_limit = "v_max";
+            }
+            if (T_a > T) {
+                T = T_a;
+                line.setting_joint = i;
+                line.setting_limit = a_limit.name;
+            }
+        }
+    }
+    line.T = T;
+    joints.execution_time = T;
+    if (T == 0.0) return line;
+    joints.t = tau * T;
+    joints.t[N - 1] = T;
+    joints.Qd = V / T;
+    joints.Qdd = A / (T * T);
+    line.s_dot = s_tau / T;
+    line.s_ddot = s_tautau / (T * T);
+    for (int i = 0; i < n; ++i) {
+        const JointLimits& limits = robot.joints[i].limits;
+        for (int k = 0; k < N; ++k) {
+            const double qd = joints.Qd(i, k), qdd = joints.Qdd(i, k);
+            line.velocity_ratio[i] = std::max(line.velocity_ratio[i], std::abs(qd) / limits.v_max);
+            line.acceleration_ratio[i] =
+                std::max(line.acceleration_ratio[i],
+                         std::abs(qdd) / acceleration_limit(limits, qd, qdd).value);
+        }
+    }
+    return line;
+}
+
+}  // namespace robomech

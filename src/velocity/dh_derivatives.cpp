@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#include "velocity/dh_derivatives.hpp"
+
+#include <cmath>
+
+#include "model/dh.hpp"
+
+namespace robomech {
+namespace {
+
+// ∂M/∂θ of the closed forms in model/dh.cpp. Every entry is A cos θ + B sin θ, whose derivative
+// is the same expression taken at θ + 90°: so ∂²M/∂θ² is this function at θ + 90°.
+Eigen::Matrix4d d_by_dtheta(DhConvention convention, const DhRow& row, double theta) {
+    const double ct = std::cos(theta), st = std::sin(theta);
+    const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
+    const double a = row.a;
+    Eigen::Matrix4d D;
+    if (convention == DhConvention::Standard) {
+        // clang-format off
+        D << -st, -ct * ca, ct * sa, -a * st,
+             ct, -st * ca, st * sa, a * ct,
+             0, 0, 0, 0,
+             0, 0, 0, 0;
+        // clang-format on
+    } else {
+        // clang-format off
+        D << -st, -ct, 0, 0,
+             ct * ca, -st * ca, 0, 0,
+             ct * sa, -st * sa, 0, 0,
+             0, 0, 0, 0;
+        // clang-format on
+    }
+    return D;
+}
+
+Eigen::Matrix4d d_by_dd(DhConvention convention, const DhRow& row) {
+    Eigen::Matrix4d D = Eigen::Matrix4d::Zero();
+    if (convention == DhConvention::Standard) {
+        D(2, 3) = 1.0;
+    } else {
+        D(1, 3) = -std::sin(row.alpha);
+        D(2, 3) = std::cos(row.alpha);
+    }
+    return D;
+}
+
+}  // namespace
+
+Eigen::Matrix4d make_dh_transform_derivative(DhConvention convention, const DhRow& row, double q) {
+    if (row.type == JointType::Prismatic) return d_by_dd(convention, row);
+    return d_by_dtheta(convention, row, joint_theta(row, q));
+}
+
+Eigen::Matrix4d make_dh_transform_second_derivative(DhConvention convention, const DhRow& row,
+                                                    double q) {
+    if (row.type == JointType::Prismatic) return Eigen::Matrix4d::Zero();
+    constexpr double kQuarterTurn = 1.57079632679489661923;
+    return d_by_dtheta(convention, row, joint_theta(row, q) + kQuarterTurn);
+}
+
+}  // namespace robomech

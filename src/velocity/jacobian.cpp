@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+#include "velocity/jacobian.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace robomech {
+namespace {
+
+void check_frame(const ChainScrews& screws, int frame) {
+    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    if (frame < 1 || frame > n)
+        throw std::out_of_range("Jacobian of frame " + std::to_string(frame) + ": frames are 1.." +
+                                std::to_string(n));
+}
+
+// The column [axial(X); X P] of a screw-like matrix X at the point P.
+Eigen::Matrix<double, 6, 1> column_at(const Eigen::Matrix4d& X, const Eigen::Vector3d& P) {
+    Eigen::Matrix<double, 6, 1> column;
+    column << make_axial_vector(X.topLeftCorner<3, 3>()), make_point_velocity(X, P);
+    return column;
+}
+
+Eigen::Vector3d axis_of(EulerConvention convention, int k) {
+    const char axes[3][3] = {{'X', 'Y', 'Z'}, {'Z', 'X', 'Z'}, {'Z', 'Y', 'Z'}};
+    const int c = convention == EulerConvention::XYZ   ? 0
+                  : convention == EulerConvention::ZXZ ? 1
+                                                       : 2;
+    switch (axes[c][k]) {
+        case 'X':
+            return Eigen::Vector3d::UnitX();
+        case 'Y':
+            return Eigen::Vector3d::UnitY();
+        default:
+            return Eigen::Vector3d::UnitZ();
+    }
+}
+
+}  // namespace
+
+Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
+                                       const Eigen::Vector3d& P_0) {
+    check_frame(screws, frame);
+    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, n);
+    for (int i = 1; i <= frame; ++i) J.col(i - 1) = column_at(screws.L_in_0[i], P_0);
+    return J;
+}
+
+Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws) {
+    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    return compute_frame_jacobian(screws, n, poses.M_0_t.topRightCorner<3, 1>());
+}
+
+Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,
+                                                  const ChainVelocities& velocities, int frame,
+                                                  const Eigen::Vector3d& P_0) {
+    check_frame(screws, frame);
+    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    const Eigen::Vector3d P_dot_0 = make_point_velocity(velocities.W_0[frame], P_0);
+    Eigen::MatrixXd J_dot = Eigen::MatrixXd::Zero(6, n);
+    for (int i = 1; i <= frame; ++i) {
+        const Eigen::Matrix4d& L = screws.L_in_0[i];
+        const Eigen::Matrix4d& W = velocities.W_0[i - 1];
+        // The axis of joint i moves with link i-1 (standard) or link i (modified): both give
+        // L̇0i = [W0,i-1, L0i], because L0i commutes with its own W(i-1,i) = L0i q̇i.
+        const Eigen::Matrix4d L_dot = W * L - L * W;
+        J_dot.col(i - 1) = column_at(L_dot, P_0);
+        J_dot.col(i - 1).tail<3>() += L.topLeftCorner<3, 3>() * P_dot_0;
+    }
+    return J_dot;
+}
+
+Eigen::MatrixXd compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
+                                                 const ChainVelocities& velocities) {
+    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    return compute_frame_jacobian_derivative(screws, velocities, n,
+                                             poses.M_0_t.topRightCorner<3, 1>());
+}
+
+JacobianProperties compute_jacobian_properties(const Eigen::MatrixXd& J) {
+    JacobianProperties properties;
+    if (J.rows() == J.cols()) properties.determinant = J.partialPivLu().determinant();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    properties.singular_values = svd.singularValues();
+    const Eigen::Index r = properties.singular_values.size();
+    const double largest = properties.singular_values[0];
+    const double smallest = properties.singular_values[r - 1];
+    properties.condition_number =
+        smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+    properties.manipulability = properties.singular_values.prod();
+    properties.weakest_joint_motion = svd.matrixV().col(r - 1);
+    properties.weakest_twist = svd.matrixU().col(r - 1);
+    return properties;
+}
+
+Eigen::Matrix3d make_euler_rate_matrix(EulerConvention convention, const Eigen::Vector3d& angles) {
+    // R1(φ) and R1(φ) R2(θ) are make_rotation_from_euler with the later angles set to zero.
+    const Eigen::Matrix3d R_1 =
+        make_rotation_from_euler(convention, Eigen::Vector3d(angles[0], 0.0, 0.0));
+    const Eigen::Matrix3d R_12 =
+        make_rotation_from_euler(convention, Eigen::Vector3d(angles[0], angles[1], 0.0));
+    Eigen::Matrix3d E;
+    E.col(0) = axis_of(convention, 0);
+    E.col(1) = R_1 * axis_of(convention, 1);
+    E.col(2) = R_12 * axis_of(convention, 2);
+    return E;
+}
+
+AnalyticJacobian compute_analytic_jacobian(const Eigen::MatrixXd& J, const Eigen::Matrix3d& R_0_t,
+                                           EulerConvention convention, double singular_tolerance) {
+    if (J.rows() != 6) throw std::invalid_argument("compute_analytic_jacobian: J must have 6 rows");
+    const EulerAngles euler = to_euler_angles(convention, R_0_t, singular_tolerance);
+    AnalyticJacobian analytic;
+    analytic.convention = convention;
+    analytic.angles = euler.branch_1;
+    analytic.E = make_euler_rate_matrix(convention, analytic.angles);
+    analytic.E_determinant = analytic.E.determinant();
+    analytic.singular = euler.singular;
+    analytic.J_A = J;
+    if (!analytic.singular) {
+        analytic.J_A.topRows<3>() = analytic.E.partialPivLu().solve(J.topRows<3>());
+    } else {
+        Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(analytic.E),
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+        svd.setThreshold(singular_tolerance);
+        analytic.J_A.topRows<3>() = svd.solve(Eigen::MatrixXd(J.topRows<3>()));
+    }
+    return analytic;
+}
+
+}  // namespace robomech

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+#include "dynamics/joint_space_dynamics.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "dynamics/energy.hpp"
+#include "dynamics/pseudo_inertia.hpp"
+#include "io/robot_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "simbody/simbody_twin.hpp"
+#include "support/random_states.hpp"
+#include "support/tolerances.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
+
+using namespace robomech;
+using robomech::test::kDynamicsTol;
+
+namespace {
+double kinetic_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainVelocities velocities = compute_velocities(compute_screw_matrices(robot, poses), qd);
+    return compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses)).kinetic_total;
+}
+}  // namespace
+
+TEST_CASE("Inverse dynamics by action matrices against Simbody on 500+ states", "[dynamics][inverse][simbody]") {
+    test::RandomStates random(141);
+    int states = 0;
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        const SimbodyTwin twin(robot);
+        for (int k = 0; k < 25; ++k, ++states) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot),
+                                  qdd = random.accelerations(robot);
+            const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd);
+            const Eigen::VectorXd phi_simbody = twin.calc_inverse_dynamics(q, qd, qdd);
+            CAPTURE(robot.name, q, qd, qdd, phi, phi_simbody);
+            CHECK((phi - phi_simbody).cwiseAbs().maxCoeff() <= kDynamicsTol * phi_simbody.cwiseAbs().maxCoeff());
+        }
+    }
+    CHECK(states >= 500);
+}
+
+TEST_CASE("M q̈ + (-F) = φ, forward of inverse returns q̈, armature adds on the diagonal",
+          "[dynamics][forward]") {
+    test::RandomStates random(142);
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        for (int k = 0; k < 10; ++k) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot),
+                                  qdd = random.accelerations(robot);
+            for (const bool armature : {false, true}) {
+                InverseDynamicsOptions options;
+                options.armature = armature;
+                const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd, options);
+                const JointSpaceDynamics dynamics = compute_joint_space_dynamics(robot, q, qd, options);
+                const double scale = std::max(1.0, phi.cwiseAbs().maxCoeff());
+                CAPTURE(robot.name, armature, q, qd, qdd);
+                CHECK((dynamics.M * qdd - dynamics.F - phi).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+                const Eigen::VectorXd back = compute_forward_dynamics(robot, q, qd, phi, options);
+                CHECK((back - qdd).cwiseAbs().maxCoeff() <= kDynamicsTol * std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+            }
+        }
+    }
+}
+
+TEST_CASE("Forward dynamics against Simbody's", "[dynamics][forward][simbody]") {
+    test::RandomStates random(143);
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        const SimbodyTwin twin(robot);
+        for (int k = 0; k < 10; ++k) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+            const Eigen::VectorXd phi = random.uniform_vector(robot.dof(), -20, 20);
+            const Eigen::VectorXd qdd = compute_forward_dynamics(robot, q, qd, phi);
+            const Eigen::VectorXd qdd_simbody = twin.calc_forward_dynamics(q, qd, phi);
+            CAPTURE(robot.name, q, qd, phi);
+            CHECK((qdd - qdd_simbody).cwiseAbs().maxCoeff() <=
+                  kDynamicsTol * std::max(1.0, qdd_simbody.cwiseAbs().maxCoeff()));
+        }
+    }
+}
+
+TEST_CASE("Kinetic energy ½ trace{W J Wᵀ} against Simbody and ½ q̇ᵀ M q̇", "[dynamics][energy][simbody]") {
+    test::RandomStates random(144);
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        const SimbodyTwin twin(robot);
+        for (int k = 0; k < 20; ++k) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+            const double energy = kinetic_energy(robot, q, qd);
+            const double from_M = 0.5 * qd.dot(compute_joint_space_dynamics(robot, q, qd).M * qd);
+            CAPTURE(robot.name, q, qd);
+            CHECK(std::abs(energy - twin.calc_kinetic_energy(q, qd)) <= kDynamicsTol * std::max(1.0, energy));
+            CHECK(std::abs(energy - from_M) <= kDynamicsTol * std::max(1.0, energy));
+        }
+    }
+}
+
+TEST_CASE("Power balance: Σ φ q̇ = d(E + U)/dt along a motion", "[dynamics][energy]") {
+    test::RandomStates random(145);
+    const double h = 1e-5;
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        for (int k = 0; k < 5; ++k) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot),
+                                  qdd = random.accelerations(robot);
+            const auto total_energy = [&](double t) {
+                const Eigen::VectorXd q_t = q + qd * t + 0.5 * qdd * t * t, qd_t = qd + qdd * t;
+                const ChainPoses poses = compute_forward_kinematics(robot, q_t);
+                const auto velocities = compute_velocities(compute_screw_matrices(robot, poses), qd_t);
+                const ChainEnergy e = compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses));
+                return e.kinetic_total + e.potential_total;
+            };
+            const double power = compute_joint_actions(robot, q, qd, qdd).dot(qd);
+            const double dE = (total_energy(h) - total_energy(-h)) / (2 * h);
+            CAPTURE(robot.name, q, qd, qdd, power, dE);
+            CHECK(std::abs(power - dE) <= test::kFiniteDifferenceTol * std::max(1.0, std::abs(power)));
+        }
+    }
+}

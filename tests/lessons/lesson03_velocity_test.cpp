@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: MIT
+// Lesson 3 run as a student runs it: its output, its JSON, its errors; and the course notes'
+// Part 3 velocity formulas it evaluates.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "io/robot_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "lesson/course_notes.hpp"
+#include "support/random_states.hpp"
+#include "support/run_program.hpp"
+#include "support/tolerances.hpp"
+#include "velocity/jacobian.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
+
+using namespace robomech;
+using Catch::Matchers::Contains;
+
+namespace {
+const std::string kLesson = LESSON03_VELOCITY_EXE;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSimbodyTol = 1e-11;  // the acceptance: simbody_max_abs_diff <= 1e-11
+
+nlohmann::json read_json(const std::string& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+Eigen::MatrixXd to_matrix(const nlohmann::json& rows) {
+    Eigen::MatrixXd M(rows.size(), rows.at(0).size());
+    for (int r = 0; r < M.rows(); ++r)
+        for (int c = 0; c < M.cols(); ++c) M(r, c) = rows.at(r).at(c).get<double>();
+    return M;
+}
+
+Eigen::VectorXd to_vector(const nlohmann::json& values) {
+    Eigen::VectorXd v(values.size());
+    for (int i = 0; i < v.size(); ++i) v[i] = values.at(i).get<double>();
+    return v;
+}
+
+std::vector<std::string> course_units(const Robot& robot, const Eigen::VectorXd& x) {
+    std::vector<std::string> texts;
+    for (int i = 0; i < x.size(); ++i)
+        texts.push_back(std::to_string(
+            robot.joints[i].dh.type == JointType::Revolute ? x[i] * 180 / kPi : x[i]));
+    return texts;
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+}  // namespace
+
+TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the issue's keys",
+          "[lesson03]") {
+    const std::string folder = test::make_temporary_folder("lesson03");
+    const std::string json_path = folder + "/lesson03.json";
+    const auto result = test::run_program(kLesson, {"--json", json_path});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    for (const char* text : {"Step 1: The state",
+                             "L0i = M0,i-1 · L(i) · M(i-1,0)",
+                             "W(i-1,i) = L0i · q̇i",
+                             "Ṗ = W0t · P",
+                             "det J = -0.578509",
+                             "condition number",
+                             "manipulability",
+                             "Analytic Jacobians",
+                             "method: inverse",
+                             "det J = -d3 · cos q5",
+                             "q5 = ±90°",
+                             "d3 = 0",
+                             "cannot be reached",
+                             "At q5 = 90°",
+                             "SINGULAR",
+                             "Course notes, Part 3, position of the TCP",
+                             "Course notes, Part 3, size of the Jacobian",
+                             "Course notes, Part 3, inverse velocity",
+                             "Course notes, Part 3, velocity matrix of the hand",
+                             "Cross-check against the Simbody twin",
+                             "All cross-checks pass."})
+        CHECK_THAT(result.out, Contains(text));
+
+    const nlohmann::json json = read_json(json_path);
+    for (const char* key : {"q", "qd", "L0i", "W0i", "tcp_velocity", "tcp_angular_velocity",
+                            "jacobian", "det_jacobian", "simbody_max_abs_diff"})
+        CHECK(json.contains(key));
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("all_passed").get<bool>());
+    REQUIRE(json.at("L0i").size() == 6);
+    REQUIRE(json.at("W0i").size() == 6);
+    CHECK(json.at("tcp_velocity").size() == 3);
+    CHECK(json.at("tcp_angular_velocity").size() == 3);
+    CHECK(json.at("jacobian").size() == 6);
+    CHECK(json.at("jacobian").at(0).size() == 6);
+    CHECK(json.at("det_jacobian").get<double>() ==
+          Approx(-0.9 * std::cos(50 * kPi / 180)).epsilon(1e-12));
+    CHECK(json.at("inverse_velocity").at("method") == "inverse");
+
+    // The JSON's numbers are the library's, SI, row-major.
+    const Robot robot = load_default_robot();
+    const Eigen::VectorXd q = to_vector(json.at("q")), qd = to_vector(json.at("qd"));
+    CHECK(qd[0] == Approx(30 * kPi / 180).epsilon(1e-15));
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainVelocities velocities = compute_velocities(screws, qd);
+    for (int i = 1; i <= 6; ++i) {
+        CHECK((to_matrix(json.at("L0i").at(i - 1)) - screws.L_in_0[i]).cwiseAbs().maxCoeff() <
+              1e-15);
+        CHECK((to_matrix(json.at("W0i").at(i - 1)) - velocities.W_0[i]).cwiseAbs().maxCoeff() <
+              1e-15);
+    }
+    CHECK((to_matrix(json.at("jacobian")) - compute_tool_jacobian(poses, screws))
+              .cwiseAbs()
+              .maxCoeff() < 1e-15);
+    CHECK((to_vector(json.at("tcp_velocity")) -
+           make_point_velocity(velocities.W_0[6], poses.M_0_t.col(3).head<3>()))
+              .cwiseAbs()
+              .maxCoeff() < 1e-15);
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 3 at q5 = 90° reports the singularity and prints finite joint velocities",
+          "[lesson03][singular]") {
+    const std::string folder = test::make_temporary_folder("lesson03-singular");
+    const auto result = test::run_program(
+        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("method: damped least squares"));
+    CHECK_THAT(result.out, Contains("SINGULAR configuration"));
+    // No number printed as nan or inf (the words "determinant" or "infinite" are fine).
+    CHECK_FALSE(std::regex_search(result.out, std::regex("\\b(nan|inf)\\b", std::regex::icase)));
+    const nlohmann::json json = read_json(folder + "/out.json");
+    const nlohmann::json& inverse = json.at("inverse_velocity");
+    CHECK(inverse.at("singular").get<bool>());
+    CHECK(inverse.at("method") == "damped least squares");
+    CHECK(std::abs(json.at("det_jacobian").get<double>()) < 1e-12);
+    const Eigen::VectorXd qd = to_vector(inverse.at("qd"));
+    CHECK(qd.allFinite());
+    CHECK(qd.norm() < 10.0);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 3 at random --q and --qd stays within 1e-11 of Simbody", "[lesson03]") {
+    const Robot robot = load_default_robot();
+    test::RandomStates random(481);
+    const std::string folder = test::make_temporary_folder("lesson03-random");
+    for (int k = 0; k < 4; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+        const auto arguments =
+            concat(concat({"--json", folder + "/out.json", "--q"}, course_units(robot, q)),
+                   concat({"--qd"}, course_units(robot, qd)));
+        const auto result = test::run_program(kLesson, arguments);
+        CAPTURE(q, qd);
+        INFO(result.err);
+        REQUIRE(result.exit_code == 0);
+        const nlohmann::json json = read_json(folder + "/out.json");
+        CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+        CHECK(json.at("qd").at(5).get<double>() == Approx(qd[5]).margin(1e-6));
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 3 refuses bad arguments with exit code 2 and says why", "[lesson03][errors]") {
+    struct Case {
+        std::vector<std::string> arguments;
+        std::string says;
+    };
+    const std::vector<Case> cases = {
+        {{"--qd", "1", "2"}, "--qd: expected 6 values"},
+        {{"--qd", "0", "abc", "0", "0", "0", "0"}, "'abc' is not a finite number"},
+        {{"--qd", "91", "0", "0", "0", "0", "0"},
+         "joint 1 (revolute) value 91°/s is outside its limit ±90°/s"},
+        {{"--qd", "0", "0.6", "0", "0", "0", "0"}, "value 0.6 m/s is outside its limit ±0.5 m/s"},
+        {{"--tiny", "0"}, "--tiny: '0' must be a positive number"},
+        {{"--damping", "nan"}, "--damping: 'nan' is not a finite number"},
+        {{"--q", "0", "1.5", "0.2", "0", "0", "0"}, "outside its range"},
+    };
+    for (const Case& c : cases) {
+        const auto result = test::run_program(kLesson, c.arguments);
+        CAPTURE(c.arguments, result.err);
+        CHECK(result.exit_code == 2);
+        CHECK_THAT(result.err, Contains(c.says));
+        CHECK(result.out.find("Step 1") == std::string::npos);
+    }
+}
+
+TEST_CASE("Lesson 3 --help names the rate units and the tiny option", "[lesson03]") {
+    const auto result = test::run_program(kLesson, {"--help"});
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("°/s for revolute"));
+    CHECK_THAT(result.out, Contains("--tiny"));
+    CHECK_THAT(result.out, Contains("--damping"));
+}
+
+TEST_CASE("Lesson 3 on the planar 3R arm: a 6 x 3 Jacobian, no determinant, the pseudo-inverse",
+          "[lesson03]") {
+    const std::string folder = test::make_temporary_folder("lesson03-3r");
+    const auto result = test::run_program(
+        kLesson, {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml", "--q", "30",
+                  "-45", "60", "--json", folder + "/out.json"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK(result.out.find("Course notes") == std::string::npos);
+    CHECK_THAT(result.out, Contains("method: pseudo-inverse"));
+    const nlohmann::json json = read_json(folder + "/out.json");
+    CHECK(json.at("det_jacobian").is_null());
+    CHECK(json.at("jacobian").size() == 6);
+    CHECK(json.at("jacobian").at(0).size() == 3);
+    CHECK(json.at("L0i").size() == 3);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Course notes Part 3 (velocity): right formulas agree, slips differ", "[course_notes]") {
+    const Robot robot = load_default_robot();
+    test::RandomStates random(482);
+    const auto formulas = course_notes_part3_velocity(robot);
+    REQUIRE(formulas.size() == 8);
+    for (const PrintedPart3Formula& f : formulas) {
+        CAPTURE(f.name, f.slip);
+        if (!f.printed_value) {
+            CHECK_FALSE(f.slip.empty());  // a wording slip has nothing to evaluate
+            continue;
+        }
+        double smallest = 1e300, largest = 0.0;
+        for (int k = 0; k < 200; ++k) {
+            Part3State s;
+            s.q = random.configuration(robot);
+            s.qd = random.velocities(robot);
+            s.poses = compute_forward_kinematics(robot, s.q);
+            s.screws = compute_screw_matrices(robot, s.poses);
+            s.velocities = compute_velocities(s.screws, s.qd);
+            const double gap = (f.printed_value(s) - f.correct_value(s)).cwiseAbs().maxCoeff();
+            smallest = std::min(smallest, gap);
+            largest = std::max(largest, gap);
+        }
+        if (f.slip.empty())
+            CHECK(largest < test::kKinematicsTol);
+        else
+            CHECK(smallest > 1e-6);
+    }
+}

@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: MIT
+// Lesson 5 run as a student runs it: every profile on the worked example (the issue's acceptance:
+// every peak ratio <= 1 + 1e-9, the joint that sets T on a limit, the Simbody twin on the same
+// tool path), Trajectory.mat read back with matio, the trapezoid's three cases, the course notes'
+// slips, the straight line, the figures, and bad input.
+#include <matio.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+
+#include "io/robot_file.hpp"
+#include "support/run_program.hpp"
+#include "support/tolerances.hpp"
+#include "trajectory/course_notes_part4.hpp"
+#include "trajectory/synchronise.hpp"
+
+using namespace robomech;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kLesson = LESSON05_TRAJECTORY_EXE;
+constexpr double kSettingTol = 1e-6;  // issue 5: the joint that sets T reaches a limit
+
+struct ScratchFolder {
+    explicit ScratchFolder(const std::string& stem) : path(test::make_temporary_folder(stem)) {}
+    ~ScratchFolder() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+    const std::string path;
+};
+
+struct LessonRun {
+    test::ProgramResult result;
+    nlohmann::json json;
+};
+
+LessonRun run_lesson(const std::string& folder, std::vector<std::string> arguments) {
+    arguments.insert(arguments.end(), {"--output", folder, "--json", folder + "/out.json"});
+    LessonRun run{test::run_program(kLesson, arguments), {}};
+    if (run.result.exit_code == 0) {
+        std::ifstream in(folder + "/out.json");
+        run.json = nlohmann::json::parse(in);
+    }
+    return run;
+}
+
+std::vector<double> values(const nlohmann::json& array) { return array.get<std::vector<double>>(); }
+
+// A MATLAB variable read back: its dimensions and its doubles, column-major.
+struct MatVariable {
+    std::vector<std::size_t> dims;
+    std::vector<double> data;
+};
+
+std::optional<MatVariable> read_mat_variable(mat_t* file, const char* name) {
+    matvar_t* variable = Mat_VarRead(file, name);
+    if (variable == nullptr) return std::nullopt;
+    MatVariable result;
+    std::size_t count = 1;
+    for (int r = 0; r < variable->rank; ++r) {
+        result.dims.push_back(variable->dims[r]);
+        count *= variable->dims[r];
+    }
+    if (variable->class_type == MAT_C_DOUBLE && variable->data != nullptr) {
+        const double* data = static_cast<const double*>(variable->data);
+        result.data.assign(data, data + count);
+    }
+    Mat_VarFree(variable);
+    return result;
+}
+
+}  // namespace
+
+TEST_CASE("Lesson 5 on the worked example with every profile: the acceptance", "[lesson05]") {
+    const Robot robot = load_default_robot();
+    for (const ProfileKind kind : all_profile_kinds()) {
+        const std::string name = profile_kind_name(kind);
+        CAPTURE(name);
+        const ScratchFolder folder("lesson05");
+        const LessonRun run = run_lesson(folder.path, {"--profile", name, "--no-figures"});
+        INFO(run.result.out << run.result.err);
+        REQUIRE(run.result.exit_code == 0);
+        const nlohmann::json& json = run.json;
+        CHECK_THAT(run.result.out, Contains("All cross-checks pass."));
+
+        // Exactly the issue's keys are there, with their sizes.
+        for (const char* key :
+             {"profile", "T_joint", "T", "V_r", "A_r", "case", "q_final", "max_velocity_ratio",
+              "max_acceleration_ratio", "simbody_tcp_max_abs_diff"})
+            CHECK(json.contains(key));
+        CHECK(json.at("profile") == name);
+        for (const char* key : {"T_joint", "V_r", "A_r", "case", "q_final", "max_velocity_ratio",
+                                "max_acceleration_ratio"})
+            CHECK(json.at(key).size() == 6);
+
+        const std::vector<double> velocity = values(json.at("max_velocity_ratio"));
+        const std::vector<double> acceleration = values(json.at("max_acceleration_ratio"));
+        for (int i = 0; i < 6; ++i) {
+            CAPTURE(i);
+            CHECK(velocity[i] <= 1.0 + test::kTrajectoryLimitTol);
+            CHECK(acceleration[i] <= 1.0 + test::kTrajectoryLimitTol);
+        }
+        const int setting = json.at("setting_joint").get<int>() - 1;
+        REQUIRE(setting >= 0);
+        CHECK(std::min(std::abs(velocity[setting] - 1.0), std::abs(acceleration[setting] - 1.0)) <=
+              kSettingTol);
+        CHECK(json.at("T").get<double>() == Approx(values(json.at("T_joint"))[setting]));
+        CHECK(json.at("simbody_tcp_max_abs_diff").get<double>() <= test::kKinematicsTol);
+
+        // The plan the lesson reports is the library's for the same two configurations.
+        const std::vector<double> q0 = values(json.at("q_initial")),
+                                  q1 = values(json.at("q_final"));
+        const SynchronisedPlan plan =
+            plan_synchronised(robot, kind, Eigen::Map<const Eigen::VectorXd>(q0.data(), 6),
+                              Eigen::Map<const Eigen::VectorXd>(q1.data(), 6));
+        CHECK(json.at("T").get<double>() == plan.T);
+        for (int i = 0; i < 6; ++i)
+            CHECK(json.at("case").at(i) == timing_case_name(plan.joints[i].timing_case));
+
+        // Trajectory.mat: the five variables, MATLAB's shapes, the same motion.
+        const std::string mat_path = json.at("mat_file").get<std::string>();
+        CHECK(mat_path == folder.path + "/Trajectory.mat");
+        mat_t* file = Mat_Open(mat_path.c_str(), MAT_ACC_RDONLY);
+        REQUIRE(file != nullptr);
+        std::map<std::string, MatVariable> mat;
+        for (const char* variable : {"Q", "Qd", "Qdd", "t", "execution_time"}) {
+            const auto read = read_mat_variable(file, variable);
+            CAPTURE(variable);
+            REQUIRE(read.has_value());
+            mat[variable] = *read;
+        }
+        Mat_Close(file);
+        const std::size_t nf = 501;
+        for (const char* variable : {"Q", "Qd", "Qdd"})
+            CHECK(mat[variable].dims == std::vector<std::size_t>{6, nf});
+        CHECK(mat["t"].dims == std::vector<std::size_t>{1, nf});
+        CHECK(mat["execution_time"].data == std::vector<double>{json.at("T").get<double>()});
+        CHECK(mat["t"].data.back() == json.at("T").get<double>());
+        for (int i = 0; i < 6; ++i) {
+            CHECK(mat["Q"].data[i] == q0[i]);                 // column 1: Qin
+            CHECK(mat["Q"].data[6 * (nf - 1) + i] == q1[i]);  // column nf: the goal, exactly
+        }
+    }
+}
+
+TEST_CASE("Lesson 5: the trapezoid's three cases and the course notes' slips", "[lesson05]") {
+    const ScratchFolder folder("lesson05");
+    const LessonRun run = run_lesson(folder.path, {"--no-figures"});
+    INFO(run.result.out << run.result.err);
+    REQUIRE(run.result.exit_code == 0);
+    const std::string& out = run.result.out;
+    CHECK_THAT(out, Contains("S_lim = 0.2500 m"));
+    CHECK_THAT(out, Contains("case 1 (v_max reached)  2.4·S_lim = 0.6000 m  1.7000 s"));
+    CHECK_THAT(out, Contains("case 2 (triangular)     0.4·S_lim = 0.1000 m  0.6325 s"));
+    CHECK_THAT(out, Contains("case 3 (borderline)     S_lim = 0.2500 m      1.0000 s"));
+    const nlohmann::json& cases = run.json.at("trapezoid_cases");
+    REQUIRE(cases.size() == 3);
+    const std::vector<std::string> names = {"case 1 (v_max reached)", "case 2 (triangular)",
+                                            "case 3 (borderline)"};
+    const std::vector<double> T = {1.7, 2.0 * std::sqrt(0.1), 1.0};  // by hand, v = 0.5, a = d = 1
+    for (std::size_t c = 0; c < 3; ++c) {
+        CHECK(cases.at(c).at("case") == names[c]);
+        CHECK(cases.at(c).at("S_lim").get<double>() == Approx(0.25));
+        CHECK(cases.at(c).at("T").get<double>() == Approx(T[c]).epsilon(test::kTrajectoryExactTol));
+        CHECK(cases.at(c).at("A_r").get<double>() == Approx(1.0));
+    }
+    CHECK(cases.at(1).at("t_c").get<double>() == 0.0);
+
+    // One line per slip, naming the printed and the right value.
+    std::size_t slips = 0;
+    for (const PrintedFormula& formula : course_notes_part4_formulas()) {
+        if (formula.slip.empty()) continue;
+        ++slips;
+        CHECK_THAT(out, Contains("Course notes, Part 4, " + formula.name + ": printed"));
+    }
+    std::size_t lines = 0;
+    for (std::size_t at = out.find("Course notes, Part 4,"); at != std::string::npos;
+         at = out.find("Course notes, Part 4,", at + 1))
+        ++lines;
+    CHECK(lines == slips);
+    CHECK(slips == 6);
+    CHECK_THAT(
+        out, Contains("gives 0.200203, right W = (360 − √43200)/720 = (3 − √3)/6 gives 0.211325"));
+    CHECK(run.json.at("course_notes_part4").size() == course_notes_part4_formulas().size());
+}
+
+TEST_CASE("Lesson 5 with --cartesian: refused from Qin, followed from half-way", "[lesson05]") {
+    const ScratchFolder folder("lesson05");
+    const LessonRun run = run_lesson(folder.path, {"--cartesian", "--no-figures"});
+    INFO(run.result.out << run.result.err);
+    REQUIRE(run.result.exit_code == 0);
+    const nlohmann::json& line = run.json.at("cartesian");
+    const nlohmann::json& direct = line.at("from_q_initial");
+    CHECK(direct.at("refused").get<bool>());
+    CHECK(direct.at("refusal") == "outside the workspace");
+    CHECK_THAT(direct.at("message").get<std::string>(),
+               Contains("joint 3 (prismatic) would need q3 = -"));
+    CHECK_THAT(run.result.out, Contains("Refused, outside the workspace: sample "));
+    const nlohmann::json& half = line.at("from_half_way");
+    REQUIRE_FALSE(half.at("refused").get<bool>());
+    for (const double ratio : values(half.at("max_velocity_ratio")))
+        CHECK(ratio <= 1.0 + test::kTrajectoryLimitTol);
+    for (const double ratio : values(half.at("max_acceleration_ratio")))
+        CHECK(ratio <= 1.0 + test::kTrajectoryLimitTol);
+    CHECK(half.at("simbody_pose_max_abs_diff").get<double>() <= 1e-10);
+    CHECK(half.at("simbody_velocity_max_abs_diff").get<double>() <= 1e-10);
+    const std::vector<double> end = values(half.at("q_final")),
+                              goal = values(run.json.at("q_final"));
+    for (int i = 0; i < 6; ++i) CHECK(end[i] == Approx(goal[i]).margin(1e-9));
+}
+
+TEST_CASE("Lesson 5 draws its figures, with the CSV beside them", "[lesson05][figures]") {
+    const ScratchFolder folder("lesson05");
+    const LessonRun run = run_lesson(folder.path, {"--profile", "trapezoidal", "--frames", "101"});
+    INFO(run.result.out << run.result.err);
+    REQUIRE(run.result.exit_code == 0);
+    std::set<std::string> written;
+    for (const auto& path : run.json.at("figures")) {
+        CHECK(fs::exists(path.get<std::string>()));
+        written.insert(fs::path(path.get<std::string>()).filename().string());
+    }
+    for (const char* stem :
+         {"trapezoid_cases", "trajectory_Q", "trajectory_Qd", "trajectory_Qdd"}) {
+        CAPTURE(stem);
+        CHECK(written.count(std::string(stem) + ".csv") == 1);
+        CHECK(fs::exists(folder.path + "/" + stem + ".csv"));
+    }
+    CHECK(fs::exists(folder.path + "/Trajectory.csv"));
+    CHECK(fs::exists(folder.path + "/Trajectory.mat"));
+}
+
+TEST_CASE("Lesson 5 refuses bad input with exit code 2", "[lesson05][errors]") {
+    struct Case {
+        std::vector<std::string> arguments;
+        std::string says;
+    };
+    const std::vector<Case> cases = {
+        {{"--profile", "linear"}, "--profile: unknown profile 'linear'"},
+        {{"--frames", "0"}, "--frames: must be a whole number from 2 to 100000, got 0"},
+        {{"--frames", "1"}, "--frames: must be a whole number from 2 to 100000, got 1"},
+        {{"--frames", "many"}, "--frames"},
+        {{"--q", "1", "2"}, "--q: expected 6 values"},
+        {{"--pose", "0", "0", "9", "0", "0", "0"}, "cannot be reached"},
+        {{"--pose", "0.5", "0.5", "1", "0", "0", "0", "--q-final", "0", "0", "0", "0", "0", "0"},
+         "not both"},
+        {{"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml"}, "give the goal"},
+    };
+    for (const Case& c : cases) {
+        const ScratchFolder folder("lesson05");
+        std::vector<std::string> arguments = c.arguments;
+        arguments.insert(arguments.end(), {"--no-figures", "--output", folder.path});
+        const auto result = test::run_program(kLesson, arguments);
+        CAPTURE(c.arguments, result.err);
+        CHECK(result.exit_code == 2);
+        CHECK_THAT(result.err, Contains(c.says));
+    }
+}

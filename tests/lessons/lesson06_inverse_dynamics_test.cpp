@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// Lesson 6 run as a student runs it.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/run_program.hpp"
+
+using Catch::Matchers::Contains;
+
+namespace {
+const std::string kLesson = LESSON06_INVERSE_DYNAMICS_EXE;
+
+nlohmann::json run_and_read(std::vector<std::string> arguments) {
+    const std::string folder = robomech::test::make_temporary_folder("lesson06");
+    arguments.push_back("--json");
+    arguments.push_back(folder + "/out.json");
+    arguments.push_back("--no-figures");
+    const auto result = robomech::test::run_program(kLesson, arguments);
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    std::ifstream in(folder + "/out.json");
+    nlohmann::json json = nlohmann::json::parse(in);
+    std::filesystem::remove_all(folder);
+    return json;
+}
+}  // namespace
+
+TEST_CASE("Lesson 6 on the worked example meets the acceptance tolerances", "[lesson06]") {
+    const nlohmann::json json = run_and_read({});
+    const int frames = static_cast<int>(json.at("t").size());
+    CHECK(frames == 201);
+    REQUIRE(json.at("phi").size() == 6);
+    CHECK(json.at("phi").at(0).size() == static_cast<std::size_t>(frames));
+    CHECK(json.at("kinetic_energy").size() == static_cast<std::size_t>(frames));
+    CHECK(json.at("potential_energy").size() == static_cast<std::size_t>(frames));
+    CHECK(json.at("equivalent_inertia").size() == 6);
+    CHECK(json.at("mass_matrix_start").size() == 6);
+    const double phi_max = json.at("simbody_phi_max_abs").get<double>();
+    CHECK(phi_max > 100.0);  // the carriage carries ~30 kg against gravity
+    CHECK(json.at("simbody_phi_max_abs_diff").get<double>() <= 1e-9 * phi_max);
+    CHECK(json.at("simbody_energy_max_abs_diff").get<double>() <= 1e-10);
+    CHECK(json.at("simbody_mass_matrix_max_abs_diff").get<double>() <= 1e-10);
+    CHECK(json.at("all_passed").get<bool>());
+    // At rest at both ends the kinetic energy is zero.
+    CHECK(json.at("kinetic_energy").at(0).get<double>() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") {
+    const nlohmann::json full = run_and_read({"--frames", "21"});
+    const nlohmann::json empty = run_and_read({"--frames", "21", "--payload", "0", "--no-motors"});
+    // Joint 2 lifts the payload: 2 kg less needs about 19.6 N less at rest.
+    const double lift_full = full.at("phi").at(1).at(0).get<double>();
+    const double lift_empty = empty.at("phi").at(1).at(0).get<double>();
+    CHECK(lift_full - lift_empty == Approx(2.0 * 9.81).margin(1e-9));
+    CHECK_FALSE(empty.at("motors").get<bool>());
+    // Without motors the equivalent inertia of joint 2 is the mass it carries, 24.8 kg.
+    CHECK(empty.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(24.8).epsilon(1e-12));
+    CHECK(full.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(26.8 + 3.0).epsilon(1e-12));
+}
+
+TEST_CASE("Lesson 6 refuses bad arguments with exit code 2", "[lesson06][errors]") {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--payload", "1.5"}, "[0, 1]"},
+        {{"--payload", "-0.1"}, "[0, 1]"},
+        {{"--profile", "bang-bang"}, "--profile"},
+        {{"--frames", "0"}, "--frames"},
+        {{"--q-final", "0", "0"}, "--q-final: expected 6 values"},
+    };
+    for (const auto& [arguments, says] : cases) {
+        const auto result = robomech::test::run_program(kLesson, arguments);
+        CAPTURE(arguments, result.err);
+        CHECK(result.exit_code == 2);
+        CHECK_THAT(result.err, Contains(says));
+    }
+}

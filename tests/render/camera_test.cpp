@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// The camera: MATLAB's view(az, el) directions, the target at the image centre, a fitted camera
+// that keeps every corner of the box inside the image, and the pixel matrix against the GL
+// matrices it is built from.
+#include "render/camera.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "support/random_states.hpp"
+
+using namespace robomech;
+
+namespace {
+
+Bounds make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    Bounds b;
+    b.add(lo);
+    b.add(hi);
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("view(az, el) directions as in MATLAB", "[camera]") {
+    CHECK(make_view_direction(0, 0).isApprox(Eigen::Vector3d(0, -1, 0)));
+    CHECK(make_view_direction(90, 0).isApprox(Eigen::Vector3d(1, 0, 0)));
+    CHECK(make_view_direction(180, 0).isApprox(Eigen::Vector3d(0, 1, 0)));
+    CHECK((make_view_direction(37, 90) - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+    // The course's ViewP = [140 25]: in front of +x0 and +y0, above.
+    const Eigen::Vector3d d = make_view_direction(140, 25);
+    CHECK(d.x() > 0);
+    CHECK(d.y() > 0);
+    CHECK(d.z() == Approx(std::sin(25 * 3.14159265358979323846 / 180)));
+    CHECK(d.norm() == Approx(1.0));
+}
+
+TEST_CASE("The target lands at the image centre, z0 points up on the screen", "[camera]") {
+    Camera camera;
+    camera.target_in_0 = Eigen::Vector3d(0.3, -0.2, 1.0);
+    camera.distance = 4.0;
+    const CameraView view = make_camera_view(camera, Bounds(), Bounds(), 640, 480);
+    const Eigen::Vector2d centre = view.project_to_pixel(camera.target_in_0);
+    CHECK(centre.x() == Approx(320.0));
+    CHECK(centre.y() == Approx(240.0));
+    // A point above the target is higher on the screen (smaller v).
+    CHECK(view.project_to_pixel(camera.target_in_0 + Eigen::Vector3d(0, 0, 0.5)).y() < 240.0);
+    CHECK(view.compute_depth(camera.target_in_0) == Approx(4.0));
+    CHECK((view.compute_eye_in_0() - camera.target_in_0).norm() == Approx(4.0));
+    // view(0, 0) looks from -y0: +x0 is to the right.
+    camera.azimuth_deg = 0;
+    camera.elevation_deg = 0;
+    const CameraView front = make_camera_view(camera, Bounds(), Bounds(), 640, 480);
+    CHECK(front.project_to_pixel(camera.target_in_0 + Eigen::Vector3d(0.2, 0, 0)).x() > 320.0);
+}
+
+TEST_CASE("A fitted camera keeps every corner of the box inside the margin", "[camera]") {
+    test::RandomStates random(7);
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::Vector3d lo = random.uniform_vector(3, -2, 0);
+        const Eigen::Vector3d hi = lo + random.uniform_vector(3, 0.05, 3);
+        Camera camera;
+        camera.azimuth_deg = random.uniform(-180, 180);
+        camera.elevation_deg = random.uniform(-60, 80);
+        camera.margin = 0.1;
+        const int width = k % 2 ? 400 : 300, height = 300;
+        CAPTURE(lo, hi, camera.azimuth_deg, camera.elevation_deg, width);
+        const Bounds box = make_box(lo, hi);
+        const CameraView view = make_camera_view(camera, box, Bounds(), width, height);
+        double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+        for (int c = 0; c < 8; ++c) {
+            const Eigen::Vector3d p(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                                    c & 4 ? hi.z() : lo.z());
+            const Eigen::Vector2d uv = view.project_to_pixel(p);
+            u_lo = std::min(u_lo, uv.x());
+            u_hi = std::max(u_hi, uv.x());
+            v_lo = std::min(v_lo, uv.y());
+            v_hi = std::max(v_hi, uv.y());
+            CHECK(view.compute_depth(p) > view.near_plane);
+            CHECK(view.compute_depth(p) < view.far_plane);
+        }
+        // Inside the margin, and touching it on one axis at least (a tight fit), centred.
+        const double mx = 0.05 * width, my = 0.05 * height;  // half the margin of each half
+        CHECK(u_lo >= mx - 1e-6);
+        CHECK(u_hi <= width - mx + 1e-6);
+        CHECK(v_lo >= my - 1e-6);
+        CHECK(v_hi <= height - my + 1e-6);
+        const bool tight =
+            std::abs(u_hi - u_lo - 0.9 * width) < 1.0 || std::abs(v_hi - v_lo - 0.9 * height) < 1.0;
+        CHECK(tight);
+        CHECK(0.5 * (u_lo + u_hi) == Approx(0.5 * width).margin(1.0));
+        CHECK(0.5 * (v_lo + v_hi) == Approx(0.5 * height).margin(1.0));
+    }
+}
+
+TEST_CASE("The pixel matrix is the GL projection and view followed by the viewport", "[camera]") {
+    Camera camera;
+    camera.distance = 3.0;
+    camera.target_in_0 = Eigen::Vector3d(0, 0, 1);
+    const CameraView view = make_camera_view(camera, Bounds(), Bounds(), 200, 100);
+    const Eigen::Vector3d p(0.4, -0.3, 1.2);
+    const Eigen::Vector4d clip = view.projection * view.view * p.homogeneous();
+    const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+    const Eigen::Vector2d uv = view.project_to_pixel(p);
+    CHECK(uv.x() == Approx((ndc.x() + 1) * 100));
+    CHECK(uv.y() == Approx((1 - ndc.y()) * 50));
+    CHECK(std::isinf(view.project_to_pixel(view.compute_eye_in_0() +
+                                           (view.compute_eye_in_0() - camera.target_in_0))
+                         .x()));
+    CHECK_THROWS_AS(make_camera_view(Camera(), Bounds(), Bounds(), 100, 100),
+                    std::invalid_argument);  // nothing to fit to
+    Camera wide = camera;
+    wide.field_of_view_deg = 150;
+    CHECK_THROWS_AS(make_camera_view(wide, Bounds(), Bounds(), 100, 100), std::invalid_argument);
+}

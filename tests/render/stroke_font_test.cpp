@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// The built-in stroke font: glyphs inside their cell, the layout's advance, unknown characters.
+#include "render/stroke_font.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace robomech;
+
+TEST_CASE("Every glyph stays in its 4 x 6 cell (descenders to -2)", "[font]") {
+    const std::string all =
+        "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz-+.,:()[]/=_'";
+    for (const char c : all) {
+        const std::vector<StrokeLine> strokes = make_text_strokes(std::string(1, c));
+        CAPTURE(c);
+        CHECK(!strokes.empty());
+        for (const StrokeLine& line : strokes) {
+            CHECK(line.size() >= 2);
+            for (const Eigen::Vector2d& p : line) {
+                CHECK(p.x() >= 0.0);
+                CHECK(p.x() <= 4.0);
+                CHECK(p.y() >= -2.0);
+                CHECK(p.y() <= kStrokeCapHeight);
+            }
+        }
+    }
+    CHECK(make_text_strokes(" ").empty());
+}
+
+TEST_CASE("Characters advance by 5 units; the degree sign and unknown ones are drawn", "[font]") {
+    const std::vector<StrokeLine> two = make_text_strokes("11");
+    double max_x = 0.0;
+    for (const StrokeLine& line : two)
+        for (const Eigen::Vector2d& p : line) max_x = std::max(max_x, p.x());
+    CHECK(max_x == Approx(kStrokeAdvance + 3.0));  // the second "1" foot ends at x = 3
+    CHECK(compute_text_width("z3") == Approx(2 * kStrokeAdvance - 1));
+    CHECK(compute_text_width("") == 0.0);
+    CHECK(compute_text_width("90\u00B0") == Approx(3 * kStrokeAdvance - 1));  // one glyph for °
+    CHECK(!make_text_strokes("\u00B0").empty());
+    CHECK(!make_text_strokes("#").empty());  // a box
+}
