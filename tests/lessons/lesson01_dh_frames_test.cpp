@@ -35,7 +35,7 @@ TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses
           "[lesson01]") {
     const std::string folder = test::make_temporary_folder("lesson01");
     const std::string json_path = folder + "/lesson01.json";
-    const auto result = test::run_program(kLesson, {"--json", json_path});
+    const auto result = test::run_program(kLesson, {"--json", json_path, "--output", folder + "/figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("The DH table of the robot"));
@@ -53,6 +53,8 @@ TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses
     CHECK(json.at("euler").at("ZXZ").size() == 3);
     CHECK(json.at("euler").at("ZYZ").size() == 3);
     CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+    REQUIRE(json.at("figures").size() == 1);
+    CHECK(std::filesystem::file_size(json.at("figures").at(0).get<std::string>()) > 10000);
 
     // The JSON's matrices are the library's, in SI, row-major.
     const Robot robot = load_default_robot();
@@ -71,7 +73,7 @@ TEST_CASE("Lesson 1 at random --q inside the ranges stays within 1e-12 of Simbod
     const std::string folder = test::make_temporary_folder("lesson01-q");
     for (int k = 0; k < 5; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        std::vector<std::string> arguments = {"--json", folder + "/out.json", "--q"};
+        std::vector<std::string> arguments = {"--no-figures", "--json", folder + "/out.json", "--q"};
         for (int i = 0; i < 6; ++i)
             arguments.push_back(std::to_string(
                 robot.joints[i].dh.type == JointType::Revolute ? q[i] * 180 / kPi : q[i]));
