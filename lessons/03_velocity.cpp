@@ -48,27 +48,6 @@ constexpr double kRoundTripTolerance = 1e-9;  // README: inverse velocity round 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegreesPerRadian = 180.0 / kPi;
 
-// The joint velocities the lesson shows without --qd: on the course robot a mix of every joint
-// well inside its limits; on another robot half of each joint's v_max, alternating in sign.
-Eigen::VectorXd default_joint_velocities(const Robot& robot) {
-    if (is_course_robot(robot)) {
-        Eigen::VectorXd qd(6);
-        qd << 30.0 / kDegreesPerRadian, 0.20, -0.10, 45.0 / kDegreesPerRadian,
-            -60.0 / kDegreesPerRadian, 90.0 / kDegreesPerRadian;
-        return qd;
-    }
-    Eigen::VectorXd qd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i)
-        qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
-    return qd;
-}
-
-double parse_positive(const std::string& text, const std::string& option) {
-    const double value = parse_number(text, option);
-    if (!(value > 0.0)) throw InputError(option + ": '" + text + "' must be a positive number");
-    return value;
-}
-
 // A number with `precision` decimals; a -0.0000 of round-off is shown as 0.
 std::string show_number(double x, int precision = 4) {
     return fmt::format("{:.{}f}", std::abs(x) < 0.5 * std::pow(10.0, -precision) ? 0.0 : x,
@@ -329,11 +308,11 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
     const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
                                              : parse_joint_values(robot, q_text, "--q");
     const Eigen::VectorXd qd = qd_text.empty()
-                                   ? default_joint_velocities(robot)
+                                   ? default_lesson_velocities(robot)
                                    : parse_joint_rates(robot, qd_text, "--qd", JointRate::Velocity);
     InverseKinematicsOptions options;
-    if (!tiny_text.empty()) options.tiny = parse_positive(tiny_text, "--tiny");
-    if (!damping_text.empty()) options.max_damping = parse_positive(damping_text, "--damping");
+    if (!tiny_text.empty()) options.tiny = parse_positive_number(tiny_text, "--tiny");
+    if (!damping_text.empty()) options.max_damping = parse_positive_number(damping_text, "--damping");
     const bool course = is_course_robot(robot);
 
     print_chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",

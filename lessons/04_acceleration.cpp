@@ -44,42 +44,6 @@ using namespace robomech;
 
 constexpr double kMotionTolerance = 1e-11;    // README: accelerations against Simbody, max abs
 constexpr double kRoundTripTolerance = 1e-9;  // README: inverse acceleration round trip, max abs
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegreesPerRadian = 180.0 / kPi;
-
-// The lesson's q̇ and q̈ without --qd / --qdd: on the course robot the q̇ of lesson 3 and a q̈
-// well inside every a_max; on another robot half of each limit, alternating in sign.
-Eigen::VectorXd default_joint_velocities(const Robot& robot) {
-    if (is_course_robot(robot)) {
-        Eigen::VectorXd qd(6);
-        qd << 30.0 / kDegreesPerRadian, 0.20, -0.10, 45.0 / kDegreesPerRadian,
-            -60.0 / kDegreesPerRadian, 90.0 / kDegreesPerRadian;
-        return qd;
-    }
-    Eigen::VectorXd qd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i)
-        qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
-    return qd;
-}
-
-Eigen::VectorXd default_joint_accelerations(const Robot& robot) {
-    if (is_course_robot(robot)) {
-        Eigen::VectorXd qdd(6);
-        qdd << 60.0 / kDegreesPerRadian, 0.30, -0.20, 90.0 / kDegreesPerRadian,
-            -120.0 / kDegreesPerRadian, 150.0 / kDegreesPerRadian;
-        return qdd;
-    }
-    Eigen::VectorXd qdd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i)
-        qdd[i] = (i % 2 ? 0.5 : -0.5) * robot.joints[i].limits.a_max;
-    return qdd;
-}
-
-double parse_positive(const std::string& text, const std::string& option) {
-    const double value = parse_number(text, option);
-    if (!(value > 0.0)) throw InputError(option + ": '" + text + "' must be a positive number");
-    return value;
-}
 
 // "(x, y, z)"; a -0.0000 of round-off is shown as 0.
 std::string show(const Eigen::VectorXd& v, int precision = 4) {
@@ -127,14 +91,14 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
     const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
                                              : parse_joint_values(robot, q_text, "--q");
     const Eigen::VectorXd qd = qd_text.empty()
-                                   ? default_joint_velocities(robot)
+                                   ? default_lesson_velocities(robot)
                                    : parse_joint_rates(robot, qd_text, "--qd", JointRate::Velocity);
     const Eigen::VectorXd qdd =
-        qdd_text.empty() ? default_joint_accelerations(robot)
+        qdd_text.empty() ? default_lesson_accelerations(robot)
                          : parse_joint_rates(robot, qdd_text, "--qdd", JointRate::Acceleration);
     InverseKinematicsOptions options;
-    if (!tiny_text.empty()) options.tiny = parse_positive(tiny_text, "--tiny");
-    if (!damping_text.empty()) options.max_damping = parse_positive(damping_text, "--damping");
+    if (!tiny_text.empty()) options.tiny = parse_positive_number(tiny_text, "--tiny");
+    if (!damping_text.empty()) options.max_damping = parse_positive_number(damping_text, "--damping");
     const bool course = is_course_robot(robot);
 
     print_chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",

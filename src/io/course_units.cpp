@@ -45,6 +45,12 @@ double parse_number(const std::string& text, const std::string& what) {
     return value;
 }
 
+double parse_positive_number(const std::string& text, const std::string& what) {
+    const double value = parse_number(text, what);
+    if (!(value > 0.0)) throw InputError(what + ": '" + text + "' must be a positive number");
+    return value;
+}
+
 Eigen::VectorXd parse_joint_values(const Robot& robot, const std::vector<std::string>& values,
                                    const std::string& option, RangePolicy range_policy) {
     const int n = robot.dof();

@@ -24,6 +24,9 @@ std::string course_unit(JointType type, const std::string& per = "");
 // `what` (e.g. "--q value 3").
 double parse_number(const std::string& text, const std::string& what);
 
+// A number that must be > 0 (a tolerance, a damping): InputError naming `what` otherwise.
+double parse_positive_number(const std::string& text, const std::string& what);
+
 enum class RangePolicy { Reject, Allow };
 
 // Joint values typed in course units (deg / m), one per joint, into SI. Throws InputError naming

@@ -60,6 +60,23 @@ Eigen::Matrix4d worked_example_goal_pose() {
                             Eigen::Vector3d(0.12, 1.23, 1.30));
 }
 
+Eigen::VectorXd default_lesson_velocities(const Robot& robot) {
+    constexpr double deg = kPi / 180.0;
+    if (is_course_robot(robot)) return (Eigen::VectorXd(6) << 30 * deg, 0.20, -0.10, 45 * deg, -60 * deg, 90 * deg).finished();
+    Eigen::VectorXd qd(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
+    return qd;
+}
+
+Eigen::VectorXd default_lesson_accelerations(const Robot& robot) {
+    constexpr double deg = kPi / 180.0;
+    if (is_course_robot(robot))
+        return (Eigen::VectorXd(6) << 60 * deg, 0.30, -0.20, 90 * deg, -120 * deg, 150 * deg).finished();
+    Eigen::VectorXd qdd(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) qdd[i] = (i % 2 ? 0.5 : -0.5) * robot.joints[i].limits.a_max;
+    return qdd;
+}
+
 Eigen::VectorXd default_lesson_configuration(const Robot& robot) {
     if (is_course_robot(robot)) return worked_example_q_initial();
     Eigen::VectorXd q(robot.dof());

@@ -42,6 +42,11 @@ Eigen::VectorXd default_lesson_configuration(const Robot& robot);
 std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_robot,
                                                           const Eigen::Matrix4d& M_0_6);
 
+// The joint velocities and accelerations lessons 3 and 4 show without --qd / --qdd: on the course
+// robot a mix of every joint well inside its limits; elsewhere half of each limit, alternating.
+Eigen::VectorXd default_lesson_velocities(const Robot& robot);
+Eigen::VectorXd default_lesson_accelerations(const Robot& robot);
+
 // True when the robot has the course robot's joint types and DH constants (1e-12).
 bool is_course_robot(const Robot& robot);
 
