@@ -79,7 +79,9 @@ std::string make_plot_commands(const LinePlot& plot, const std::string& csv, int
             quoted(panel.title), quoted(plot.x_label), quoted(panel.y_label));
         const bool key = panel.curves.size() > 1 ||
                          (panel.curves.size() == 1 && !panel.curves.front().name.empty());
-        text += key ? "set key top right opaque noenhanced\n" : "unset key\n";
+        // Headroom above the curves for the key, so that it never hides one.
+        text += key ? "set key top right opaque noenhanced\nset offsets 0, 0, graph 0.35, 0\n"
+                    : "unset key\nset offsets 0, 0, 0, 0\n";
         text += "plot ";
         for (std::size_t c = 0; c < panel.curves.size(); ++c, ++column)
             text +=
