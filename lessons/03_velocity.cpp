@@ -23,6 +23,7 @@
 #include "io/joint_rates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -227,31 +228,7 @@ nlohmann::json print_analytic_jacobians(const VelocityKinematics& now, const Eig
 
 // Step 9: each Part 3 velocity formula of the notes evaluated at this state, the slips named.
 nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
-    nlohmann::json notes_json = nlohmann::json::array();
-    std::vector<std::vector<std::string>> rows;
-    std::vector<std::string> slips;
-    for (const PrintedPart3Formula& f : course_notes_part3_velocity(robot)) {
-        std::string verdict = "right";
-        double gap = 0.0;
-        if (f.printed_value) {
-            gap = max_abs(f.printed_value(state) - f.correct_value(state));
-            verdict = gap <= 1e-9 ? "agrees" : fmt::format("off by {:.4f}", gap);
-        } else if (!f.slip.empty()) {
-            verdict = "wording";
-        }
-        rows.push_back({f.name, f.printed, verdict});
-        if (!f.slip.empty() && (!f.printed_value || gap > 1e-9))
-            slips.push_back(fmt::format("Course notes, Part 3, {}: {}.", f.name, f.slip));
-        notes_json.push_back({{"name", f.name},
-                              {"printed", f.printed},
-                              {"correct", f.correct},
-                              {"slip", f.slip},
-                              {"difference", gap}});
-    }
-    print_table({"quantity", "as printed", "here"}, rows);
-    std::cout << '\n';
-    for (const std::string& slip : slips) print_paragraph(slip);
-    return notes_json;
+    return print_part3_formulas(course_notes_part3_velocity(robot), state);
 }
 
 // Step 10: the Simbody twin's body velocities, tool station velocity and frame Jacobian, and the
