@@ -11,6 +11,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ROBOMECH_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(ROBOMECH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ROBOMECH_SANITIZE)
+  # A second build folder (scripts/test.sh makes build-asan): the whole suite runs under both.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody REQUIRED)
@@ -105,6 +112,20 @@ foreach(lesson_file ${ROBOMECH_LESSONS})
   target_link_libraries(${target} PRIVATE robomech_lesson)
   list(APPEND ROBOMECH_LESSON_TARGETS ${target})
 endforeach()
+
+# ---- the course report and the answer checker, and the benchmark against Simbody, KDL and
+# MuJoCo: each folder says how it is built. ------------------------------------------------------
+foreach(part src/report src/bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+# ---- libFuzzer targets for the file loaders (clang only; scripts/fuzz.sh builds them). -------
+option(ROBOMECH_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(ROBOMECH_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # ---- tests ----------------------------------------------------------------------------------
 if(ROBOMECH_BUILD_TESTS)

@@ -7,9 +7,12 @@
 // a positive radius, or with the base turned by 180° and a negative one); the wrist's rotation
 // R36 = R03⁻¹ R06 then gives q4, q5, q6 (twice again: the two branches of q5). Each of the four
 // solutions is checked by forward kinematics, against the joint ranges, and on the Simbody twin.
+// The picture, output/lesson02_inverse_kinematics/ik_solutions.png, shows the four solutions side
+// by side (NS1..NS4, inadmissible ones greyed), each reaching the same tool frame, the wrist
+// enlarged in an inset where the wrist branches differ.
 //
 // Run: lesson02_inverse_kinematics [--pose x y z a b c --euler XYZ|ZXZ|ZYZ | --matrix m11 .. m44]
-//      [--q V1 .. V6] [--robot FILE] [--json FILE]
+//      [--q V1 .. V6] [--robot FILE] [--json FILE] [--output DIR] [--no-figures]
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,6 +28,7 @@
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
+#include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
@@ -290,6 +294,16 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
     }
     checks.add("numerical IK from the current q", "nearest of NS1..NS4 (joint values)", numerical_gap, 1e-8);
     checks.print("");
+
+    // The picture: the four solutions side by side.
+    nlohmann::json figures = nlohmann::json::array();
+    if (cli.figures_enabled()) {
+        const std::string picture = cli.output_folder() + "/ik_solutions.png";
+        write_ik_solutions_picture(robot, result.solutions, nearest, picture);
+        std::cout << "\nPicture: " << picture
+                  << " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)\n";
+        figures.push_back(picture);
+    }
     cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
@@ -301,6 +315,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                     {"on_base_axis", result.on_base_axis},
                     {"solutions", solutions_json},
                     {"nearest", nearest},
+                    {"figures", figures},
                     {"cross_checks", checks.to_json()},
                     {"all_passed", checks.all_passed()}});
 

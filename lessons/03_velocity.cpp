@@ -10,9 +10,12 @@
 // singular configurations of the robot, where det J = 0 and damped least squares takes over.
 // Every velocity is then compared with Simbody's body velocities, tool station velocity and
 // frame Jacobian.
+// The picture, output/lesson03_velocity/tcp_velocity.png, shows the robot at q with the TCP's
+// linear velocity Ṗ (teal) and angular velocity ω (magenta) as arrows from the TCP, each drawn
+// at a round scale (m per m/s, m per rad/s) written in its legend and in the JSON.
 //
 // Run: lesson03_velocity [--q V1 ... Vn] [--qd V1 ... Vn] [--tiny T] [--damping L]
-//                        [--robot FILE] [--json FILE]
+//                        [--robot FILE] [--json FILE] [--output DIR] [--no-figures]
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,6 +30,7 @@
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
+#include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "model/dh.hpp"
@@ -455,6 +459,22 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
     const CrossCheckTable& checks = checked.checks;
     checks.print("");
 
+    // The picture: the TCP's velocity as two arrows.
+    nlohmann::json figures = nlohmann::json::array(), arrow_scales;
+    if (cli.figures_enabled()) {
+        const std::string picture = cli.output_folder() + "/tcp_velocity.png";
+        const std::vector<double> scales = write_tcp_arrows_picture(
+            robot, q,
+            {{"v", "the TCP's linear velocity", now.tcp.P_dot_0, "m/s", {0.0, 0.6, 0.6}, "teal"},
+             {"ω", "its angular velocity", now.tcp.omega_0, "rad/s", {0.75, 0.1, 0.65}, "magenta"}},
+            "Lesson 3: the TCP's velocity, arrows from the TCP", picture);
+        std::cout << fmt::format(
+            "\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)\n",
+            picture, scales[0], scales[1]);
+        figures.push_back(picture);
+        arrow_scales = {{"v_m_per_m_per_s", scales[0]}, {"omega_m_per_rad_per_s", scales[1]}};
+    }
+
     nlohmann::json L_json = nlohmann::json::array(), W_json = nlohmann::json::array();
     for (int i = 1; i <= n; ++i) {
         L_json.push_back(to_json_rows(now.screws.L_in_0[i]));
@@ -493,6 +513,8 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
          {"singularities", singular_json},
          {"course_notes", notes_json},
          {"simbody_max_abs_diff", checked.simbody_max},
+         {"figures", figures},
+         {"arrow_scales", arrow_scales},
          {"cross_checks", checks.to_json()},
          {"all_passed", checks.all_passed()}});
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;

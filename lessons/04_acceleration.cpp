@@ -10,9 +10,13 @@
 // from them; how the TCP's acceleration is also J q̈ + J̇ q̇; and how the joint accelerations are
 // recovered, q̈ = J⁻¹ ((ω̇, P̈) - J̇ q̇). Every acceleration is compared with Simbody's body
 // accelerations for the same q̈ (calcBodyAccelerationFromUDot) and its tool station acceleration.
+// The picture, output/lesson04_acceleration/tcp_acceleration.png, shows the robot at q with the
+// TCP's acceleration P̈ (teal) and angular acceleration ω̇ = α (magenta) as arrows from the TCP,
+// each drawn at a round scale (m per m/s², m per rad/s²) written in its legend and in the JSON.
 //
 // Run: lesson04_acceleration [--q V1 ... Vn] [--qd V1 ... Vn] [--qdd V1 ... Vn] [--tiny T]
-//                            [--damping L] [--robot FILE] [--json FILE]
+//                            [--damping L] [--robot FILE] [--json FILE] [--output DIR]
+//                            [--no-figures]
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,6 +31,7 @@
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
+#include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "model/dh.hpp"
 #include "model/input_error.hpp"
@@ -242,6 +247,23 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
                    0.0);
     checks.print("");
 
+    // The picture: the TCP's acceleration as two arrows.
+    nlohmann::json figures = nlohmann::json::array(), arrow_scales;
+    if (cli.figures_enabled()) {
+        const std::string picture = cli.output_folder() + "/tcp_acceleration.png";
+        const std::vector<double> scales = write_tcp_arrows_picture(
+            robot, q,
+            {{"a", "the TCP's acceleration", tcp.P_ddot_0, "m/s²", {0.0, 0.6, 0.6}, "teal"},
+             {"α", "its angular acceleration", tcp.omega_dot_0, "rad/s²", {0.75, 0.1, 0.65},
+              "magenta"}},
+            "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
+        std::cout << fmt::format(
+            "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n",
+            picture, scales[0], scales[1]);
+        figures.push_back(picture);
+        arrow_scales = {{"a_m_per_m_per_s2", scales[0]}, {"alpha_m_per_rad_per_s2", scales[1]}};
+    }
+
     nlohmann::json H_json = nlohmann::json::array(), H_route_json = nlohmann::json::array();
     nlohmann::json M_dot_json = nlohmann::json::array(), M_ddot_json = nlohmann::json::array();
     for (int i = 1; i <= n; ++i) {
@@ -274,6 +296,8 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
                       {"residual", inverse.residual}}},
                     {"course_notes", notes_json},
                     {"simbody_max_abs_diff", simbody_max},
+                    {"figures", figures},
+                    {"arrow_scales", arrow_scales},
                     {"cross_checks", checks.to_json()},
                     {"all_passed", checks.all_passed()}});
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;

@@ -11,6 +11,8 @@
 // minimum time T_i; the slowest sets T = max T_i and the others are stretched to end with it.
 // The figures show q, q̇, q̈ of the three trapezoid cases and of every joint of the worked example;
 // Trajectory.mat holds Q, Qd, Qdd, t and execution_time as the course's MATLAB code writes them.
+// The picture tcp_path.png shows the robot at the start (in colour) and at the end (greyed) with
+// the path of the TCP between them, from forward kinematics of the synchronised Q.
 // With --cartesian the tool also moves on a straight line (beyond the course). The Simbody twin,
 // driven along the motion, gives the same tool path and velocity.
 //
@@ -35,6 +37,7 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
+#include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "model/input_error.hpp"
 #include "simbody/simbody_twin.hpp"
@@ -528,6 +531,8 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
     if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
     if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
     const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
+    check_motion_has_length(robot, motion.q_initial, motion.q_final,
+                            goal ? "--pose" : q_final ? "--q-final" : "--q");
     const SynchronisedPlan& plan = motion.plan;
     Outputs outputs{cli};
     CrossCheckTable checks;
@@ -578,6 +583,18 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
                         samples.t, samples.Qd, "qd", JointQuantity::Velocity);
     outputs.joint_plots(robot, "trajectory_Qdd", "Lesson 5: Qdd, " + law + " profile, synchronised",
                         samples.t, samples.Qdd, "qdd", JointQuantity::Acceleration);
+    if (cli.figures_enabled()) {
+        const std::string picture = folder + "/tcp_path.png";
+        write_tcp_path_picture(
+            robot, samples.Q,
+            fmt::format("Lesson 5: the TCP path, {} profile, T = {:.3f} s\nthe robot at the start "
+                        "in colour, at the end greyed\nblue: the TCP's path, FK of every frame "
+                        "of Q",
+                        law, plan.T),
+            picture);
+        std::cout << "Picture: " << picture << "  (the TCP path from the start to the end pose)\n";
+        outputs.figures.push_back(picture);
+    }
 
     // Step 6: the same motion with every law.
     print_step(6, "The same motion with every law");

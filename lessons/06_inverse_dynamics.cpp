@@ -28,6 +28,8 @@
 #include "io/pose_input.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "lesson/course_notes_part5.hpp"
+#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -83,9 +85,10 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
         bool no_motors, int frames, const std::vector<std::string>& q_text,
         const std::vector<std::string>& q_final_text, const std::vector<std::string>& pose_text,
         const std::string& euler_name) {
-    if (frames < 3) throw InputError("--frames: must be at least 3, got " + std::to_string(frames));
+    if (frames < 3 || frames > kMaxLessonFrames)
+        throw InputError(fmt::format("--frames: must be a whole number from 3 to {}, got {}", kMaxLessonFrames, frames));
     if (!(payload >= 0.0 && payload <= 1.0))
-        throw InputError("--payload: the payload ratio must lie in [0, 1], got " + std::to_string(payload));
+        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
     const Robot robot = with_payload_ratio(robot_file, payload);
     const int n = robot.dof();
     const bool motors = !no_motors;
@@ -96,7 +99,10 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
     if (!pose_text.empty()) goal = parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
     std::optional<Eigen::VectorXd> q_final;
     if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
+    if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
     const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
+    check_motion_has_length(robot, motion.q_initial, motion.q_final,
+                            goal ? "--pose" : q_final ? "--q-final" : "--q");
     const double T = motion.plan.T;
 
     print_chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
@@ -114,8 +120,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
     print_step(2, "Pseudo-inertia matrices J(i) in each link's frame");
     print_paragraph("J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
                     "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
-                    "the inertia tensor about the same origin (the notes print it the other way "
-                    "round, as Ixx = (-Jxx + Jyy + Jzz)/2, and write Ixz = -Jzz for Ixz = -Jxz).");
+                    "the inertia tensor about the same origin. The notes name the two the other way "
+                    "round (their I is this J, their J the tensor); step 5 checks their formulas.");
     for (int i = 1; i <= n; ++i)
         print_matrix(fmt::format("J({})", i), to_pseudo_inertia(make_link_inertia(robot, i)));
 
@@ -211,10 +217,19 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                kDynamicsTolerance);
     checks.print("");
 
-    // Step 5: the figures.
+    // Step 5: the notes' own formulas, evaluated at the instant of step 3.
+    nlohmann::json notes_json = nlohmann::json::array();
+    if (is_course_robot(robot)) {
+        print_step(5, "The course notes' Part 5 formulas at t = T/2, as printed");
+        notes_json = print_course_notes_formulas(
+            5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
+                                         make_part5_state(robot, middle.q, middle.qd, middle.qdd)));
+    }
+
+    // Step 6: the figures.
     nlohmann::json figures = nlohmann::json::array();
     if (cli.figures_enabled()) {
-        print_step(5, "Figures");
+        print_step(6, "Figures");
         const std::string folder = cli.output_folder();
         const std::vector<double> time(t.data(), t.data() + t.size());
         std::vector<FigureFiles> written;
@@ -262,6 +277,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                            {"simbody_phi_max_abs", phi_scale},
                            {"simbody_energy_max_abs_diff", energy_gap},
                            {"simbody_mass_matrix_max_abs_diff", std::max(mass_gap, mass_gap_end)},
+                           {"course_notes", notes_json},
                            {"figures", figures},
                            {"cross_checks", checks.to_json()},
                            {"all_passed", checks.all_passed()}};
@@ -286,7 +302,8 @@ int main(int argc, char** argv) {
     cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1] (1 = full load)")
         ->capture_default_str();
     cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
-    cli.app().add_option("--frames", frames, "Samples along the motion")->capture_default_str();
+    cli.app().add_option("--frames", frames, fmt::format("Samples along the motion (3 to {})", kMaxLessonFrames))
+        ->capture_default_str();
     cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
     cli.add_joint_values_option("--q-final", q_final_text, "Final configuration (default: from the goal pose)");
     cli.app().add_option("--pose", pose_text, "Goal of the tool: x y z (m) and Euler angles (degrees)")

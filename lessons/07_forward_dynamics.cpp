@@ -6,9 +6,14 @@
 // integrates from Qin; if the matrix method is right, the robot follows the planned motion. You
 // see M and F at the start, how closely each joint tracks the plan, how well a free motion keeps
 // its energy, and the same run integrated by Simbody's own integrator on the twin.
+// The figures plot the planned against the integrated motion and the tracking error; the
+// animation (output/lesson07_forward_dynamics/animation.mp4 and .gif, its PNG frames in frames/)
+// shows the robot moving along the integrated motion, read at --fps frames per second (default
+// 25, not all of the integrator's samples), 640x480 pixels by default (--frame-size).
 //
 // Run: lesson07_forward_dynamics [--solver dopri5|rkck54|rkf78|abm|rk4|euler] [--step-ratio R]
 //      [--frames N] [--feedback] [--payload P] [--no-motors] [--robot FILE] [--json FILE]
+//      [--output DIR] [--no-figures] [--fps F] [--frame-size WxH] [--mass-from-meshes DENSITY]
 #include <fmt/format.h>
 
 #include <cmath>
@@ -26,8 +31,10 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
+#include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "model/input_error.hpp"
+#include "render/mass_from_meshes.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
@@ -70,13 +77,16 @@ void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
 }
 
 int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name, double step_ratio,
-        int frames, bool feedback, double payload, bool no_motors) {
+        int frames, bool feedback, double payload, bool no_motors, double fps,
+        const Eigen::Vector2i& frame_size, double mesh_density) {
     if (!(payload >= 0.0 && payload <= 1.0))
-        throw InputError("--payload: the payload ratio must lie in [0, 1], got " + std::to_string(payload));
-    if (frames < 2) throw InputError("--frames: must be at least 2, got " + std::to_string(frames));
-    if (!(step_ratio > 0.0 && step_ratio <= 1.0))
-        throw InputError("--step-ratio: must lie in (0, 1], got " + std::to_string(step_ratio));
-    const Robot robot = with_payload_ratio(robot_file, payload);
+        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
+    if (frames < 2 || frames > kMaxLessonFrames)
+        throw InputError(fmt::format("--frames: must be a whole number from 2 to {}, got {}", kMaxLessonFrames, frames));
+    if (!(step_ratio >= kMinStepRatio && step_ratio <= 1.0))
+        throw InputError(fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
+    const Robot robot = with_payload_ratio(
+        mesh_density > 0 ? with_mass_from_meshes(robot_file, mesh_density) : robot_file, payload);
     const int n = robot.dof();
     IntegrationOptions options;
     options.solver = parse_ode_solver(solver_name);
@@ -97,6 +107,17 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                               robot.name, n, to_string(options.solver),
                               options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
                               step_ratio, frames));
+    nlohmann::json mesh_masses_json;
+    if (mesh_density > 0) {
+        std::string masses;
+        for (int i = 1; i <= n; ++i)
+            masses += fmt::format("{}m{} = {:.3f} kg", i > 1 ? ", " : "", i, robot.links[i - 1].inertia.mass);
+        std::cout << fmt::format("--mass-from-meshes: each link's mass, centre of mass and inertia from "
+                                 "its meshes at ρ = {:g} kg/m³ (divergence theorem): {}\n",
+                                 mesh_density, masses);
+        mesh_masses_json = {{"density", mesh_density}, {"link_masses", nlohmann::json::array()}};
+        for (int i = 1; i <= n; ++i) mesh_masses_json["link_masses"].push_back(robot.links[i - 1].inertia.mass);
+    }
 
     // Step 1: the equation of motion at the start.
     print_step(1, "The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
@@ -192,9 +213,9 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     checks.print("");
 
     // The figures: planned against integrated, and the tracking error.
-    nlohmann::json figures = nlohmann::json::array();
+    nlohmann::json figures = nlohmann::json::array(), animation_json;
     if (cli.figures_enabled()) {
-        print_step(feedback ? 6 : 5, "Figures");
+        print_step(feedback ? 6 : 5, "Figures and the animation");
         const std::string folder = cli.output_folder();
         // At most ~1000 points per curve: enough for the eye, small files.
         const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);
@@ -223,6 +244,35 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
             }
             if (!files.plotted) std::cout << "  (" << files.message << ")\n";
         }
+
+        // The animation: frames at --fps read from the integrated motion between its samples.
+        AnimationOptions animation_options;
+        animation_options.fps = fps;
+        animation_options.render.width = frame_size.x();
+        animation_options.render.height = frame_size.y();
+        const AnimationResult animation = write_motion_animation(
+            robot, open_loop.t, open_loop.Q, open_loop.Qd,
+            "Lesson 7: the integrated motion (" + to_string(options.solver) + ", open loop)", folder,
+            animation_options);
+        const VideoFiles& videos = animation.videos;
+        std::cout << fmt::format(
+            "  animation: {} frames of {}x{} at {:g} fps over {:.3f} s, rendered at {:.1f} frames "
+            "per second, in {}/\n",
+            animation.times.size(), frame_size.x(), frame_size.y(), fps, T, animation.render_fps,
+            animation.frames_folder);
+        if (!videos.mp4.empty()) std::cout << "  " << videos.mp4 << " (" << videos.mp4_codec << ")\n";
+        if (!videos.gif.empty()) std::cout << "  " << videos.gif << '\n';
+        if (!videos.message.empty()) std::cout << "  (" << videos.message << ")\n";
+        animation_json = {{"frames", animation.times.size()},
+                          {"fps", fps},
+                          {"frame_size", {frame_size.x(), frame_size.y()}},
+                          {"render_fps", animation.render_fps},
+                          {"render_seconds", animation.render_seconds},
+                          {"frames_folder", animation.frames_folder},
+                          {"mp4", videos.mp4.empty() ? nlohmann::json(nullptr) : nlohmann::json(videos.mp4)},
+                          {"mp4_codec", videos.mp4_codec},
+                          {"gif", videos.gif.empty() ? nlohmann::json(nullptr) : nlohmann::json(videos.gif)},
+                          {"message", videos.message}};
     }
 
     nlohmann::json json = {{"lesson", "lesson07_forward_dynamics"},
@@ -239,6 +289,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                            {"mass_matrix_start", to_json_rows(at_start.M)},
                            {"F_start", to_json_array(at_start.F)},
                            {"figures", figures},
+                           {"animation", animation_json},
+                           {"mass_from_meshes", mesh_masses_json},
                            {"cross_checks", checks.to_json()},
                            {"all_passed", checks.all_passed()}};
     if (feedback) json["feedback_tracking_error_max"] = to_json_array(feedback_error);
@@ -256,16 +308,32 @@ int main(int argc, char** argv) {
     double step_ratio = 0.01, payload = 1.0;
     int frames = 5000;
     bool feedback = false, no_motors = false;
+    std::string fps_text = "25", frame_size_text = "640x480", density_text;
     cli.app().add_option("--solver", solver,
                          "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
         ->capture_default_str();
-    cli.app().add_option("--step-ratio", step_ratio, "Maximum step as a ratio of the motion's duration")
+    cli.app().add_option("--step-ratio", step_ratio, "Maximum step as a ratio of the motion's duration, in [1e-4, 1]")
         ->capture_default_str();
-    cli.app().add_option("--frames", frames, "Samples of the integrated motion")->capture_default_str();
+    cli.app().add_option("--frames", frames, fmt::format("Samples of the integrated motion (2 to {})", kMaxLessonFrames))
+        ->capture_default_str();
     cli.app().add_flag("--feedback", feedback, "Also run the plan with a computed-torque PD loop");
     cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1]")->capture_default_str();
     cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
+    cli.app().add_option("--fps", fps_text,
+                         fmt::format("Animation frames per second, in (0, {:g}]", kMaxFrameRate))
+        ->capture_default_str();
+    cli.app().add_option("--frame-size", frame_size_text,
+                         fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",
+                                     kMinFrameSide, kMaxFrameSide))
+        ->capture_default_str();
+    cli.app().add_option("--mass-from-meshes", density_text,
+                         "Each link's mass properties from its meshes at this density (kg/m³)");
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors);
+        const double fps = parse_frame_rate(fps_text, "--fps");
+        const Eigen::Vector2i frame_size = parse_frame_size(frame_size_text, "--frame-size");
+        const double density =
+            density_text.empty() ? 0.0 : parse_positive_number(density_text, "--mass-from-meshes");
+        return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors, fps,
+                   frame_size, density);
     });
 }

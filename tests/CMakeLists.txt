@@ -58,6 +58,11 @@ if(TARGET test_lessons)
   endforeach()
 endif()
 
+# Areas whose libraries are optional: each adds its own tests in a tests/<area>/tests.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/report/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardening/tests.cmake OPTIONAL)
+
 # Every lesson also runs on its own, as a user runs it: the exit code is non-zero when a
 # cross-check against Simbody fails.
 foreach(lesson ${ROBOMECH_LESSON_TARGETS})

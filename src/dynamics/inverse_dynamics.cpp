@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <stdexcept>
 
-#include "math/matrix_operators.hpp"
 #include "velocity/screw.hpp"
 
 namespace robomech {
@@ -33,20 +32,38 @@ JointActions compute_inverse_dynamics(const Robot& robot, const ChainScrews& scr
     if (static_cast<int>(J_in_0.size()) != n + 1 || static_cast<int>(H_in_0.size()) != n + 1 ||
         static_cast<int>(screws.L_in_0.size()) != n + 1 || qdd.size() != n)
         throw std::invalid_argument("compute_inverse_dynamics: arguments sized for another robot");
-    const Eigen::Matrix4d Hg =
-        options.gravity ? make_gravity_acceleration_matrix(robot.gravity_in_0) : Eigen::Matrix4d::Zero();
+    const Eigen::Vector3d g = options.gravity ? robot.gravity_in_0 : Eigen::Vector3d::Zero();
     JointActions actions;
     actions.phi = Eigen::VectorXd::Zero(n);
     actions.Phi_star.assign(n + 1, Eigen::Matrix4d::Zero());
-    Eigen::Matrix4d Phi_star_next = options.external_on_last_link;  // Φ*n+1 + Φ̃n
+    ActionMatrix Phi_star = ActionMatrix::from_matrix(options.external_on_last_link);  // Φ̃n
     for (int i = n; i >= 1; --i) {
-        const Eigen::Matrix4d& J_i = J_in_0[i];
-        actions.Phi_star[i] = -skew(H_in_0[i] * J_i) + skew(Hg * J_i) + Phi_star_next;
-        actions.phi[i - 1] = -pseudo_scalar_product(actions.Phi_star[i], screws.L_in_0[i]);
+        Phi_star = make_action_step(Phi_star, AccelerationMatrix::from_matrix(H_in_0[i]), g,
+                                    PseudoInertiaMatrix::from_matrix(J_in_0[i]));
+        actions.Phi_star[i] = Phi_star.to_matrix();
+        actions.phi[i - 1] =
+            -pseudo_scalar_product(Phi_star, MotionMatrix::from_matrix(screws.L_in_0[i]));
         if (options.armature) actions.phi[i - 1] += robot.joints[i - 1].armature * qdd[i - 1];
-        Phi_star_next = actions.Phi_star[i];
     }
     return actions;
+}
+
+ActionMatrix make_action_step(const ActionMatrix& Phi_star_next, const AccelerationMatrix& H_0_i,
+                              const Eigen::Vector3d& g, const PseudoInertiaMatrix& J_0_i) {
+    AccelerationMatrix H_minus_Hg = H_0_i;
+    H_minus_Hg.a -= g;
+    return Phi_star_next - skew_product(H_minus_Hg, J_0_i);
+}
+
+void compute_joint_actions(const std::vector<MotionMatrix>& L_0,
+                           const std::vector<PseudoInertiaMatrix>& J_0,
+                           const std::vector<AccelerationMatrix>& H_0, const Eigen::Vector3d& g,
+                           const ActionMatrix& external_on_last_link, Eigen::VectorXd& phi) {
+    ActionMatrix Phi_star = external_on_last_link;
+    for (int i = static_cast<int>(phi.size()); i >= 1; --i) {
+        Phi_star = make_action_step(Phi_star, H_0[i], g, J_0[i]);
+        phi[i - 1] = -pseudo_scalar_product(Phi_star, L_0[i]);
+    }
 }
 
 }  // namespace robomech

@@ -11,6 +11,9 @@
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
+#include "math/action_matrix.hpp"
+#include "math/motion_matrix.hpp"
+#include "math/pseudo_inertia_matrix.hpp"
 #include "model/robot.hpp"
 #include "velocity/screw.hpp"
 
@@ -45,5 +48,18 @@ JointActions compute_inverse_dynamics(const Robot& robot, const ChainScrews& scr
                                       const std::vector<Eigen::Matrix4d>& H_in_0,
                                       const Eigen::VectorXd& qdd,
                                       const InverseDynamicsOptions& options = {});
+
+// One step of the backward recursion on structured matrices: gravity's term joins the inertia's,
+// skew{Hg J} - skew{H J} = -skew{(H - Hg) J}, so
+//   Φ*i = Φ*i+1 - skew{(H0i - Hg) J0i}     (g in frame 0, m/s²; zero without gravity)
+ActionMatrix make_action_step(const ActionMatrix& Phi_star_next, const AccelerationMatrix& H_0_i,
+                              const Eigen::Vector3d& g, const PseudoInertiaMatrix& J_0_i);
+
+// The recursion's form, from the structured L_0, J_0, H_0 (indices 1..n) into phi (size n),
+// without armature (add armature_i q̈_i for it).
+void compute_joint_actions(const std::vector<MotionMatrix>& L_0,
+                           const std::vector<PseudoInertiaMatrix>& J_0,
+                           const std::vector<AccelerationMatrix>& H_0, const Eigen::Vector3d& g,
+                           const ActionMatrix& external_on_last_link, Eigen::VectorXd& phi);
 
 }  // namespace robomech

@@ -4,7 +4,9 @@
 // where F gathers everything that does not multiply q̈ (gravity, centrifugal and Coriolis terms,
 // external actions) and φ are the motors' actions. Forward dynamics solves it for q̈ with a
 // Cholesky factorisation of M (symmetric positive definite). Each function runs the whole chain
-// (poses, screws, velocities, accelerations, pseudo-inertias) from the joint state it is given.
+// (poses, screws, velocities, accelerations, pseudo-inertias) from the joint state it is given,
+// in one pass on the structured matrices (math/) in this thread's workspace: the same steps as
+// the 4x4 functions the lessons call, without building the 4x4 views.
 #pragma once
 
 #include <Eigen/Core>

@@ -62,15 +62,22 @@ Eigen::VectorXd parse_joint_values(const Robot& robot, const std::vector<std::st
     Eigen::VectorXd q(n);
     for (int i = 0; i < n; ++i) {
         const Joint& joint = robot.joints[i];
-        const double typed = parse_number(values[i], fmt::format("{} value {}", option, i + 1));
+        const std::string range = fmt::format(
+            "[{:g}, {:g}]{}", to_course_units(joint.dh.type, joint.limits.q_min),
+            to_course_units(joint.dh.type, joint.limits.q_max), course_unit(joint.dh.type));
+        double typed = 0.0;
+        try {
+            typed = parse_number(values[i], fmt::format("{} value {}", option, i + 1));
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{} (joint {} is {}: a number in its range {})", e.what(),
+                                         i + 1, to_string(joint.dh.type), range));
+        }
         q[i] = from_course_units(joint.dh.type, typed);
         const bool inside = q[i] >= joint.limits.q_min - 1e-12 && q[i] <= joint.limits.q_max + 1e-12;
         if (range_policy == RangePolicy::Reject && !inside)
-            throw InputError(fmt::format(
-                "{}: joint {} ({}) value {:g}{} is outside its range [{:g}, {:g}]{}", option,
-                i + 1, to_string(joint.dh.type), typed, course_unit(joint.dh.type),
-                to_course_units(joint.dh.type, joint.limits.q_min),
-                to_course_units(joint.dh.type, joint.limits.q_max), course_unit(joint.dh.type)));
+            throw InputError(fmt::format("{}: joint {} ({}) value {:g}{} is outside its range {}",
+                                         option, i + 1, to_string(joint.dh.type), typed,
+                                         course_unit(joint.dh.type), range));
     }
     return q;
 }

@@ -33,9 +33,17 @@ Eigen::VectorXd parse_joint_rates(const Robot& robot, const std::vector<std::str
     Eigen::VectorXd rates(n);
     for (int i = 0; i < n; ++i) {
         const Joint& joint = robot.joints[i];
-        const double typed = parse_number(values[i], fmt::format("{} value {}", option, i + 1));
-        rates[i] = from_course_units(joint.dh.type, typed);
         const double limit = limit_of(joint.limits, rate);
+        double typed = 0.0;
+        try {
+            typed = parse_number(values[i], fmt::format("{} value {}", option, i + 1));
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{} (joint {} is {}: a number within ±{:g}{})", e.what(),
+                                         i + 1, to_string(joint.dh.type),
+                                         to_course_units(joint.dh.type, limit),
+                                         course_unit(joint.dh.type, rate_suffix(rate))));
+        }
+        rates[i] = from_course_units(joint.dh.type, typed);
         if (std::abs(rates[i]) > limit * (1.0 + 1e-12))
             throw InputError(fmt::format(
                 "{}: joint {} ({}) value {:g}{} is outside its limit ±{:g}{}", option, i + 1,

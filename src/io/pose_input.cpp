@@ -17,8 +17,13 @@ std::vector<double> parse_numbers(const std::vector<std::string>& values, std::s
         throw InputError(option + ": expected " + std::to_string(count) + " values (" + meaning +
                          "), got " + std::to_string(values.size()));
     std::vector<double> numbers;
-    for (std::size_t k = 0; k < count; ++k)
-        numbers.push_back(parse_number(values[k], option + " value " + std::to_string(k + 1)));
+    for (std::size_t k = 0; k < count; ++k) {
+        try {
+            numbers.push_back(parse_number(values[k], option + " value " + std::to_string(k + 1)));
+        } catch (const InputError& e) {
+            throw InputError(std::string(e.what()) + " (" + option + " takes " + meaning + ")");
+        }
+    }
     return numbers;
 }
 }  // namespace
@@ -28,7 +33,12 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
                                              const std::string& option) {
     const std::vector<double> v =
         parse_numbers(values, 6, option, "x y z in m, then three Euler angles in degrees");
-    const EulerConvention euler = parse_euler_convention(convention);
+    EulerConvention euler = EulerConvention::XYZ;
+    try {
+        euler = parse_euler_convention(convention);
+    } catch (const InputError& e) {
+        throw InputError(std::string("--euler: ") + e.what());
+    }
     const Eigen::Vector3d angles(v[3] * kRadiansPerDegree, v[4] * kRadiansPerDegree,
                                  v[5] * kRadiansPerDegree);
     return make_homogeneous(make_rotation_from_euler(euler, angles), Eigen::Vector3d(v[0], v[1], v[2]));
@@ -38,6 +48,10 @@ Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values, const 
     const std::vector<double> v = parse_numbers(values, 16, option, "a 4x4 matrix, row by row");
     Eigen::Matrix4d M;
     for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
+    if (M.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
+        throw InputError(option + ": the last row of a pose must be 0 0 0 1, got " + values[12] +
+                         " " + values[13] + " " + values[14] + " " + values[15]);
+    }
     check_goal_pose(M, option);
     return M;
 }

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -137,6 +138,20 @@ Eigen::Matrix4d read_placement(const FieldMap& map, const Context& context) {
     return placement;
 }
 
+// The mesh formats the renderer reads (assimp) that robot files use; anything else (a .yaml,
+// a .png, a file without extension) is a slip, caught here with the line that names it. The
+// content is read when the robot is drawn.
+const char* const kMeshExtensions[] = {".obj", ".stl", ".ply", ".off", ".dae",
+                                       ".gltf", ".glb", ".fbx", ".3ds"};
+const char* const kMeshExtensionsText = ".obj, .stl, .ply, .off, .dae, .gltf, .glb, .fbx, .3ds";
+
+bool is_mesh_extension(std::string extension) {
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* allowed : kMeshExtensions)
+        if (extension == allowed) return true;
+    return false;
+}
+
 // A mesh path relative to the file's folder (or absolute) -> absolute, normalised, existing.
 std::string read_mesh_path(const Field& field, const Context& context) {
     fs::path path(read_string(field));
@@ -157,6 +172,10 @@ std::string read_mesh_path(const Field& field, const Context& context) {
         field.fail(fmt::format("mesh file '{}' is a folder, expected a mesh file", path.string()));
     if (!fs::is_regular_file(status))
         field.fail(fmt::format("mesh file '{}' is not a regular file", path.string()));
+    if (!is_mesh_extension(path.extension().string())) {
+        field.fail(fmt::format("'{}' is not a mesh file: expected one of the extensions {}",
+                               path.string(), kMeshExtensionsText));
+    }
     return path.string();
 }
 
@@ -346,23 +365,12 @@ Robot load_robot_from_text(const std::string& yaml_text, const std::string& sour
         throw InputError(fmt::format("{}: the text is {} bytes; a robot description may hold {}",
                                      source_name, yaml_text.size(), size_limit_text()));
     }
-    std::vector<YAML::Node> documents;
-    try {
-        documents = YAML::LoadAll(yaml_text);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(fmt::format("{}:{}: not valid YAML: {} (column {})", source_name,
-                                     e.mark.line + 1, e.msg, e.mark.column + 1));
-    } catch (const YAML::Exception& e) {
-        throw InputError(fmt::format("{}: not valid YAML: {}", source_name, e.msg));
-    }
-    const std::string wanted =
-        "expected a robot description: a map with name, dh_convention, angle_unit and joints";
-    if (documents.empty() || (documents.size() == 1 && documents[0].IsNull()))
-        throw InputError(fmt::format("{}:1: the file is empty; {}", source_name, wanted));
-    if (documents.size() > 1) {
-        throw InputError(
-            fmt::format("{}:{}: a second YAML document starts here; a robot file holds exactly one",
-                        source_name, yaml_fields::line_of(documents[1], 1)));
+    const YAML::Node document = yaml_fields::load_one_document(yaml_text, source_name, "a robot file");
+    if (document.IsNull()) {
+        throw InputError(fmt::format(
+            "{}:1: the file is empty; expected a robot description: a map with name, "
+            "dh_convention, angle_unit and joints",
+            source_name));
     }
     fs::path base;
     try {
@@ -374,7 +382,7 @@ Robot load_robot_from_text(const std::string& yaml_text, const std::string& sour
     base = base.lexically_normal();
     if (base.has_relative_path() && base.filename().empty()) base = base.parent_path();  // "a/"
     try {
-        return read_robot(documents[0], source_name, base);
+        return read_robot(document, source_name, base);
     } catch (const YAML::Exception& e) {
         // Every access above is checked first; this only keeps a yaml-cpp surprise readable.
         throw InputError(

@@ -40,6 +40,35 @@ bool write_variable(mat_t* file, const char* name, const double* data, std::size
     return written;
 }
 
+// True when the variable `name` in `file` holds exactly rows x cols doubles equal to `data`.
+bool variable_reads_back(mat_t* file, const char* name, const double* data, std::size_t rows,
+                         std::size_t cols) {
+    matvar_t* variable = Mat_VarRead(file, name);
+    if (variable == nullptr) return false;
+    const bool same = variable->rank == 2 && variable->dims[0] == rows &&
+                      variable->dims[1] == cols && variable->data_type == MAT_T_DOUBLE &&
+                      variable->data != nullptr &&
+                      std::memcmp(variable->data, data, rows * cols * sizeof(double)) == 0;
+    Mat_VarFree(variable);
+    return same;
+}
+
+// matio does not report a short write (a full disk, a file-size limit): read the finished file
+// back, so that a truncated one is never renamed over a good one.
+bool mat_file_reads_back(const fs::path& path, const SampledTrajectory& samples) {
+    mat_t* file = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
+    if (file == nullptr) return false;
+    const std::size_t n = static_cast<std::size_t>(samples.Q.rows());
+    const std::size_t nf = static_cast<std::size_t>(samples.t.size());
+    const bool same = variable_reads_back(file, "Q", samples.Q.data(), n, nf) &&
+                      variable_reads_back(file, "Qd", samples.Qd.data(), n, nf) &&
+                      variable_reads_back(file, "Qdd", samples.Qdd.data(), n, nf) &&
+                      variable_reads_back(file, "t", samples.t.data(), 1, nf) &&
+                      variable_reads_back(file, "execution_time", &samples.execution_time, 1, 1);
+    Mat_Close(file);
+    return same;
+}
+
 }  // namespace
 
 std::string to_trajectory_csv(const SampledTrajectory& samples) {
@@ -90,10 +119,10 @@ void write_trajectory_mat(const std::string& path, const SampledTrajectory& samp
                          write_variable(file, "t", samples.t.data(), 1, nf) &&
                          write_variable(file, "execution_time", &samples.execution_time, 1, 1);
     const bool closed = Mat_Close(file) == 0;
-    if (!written || !closed) {
+    if (!written || !closed || !mat_file_reads_back(temporary, samples)) {
         std::remove(temporary.c_str());
-        throw InputError(what + ": could not write '" + temporary.string() + "' for '" + path +
-                         "'");
+        throw InputError(what + ": could not write '" + path + "' (through '" +
+                         temporary.string() + "'); the previous file, if any, is unchanged");
     }
     if (std::rename(temporary.c_str(), target.c_str()) != 0) {
         const std::string reason = std::strerror(errno);

@@ -5,6 +5,8 @@
 #include "model/input_error.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <algorithm>
 #include <array>
@@ -12,6 +14,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -128,7 +131,61 @@ std::string count_text(std::size_t min_count, std::size_t max_count, const std::
     return fmt::format("{} to {} {}", min_count, max_count, noun);
 }
 
+// Listens to the parser only for where each document starts.
+class DocumentStarts : public YAML::EventHandler {
+public:
+    std::vector<YAML::Mark> marks;
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+};
+
+[[noreturn]] void fail_syntax(const std::string& source, const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}: not valid YAML: {} (column {})", source, e.mark.line + 1,
+                                 e.msg, e.mark.column + 1));
+}
+
 }  // namespace
+
+YAML::Node load_one_document(const std::string& text, const std::string& source,
+                             const std::string& kind) {
+    try {
+        // Count the documents first, stopping at the second: the parser does not advance past
+        // a stray ',' and would report an empty document there forever.
+        std::istringstream stream(text);
+        YAML::Parser parser(stream);
+        DocumentStarts starts;
+        std::size_t documents = 0;
+        while (documents < 2 && parser.HandleNextDocument(starts)) ++documents;
+        if (documents == 2) {
+            const YAML::Mark& second = starts.marks.at(1);
+            const std::size_t at = static_cast<std::size_t>(std::max(0, second.pos));
+            if (at < text.size() && text[at] == ',') {
+                throw InputError(fmt::format(
+                    "{}:{}: not valid YAML: a ',' outside a list [ ] or a map {{ }} (column {})",
+                    source, second.line + 1, second.column + 1));
+            }
+            throw InputError(fmt::format("{}:{}: a second YAML document starts here; {} holds "
+                                         "exactly one",
+                                         source, second.line + 1, kind));
+        }
+        if (documents == 0) return YAML::Node(YAML::NodeType::Null);
+        return YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+        fail_syntax(source, e);
+    } catch (const YAML::Exception& e) {
+        throw InputError(fmt::format("{}: not valid YAML: {}", source, e.msg));
+    }
+}
 
 int line_of(const YAML::Node& node, int fallback) {
     if (!node.IsDefined() || node.IsNull()) return fallback;
@@ -172,7 +229,10 @@ FieldMap::FieldMap(const Field& field, std::vector<std::string> allowed) : field
         field.fail(
             fmt::format("expected a map (keys: {}), got {}", join(allowed), field.describe()));
     for (auto it = node.begin(); it != node.end(); ++it) {
-        const YAML::Node& key_node = it->first;
+        // Copies, not references: yaml-cpp's iterator hands out a temporary pair, so a
+        // reference to its `first` dangles at the end of the statement (ASan found it).
+        const YAML::Node key_node = it->first;
+        const YAML::Node value_node = it->second;
         const int key_line = line_of(key_node, field.line());
         if (!key_node.IsScalar()) {
             Field(field.source(), key_node, field.path(), key_line)
@@ -180,8 +240,8 @@ FieldMap::FieldMap(const Field& field, std::vector<std::string> allowed) : field
                       Field(field.source(), key_node, "", key_line).describe() + " as a key");
         }
         const std::string key = key_node.Scalar();
-        const Field value(field.source(), it->second, child_path(field.path(), key),
-                          line_of(it->second, key_line));
+        const Field value(field.source(), value_node, child_path(field.path(), key),
+                          line_of(value_node, key_line));
         const Field at_key(field.source(), key_node, value.path(), key_line);
         for (const Entry& earlier : entries_) {
             if (earlier.key == key) {

@@ -63,6 +63,14 @@ private:
     std::vector<Entry> entries_;
 };
 
+// The one YAML document of `text`, or a null node when the text holds none (empty, comments).
+// Throws InputError "SOURCE:LINE: not valid YAML: MESSAGE (column C)" on a syntax error and
+// "SOURCE:LINE: a second YAML document starts here; KIND holds exactly one" (KIND: "a robot
+// file") when there are more. Use it instead of YAML::LoadAll, which in yaml-cpp 0.7 never
+// returns (and fills the memory) on a ',' outside a flow collection, e.g. the text "[a],".
+YAML::Node load_one_document(const std::string& text, const std::string& source,
+                             const std::string& kind);
+
 // The 1-based line of a node; `fallback` for an empty value (whose mark is the next token's).
 int line_of(const YAML::Node& node, int fallback);
 

@@ -70,17 +70,19 @@ struct Part3State {
     ChainAccelerations accelerations;
 };
 
-// One Part 3 formula as printed next to the one the library uses. `printed_value` and
-// `correct_value` evaluate both at a state (as matrices of the same size); both are empty when
-// the slip is in the words rather than in a formula that can be evaluated.
-struct PrintedPart3Formula {
+// One printed formula next to the one the library uses. `printed_value` and `correct_value`
+// evaluate both at a state (as matrices of the same size); both are empty when the slip is in
+// the words rather than in a formula that can be evaluated.
+template <typename State>
+struct PrintedStateFormula {
     std::string name;     // what it computes
     std::string printed;  // as printed in the notes
     std::string correct;  // as the library computes it
     std::string slip;     // one line; empty when the printed formula is right
-    std::function<Eigen::MatrixXd(const Part3State&)> printed_value;
-    std::function<Eigen::MatrixXd(const Part3State&)> correct_value;
+    std::function<Eigen::MatrixXd(const State&)> printed_value;
+    std::function<Eigen::MatrixXd(const State&)> correct_value;
 };
+using PrintedPart3Formula = PrintedStateFormula<Part3State>;
 
 // Part 3, screw and velocity matrices, the TCP's velocity, the Jacobian and its inverse.
 std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot);

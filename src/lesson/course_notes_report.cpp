@@ -4,34 +4,30 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <string>
 
 #include "lesson/narration.hpp"
 
 namespace robomech {
 
-nlohmann::json print_part3_formulas(const std::vector<PrintedPart3Formula>& formulas,
-                                    const Part3State& state) {
+nlohmann::json print_course_notes_formulas(int part, const std::vector<EvaluatedFormula>& formulas) {
     nlohmann::json notes_json = nlohmann::json::array();
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> slips;
-    for (const PrintedPart3Formula& f : formulas) {
+    for (const EvaluatedFormula& f : formulas) {
         std::string verdict = "right";
-        double gap = 0.0;
-        if (f.printed_value) {
-            gap = (f.printed_value(state) - f.correct_value(state)).cwiseAbs().maxCoeff();
-            verdict = gap <= 1e-9 ? "agrees" : fmt::format("off by {:.4f}", gap);
-        } else if (!f.slip.empty()) {
+        if (f.evaluated)
+            verdict = f.agrees ? "agrees" : fmt::format("off by {:.4g}", f.difference);
+        else if (!f.slip.empty())
             verdict = "wording";
-        }
         rows.push_back({f.name, f.printed, verdict});
-        if (!f.slip.empty() && (!f.printed_value || gap > 1e-9))
-            slips.push_back(fmt::format("Course notes, Part 3, {}: {}.", f.name, f.slip));
+        // A formula whose slip does not show at this particular state is not reported as one.
+        if (!f.slip.empty() && (!f.evaluated || !f.agrees))
+            slips.push_back(fmt::format("Course notes, Part {}, {}: {}.", part, f.name, f.slip));
         notes_json.push_back({{"name", f.name},
                               {"printed", f.printed},
                               {"correct", f.correct},
                               {"slip", f.slip},
-                              {"difference", gap}});
+                              {"difference", f.difference}});
     }
     print_table({"quantity", "as printed", "here"}, rows);
     std::cout << '\n';

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/lesson_cli.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
 #include "io/atomic_file.hpp"
+#include "io/course_units.hpp"
 #include "io/robot_file.hpp"
 #include "model/input_error.hpp"
 
@@ -34,6 +36,27 @@ void LessonCli::add_joint_values_option(const std::string& name, std::vector<std
         ->allow_extra_args();
 }
 
+std::string LessonCli::describe_option_in(const std::string& message) const {
+    const CLI::Option* named = nullptr;
+    for (const CLI::Option* option : app_.get_options()) {
+        for (const std::string& name : option->get_lnames()) {
+            const std::string flag = "--" + name;
+            const std::size_t at = message.find(flag);
+            const bool whole = at != std::string::npos &&
+                               (at + flag.size() == message.size() ||
+                                !(std::isalnum(static_cast<unsigned char>(message[at + flag.size()])) ||
+                                  message[at + flag.size()] == '-'));
+            if (whole) named = option;
+        }
+    }
+    if (named == nullptr) return "";
+    const std::string type = named->get_type_name();
+    const std::string takes = type == "INT"     ? "a whole number"
+                              : type == "FLOAT" ? "a number"
+                                                : "a value";
+    return "\n" + named->get_name(false, true) + " takes " + takes + ": " + named->get_description();
+}
+
 int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>& body) {
     try {
         app_.parse(argc, argv);
@@ -41,13 +64,27 @@ int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>
         return app_.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
         return app_.exit(e);
+    } catch (const CLI::ExtrasError& e) {
+        // Often a value CLI11 took for an option ("-inf") or one value too many.
+        std::cerr << program_ << ": error: " << e.what()
+                  << "\nEach option takes its values right after it; a value is a finite number."
+                  << "\nRun with --help for the options.\n";
+        return kExitBadInput;
+    } catch (const CLI::ConversionError& e) {
+        // "Could not convert: --frames = ten": add what the option takes.
+        std::cerr << program_ << ": error: " << e.what() << describe_option_in(e.what())
+                  << "\nRun with --help for the options.\n";
+        return kExitBadInput;
     } catch (const CLI::ParseError& e) {
         std::cerr << program_ << ": error: " << e.what() << "\nRun with --help for the options.\n";
         return kExitBadInput;
     }
     try {
         const Robot robot = load_robot_or_default(robot_file_);
+        // Fail fast, before a long computation, on an output that could not be written.
         if (!json_path_.empty()) check_output_path(json_path_, "--json");
+        if (figures_enabled() || app_.count("--output") > 0)
+            check_output_folder(output_folder_, "--output");
         return body(robot);
     } catch (const InputError& e) {
         std::cerr << program_ << ": error: " << e.what() << '\n';
@@ -58,11 +95,23 @@ int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>
     }
 }
 
+void check_motion_has_length(const Robot& robot, const Eigen::VectorXd& q_initial,
+                             const Eigen::VectorXd& q_final, const std::string& goal_option) {
+    constexpr double kZeroLength = 1e-12;
+    if ((q_final - q_initial).cwiseAbs().maxCoeff() > kZeroLength) return;
+    throw InputError(goal_option + ": the goal equals the start (" +
+                     format_joint_values(robot, q_initial) +
+                     "): a motion of zero length has no trajectory; give a goal that moves at "
+                     "least one joint");
+}
+
 std::string LessonCli::output_folder() const {
     std::error_code ec;
     std::filesystem::create_directories(output_folder_, ec);
-    if (ec || !std::filesystem::is_directory(output_folder_))
-        throw InputError("--output: cannot create folder '" + output_folder_ + "': " + ec.message());
+    if (ec || !std::filesystem::is_directory(output_folder_)) {
+        throw InputError("--output: cannot create folder '" + output_folder_ + "': " +
+                         (ec ? ec.message() : "a file of that name is in the way"));
+    }
     return output_folder_;
 }
 

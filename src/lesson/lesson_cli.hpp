@@ -5,6 +5,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -13,6 +14,15 @@
 #include "model/robot.hpp"
 
 namespace robomech {
+
+// The most samples a lesson's --frames may ask for: enough for any figure, small enough that a
+// typo (--frames 1000000000) is refused instead of exhausting the memory.
+constexpr int kMaxLessonFrames = 20000;
+
+// A motion of zero length (every joint's goal equals its start, to 1e-12 rad or m) has no
+// trajectory to show: InputError naming `goal_option` (--q-final, --pose) or --q. Lessons 5, 6.
+void check_motion_has_length(const Robot& robot, const Eigen::VectorXd& q_initial,
+                             const Eigen::VectorXd& q_final, const std::string& goal_option);
 
 class LessonCli {
 public:
@@ -40,6 +50,9 @@ public:
     bool figures_enabled() const { return !no_figures_; }
 
 private:
+    // "\n--frames takes a whole number: <its help>" for the option a parser message names.
+    std::string describe_option_in(const std::string& message) const;
+
     std::string program_;
     CLI::App app_;
     std::string robot_file_;

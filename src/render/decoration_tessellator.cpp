@@ -125,8 +125,9 @@ void DecorationTessellator::emit_triangle(const Eigen::Vector3d p[3], const Eige
         return;
     }
     std::vector<DrawVertex>& target = colour.w() < 1.0f ? out_.transparent_triangles
-                                      : placement_.xray ? out_.xray_triangles
-                                                        : out_.triangles;
+                                      : placement_.xray   ? out_.xray_triangles
+                                      : placement_.greyed ? out_.greyed_triangles
+                                                          : out_.triangles;
     for (int k = 0; k < 3; ++k) {
         target.push_back({to_ground(p[k]), normal_to_ground(n[k]), colour});
         bounds.add(target.back().position.cast<double>());

@@ -49,6 +49,9 @@ struct DrawList {
     std::vector<DrawVertex> triangles;              // three vertices per opaque triangle
     std::vector<DrawVertex> transparent_triangles;  // opacity < 1, drawn after the opaque ones
     std::vector<DrawVertex> xray_triangles;         // opaque, and faded where something hides them
+    // Opaque, greyed (an inadmissible solution, an end pose), drawn a little behind where they
+    // coincide with a coloured surface: the same robot in two poses shares its base and column.
+    std::vector<DrawVertex> greyed_triangles;
     std::vector<LineBatch> lines;
     std::vector<DrawVertex> points;
     std::vector<DrawText> texts;

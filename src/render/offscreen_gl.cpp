@@ -254,6 +254,10 @@ void draw_pass(const DrawList& list, const std::vector<LabelStrokes>& labels,
     glPolygonOffset(1.0f, 1.0f);
     draw_vertices(list.triangles, GL_TRIANGLES, true);
     draw_vertices(list.xray_triangles, GL_TRIANGLES, true);
+    // Greyed surfaces further back: where one coincides with a coloured one, the colour wins.
+    glPolygonOffset(2.0f, 4.0f);
+    draw_vertices(list.greyed_triangles, GL_TRIANGLES, true);
+    glPolygonOffset(1.0f, 1.0f);
     glDisable(GL_LIGHTING);
     for (const LineBatch& batch : list.lines) {
         glLineWidth(batch.width_px);

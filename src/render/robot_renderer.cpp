@@ -53,6 +53,8 @@ void check_options(const RenderOptions& options) {
 
 void append(DrawList& to, const DrawList& from) {
     to.triangles.insert(to.triangles.end(), from.triangles.begin(), from.triangles.end());
+    to.greyed_triangles.insert(to.greyed_triangles.end(), from.greyed_triangles.begin(),
+                               from.greyed_triangles.end());
     to.transparent_triangles.insert(to.transparent_triangles.end(),
                                     from.transparent_triangles.begin(),
                                     from.transparent_triangles.end());
@@ -342,7 +344,8 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
     }
     DecorationTessellator tessellator(list);
     if (scene.floor_grid)
-        for (const SimTK::DecorativeGeometry& g : render::make_floor_grid(list.fit_bounds)) {
+        for (const SimTK::DecorativeGeometry& g : render::make_floor_grid(
+                 scene.floor_under.empty() ? list.fit_bounds : scene.floor_under)) {
             Placement p = placed(g.getTransform());
             p.fit = false;
             tessellator.add(g, p);

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "render/camera.hpp"
+
 namespace robomech {
 
 // One robot of the scene.
@@ -69,6 +71,9 @@ struct Scene {
     std::vector<SceneText> texts;
     std::string title;       // top-left corner, line by line ('\n'), the first larger; or none
     bool floor_grid = true;  // a floor at z0 = 0 with a grid under the scene
+    // What the floor spans (frame 0, m; x and y used); empty: this scene's bounding box. An
+    // animation gives every frame the whole motion's box, so the floor stays still.
+    Bounds floor_under;
     std::optional<SceneDetail> detail;
     // With no detail given: where three or more drawn frames share an origin (a spherical
     // wrist), an inset enlarges them, captioned with their names.

@@ -2,7 +2,8 @@
 // A tiny built-in stroke font, so that pictures can carry labels ("z3", "t", "NS1") without a font
 // file: each glyph is a few polylines on a 4 x 6 grid (cap height 6, x-height 4, descenders to
 // -2, advance 5), drawn by the renderer as lines. Covers ASCII letters, digits, space and
-// - + . , : ( ) [ ] / = _ ' and the degree sign; any other character is drawn as a small box.
+// - + . , : ( ) [ ] / = _ ' | % * and ° ² · α ω (degrees, m/s², angular velocity and
+// acceleration); any other character is drawn as a small box.
 // Tested in tests/render/stroke_font_test.cpp.
 #pragma once
 

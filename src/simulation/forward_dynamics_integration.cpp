@@ -22,6 +22,11 @@ struct NonFiniteState : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The run used up IntegrationOptions::max_evaluations: the step collapsed or is far too small.
+struct EvaluationBudgetExhausted : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 struct SolverName {
     const char* name;
     OdeSolver solver;
@@ -36,6 +41,13 @@ constexpr SolverName kSolverNames[] = {
 std::string describe_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     std::ostringstream text;
     text << "q = [" << q.transpose() << "], q̇ = [" << qd.transpose() << "]";
+    return text.str();
+}
+
+// "at t = 0.52 s: q = [...], q̇ = [...]" (SI), where a failed run was last evaluated.
+std::string describe_where(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    std::ostringstream text;
+    text << "at t = " << t << " s: " << describe_state(q, qd);
     return text.str();
 }
 
@@ -73,9 +85,11 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         throw std::invalid_argument("integrate_forward_dynamics: q0, qd0 sized for another robot");
     if (!(t_end > 0.0) || !std::isfinite(t_end))
         throw InputError("integration: the time span must be a finite number > 0");
-    if (!(options.step_ratio > 0.0 && options.step_ratio <= 1.0))
-        throw InputError("--step-ratio: must lie in (0, 1], got " + std::to_string(options.step_ratio));
+    if (!(options.step_ratio >= kMinStepRatio && options.step_ratio <= 1.0))
+        throw InputError("--step-ratio: must lie in [1e-4, 1], got " + std::to_string(options.step_ratio));
     if (options.frames < 2) throw InputError("--frames: must be at least 2");
+    if (options.max_evaluations <= 0)
+        throw std::invalid_argument("integrate_forward_dynamics: max_evaluations must be > 0");
 
     IntegratedMotion motion;
     motion.t = Eigen::VectorXd::LinSpaced(options.frames, 0.0, t_end);
@@ -83,8 +97,20 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
     motion.Qd = Eigen::MatrixXd::Zero(n, options.frames);
 
     long evaluations = 0;
+    // Where the right-hand side was last evaluated: what a failure message reports.
+    double last_t = 0.0;
+    Eigen::VectorXd last_q = q0, last_qd = qd0;
     const auto right_hand_side = [&](const State& x, State& dxdt, double t) {
         const Eigen::Map<const Eigen::VectorXd> q(x.data(), n), qd(x.data() + n, n);
+        if (evaluations >= options.max_evaluations) {
+            throw EvaluationBudgetExhausted(
+                "the step size collapsed: " + std::to_string(options.max_evaluations) +
+                " evaluations of M(q) q̈ = F + φ did not reach the end, stopped " +
+                describe_where(t, q, qd));
+        }
+        last_t = t;
+        last_q = q;
+        last_qd = qd;
         const Eigen::VectorXd phi = actions(t, q, qd);
         const Eigen::VectorXd qdd = compute_forward_dynamics(robot, q, qd, phi, dynamics);
         if (!qdd.allFinite() || !phi.allFinite() || !q.allFinite() || !qd.allFinite()) {
@@ -119,7 +145,9 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
     const std::vector<double> times(motion.t.data(), motion.t.data() + motion.t.size());
     const double step = options.step_ratio * t_end;
     const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
-    odeint::max_step_checker checker(static_cast<int>(std::min<long>(options.max_steps, 2'000'000'000)));
+    // Odeint's own guard counts steps between two samples; the budget above bounds the whole run.
+    odeint::max_step_checker checker(
+        static_cast<int>(std::min<long>(options.max_evaluations, 2'000'000'000)));
     try {
         switch (options.solver) {
             case OdeSolver::DormandPrince45:
@@ -156,22 +184,28 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
                 break;
         }
         motion.completed = recorded == options.frames;
-        if (!motion.completed) motion.failure = "the integrator stopped before the end";
+        if (!motion.completed) {
+            motion.failure = "the integrator stopped before the end, " +
+                             describe_where(last_t, last_q, last_qd);
+        }
     } catch (const NonFiniteState& e) {
         motion.failure = e.what();
+    } catch (const EvaluationBudgetExhausted& e) {
+        motion.failure = e.what();
     } catch (const odeint::no_progress_error& e) {
-        motion.failure = std::string("the step size collapsed (") + e.what() + ")";
+        motion.failure = std::string("the step size collapsed (") + e.what() + "), " +
+                         describe_where(last_t, last_q, last_qd);
     } catch (const odeint::step_adjustment_error& e) {
-        motion.failure = std::string("the step size collapsed (") + e.what() + ")";
+        motion.failure = std::string("the step size collapsed (") + e.what() + "), " +
+                         describe_where(last_t, last_q, last_qd);
     } catch (const std::runtime_error& e) {
-        motion.failure = e.what();  // e.g. a mass matrix that stopped being positive definite
+        // e.g. a mass matrix that stopped being positive definite
+        motion.failure = std::string(e.what()) + ", " + describe_where(last_t, last_q, last_qd);
     }
-    if (!motion.completed && recorded > 0 && recorded < options.frames) {
+    if (!motion.completed && recorded < options.frames) {
         motion.t.conservativeResize(recorded);
         motion.Q.conservativeResize(n, recorded);
         motion.Qd.conservativeResize(n, recorded);
-        if (motion.failure.find("t = ") == std::string::npos)
-            motion.failure += " after t = " + std::to_string(motion.t[recorded - 1]) + " s";
     }
     if (motion.steps == 0) motion.steps = evaluations;
     return motion;

@@ -24,6 +24,10 @@ OdeSolver parse_ode_solver(const std::string& name);
 std::string to_string(OdeSolver solver);
 bool is_adaptive(OdeSolver solver);
 
+// The smallest step_ratio: 10⁴ steps of the slowest solver (rkf78, 13 evaluations each) stay well
+// inside the default evaluation budget below.
+constexpr double kMinStepRatio = 1e-4;
+
 struct IntegrationOptions {
     OdeSolver solver = OdeSolver::DormandPrince45;
     double step_ratio = 0.01;     // max step (adaptive) or the step (fixed) = ratio × time span
@@ -31,7 +35,11 @@ struct IntegrationOptions {
     double relative_tolerance = 1e-10;
     int frames = 101;             // samples returned, t = 0 .. t_end evenly
     bool progress_bar = false;
-    long max_steps = 10'000'000;  // a step-size collapse stops the run instead of hanging it
+    // At most this many evaluations of M(q) q̈ = F + φ in the whole run (the course robot takes
+    // ~1.4 µs each, so the default stops within seconds). A step size that collapses, or a step
+    // so small that the run would take hours, ends the run instead of hanging it. Lesson 7 needs
+    // about 2,300 with dopri5 and at most ~270,000 (rkf78 stopping at 20,000 frames).
+    long max_evaluations = 1'000'000;
 };
 
 // The motors' actions as a function of time and state (N m or N per joint).
@@ -47,8 +55,9 @@ struct IntegratedMotion {
     std::string failure;  // why it stopped early, with the time and state where it did
 };
 
-// Integrates from (q0, qd0) at t = 0 to t_end > 0. A non-finite state or a step-size collapse
-// ends the run with completed = false and the samples reached so far (never a hang).
+// Integrates from (q0, qd0) at t = 0 to t_end > 0. A non-finite state, a step-size collapse or
+// an exhausted evaluation budget ends the run with completed = false, the samples reached so far
+// and a failure naming the time and the state where it stopped (never a hang).
 IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q0,
                                             const Eigen::VectorXd& qd0, const ActionLaw& actions,
                                             double t_end, const IntegrationOptions& options,

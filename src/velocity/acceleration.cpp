@@ -30,13 +30,47 @@ ChainAccelerations compute_accelerations(const ChainScrews& screws,
     ChainAccelerations accelerations;
     accelerations.H_rel_in_0.assign(n + 1, Eigen::Matrix4d::Zero());
     accelerations.H_0.assign(n + 1, Eigen::Matrix4d::Zero());
+    AccelerationMatrix H_0_i;
     for (int i = 1; i <= n; ++i) {
-        const Eigen::Matrix4d& W_rel = velocities.W_rel_in_0[i];
-        accelerations.H_rel_in_0[i] = screws.L_in_0[i] * qdd[i - 1] + W_rel * W_rel;
-        accelerations.H_0[i] = accelerations.H_0[i - 1] + accelerations.H_rel_in_0[i] +
-                               2.0 * velocities.W_0[i - 1] * W_rel;
+        const MotionMatrix L = MotionMatrix::from_matrix(screws.L_in_0[i]);
+        const MotionMatrix W_rel = MotionMatrix::from_matrix(velocities.W_rel_in_0[i]);
+        const MotionMatrix W_0_prev = MotionMatrix::from_matrix(velocities.W_0[i - 1]);
+        const AccelerationMatrix H_rel =
+            AccelerationMatrix::from_motion(L * qdd[i - 1]) + W_rel * W_rel;
+        H_0_i = H_0_i + H_rel + (W_0_prev * 2.0) * W_rel;
+        accelerations.H_rel_in_0[i] = H_rel.to_matrix();
+        accelerations.H_0[i] = H_0_i.to_matrix();
     }
     return accelerations;
+}
+
+AccelerationMatrix make_acceleration_step(const AccelerationMatrix& H_0_prev,
+                                          const MotionMatrix& W_0_prev, const MotionMatrix& L_0_i,
+                                          double qd_i, double qdd_i) {
+    const MotionMatrix W_rel = L_0_i * qd_i;
+    AccelerationMatrix H = (W_rel + W_0_prev * 2.0) * W_rel;
+    H.A += H_0_prev.A;
+    H.A(0, 1) -= L_0_i.omega.z() * qdd_i;
+    H.A(0, 2) += L_0_i.omega.y() * qdd_i;
+    H.A(1, 0) += L_0_i.omega.z() * qdd_i;
+    H.A(1, 2) -= L_0_i.omega.x() * qdd_i;
+    H.A(2, 0) -= L_0_i.omega.y() * qdd_i;
+    H.A(2, 1) += L_0_i.omega.x() * qdd_i;
+    H.a += H_0_prev.a + L_0_i.v * qdd_i;
+    return H;
+}
+
+void compute_motion(const std::vector<MotionMatrix>& L_0, const Eigen::VectorXd& qd,
+                    const Eigen::VectorXd* qdd, std::vector<MotionMatrix>& W_0,
+                    std::vector<AccelerationMatrix>& H_0) {
+    const int n = static_cast<int>(qd.size());
+    W_0[0] = MotionMatrix();
+    H_0[0] = AccelerationMatrix();
+    for (int i = 1; i <= n; ++i) {
+        H_0[i] = make_acceleration_step(H_0[i - 1], W_0[i - 1], L_0[i], qd[i - 1],
+                                        qdd ? (*qdd)[i - 1] : 0.0);
+        W_0[i] = W_0[i - 1] + L_0[i] * qd[i - 1];
+    }
 }
 
 DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const ChainPoses& poses,

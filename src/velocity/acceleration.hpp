@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
+#include "math/motion_matrix.hpp"
 #include "model/robot.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
@@ -30,6 +31,19 @@ struct ChainAccelerations {
 ChainAccelerations compute_accelerations(const ChainScrews& screws,
                                          const ChainVelocities& velocities,
                                          const Eigen::VectorXd& qdd);
+
+// One step of Legnani's recursion on structured matrices (math/motion_matrix.hpp), with
+// W(i-1,i) = L0i q̇i:  H0i = H0,i-1 + L0i q̈i + (W(i-1,i) + 2 W0,i-1) W(i-1,i)
+// — the same sum as H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i), with one product instead of two.
+AccelerationMatrix make_acceleration_step(const AccelerationMatrix& H_0_prev,
+                                          const MotionMatrix& W_0_prev, const MotionMatrix& L_0_i,
+                                          double qd_i, double qdd_i);
+
+// The forward pass for links 1..n from the screws L_0 (compute_screws): W_0[i] = W0i and
+// H_0[i] = H0i (index 0, the base, set to zero). qdd == nullptr stands for q̈ = 0.
+void compute_motion(const std::vector<MotionMatrix>& L_0, const Eigen::VectorXd& qd,
+                    const Eigen::VectorXd* qdd, std::vector<MotionMatrix>& W_0,
+                    std::vector<AccelerationMatrix>& H_0);
 
 // The course's route, from the joint values and rates alone (no screw matrix):
 //   W(i-1,i) = M0,i-1 Ṁ(i-1,i) M(i,0),  W0i = W0,i-1 + W(i-1,i),

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "kinematics/chain_workspace.hpp"
+
 namespace robomech {
 namespace {
 
@@ -54,6 +56,19 @@ Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
 Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws) {
     const int n = static_cast<int>(screws.L_in_0.size()) - 1;
     return compute_frame_jacobian(screws, n, poses.M_0_t.topRightCorner<3, 1>());
+}
+
+Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q) {
+    const int n = robot.dof();
+    ChainWorkspace& w = chain_workspace(n);
+    const Eigen::Vector3d P = compute_frames(robot, q, w.M_0).p;
+    compute_screws(robot, w.M_0, w.L_0);
+    Eigen::MatrixXd J(6, n);
+    for (int i = 1; i <= n; ++i) {
+        const MotionMatrix& L = w.L_0[i];
+        J.col(i - 1) << L.omega, L.apply(P);
+    }
+    return J;
 }
 
 Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,

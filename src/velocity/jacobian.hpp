@@ -24,6 +24,9 @@ Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
                                        const Eigen::Vector3d& P_0);
 // The Jacobian of the tool at the TCP (frame 0).
 Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws);
+// The same from the joint values alone (rad or m, size n): frames and screws on structured
+// matrices in this thread's workspace, the columns [ω; ω × P + v] of each L0i = (ω, v).
+Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q);
 
 // J̇ of link `frame` at the point P moving with it, for the joint rates in `velocities`
 // (rad/s² and m/s² per unit joint rate). J̇ q̇ is the part of (ω̇, P̈) that exists with q̈ = 0.

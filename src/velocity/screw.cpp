@@ -65,6 +65,19 @@ int joint_axis_frame(DhConvention convention, int i) {
     return convention == DhConvention::Standard ? i - 1 : i;
 }
 
+MotionMatrix make_joint_screw(JointType type, const RigidTransform& M_0_k) {
+    const Eigen::Vector3d z = M_0_k.R.col(2);
+    if (type == JointType::Revolute) return {z, M_0_k.p.cross(z)};
+    return {Eigen::Vector3d::Zero(), z};
+}
+
+void compute_screws(const Robot& robot, const std::vector<RigidTransform>& M_0,
+                    std::vector<MotionMatrix>& L_0) {
+    for (int i = 1; i <= robot.dof(); ++i)
+        L_0[i] = make_joint_screw(robot.joints[i - 1].dh.type,
+                                  M_0[joint_axis_frame(robot.convention, i)]);
+}
+
 ChainScrews compute_screw_matrices(const Robot& robot, const ChainPoses& poses) {
     const int n = robot.dof();
     if (static_cast<int>(poses.M_0.size()) != n + 1)
@@ -78,7 +91,7 @@ ChainScrews compute_screw_matrices(const Robot& robot, const ChainPoses& poses) 
         const JointType type = robot.joints[i - 1].dh.type;
         screws.types[i] = type;
         const Eigen::Matrix4d& M_0_k = poses.M_0[joint_axis_frame(robot.convention, i)];
-        screws.L_in_0[i] = to_frame(M_0_k, make_screw_matrix_in_own_frame(type));
+        screws.L_in_0[i] = make_joint_screw(type, RigidTransform::from_matrix(M_0_k)).to_matrix();
     }
     return screws;
 }

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
+#include "math/motion_matrix.hpp"
+#include "math/rigid_transform.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -55,5 +57,13 @@ struct ChainScrews {
 
 // L0i = M0k L(i) M0k⁻¹ with k = joint_axis_frame(convention, i), from the chain's poses.
 ChainScrews compute_screw_matrices(const Robot& robot, const ChainPoses& poses);
+
+// L0i of joint i from the frame k whose z axis is its axis, M0k: M0k L(i) M0k⁻¹ written out,
+// revolute (ω, v) = (z_k, p_k × z_k), prismatic (0, z_k) — z_k the third column of R0k.
+MotionMatrix make_joint_screw(JointType type, const RigidTransform& M_0_k);
+
+// The recursion's form: L_0[i] = L0i (i = 1..n) from the frames M_0 of compute_frames.
+void compute_screws(const Robot& robot, const std::vector<RigidTransform>& M_0,
+                    std::vector<MotionMatrix>& L_0);
 
 }  // namespace robomech

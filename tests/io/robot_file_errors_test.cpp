@@ -80,7 +80,19 @@ TEST_CASE("an empty file is refused", "[io][robot_file][errors]") {
 
 TEST_CASE("a file of two YAML documents is refused", "[io][robot_file][errors]") {
     CHECK_THAT(error_of(minimal_robot() + "---\nname: second\n"),
-               Contains("bad.yaml:20: a second YAML document starts here"));
+               Contains("bad.yaml:19: a second YAML document starts here; a robot file holds exactly "
+                        "one"));
+}
+
+TEST_CASE("a ',' outside a flow collection is refused, not looped on",
+          "[io][robot_file][errors]") {
+    // yaml-cpp 0.7's LoadAll never returns on these (found by tests/fuzz).
+    CHECK_THAT(error_of(","), Contains("bad.yaml:1: not valid YAML: a ',' outside a list [ ] or a "
+                                       "map { } (column 1)"));
+    CHECK_THAT(error_of("[a],\n"), Contains("bad.yaml:1: not valid YAML: a ',' outside a list"));
+    // After a block map the parser itself stops at it.
+    CHECK_THAT(error_of(minimal_robot() + ",\n"),
+               Contains("bad.yaml:19: not valid YAML: end of map not found (column 1)"));
 }
 
 TEST_CASE("a top level that is not a map is refused", "[io][robot_file][errors]") {
@@ -353,6 +365,25 @@ TEST_CASE("a mesh file that does not exist or is a folder is refused", "[io][rob
     CHECK_THAT(error_of_file(directory),
                Contains("bad.yaml:3: field 'base.visual[0].mesh': mesh file '" +
                         (folder.path() / "folder.obj").string() + "' is a folder"));
+}
+
+TEST_CASE("a mesh path that is not a mesh file is refused, naming the formats",
+          "[io][robot_file][errors]") {
+    const TempFolder folder;
+    folder.write("arm.png", "");
+    folder.write("arm", "");
+    folder.write("arm.STL", "");
+    const std::string png = folder.write("bad.yaml", append("      visual: [{mesh: arm.png}]\n"));
+    CHECK_THAT(error_of_file(png),
+               Contains(at(kLineAppended, "joints[0].link.visual[0].mesh") + ": '" +
+                        (folder.path() / "arm.png").string() +
+                        "' is not a mesh file: expected one of the extensions .obj, .stl, .ply, "
+                        ".off, .dae, .gltf, .glb, .fbx, .3ds"));
+    const std::string bare = folder.write("bad.yaml", append("      visual: [{mesh: arm}]\n"));
+    CHECK_THAT(error_of_file(bare), Contains("' is not a mesh file"));
+    // Extensions are compared without case: ARM.STL from a Windows export loads.
+    const std::string upper = folder.write("good.yaml", append("      visual: [{mesh: arm.STL}]\n"));
+    CHECK(load_robot(upper).links[0].visuals.at(0).file == (folder.path() / "arm.STL").string());
 }
 
 // ---- keys -----------------------------------------------------------------------------------

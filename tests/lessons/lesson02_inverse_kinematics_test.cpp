@@ -9,6 +9,7 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/euler_angles.hpp"
+#include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
 
@@ -30,6 +31,7 @@ nlohmann::json run_and_read(const std::vector<std::string>& arguments, int expec
     std::vector<std::string> all = arguments;
     all.push_back("--json");
     all.push_back(folder + "/out.json");
+    all.push_back("--no-figures");
     const auto result = test::run_program(kLesson, all);
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == expected_exit);
@@ -41,7 +43,7 @@ nlohmann::json run_and_read(const std::vector<std::string>& arguments, int expec
 }  // namespace
 
 TEST_CASE("Lesson 2 on the worked example: four solutions, checked on Simbody", "[lesson02]") {
-    const auto result = test::run_program(kLesson, {});
+    const auto result = test::run_program(kLesson, {"--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("Wrist centre Pw = (0.1200, 1.2300, 1.4000) m"));
@@ -63,6 +65,60 @@ TEST_CASE("Lesson 2 on the worked example: four solutions, checked on Simbody", 
     REQUIRE(nearest >= 0);
     CHECK(json.at("solutions").at(nearest).at("admissible").get<bool>());
     CHECK(json.at("goal").at(0).at(3).get<double>() == Approx(0.12));
+}
+
+TEST_CASE("Lesson 2 draws the four solutions side by side, each its own, inadmissible ones grey",
+          "[lesson02][figures]") {
+    const std::string folder = test::make_temporary_folder("lesson02-picture");
+    const auto result = test::run_program(
+        kLesson, {"--output", folder + "/figures", "--json", folder + "/out.json"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    std::ifstream in(folder + "/out.json");
+    const nlohmann::json json = nlohmann::json::parse(in);
+    const std::string path = folder + "/figures/ik_solutions.png";
+    REQUIRE(json.at("figures").size() == 1);
+    CHECK(json.at("figures").at(0) == path);
+    // Four 640 x 480 tiles, two by two, 3 px apart (6 px on a 960-row picture) and around.
+    constexpr int kTileWidth = 640, kTileHeight = 480, kGap = 3;
+    const Image picture =
+        test::check_picture(path, 2 * kTileWidth + 3 * kGap, 2 * kTileHeight + 3 * kGap);
+    std::vector<Image> tiles;
+    for (int k = 0; k < 4; ++k) {
+        Image tile(kTileWidth, kTileHeight);
+        const int x0 = kGap + (k % 2) * (kTileWidth + kGap), y0 = kGap + (k / 2) * (kTileHeight + kGap);
+        for (int row = 0; row < kTileHeight; ++row)
+            for (int column = 0; column < kTileWidth; ++column)
+                tile.set_pixel(column, row, picture.pixel(x0 + column, y0 + row));
+        tiles.push_back(tile);
+    }
+    // Each solution is posed differently: every pair of tiles differs in many pixels (the
+    // wrist branches at least in the enlarged wrist, the arm branches everywhere).
+    for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) {
+            int differing = 0;
+            for (int row = 0; row < kTileHeight; ++row)
+                for (int column = 0; column < kTileWidth; ++column) {
+                    const auto p = tiles[a].pixel(column, row), q = tiles[b].pixel(column, row);
+                    for (int c = 0; c < 3; ++c)
+                        if (std::abs(p[c] - q[c]) > test::kBackgroundTolerance) {
+                            ++differing;
+                            break;
+                        }
+                }
+            CAPTURE(a, b, differing);
+            CHECK(differing > kTileWidth * kTileHeight / 200);  // the same pose: none
+        }
+    // The admissible ones in the robot's colours (its orange column), the others grey.
+    for (int k = 0; k < 4; ++k) {
+        const int orange = test::count_pixels_of_hue(tiles[k], {0.85, 0.45, 0.10});
+        CAPTURE(k, orange);
+        if (json.at("solutions").at(k).at("admissible").get<bool>())
+            CHECK(orange > 1000);
+        else
+            CHECK(orange < 50);
+    }
+    std::filesystem::remove_all(folder);
 }
 
 TEST_CASE("Lesson 2 finds the configuration a random goal came from", "[lesson02]") {

@@ -11,6 +11,7 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
 #include "support/tolerances.hpp"
@@ -62,7 +63,8 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
           "[lesson03]") {
     const std::string folder = test::make_temporary_folder("lesson03");
     const std::string json_path = folder + "/lesson03.json";
-    const auto result = test::run_program(kLesson, {"--json", json_path});
+    const auto result =
+        test::run_program(kLesson, {"--json", json_path, "--output", folder + "/figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     for (const char* text : {"Step 1: The state",
@@ -124,6 +126,22 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
            make_point_velocity(velocities.W_0[6], poses.M_0_t.col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
+
+    // The picture: the robot with the TCP's v and ω arrows, both visible, at round scales.
+    const std::string picture = folder + "/figures/tcp_velocity.png";
+    REQUIRE(json.at("figures").size() == 1);
+    CHECK(json.at("figures").at(0) == picture);
+    const Image image = test::check_picture(picture, 1280, 960);
+    CHECK(test::count_pixels_of_hue(image, {0.0, 0.6, 0.6}) > 300);    // v, teal
+    CHECK(test::count_pixels_of_hue(image, {0.75, 0.1, 0.65}) > 300);  // ω, magenta
+    for (const char* scale : {"v_m_per_m_per_s", "omega_m_per_rad_per_s"}) {
+        const double s = json.at("arrow_scales").at(scale).get<double>();
+        const double mantissa = s / std::pow(10.0, std::floor(std::log10(s) + 1e-12));
+        CAPTURE(scale, s);
+        CHECK((std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+               std::abs(mantissa - 5) < 1e-9));
+    }
+    CHECK_THAT(result.out, Contains("drawn at"));
     std::filesystem::remove_all(folder);
 }
 
@@ -131,7 +149,8 @@ TEST_CASE("Lesson 3 at q5 = 90° reports the singularity and prints finite joint
           "[lesson03][singular]") {
     const std::string folder = test::make_temporary_folder("lesson03-singular");
     const auto result = test::run_program(
-        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json"});
+        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json",
+                  "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("method: damped least squares"));
@@ -157,7 +176,8 @@ TEST_CASE("Lesson 3 at random --q and --qd stays within 1e-11 of Simbody", "[les
     for (int k = 0; k < 4; ++k) {
         const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
         const auto arguments =
-            concat(concat({"--json", folder + "/out.json", "--q"}, course_units(robot, q)),
+            concat(concat({"--no-figures", "--json", folder + "/out.json", "--q"},
+                          course_units(robot, q)),
                    concat({"--qd"}, course_units(robot, qd)));
         const auto result = test::run_program(kLesson, arguments);
         CAPTURE(q, qd);

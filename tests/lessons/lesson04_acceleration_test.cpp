@@ -10,6 +10,7 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
 #include "support/tolerances.hpp"
@@ -56,7 +57,8 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
           "[lesson04]") {
     const std::string folder = test::make_temporary_folder("lesson04");
     const std::string json_path = folder + "/lesson04.json";
-    const auto result = test::run_program(kLesson, {"--json", json_path});
+    const auto result =
+        test::run_program(kLesson, {"--json", json_path, "--output", folder + "/figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     for (const char* text :
@@ -93,6 +95,17 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
            make_point_acceleration(accelerations.H_0[6], poses.M_0_t.col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
+
+    // The picture: the robot with the TCP's P̈ and ω̇ arrows, both visible, at round scales.
+    const std::string picture = folder + "/figures/tcp_acceleration.png";
+    REQUIRE(json.at("figures").size() == 1);
+    CHECK(json.at("figures").at(0) == picture);
+    const Image image = test::check_picture(picture, 1280, 960);
+    CHECK(test::count_pixels_of_hue(image, {0.0, 0.6, 0.6}) > 300);    // P̈, teal
+    CHECK(test::count_pixels_of_hue(image, {0.75, 0.1, 0.65}) > 300);  // ω̇, magenta
+    for (const char* scale : {"a_m_per_m_per_s2", "alpha_m_per_rad_per_s2"})
+        CHECK(json.at("arrow_scales").at(scale).get<double>() > 0.0);
+    CHECK_THAT(result.out, Contains("drawn at"));
     std::filesystem::remove_all(folder);
 }
 
@@ -100,7 +113,8 @@ TEST_CASE("Lesson 4 at q5 = 90°: damped inverse acceleration, finite, flagged",
           "[lesson04][singular]") {
     const std::string folder = test::make_temporary_folder("lesson04-singular");
     const auto result = test::run_program(
-        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json"});
+        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json",
+                  "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("SINGULAR configuration"));
@@ -118,7 +132,7 @@ TEST_CASE("Lesson 4 at random --q, --qd and --qdd stays within 1e-11 of Simbody"
     for (int k = 0; k < 4; ++k) {
         const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
         const Eigen::VectorXd qdd = random.accelerations(robot);
-        std::vector<std::string> arguments = {"--json", folder + "/out.json"};
+        std::vector<std::string> arguments = {"--no-figures", "--json", folder + "/out.json"};
         for (const auto& [option, values] :
              {std::pair{"--q", q}, std::pair{"--qd", qd}, std::pair{"--qdd", qdd}}) {
             arguments.push_back(option);

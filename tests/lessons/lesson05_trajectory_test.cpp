@@ -15,6 +15,7 @@
 #include <set>
 
 #include "io/robot_file.hpp"
+#include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
 #include "support/tolerances.hpp"
 #include "trajectory/course_notes_part4.hpp"
@@ -236,6 +237,10 @@ TEST_CASE("Lesson 5 draws its figures, with the CSV beside them", "[lesson05][fi
     }
     CHECK(fs::exists(folder.path + "/Trajectory.csv"));
     CHECK(fs::exists(folder.path + "/Trajectory.mat"));
+    // The robot at the start and the end with the TCP path between: the blue line is drawn.
+    CHECK(written.count("tcp_path.png") == 1);
+    const Image picture = test::check_picture(folder.path + "/tcp_path.png", 1280, 960);
+    CHECK(test::count_pixels_of_hue(picture, {0.1, 0.3, 0.9}) > 300);
 }
 
 TEST_CASE("Lesson 5 refuses bad input with exit code 2", "[lesson05][errors]") {

@@ -45,6 +45,23 @@ TEST_CASE("Lesson 6 on the worked example meets the acceptance tolerances", "[le
     CHECK(json.at("all_passed").get<bool>());
     // At rest at both ends the kinetic energy is zero.
     CHECK(json.at("kinetic_energy").at(0).get<double>() == Approx(0.0).margin(1e-12));
+    // The notes' Part 5 formulas: the right ones agree at T/2, each slip shows.
+    const nlohmann::json& notes = json.at("course_notes");
+    REQUIRE(notes.size() == 13);
+    for (const nlohmann::json& formula : notes) {
+        CAPTURE(formula.dump());
+        if (formula.at("slip").get<std::string>().empty())
+            CHECK(formula.at("difference").get<double>() <= 1e-9 * phi_max);
+    }
+}
+
+TEST_CASE("Lesson 6 names each Part 5 slip of the notes in one line", "[lesson06]") {
+    const auto result = robomech::test::run_program(kLesson, {"--no-figures", "--frames", "11"});
+    REQUIRE(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("Course notes, Part 5, the F vector: the velocity-product sum"));
+    CHECK_THAT(result.out, Contains("Course notes, Part 5, equivalent inertia: the labels are swapped"));
+    CHECK_THAT(result.out, Contains("Course notes, Part 5, mass matrix (first printing)"));
+    CHECK_THAT(result.out, Contains("Course notes, Part 5, pseudo-inertia from the inertia tensor"));
 }
 
 TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") {

@@ -5,6 +5,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "io/robot_file.hpp"
+#include "render/animation_timing.hpp"
+#include "render/mass_from_meshes.hpp"
+#include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
 
 using Catch::Matchers::Contains;
@@ -69,4 +73,85 @@ TEST_CASE("Lesson 7 refuses bad arguments with exit code 2", "[lesson07][errors]
         CHECK(result.exit_code == 2);
         CHECK_THAT(result.err, Contains(says));
     }
+}
+
+TEST_CASE("Lesson 7 renders the animation at --fps and --frame-size, and joins it with ffmpeg",
+          "[lesson07][animation]") {
+    const std::string folder = robomech::test::make_temporary_folder("lesson07-animation");
+    const auto result = robomech::test::run_program(
+        kLesson, {"--fps", "4", "--frame-size", "120x90", "--frames", "400", "--output",
+                  folder + "/figures", "--json", folder + "/out.json"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    std::ifstream in(folder + "/out.json");
+    const nlohmann::json json = nlohmann::json::parse(in);
+    const nlohmann::json& animation = json.at("animation");
+    // Frames at 4 per second over the motion's duration T, not one per integration sample.
+    const std::size_t expected = robomech::make_frame_times(json.at("T").get<double>(), 4.0).size();
+    CHECK(animation.at("frames").get<std::size_t>() == expected);
+    CHECK(expected < 400);
+    CHECK(animation.at("fps").get<double>() == 4.0);
+    CHECK(animation.at("render_fps").get<double>() > 0.0);
+    CHECK_THAT(result.out, Contains("frames per second"));
+    const std::string frames = animation.at("frames_folder").get<std::string>();
+    CHECK(frames == folder + "/figures/frames");
+    for (std::size_t k = 0; k < expected; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%05zu.png", k);
+        CAPTURE(k);
+        robomech::test::check_picture(frames + name, 120, 90);
+    }
+    char after_last[32];
+    std::snprintf(after_last, sizeof after_last, "/frame_%05zu.png", expected);
+    CHECK_FALSE(std::filesystem::exists(frames + after_last));
+    if (animation.at("mp4").is_null()) {
+        WARN("no video was made (is ffmpeg installed?): " << animation.at("message"));
+        CHECK_THAT(animation.at("message").get<std::string>(), Contains("ffmpeg"));
+    } else {
+        for (const char* video : {"mp4", "gif"}) {
+            const std::string path = animation.at(video).get<std::string>();
+            CAPTURE(path);
+            CHECK(path == folder + "/figures/animation." + video);
+            CHECK(std::filesystem::file_size(path) > 0);
+        }
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 7 refuses a bad --fps or --frame-size with exit code 2, naming the range",
+          "[lesson07][errors][animation]") {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--fps", "0"}, "--fps: expected a frame rate in (0, 120] frames per second, got '0'"},
+        {{"--fps", "-5"}, "--fps: expected a frame rate in (0, 120]"},
+        {{"--fps", "abc"}, "--fps: expected a frame rate in (0, 120]"},
+        {{"--fps", "nan"}, "--fps: expected a frame rate in (0, 120]"},
+        {{"--fps", "500"}, "got '500'"},
+        {{"--frame-size", "640"}, "--frame-size: expected WIDTHxHEIGHT in pixels, each a whole "
+                                  "number from 16 to 3840"},
+        {{"--frame-size", "8x8"}, "got '8x8'"},
+        {{"--frame-size", "640x-480"}, "--frame-size"},
+        {{"--frame-size", "99999x480"}, "--frame-size"},
+    };
+    for (const auto& [arguments, says] : cases) {
+        const auto result = robomech::test::run_program(kLesson, arguments);
+        CAPTURE(arguments, result.err);
+        CHECK(result.exit_code == 2);
+        CHECK_THAT(result.err, Contains(says));
+        CHECK(result.out.find("Step 1") == std::string::npos);
+    }
+}
+
+TEST_CASE("Lesson 7 --mass-from-meshes takes the links' mass properties from their meshes",
+          "[lesson07][mass_from_meshes]") {
+    const nlohmann::json json = run_and_read({"--mass-from-meshes", "2700", "--frames", "400"});
+    const robomech::Robot expected =
+        robomech::with_mass_from_meshes(robomech::load_default_robot(), 2700.0);
+    const nlohmann::json& masses = json.at("mass_from_meshes").at("link_masses");
+    REQUIRE(masses.size() == 6);
+    for (int i = 0; i < 6; ++i)  // the links' own (the payload keeps the robot file's numbers)
+        CHECK(masses.at(i).get<double>() == Approx(expected.links[i].inertia.mass).epsilon(1e-12));
+    CHECK(json.at("all_passed").get<bool>());
+    const auto refused = robomech::test::run_program(kLesson, {"--mass-from-meshes", "-1"});
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Contains("--mass-from-meshes"));
 }

@@ -110,7 +110,8 @@ TEST_CASE("Normals follow non-uniform scaling; representations; greyed colours",
     Placement p = at(SimTK::Transform());
     p.greyed = true;
     greyed.add(SimTK::DecorativeBrick().setColor(SimTK::Vec3(0.9, 0.1, 0.1)), p);
-    CHECK(pale.triangles.front().colour.head<3>().isApprox(grey));
+    REQUIRE(pale.triangles.empty());  // greyed surfaces are drawn behind coincident coloured ones
+    CHECK(pale.greyed_triangles.front().colour.head<3>().isApprox(grey));
 }
 
 TEST_CASE("Frames, arrows, lines and labels", "[tessellator]") {

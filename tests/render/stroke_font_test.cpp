@@ -8,9 +8,14 @@ using namespace robomech;
 
 TEST_CASE("Every glyph stays in its 4 x 6 cell (descenders to -2)", "[font]") {
     const std::string all =
-        "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz-+.,:()[]/=_'";
-    for (const char c : all) {
-        const std::vector<StrokeLine> strokes = make_text_strokes(std::string(1, c));
+        "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz-+.,:()[]/=_'|%*";
+    std::vector<std::string> glyphs;
+    for (const char c : all) glyphs.emplace_back(1, c);
+    for (const char* c : {"\u00B0", "\u00B2", "\u00B7", "\u03B1", "\u03C9"}) glyphs.emplace_back(c);
+    const std::vector<StrokeLine> box = make_text_strokes("#");
+    for (const std::string& c : glyphs) {
+        const std::vector<StrokeLine> strokes = make_text_strokes(c);
+        CHECK(strokes != box);  // a glyph of its own, not the unknown character's box
         CAPTURE(c);
         CHECK(!strokes.empty());
         for (const StrokeLine& line : strokes) {

@@ -163,3 +163,54 @@ TEST_CASE("Computed torque pulls a perturbed start back onto the plan", "[simula
     CHECK(closed_error <= 1e-6);
     CHECK(open_error > 1e-3);
 }
+
+TEST_CASE("A step-size collapse stops with the time and the state, within the budget",
+          "[simulation][errors]") {
+    // A bang-bang action of ±1e7 N switching on the sign of the velocity chatters about q̇ = 0:
+    // no step size meets the tolerance there, so an adaptive solver shrinks its step forever.
+    // (Fehlberg 7(8)'s error estimate happens to vanish for a piecewise-constant force, so it
+    // strides over the chatter and is not a case of collapse.)
+    const Robot robot = test::make_single_joint_robot(JointType::Prismatic, 1.0);
+    const ActionLaw chatter = [](double, const Eigen::VectorXd&, const Eigen::VectorXd& qd) {
+        return Eigen::VectorXd::Constant(1, qd[0] < 0.0 ? 1e7 : -1e7);
+    };
+    for (const OdeSolver solver : {OdeSolver::DormandPrince45, OdeSolver::CashKarp54}) {
+        IntegrationOptions options;
+        options.solver = solver;
+        options.max_evaluations = 20000;
+        const IntegratedMotion motion = integrate_forward_dynamics(
+            robot, Eigen::VectorXd::Constant(1, 0.2), Eigen::VectorXd::Constant(1, 0.1), chatter, 1.0, options);
+        CAPTURE(to_string(solver), motion.failure);
+        CHECK_FALSE(motion.completed);
+        CHECK_THAT(motion.failure, Contains("the step size collapsed: 20000 evaluations of M(q) q̈ = "
+                                            "F + φ did not reach the end, stopped at t = "));
+        CHECK_THAT(motion.failure, Contains("q = [") && Contains("q̇ = ["));
+        CHECK(motion.t.size() < options.frames);
+        CHECK(motion.Q.cols() == motion.t.size());
+        CHECK(motion.Q.allFinite());
+    }
+}
+
+TEST_CASE("The evaluation budget bounds a run whose step is far too small", "[simulation][errors]") {
+    const Robot robot = test::make_single_joint_robot(JointType::Prismatic, 2.0);
+    IntegrationOptions options;
+    options.solver = OdeSolver::Euler;
+    options.step_ratio = kMinStepRatio;  // 10⁴ steps, one evaluation each
+    options.frames = 11;
+    options.max_evaluations = 1000;
+    const IntegratedMotion motion = integrate_forward_dynamics(
+        robot, Eigen::VectorXd::Constant(1, 0.5), Eigen::VectorXd::Zero(1), no_actions(1), 1.0, options);
+    CAPTURE(motion.failure);
+    CHECK_FALSE(motion.completed);
+    CHECK_THAT(motion.failure, Contains("1000 evaluations of M(q) q̈ = F + φ did not reach the end"));
+    CHECK_THAT(motion.failure, Contains("at t = 0.1 s: q = ["));  // 1000 steps of 1e-4 s
+    CHECK(motion.t.size() == 2);  // t = 0 and t = 0.1 were reached
+    options.max_evaluations = 20000;
+    CHECK(integrate_forward_dynamics(robot, Eigen::VectorXd::Constant(1, 0.5), Eigen::VectorXd::Zero(1),
+                                     no_actions(1), 1.0, options)
+              .completed);
+    options.step_ratio = kMinStepRatio / 2;
+    CHECK_THROWS_WITH(integrate_forward_dynamics(robot, Eigen::VectorXd::Constant(1, 0.5),
+                                                 Eigen::VectorXd::Zero(1), no_actions(1), 1.0, options),
+                      Contains("--step-ratio: must lie in [1e-4, 1]"));
+}

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: configures build-asan/
+# with -DROBOMECH_SANITIZE=ON (RelWithDebInfo without NDEBUG, -O2 -g1: optimised enough for the
+# numeric tests to run in minutes, line tables enough for the reports' stack traces, Eigen's and
+# our assertions kept on), builds everything and runs ctest. Every sanitizer report, also one from a lesson a test runs as a child process, is written
+# to build-asan/sanitizer-logs/ and fails the run. Leaks inside third-party libraries (Mesa's
+# llvmpipe, Simbody) are suppressed in scripts/lsan.supp, never one in robomech's own code.
+# Usage: bash scripts/sanitize.sh [ctest arguments, e.g. -R lesson]
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${ROBOMECH_ASAN_BUILD:-$root/build-asan}"
+jobs="$(nproc 2>/dev/null || echo 2)"
+start=$(date +%s)
+
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DROBOMECH_SANITIZE=ON "${launcher[@]}" >/dev/null
+cmake --build "$build" -j "$jobs"
+built=$(date +%s)
+
+logs="$build/sanitizer-logs"
+rm -rf "$logs"
+mkdir -p "$logs"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_init_order=1:log_path=$logs/asan"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
+export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+status=0
+ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1500 "$@" || status=$?
+finished=$(date +%s)
+
+if compgen -G "$logs/*" >/dev/null; then
+    echo "sanitize.sh: sanitizer reports (in $logs):"
+    for report in "$logs"/*; do
+        echo "==== $report"
+        head -n 80 "$report"
+    done
+    status=1
+fi
+echo "sanitize.sh: build $((built - start)) s, tests $((finished - built)) s"
+exit "$status"

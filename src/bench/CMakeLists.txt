@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+# robomech_bench: robomech against the Simbody twin and, when CMake finds them, Orocos KDL
+# (liborocos-kdl-dev) and MuJoCo (libmujoco-dev: headers and libmujoco.so, no CMake package).
+# The engines live in a library so that tests/bench can check the KDL chain and the MJCF model.
+find_package(orocos_kdl QUIET)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+
+set(sources engine.cpp bench_robots.cpp agreement.cpp measurement.cpp report.cpp
+  robomech_engine.cpp simbody_engine.cpp)
+if(orocos_kdl_FOUND)
+  list(APPEND sources kdl_chain.cpp kdl_engine.cpp)
+endif()
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  set(ROBOMECH_BENCH_HAVE_MUJOCO ON)
+  list(APPEND sources mjcf_model.cpp mujoco_engine.cpp)
+endif()
+
+add_library(robomech_bench_engines STATIC ${sources})
+target_include_directories(robomech_bench_engines PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(robomech_bench_engines PUBLIC robomech_core robomech_io robomech_simbody
+  nlohmann_json::nlohmann_json PRIVATE fmt::fmt ${Simbody_LIBRARIES})
+# The Simbody engine reads the twin's SimTK state: Simbody headers, so -UNDEBUG (platform-notes).
+set_source_files_properties(simbody_engine.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
+target_include_directories(robomech_bench_engines SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+if(orocos_kdl_FOUND)
+  target_compile_definitions(robomech_bench_engines PUBLIC ROBOMECH_BENCH_HAVE_KDL)
+  target_include_directories(robomech_bench_engines SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(robomech_bench_engines PUBLIC ${orocos_kdl_LIBRARIES})
+endif()
+if(ROBOMECH_BENCH_HAVE_MUJOCO)
+  target_compile_definitions(robomech_bench_engines PUBLIC ROBOMECH_BENCH_HAVE_MUJOCO)
+  target_include_directories(robomech_bench_engines SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(robomech_bench_engines PUBLIC ${MUJOCO_LIBRARY})
+endif()
+
+add_executable(robomech_bench bench_main.cpp)
+target_link_libraries(robomech_bench PRIVATE robomech_bench_engines robomech_io CLI11::CLI11)

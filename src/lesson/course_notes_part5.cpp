@@ -1,0 +1,295 @@
+// SPDX-License-Identifier: MIT
+#include "lesson/course_notes_part5.hpp"
+
+#include "dynamics/equivalent_inertia.hpp"
+#include "dynamics/joint_space_dynamics.hpp"
+#include "dynamics/mass_matrix.hpp"
+#include "dynamics/pseudo_inertia.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/inverse_dynamics.hpp"
+#include "math/homogeneous.hpp"
+#include "math/matrix_operators.hpp"
+
+namespace robomech {
+namespace {
+
+// Stacks 4x4 matrices k = first..n vertically, so a whole chain compares as one matrix.
+Eigen::MatrixXd stack(const std::vector<Eigen::Matrix4d>& matrices, int first) {
+    const int count = static_cast<int>(matrices.size()) - first;
+    Eigen::MatrixXd stacked(4 * count, 4);
+    for (int k = 0; k < count; ++k) stacked.middleRows<4>(4 * k) = matrices[first + k];
+    return stacked;
+}
+
+// The inertia tensor of link i about its frame's origin (the notes' J), from the one about the
+// centre of mass: I_O = I_G + m (|c|² E - c cᵀ).
+Eigen::Matrix3d tensor_about_origin(const LinkInertia& link) {
+    const Eigen::Vector3d& c = link.com_in_link;
+    return link.inertia_about_com +
+           link.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+}
+
+// The notes' Part 5 pseudo-inertia from the tensor, printed terms as printed.
+Eigen::Matrix4d printed_pseudo_inertia(const LinkInertia& link) {
+    const Eigen::Matrix3d J = tensor_about_origin(link);
+    Eigen::Matrix4d I = Eigen::Matrix4d::Zero();
+    I(0, 0) = (-J(0, 0) + J(1, 1) + J(2, 2)) / 2;
+    I(1, 1) = (J(0, 0) - J(1, 1) + J(2, 2)) / 2;
+    I(2, 2) = (-J(0, 0) + J(1, 1) + J(2, 2)) / 2;  // printed as "Ixx" a second time
+    I(0, 1) = I(1, 0) = -J(0, 1);
+    I(0, 2) = I(2, 0) = -J(2, 2);  // printed "Ixz = -Jzz"
+    I(1, 2) = I(2, 1) = -J(1, 2);
+    I.block<3, 1>(0, 3) = link.mass * link.com_in_link;
+    I.block<1, 3>(3, 0) = link.mass * link.com_in_link.transpose();
+    I(3, 3) = link.mass;
+    return I;
+}
+
+// Ĵi = Σ_{j ≥ i} J0j, and H*j = H0j at q̈ = 0 (the velocity products alone).
+std::vector<Eigen::Matrix4d> velocity_product_accelerations(const Part5State& s) {
+    const Eigen::VectorXd no_qdd = Eigen::VectorXd::Zero(s.q.size());
+    return compute_accelerations(s.screws, s.velocities, no_qdd).H_0;
+}
+
+// The printed H*j = Σ_{h ≤ j} L²h q̇h² + 2 Σ_{r ≤ j} Σ_{s < r} Ls Lr q̇s q̇r.
+std::vector<Eigen::Matrix4d> printed_velocity_product_accelerations(const Part5State& s) {
+    const int n = static_cast<int>(s.q.size());
+    std::vector<Eigen::Matrix4d> H_star(n + 1, Eigen::Matrix4d::Zero());
+    for (int j = 1; j <= n; ++j) {
+        Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();
+        for (int h = 1; h <= j; ++h)
+            sum += s.screws.L_in_0[h] * s.screws.L_in_0[h] * s.qd[h - 1] * s.qd[h - 1];
+        for (int r = 2; r <= j; ++r)
+            for (int k = 1; k < r; ++k)
+                sum += 2.0 * s.screws.L_in_0[k] * s.screws.L_in_0[r] * s.qd[k - 1] * s.qd[r - 1];
+        H_star[j] = sum;
+    }
+    return H_star;
+}
+
+// The printed F with its last sum added, as printed, or subtracted (sign = -1), as derived from
+// φi = -Φ*i • L0i. No external action, the motors' φ = 0.
+Eigen::MatrixXd f_vector(const Robot& robot, const Part5State& s, double sign_of_velocity_terms) {
+    const int n = robot.dof();
+    const std::vector<Eigen::Matrix4d> J_hat = compute_composite_pseudo_inertias(s.J_in_0);
+    const std::vector<Eigen::Matrix4d> H_star = velocity_product_accelerations(s);
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    Eigen::VectorXd F(n);
+    for (int i = 1; i <= n; ++i) {
+        const Eigen::Matrix4d& L_i = s.screws.L_in_0[i];
+        double f = trace(L_i * J_hat[i] * Hg.transpose());
+        for (int j = i; j <= n; ++j)
+            f += sign_of_velocity_terms * trace(L_i * s.J_in_0[j] * H_star[j].transpose());
+        F[i - 1] = f;
+    }
+    return F;
+}
+
+// Φ*i from the last link down, with the weight's term added (as the main text prints it) or
+// taken away (as the summary prints it).
+std::vector<Eigen::Matrix4d> action_matrices(const Robot& robot, const Part5State& s,
+                                             double sign_of_weight) {
+    const int n = robot.dof();
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    std::vector<Eigen::Matrix4d> Phi_star(n + 1, Eigen::Matrix4d::Zero());
+    Eigen::Matrix4d next = Eigen::Matrix4d::Zero();
+    for (int i = n; i >= 1; --i) {
+        const Eigen::Matrix4d& J = s.J_in_0[i];
+        Phi_star[i] = -skew(s.accelerations.H_0[i] * J) + sign_of_weight * skew(Hg * J) + next;
+        next = Phi_star[i];
+    }
+    return Phi_star;
+}
+
+}  // namespace
+
+Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            const Eigen::VectorXd& qdd) {
+    Part5State s;
+    s.q = q;
+    s.qd = qd;
+    s.qdd = qdd;
+    s.poses = compute_forward_kinematics(robot, q);
+    s.screws = compute_screw_matrices(robot, s.poses);
+    s.velocities = compute_velocities(s.screws, qd);
+    s.accelerations = compute_accelerations(s.screws, s.velocities, qdd);
+    s.J_in_0 = compute_pseudo_inertias_in_0(robot, s.poses);
+    return s;
+}
+
+std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course_robot) {
+    const Robot robot = course_robot;
+    const int n = robot.dof();
+    std::vector<PrintedPart5Formula> formulas;
+    formulas.push_back(
+        {"pseudo-inertia from the inertia tensor",
+         "Ixx = (-Jxx+Jyy+Jzz)/2, Iyy = (Jxx-Jyy+Jzz)/2, Ixx = (-Jxx+Jyy+Jzz)/2; Ixy = -Jxy, "
+         "Ixz = -Jzz, Iyz = -Jyz",
+         "Izz = (Jxx+Jyy-Jzz)/2 and Ixz = -Jxz",
+         "the third diagonal term repeats Ixx's formula where Izz = (Jxx + Jyy - Jzz)/2 is meant, "
+         "and Ixz = -Jzz should read Ixz = -Jxz",
+         [robot, n](const Part5State&) -> Eigen::MatrixXd {
+             std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
+             for (int i = 1; i <= n; ++i) printed[i] = printed_pseudo_inertia(make_link_inertia(robot, i));
+             return stack(printed, 1);
+         },
+         [robot, n](const Part5State&) -> Eigen::MatrixXd {
+             std::vector<Eigen::Matrix4d> library(n + 1, Eigen::Matrix4d::Zero());
+             for (int i = 1; i <= n; ++i) library[i] = to_pseudo_inertia(make_link_inertia(robot, i));
+             return stack(library, 1);
+         }});
+    formulas.push_back(
+        {"pseudo-inertias in frame 0", "Ii(0) = M0i · Ii(i) · M0iᵀ", "the same", "",
+         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
+             std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
+             for (int i = 1; i <= n; ++i)
+                 printed[i] = s.poses.M_0[i] * to_pseudo_inertia(make_link_inertia(robot, i)) *
+                              s.poses.M_0[i].transpose();
+             return stack(printed, 1);
+         },
+         [](const Part5State& s) -> Eigen::MatrixXd { return stack(s.J_in_0, 1); }});
+    formulas.push_back(
+        {"the equation of motion", "M = Q̈ F", "M(Q) Q̈ = F",
+         "the first printing reads M = Q̈ F; the equation is M Q̈ = F, as printed further down", {},
+         {}});
+    formulas.push_back(
+        {"mass matrix (first printing)", "mij = trace{Li Îh Liᵀ}, h = max(i, j)",
+         "mij = trace{Li Îh Ljᵀ}",
+         "the second screw matrix is Lj, not Li (the block diagram prints it right); with Li "
+         "twice M is not even symmetric",
+         [n](const Part5State& s) -> Eigen::MatrixXd {
+             const std::vector<Eigen::Matrix4d> J_hat = compute_composite_pseudo_inertias(s.J_in_0);
+             Eigen::MatrixXd M(n, n);
+             for (int i = 1; i <= n; ++i)
+                 for (int j = 1; j <= n; ++j)
+                     M(i - 1, j - 1) = trace(s.screws.L_in_0[i] * J_hat[std::max(i, j)] *
+                                             s.screws.L_in_0[i].transpose());
+             return M;
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_mass_matrix(robot, s.screws, s.J_in_0, false);
+         }});
+    formulas.push_back(
+        {"mass matrix (block diagram)", "mij = trace{Li Îh Ljᵀ}, Îi = Σ_{j≥i} Ij", "the same", "",
+         [n](const Part5State& s) -> Eigen::MatrixXd {
+             Eigen::MatrixXd M(n, n);
+             for (int i = 1; i <= n; ++i)
+                 for (int j = 1; j <= n; ++j) {
+                     Eigen::Matrix4d I_hat = Eigen::Matrix4d::Zero();
+                     for (int k = std::max(i, j); k <= n; ++k) I_hat += s.J_in_0[k];
+                     M(i - 1, j - 1) =
+                         trace(s.screws.L_in_0[i] * I_hat * s.screws.L_in_0[j].transpose());
+                 }
+             return M;
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_mass_matrix(robot, s.screws, s.J_in_0, false);
+         }});
+    formulas.push_back(
+        {"velocity-product accelerations", "H*j = Σ_{h≤j} L²h q̇h² + 2 Σ_{r≤j} Σ_{s<r} Ls Lr q̇s q̇r",
+         "H0j at q̈ = 0", "",
+         [](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(printed_velocity_product_accelerations(s), 1);
+         },
+         [](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(velocity_product_accelerations(s), 1);
+         }});
+    formulas.push_back(
+        {"the F vector", "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} + Σ_{j≥i} trace{Li Ij H*jᵀ}",
+         "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} - Σ_{j≥i} trace{Li Ij H*jᵀ}",
+         "the velocity-product sum enters F with a minus sign (it comes from -skew{H0j Ij} in "
+         "Φ*i); with the printed plus the centrifugal and Coriolis actions push the wrong way",
+         [robot](const Part5State& s) -> Eigen::MatrixXd { return f_vector(robot, s, +1.0); },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_joint_space_dynamics(robot, s.q, s.qd).F;
+         }});
+    formulas.push_back(
+        {"action matrices", "Φ*i = -skew{H0i Ii} + skew{Hg Ii} + Φ*i+1 + Φ̃i, from i = 6 down",
+         "the same", "",
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(action_matrices(robot, s, +1.0), 1);
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0,
+                                                   s.qdd)
+                              .Phi_star,
+                          1);
+         }});
+    formulas.push_back(
+        {"the weight in the summary", "\"-skew(Hg·Ii)\"", "+skew{Hg Ii}",
+         "the summary gives the weight as -skew(Hg Ii); the equilibrium above adds +skew{Hg Ii}",
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(action_matrices(robot, s, -1.0), 1);
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return stack(compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0,
+                                                   s.qdd)
+                              .Phi_star,
+                          1);
+         }});
+    formulas.push_back(
+        {"joint actions", "φi = -Φ*i • L(i-1,i), pseudo-scalar product", "φi = -Φ*i • L0i", "",
+         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
+             const std::vector<Eigen::Matrix4d> Phi_star = action_matrices(robot, s, +1.0);
+             Eigen::VectorXd phi(n);
+             for (int i = 1; i <= n; ++i)
+                 phi[i - 1] = -pseudo_scalar_product(Phi_star[i], s.screws.L_in_0[i]);
+             return phi;
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_joint_actions(robot, s.q, s.qd, s.qdd);
+         }});
+    formulas.push_back(
+        {"kinetic energy (summary)", "Eci = ½ trace{W0i Ii Wi0ᵀ}", "Eci = ½ trace{W0i Ii W0iᵀ}",
+         "the summary writes Wi0ᵀ = -W0iᵀ for W0iᵀ (the main text is right), which makes every "
+         "energy negative",
+         [n](const Part5State& s) -> Eigen::MatrixXd {
+             Eigen::VectorXd E(n);
+             for (int i = 1; i <= n; ++i) {
+                 const Eigen::Matrix4d W_i_0 = -s.velocities.W_0[i];
+                 E[i - 1] = 0.5 * trace(s.velocities.W_0[i] * s.J_in_0[i] * W_i_0.transpose());
+             }
+             return E;
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_energy(robot, s.velocities.W_0, s.J_in_0).kinetic;
+         }});
+    formulas.push_back(
+        {"gravity's acceleration matrix", "\"Ii(0) = M0i · Hi(i) · M0iᵗ\"", "Hg(0) = M0i · Hg(i) · M(i,0)",
+         "an acceleration matrix changes frame as M0i · H · M0i⁻¹ (the pseudo-inertia's M · I · Mᵀ "
+         "is printed, with I for H); Hg is given in frame 0 and needs no change at all",
+         // Gravity seen from link 6, carried back to frame 0 by the printed rule.
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+             const Eigen::Matrix4d& M_0_6 = s.poses.M_0[6];
+             const Eigen::Matrix4d Hg_in_6 = to_frame(invert_homogeneous(M_0_6), Hg);
+             return M_0_6 * Hg_in_6 * M_0_6.transpose();
+         },
+         [robot](const Part5State&) -> Eigen::MatrixXd {
+             return make_gravity_acceleration_matrix(robot.gravity_in_0);
+         }});
+    formulas.push_back(
+        {"equivalent inertia", "prismatic: Σ_{j>i} Ixx(i,j) + Iyy(i,j); revolute: Σ_{j>i} m(i,j)",
+         "revolute: Σ Ixx + Iyy (= Jzz about the axis); prismatic: Σ m",
+         "the labels are swapped: the mass adds up for a prismatic joint, Ixx + Iyy = Jzz about "
+         "the axis for a revolute one",
+         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
+             Eigen::VectorXd inertia = Eigen::VectorXd::Zero(n);
+             for (int i = 0; i < n; ++i)  // axis of joint i+1 is z of frame i (standard DH)
+                 for (int k = i + 1; k <= n; ++k) {
+                     const Eigen::Matrix4d I_ik = to_frame_pseudo_inertia(
+                         compute_relative_pose(s.poses, i, k),
+                         to_pseudo_inertia(make_link_inertia(robot, k)));
+                     inertia[i] += robot.joints[i].dh.type == JointType::Prismatic
+                                       ? I_ik(0, 0) + I_ik(1, 1)
+                                       : I_ik(3, 3);
+                 }
+             return inertia;
+         },
+         [robot](const Part5State& s) -> Eigen::MatrixXd {
+             return compute_equivalent_inertias(robot, s.poses, false);
+         }});
+    return formulas;
+}
+
+}  // namespace robomech

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// The action matrix Φ = [[C]× F; -Fᵀ 0] (course notes Part 5) in its 6 numbers: the moment C
+// about the origin of the frame and the force F. The dynamics builds it as skew{X J} of a
+// velocity- or acceleration-type X = [A a; 0 0] and a pseudo-inertia J = [S h; hᵀ m]:
+//   X J = [A S + a hᵀ, A h + m a; 0 0],  skew{X J} = X J - (X J)ᵀ = [[C]× F; -Fᵀ 0]
+// with F = A h + m a and [C]× the antisymmetric part's double of A S + a hᵀ; and the
+// pseudo-scalar product of Φ with a screw L = [[ω]× v; 0 0] is Φ•L = C·ω + F·v.
+// to_matrix() is the 4x4 view. Tests: tests/math/structured_matrices_test.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "math/motion_matrix.hpp"
+#include "math/pseudo_inertia_matrix.hpp"
+
+namespace robomech {
+
+struct ActionMatrix {
+    Eigen::Vector3d C = Eigen::Vector3d::Zero();  // N m, about the frame's origin
+    Eigen::Vector3d F = Eigen::Vector3d::Zero();  // N
+
+    static ActionMatrix from_matrix(const Eigen::Matrix4d& Phi) {
+        return {0.5 * Eigen::Vector3d(Phi(2, 1) - Phi(1, 2), Phi(0, 2) - Phi(2, 0),
+                                      Phi(1, 0) - Phi(0, 1)),
+                Phi.topRightCorner<3, 1>()};
+    }
+    Eigen::Matrix4d to_matrix() const {
+        Eigen::Matrix4d Phi;
+        Phi << 0.0, -C.z(), C.y(), F.x(),  //
+            C.z(), 0.0, -C.x(), F.y(),     //
+            -C.y(), C.x(), 0.0, F.z(),     //
+            -F.x(), -F.y(), -F.z(), 0.0;
+        return Phi;
+    }
+};
+
+inline ActionMatrix operator+(const ActionMatrix& a, const ActionMatrix& b) {
+    return {a.C + b.C, a.F + b.F};
+}
+inline ActionMatrix operator-(const ActionMatrix& a, const ActionMatrix& b) {
+    return {a.C - b.C, a.F - b.F};
+}
+
+// skew{H J} of an acceleration-type matrix H = [A a; 0 0].
+inline ActionMatrix skew_product(const AccelerationMatrix& H, const PseudoInertiaMatrix& J) {
+    // Only the off-diagonal entries of X = A S + a hᵀ enter its antisymmetric part.
+    const auto x = [&](int r, int c) { return H.A.row(r).dot(J.S.col(c)) + H.a[r] * J.h[c]; };
+    return {Eigen::Vector3d(x(2, 1) - x(1, 2), x(0, 2) - x(2, 0), x(1, 0) - x(0, 1)),
+            H.A * J.h + J.m * H.a};
+}
+
+// skew{W J} of a velocity-type matrix W = [[ω]× v; 0 0] (a screw or a velocity).
+inline ActionMatrix skew_product(const MotionMatrix& W, const PseudoInertiaMatrix& J) {
+    // X = [ω]× S + v hᵀ, and for a symmetric S: [ω]× S + S [ω]× = [(tr S 1 - S) ω]×,
+    // v hᵀ - h vᵀ = [h × v]×.
+    return {J.S.trace() * W.omega - J.S * W.omega + J.h.cross(W.v),
+            W.omega.cross(J.h) + J.m * W.v};
+}
+
+// Φ•L, the course's pseudo-scalar product with a velocity-type matrix.
+inline double pseudo_scalar_product(const ActionMatrix& Phi, const MotionMatrix& L) {
+    return Phi.C.dot(L.omega) + Phi.F.dot(L.v);
+}
+
+}  // namespace robomech

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// The course's velocity-type and acceleration-type matrices in the few numbers they hold:
+//   screw L and velocity W:  [[ω]× v; 0 0]   -> MotionMatrix (ω, v): 6 numbers, not 16
+//   acceleration H = Ẇ + W²: [A a; 0 0]      -> AccelerationMatrix (A, a): 12 numbers
+// with ω in rad/s (1 for a unit screw), v the velocity of the body point at the frame's origin.
+// Their products only multiply the non-zero blocks: for W1 = (ω1, v1), W2 = (ω2, v2)
+//   W1 W2 = [[ω1]×[ω2]×, ω1 × v2; 0 0],   [ω1]×[ω2]× = ω2 ω1ᵀ - (ω1·ω2) 1.
+// to_matrix() is the 4x4 view. Course notes Part 3. Tests: tests/math/structured_matrices_test.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "math/rigid_transform.hpp"
+
+namespace robomech {
+
+struct MotionMatrix {
+    Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // the skew 3x3 block [ω]×
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();      // the last column
+
+    // The antisymmetric part of the 3x3 block (so round-off in a symmetric part is ignored).
+    static MotionMatrix from_matrix(const Eigen::Matrix4d& X) {
+        return {0.5 * Eigen::Vector3d(X(2, 1) - X(1, 2), X(0, 2) - X(2, 0), X(1, 0) - X(0, 1)),
+                X.topRightCorner<3, 1>()};
+    }
+    Eigen::Matrix4d to_matrix() const {
+        Eigen::Matrix4d X;
+        X << 0.0, -omega.z(), omega.y(), v.x(),  //
+            omega.z(), 0.0, -omega.x(), v.y(),   //
+            -omega.y(), omega.x(), 0.0, v.z(),   //
+            0.0, 0.0, 0.0, 0.0;
+        return X;
+    }
+    // X · [x; 1] = ω × x + v: the velocity of the body point at x.
+    Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return omega.cross(x) + v; }
+};
+
+inline MotionMatrix operator+(const MotionMatrix& a, const MotionMatrix& b) {
+    return {a.omega + b.omega, a.v + b.v};
+}
+inline MotionMatrix operator*(const MotionMatrix& a, double s) { return {a.omega * s, a.v * s}; }
+
+// M X M⁻¹: a motion matrix given in frame b, expressed in frame a (M = M_a_b):
+// [[Rω]×, R v + p × (R ω)... ] written out: ω' = R ω, v' = R v - ω' × p.
+inline MotionMatrix to_frame(const RigidTransform& M_a_b, const MotionMatrix& X_in_b) {
+    const Eigen::Vector3d omega = M_a_b.R * X_in_b.omega;
+    return {omega, M_a_b.R * X_in_b.v - omega.cross(M_a_b.p)};
+}
+
+struct AccelerationMatrix {
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();  // [α]× + [ω]×² for a body's H
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();  // the last column
+
+    static AccelerationMatrix from_matrix(const Eigen::Matrix4d& H) {
+        return {H.topLeftCorner<3, 3>(), H.topRightCorner<3, 1>()};
+    }
+    static AccelerationMatrix from_motion(const MotionMatrix& X) {
+        AccelerationMatrix H;
+        H.A << 0.0, -X.omega.z(), X.omega.y(), X.omega.z(), 0.0, -X.omega.x(), -X.omega.y(),
+            X.omega.x(), 0.0;
+        H.a = X.v;
+        return H;
+    }
+    Eigen::Matrix4d to_matrix() const {
+        Eigen::Matrix4d H;
+        H.topLeftCorner<3, 3>() = A;
+        H.topRightCorner<3, 1>() = a;
+        H.row(3).setZero();
+        return H;
+    }
+    Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return A * x + a; }
+};
+
+inline AccelerationMatrix operator+(const AccelerationMatrix& x, const AccelerationMatrix& y) {
+    return {x.A + y.A, x.a + y.a};
+}
+
+// W1 W2 for two motion matrices: [[ω1]×[ω2]×, ω1 × v2; 0 0].
+inline AccelerationMatrix operator*(const MotionMatrix& w1, const MotionMatrix& w2) {
+    AccelerationMatrix H;
+    H.A.noalias() = w2.omega * w1.omega.transpose();
+    H.A.diagonal().array() -= w1.omega.dot(w2.omega);
+    H.a = w1.omega.cross(w2.v);
+    return H;
+}
+
+}  // namespace robomech

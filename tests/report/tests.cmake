@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: MIT
+# The course report and the answer checker (src/report): the answers reader and checker, the
+# media collection, and robomech_report run as a user runs it, its page opened in headless
+# Chromium (Debian's chromium package, scripts/packages.txt).
+if(TARGET robomech_report)
+  file(GLOB report_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+  add_executable(test_report ${report_test_sources})
+  target_link_libraries(test_report PRIVATE robomech_test_main robomech_report_library
+    robomech_lesson robomech_simbody nlohmann_json::nlohmann_json)
+  if(TARGET robomech_render)
+    target_link_libraries(test_report PRIVATE robomech_render)
+  endif()
+  find_program(ROBOMECH_CHROMIUM NAMES chromium chromium-browser)
+  target_compile_definitions(test_report PRIVATE
+    ROBOMECH_REPORT_EXE="$<TARGET_FILE:robomech_report>"
+    ROBOMECH_CHROMIUM="${ROBOMECH_CHROMIUM}")
+  add_dependencies(test_report robomech_report)
+  catch_discover_tests(test_report TEST_PREFIX "report: "
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
