@@ -79,7 +79,7 @@ if(ROBOMECH_RENDER_SOURCES)
   target_include_directories(robomech_render SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
   target_compile_options(robomech_render PRIVATE -UNDEBUG)
   target_link_libraries(robomech_render PUBLIC robomech_core robomech_simbody
-    PRIVATE ${Simbody_LIBRARIES} assimp::assimp PkgConfig::OSMESA PNG::PNG)
+    PRIVATE robomech_io ${Simbody_LIBRARIES} assimp::assimp PkgConfig::OSMESA PNG::PNG)
 endif()
 
 # ---- figures: CSV data and gnuplot line plots (PNG and SVG). ----------------------------------

@@ -14,6 +14,7 @@
 // Run: lesson07_forward_dynamics [--solver dopri5|rkck54|rkf78|abm|rk4|euler] [--step-ratio R]
 //      [--frames N] [--feedback] [--payload P] [--no-motors] [--robot FILE] [--json FILE]
 //      [--output DIR] [--no-figures] [--fps F] [--frame-size WxH] [--mass-from-meshes DENSITY]
+//      [--q V1..Vn] [--q-final V1..Vn]   (default: from Qin to the worked example's goal pose)
 #include <fmt/format.h>
 
 #include <cmath>
@@ -78,7 +79,8 @@ void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
 
 int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name, double step_ratio,
         int frames, bool feedback, double payload, bool no_motors, double fps,
-        const Eigen::Vector2i& frame_size, double mesh_density) {
+        const Eigen::Vector2i& frame_size, double mesh_density, const std::vector<std::string>& q_text,
+        const std::vector<std::string>& q_final_text) {
     if (!(payload >= 0.0 && payload <= 1.0))
         throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
     if (frames < 2 || frames > kMaxLessonFrames)
@@ -96,8 +98,12 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     InverseDynamicsOptions dynamics;
     dynamics.armature = !no_motors;
 
-    const Eigen::VectorXd q_initial = default_lesson_configuration(robot);
-    const LessonMotion motion = plan_lesson_motion(robot, ProfileKind::Quintic, q_initial, std::nullopt, std::nullopt);
+    const Eigen::VectorXd q_initial =
+        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
+    std::optional<Eigen::VectorXd> q_final;
+    if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
+    const LessonMotion motion = plan_lesson_motion(robot, ProfileKind::Quintic, q_initial, std::nullopt, q_final);
+    check_motion_has_length(robot, motion.q_initial, motion.q_final, q_final ? "--q-final" : "--q");
     const SynchronisedPlan& plan = motion.plan;
     const double T = plan.T;
     const PlannedMotion planned = [&plan](double t) { return evaluate_plan(plan, t); };
@@ -309,6 +315,10 @@ int main(int argc, char** argv) {
     int frames = 5000;
     bool feedback = false, no_motors = false;
     std::string fps_text = "25", frame_size_text = "640x480", density_text;
+    std::vector<std::string> q_text, q_final_text;
+    cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
+    cli.add_joint_values_option("--q-final", q_final_text,
+                                "Final configuration (default: the worked example's goal pose)");
     cli.app().add_option("--solver", solver,
                          "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
         ->capture_default_str();
@@ -334,6 +344,6 @@ int main(int argc, char** argv) {
         const double density =
             density_text.empty() ? 0.0 : parse_positive_number(density_text, "--mass-from-meshes");
         return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors, fps,
-                   frame_size, density);
+                   frame_size, density, q_text, q_final_text);
     });
 }

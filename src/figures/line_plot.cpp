@@ -8,7 +8,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "figures/gnuplot_runner.hpp"
+#include "io/external_program.hpp"
 #include "io/atomic_file.hpp"
 #include "model/input_error.hpp"
 
@@ -150,7 +150,7 @@ FigureFiles write_line_plot(const std::string& folder, const std::string& stem,
                           "figure script");
     if (png.empty() && svg.empty()) return files;
 
-    const std::string gnuplot = figures::find_program(options.gnuplot);
+    const std::string gnuplot = find_program(options.gnuplot);
     if (gnuplot.empty()) {
         files.message = "gnuplot ('" + options.gnuplot +
                         "') not found, so no plot was drawn; install gnuplot (Debian: "
@@ -164,7 +164,7 @@ FigureFiles write_line_plot(const std::string& folder, const std::string& stem,
                           make_script(plot, files.csv, png.empty() ? "" : temporary_name(png),
                                       svg.empty() ? "" : temporary_name(svg), options),
                           "figure script");
-    const figures::RunResult run = figures::run_script(gnuplot, run_script_path);
+    const ProgramRun run = run_external_program(gnuplot, {run_script_path});
     std::remove(run_script_path.c_str());
     bool complete = run.exit_code == 0;
     for (const std::string& target : {png, svg}) {

@@ -101,6 +101,11 @@ std::vector<Eigen::Matrix4d> action_matrices(const Robot& robot, const Part5Stat
     return Phi_star;
 }
 
+// The library's Φ*i at the state (inverse dynamics, no armature).
+std::vector<Eigen::Matrix4d> library_action_matrices(const Robot& robot, const Part5State& s) {
+    return compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0, s.qdd).Phi_star;
+}
+
 }  // namespace
 
 Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -210,10 +215,7 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
              return stack(action_matrices(robot, s, +1.0), 1);
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0,
-                                                   s.qdd)
-                              .Phi_star,
-                          1);
+             return stack(library_action_matrices(robot, s), 1);
          }});
     formulas.push_back(
         {"the weight in the summary", "\"-skew(Hg·Ii)\"", "+skew{Hg Ii}",
@@ -222,10 +224,7 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
              return stack(action_matrices(robot, s, -1.0), 1);
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0,
-                                                   s.qdd)
-                              .Phi_star,
-                          1);
+             return stack(library_action_matrices(robot, s), 1);
          }});
     formulas.push_back(
         {"joint actions", "φi = -Φ*i • L(i-1,i), pseudo-scalar product", "φi = -Φ*i • L0i", "",

@@ -1,81 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "render/video_encoder.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-extern char** environ;
+#include "io/external_program.hpp"
 
 namespace robomech {
 
 namespace {
-
-bool is_executable_file(const std::string& path) {
-    std::error_code ec;
-    return std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
-}
-
-// `program` itself when it names a file (contains '/'), else its first executable match in PATH;
-// empty when there is none. (The figures module finds gnuplot the same way.)
-std::string find_program(const std::string& program) {
-    if (program.empty()) return "";
-    if (program.find('/') != std::string::npos) return is_executable_file(program) ? program : "";
-    const char* path = std::getenv("PATH");
-    std::stringstream folders(path ? path : "/usr/bin:/bin");
-    std::string folder;
-    while (std::getline(folders, folder, ':')) {
-        const std::string candidate = (folder.empty() ? "." : folder) + "/" + program;
-        if (is_executable_file(candidate)) return candidate;
-    }
-    return "";
-}
-
-struct RunResult {
-    int exit_code = -1;  // -1: could not start, or killed by a signal
-    std::string output;  // standard output and error together
-};
-
-// Runs the program with these arguments (verbatim, no shell), stdin from /dev/null.
-RunResult run_program(const std::string& program, const std::vector<std::string>& arguments) {
-    RunResult result;
-    char log_name[] = "/tmp/robomech-ffmpeg-XXXXXX";
-    const int log = ::mkstemp(log_name);
-    if (log < 0) return result;
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    std::vector<char*> argv = {const_cast<char*>(program.c_str())};
-    for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned == 0) {
-        int status = 0;
-        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-        }
-        if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-    }
-    ::close(log);
-    std::ifstream in(log_name);
-    std::stringstream text;
-    text << in.rdbuf();
-    result.output = text.str();
-    std::remove(log_name);
-    return result;
-}
 
 // ffmpeg reads numbered frames through a printf-like pattern: a '%' in the folder is doubled.
 std::string make_frame_pattern(const std::string& folder) {
@@ -98,7 +34,7 @@ std::string encode(const std::string& ffmpeg, std::vector<std::string> arguments
                    const std::string& format, const std::string& path) {
     const std::string partial = path + ".part";
     arguments.insert(arguments.end(), {"-f", format, partial});
-    const RunResult run = run_program(ffmpeg, arguments);
+    const ProgramRun run = run_external_program(ffmpeg, arguments);
     std::error_code ec;
     if (run.exit_code != 0 || std::filesystem::file_size(partial, ec) == 0 || ec) {
         std::filesystem::remove(partial, ec);

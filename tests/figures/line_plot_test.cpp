@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "figures/gnuplot_runner.hpp"
+#include "io/external_program.hpp"
 #include "io/robot_file.hpp"
 #include "support/run_program.hpp"
 
@@ -72,7 +72,7 @@ TEST_CASE("Joint plots: the CSV has a header with units and one row per sample",
 }
 
 TEST_CASE("gnuplot draws the PNG and the SVG, one panel per joint", "[figures]") {
-    if (figures::find_program("gnuplot").empty()) {
+    if (find_program("gnuplot").empty()) {
         WARN("gnuplot is not installed: skipping the drawing checks");
         return;
     }

@@ -46,6 +46,23 @@ TEST_CASE("Lesson 7 with dopri5 meets the acceptance tolerances", "[lesson07]") 
     CHECK(json.at("all_passed").get<bool>());
 }
 
+TEST_CASE("Lesson 7 integrates a motion of another robot from --q to --q-final", "[lesson07]") {
+    const std::string planar = std::string(ROBOMECH_SOURCE_DIR) + "/robots/planar_3r_standard.yaml";
+    const nlohmann::json json =
+        run_and_read({"--robot", planar, "--q", "0", "10", "-20", "--q-final", "40", "-30", "25",
+                      "--frames", "400", "--feedback"});
+    REQUIRE(json.at("tracking_error_max").size() == 3);
+    for (const auto& error : json.at("tracking_error_max")) CHECK(error.get<double>() <= 1e-5);
+    for (const auto& error : json.at("feedback_tracking_error_max")) CHECK(error.get<double>() <= 1e-6);
+    CHECK(json.at("simbody_motion_max_abs_diff").get<double>() <= 1e-6);
+    CHECK(json.at("all_passed").get<bool>());
+    // The same configuration twice is a motion of zero length: bad input, named.
+    const auto result = robomech::test::run_program(
+        kLesson, {"--robot", planar, "--q", "0", "10", "-20", "--q-final", "0", "10", "-20"});
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.err, Contains("--q-final"));
+}
+
 TEST_CASE("Lesson 7 runs with every solver; Euler is the least accurate", "[lesson07]") {
     double euler_error = 0.0, rk4_error = 0.0;
     for (const std::string solver : {"rkck54", "rkf78", "abm", "rk4", "euler"}) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "figures/gnuplot_runner.hpp"
+#include "io/external_program.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -12,17 +12,17 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <vector>
 
 extern char** environ;
 
-namespace robomech::figures {
-
+namespace robomech {
 namespace {
+
 bool is_executable_file(const std::string& path) {
     std::error_code ec;
     return std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
 }
+
 }  // namespace
 
 std::string find_program(const std::string& program) {
@@ -38,9 +38,11 @@ std::string find_program(const std::string& program) {
     return "";
 }
 
-RunResult run_script(const std::string& program, const std::string& script) {
-    RunResult result;
-    char log_name[] = "/tmp/robomech-gnuplot-XXXXXX";
+ProgramRun run_external_program(const std::string& program, const std::vector<std::string>& arguments) {
+    ProgramRun result;
+    // The output goes to a temporary file rather than a pipe, so a chatty program can never
+    // block on a full pipe while we wait for it.
+    char log_name[] = "/tmp/robomech-program-XXXXXX";
     const int log = ::mkstemp(log_name);
     if (log < 0) return result;
     posix_spawn_file_actions_t actions;
@@ -48,8 +50,9 @@ RunResult run_script(const std::string& program, const std::string& script) {
     posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    std::vector<char*> argv = {const_cast<char*>(program.c_str()),
-                               const_cast<char*>(script.c_str()), nullptr};
+    std::vector<char*> argv = {const_cast<char*>(program.c_str())};
+    for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+    argv.push_back(nullptr);
     pid_t pid = 0;
     const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
@@ -68,4 +71,4 @@ RunResult run_script(const std::string& program, const std::string& script) {
     return result;
 }
 
-}  // namespace robomech::figures
+}  // namespace robomech

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// Running the helper programs robomech uses when they are installed (gnuplot for figures, ffmpeg
+// for videos): found in PATH, started without a shell (arguments verbatim), stdin from /dev/null,
+// standard output and error captured together.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace robomech {
+
+// `program` itself when it names a file (contains '/'), else its first executable match in
+// PATH; empty when there is none.
+std::string find_program(const std::string& program);
+
+struct ProgramRun {
+    int exit_code = -1;  // -1: could not start, or killed by a signal
+    std::string output;  // standard output and error together
+};
+
+// Runs `program arguments...` and waits for it to finish.
+ProgramRun run_external_program(const std::string& program, const std::vector<std::string>& arguments);
+
+}  // namespace robomech
