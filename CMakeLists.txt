@@ -17,6 +17,9 @@ if(ROBOMECH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # With the sanitizers' instrumentation GCC 12 warns inside third-party headers (Simbody's
+  # Row.h, libstdc++'s regex and function): noise only there, so these two are off in this build.
+  add_compile_options(-Wno-array-bounds -Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -52,8 +55,6 @@ configure_file(src/io/embedded_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generate
 file(GLOB ROBOMECH_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(robomech_io STATIC ${ROBOMECH_IO_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp)
-# yaml-cpp 0.7 headers trip GCC 12's -Wdangling-pointer (a known false positive in its iterators).
-target_compile_options(robomech_io PRIVATE -Wno-dangling-pointer)
 target_link_libraries(robomech_io PUBLIC robomech_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json
   fmt::fmt PkgConfig::MATIO)
 

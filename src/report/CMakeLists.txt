@@ -4,8 +4,6 @@
 
 # The answers-file reader alone (core + io + yaml-cpp), so a fuzz target can link just it.
 add_library(robomech_answers STATIC answers_file.cpp)
-# yaml-cpp 0.7 headers trip GCC 12's -Wdangling-pointer (a known false positive in its iterators).
-target_compile_options(robomech_answers PRIVATE -Wno-dangling-pointer)
 target_link_libraries(robomech_answers PUBLIC robomech_core PRIVATE robomech_io yaml-cpp fmt::fmt)
 
 file(GLOB ROBOMECH_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
