@@ -89,7 +89,7 @@ TEST_CASE("The course robot's links from their meshes: physical inertias", "[mas
         CHECK(moments.minCoeff() > 0.0);
         CHECK(moments[0] + moments[1] >= moments[2] * (1 - 1e-12));
         // Twice the density, twice the mass and inertia, the same centre.
-        const LinkInertia& heavy = with_mass_from_meshes(robot, 5400.0).links[k].inertia;
+        const LinkInertia heavy = with_mass_from_meshes(robot, 5400.0).links[k].inertia;  // a copy: the robot is a temporary
         CHECK(heavy.mass == Approx(2 * inertia.mass).epsilon(1e-12));
         CHECK((heavy.com_in_link - inertia.com_in_link).norm() <= 1e-12);
     }
