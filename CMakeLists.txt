@@ -20,6 +20,10 @@ if(ROBOMECH_SANITIZE)
   # With the sanitizers' instrumentation GCC 12 warns inside third-party headers (Simbody's
   # Row.h, libstdc++'s regex and function): noise only there, so these two are off in this build.
   add_compile_options(-Wno-array-bounds -Wno-maybe-uninitialized)
+  # Under ASan Eigen switches to its own aligned allocator, while the uninstrumented libraries we
+  # link (Orocos KDL) free Eigen objects with plain free(): glibc's and ASan's malloc are 16-byte
+  # aligned on x86-64, so keep Eigen on malloc in both.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -282,7 +282,7 @@ TEST_CASE("The analytic Jacobian gives the rates of the tool's Euler angles", "[
             CAPTURE(k, to_string(convention), s.q, s.qd);
             CHECK_FALSE(analytic.singular);
             // Euler rates grow like 1/det E, and their higher derivatives faster: a shorter step.
-            CHECK(max_abs(analytic.J_A * s.qd - test::differentiate(angles, 1e-4)) <
+            CHECK(max_abs(analytic.J_A.topRows<3>() * s.qd - test::differentiate(angles, 1e-4)) <
                   kFiniteDifferenceTol);
             CHECK(max_abs(analytic.J_A.bottomRows<3>() - J.bottomRows<3>()) == 0.0);
             CHECK(max_abs(analytic.E * analytic.J_A.topRows<3>() - J.topRows<3>()) < 1e-12);
