@@ -19,7 +19,10 @@ function(robomech_add_test_area area)
   set(target test_${area})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE robomech_test_main ${ARGN})
-  catch_discover_tests(${target} TEST_PREFIX "${area}: "
+  # "area/": CatchAddTests drops a prefix's trailing space. --warn NoTests makes a ctest case
+  # that matches no Catch test fail: a name CMake splits (a ';' or an unmatched '[' in it) would
+  # otherwise pass without running anything.
+  catch_discover_tests(${target} TEST_PREFIX "${area}/" EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
@@ -66,7 +69,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hardening/tests.cmake OPTIONAL)
 # Every lesson also runs on its own, as a user runs it: the exit code is non-zero when a
 # cross-check against Simbody fails.
 foreach(lesson ${ROBOMECH_LESSON_TARGETS})
-  add_test(NAME "lesson: ${lesson} runs" COMMAND $<TARGET_FILE:${lesson}>
+  add_test(NAME "lesson/${lesson} runs" COMMAND $<TARGET_FILE:${lesson}>
     --json ${CMAKE_CURRENT_BINARY_DIR}/lesson_output/${lesson}.json)
 endforeach()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lesson_output)

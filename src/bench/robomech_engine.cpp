@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // robomech itself: for each operation the library's entry point that starts from the joint state
-// (forward kinematics into a ChainPoses that is reused, as KDL's frames and MuJoCo's mjData are).
+// (forward kinematics: compute_frames, the recursion the Jacobian and the dynamics start from,
+// into frames that are reused, as KDL's frames and MuJoCo's mjData are; the lessons'
+// compute_forward_kinematics runs the same steps and also writes the 4x4 views they print).
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -51,6 +53,7 @@ public:
         r.qdd = compute_forward_dynamics(robot_, s.q, s.qd, s.phi);
         r.kinetic_energy = kinetic_energy(s);
         // The entry points the clock runs give the same as the lessons' 4x4 route.
+        check_same(compute_frames(robot_, s.q, frames_).to_matrix(), r.M_0_t, "tool frame");
         check_same(compute_tool_jacobian(robot_, s.q), r.tool_jacobian, "jacobian");
         check_same(compute_mass_matrix(robot_, s.q), r.M, "mass matrix");
         check_same(Eigen::MatrixXd::Constant(1, 1, compute_kinetic_energy(robot_, s.q, s.qd)),
@@ -69,8 +72,7 @@ private:
     double call(Operation operation, const BenchState& s) {
         switch (operation) {
             case Operation::ForwardKinematics:
-                compute_forward_kinematics(robot_, s.q, poses_);
-                return poses_.M_0_t(0, 3);
+                return compute_frames(robot_, s.q, frames_).p[0];
             case Operation::ToolJacobian:
                 return compute_tool_jacobian(robot_, s.q)(3, 0);
             case Operation::InverseDynamics:
@@ -111,7 +113,7 @@ private:
     }
 
     Robot robot_;
-    ChainPoses poses_;
+    std::vector<RigidTransform> frames_ = std::vector<RigidTransform>(robot_.dof() + 1);
     bool has_ik_;
     SynchronisedPlan plan_;
 };

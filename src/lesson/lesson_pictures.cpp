@@ -35,12 +35,6 @@ Eigen::Vector3d tcp_of(const Robot& robot, const Eigen::VectorXd& q) {
     return compute_forward_kinematics(robot, q).M_0_t.topRightCorner<3, 1>();
 }
 
-// The camera's margin for a picture whose title has this many lines above the robot: each line
-// takes about 3.5% of the picture's height, so the robot stays clear of them.
-double margin_for_title(const std::string& title) {
-    return 0.05 + 0.035 * static_cast<double>(1 + std::count(title.begin(), title.end(), '\n'));
-}
-
 // The pixels of `image` whose hue is that of `colour` (chromaticity r, g, b / (r + g + b) within
 // 0.06, so lighting's brighter and darker shades count): how much of an arrow can be seen.
 int count_pixels_of_hue(const Image& image, const Eigen::Vector3d& colour) {
@@ -94,7 +88,6 @@ RenderOptions make_ik_tile_options() {
     RenderOptions tile;
     tile.width = 640;
     tile.height = 480;
-    tile.camera.margin = 0.12;  // room for the two title lines above the column
     return tile;
 }
 
@@ -158,7 +151,6 @@ std::vector<double> write_tcp_arrows_picture(const Robot& robot, const Eigen::Ve
             legend += fmt::format("\n{} = {}: 0 (not drawn)", arrow.name, arrow.quantity);
         }
     }
-    view.camera.margin = std::max(view.camera.margin, margin_for_title(legend + "\n\n"));
     view.camera.azimuth_deg = choose_azimuth_showing_arrows(renderer, scene, view);
     legend += "\nat q = " + format_short_joint_values(robot, q);
     if (view.camera.azimuth_deg != options.camera.azimuth_deg)
@@ -177,7 +169,6 @@ void write_tcp_path_picture(const Robot& robot, const Eigen::MatrixXd& Q, const 
     scene.title = title;
     scene.auto_detail = false;
     RenderOptions view = options;
-    view.camera.margin = std::max(view.camera.margin, margin_for_title(title));
     scene.add_robot(Q.col(0)).show_tool_frame();
     scene.add_robot(Q.col(Q.cols() - 1)).greyed = true;
     // At most ~1000 points: enough for a smooth line at any size, however many frames Q has.
@@ -251,8 +242,6 @@ AnimationResult write_motion_animation(const Robot& robot, const Eigen::VectorXd
     };
     ProgressBar bar("Rendering the animation");
     AnimationOptions with_bar = options;
-    with_bar.render.camera.margin =
-        std::max(with_bar.render.camera.margin, margin_for_title(title + "\nt"));
     with_bar.on_frame = [&](int done, int total) {
         bar.update(static_cast<double>(done) / total);
         if (options.on_frame) options.on_frame(done, total);

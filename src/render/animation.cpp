@@ -56,13 +56,10 @@ AnimationResult write_animation(const RobotRenderer& renderer, const std::vector
         scenes.push_back(scene_at(t));
         all.add(renderer.compute_scene_bounds(scenes.back(), options.render));
     }
-    if (all.empty()) all = Bounds{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 2)};
     for (Scene& scene : scenes)  // one floor under the whole motion, not one per frame
         if (scene.floor_under.empty()) scene.floor_under = all;
     RenderOptions fixed = options.render;
-    if (fixed.camera.distance <= 0.0)
-        fixed.camera =
-            make_camera_view(fixed.camera, all, Bounds(), fixed.width, fixed.height).camera;
+    fixed.camera = fit_camera_to_scenes(all, scenes, options.render);
 
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < scenes.size(); ++k) {

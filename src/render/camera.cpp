@@ -54,12 +54,23 @@ CameraView make_camera_view(const Camera& camera, const Bounds& scene, const Bou
         throw std::invalid_argument("camera field of view must be in (0, 120) degrees");
     if (!(camera.margin >= 0.0 && camera.margin < 0.9))
         throw std::invalid_argument("camera margin must be in [0, 0.9)");
+    if (!(camera.top_reserved >= 0.0 && camera.top_reserved < 0.5))
+        throw std::invalid_argument("camera top_reserved must be in [0, 0.5)");
     if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
 
     const Eigen::Matrix3d R = make_eye_rotation(camera.azimuth_deg, camera.elevation_deg);
     const double tan_v = std::tan(0.5 * camera.field_of_view_deg * kRadiansPerDegree);
     const double tan_h = tan_v * width / height;
     const double fill = 1.0 - camera.margin;
+    // The fitted window in tan(angle) from the line of sight. Horizontally ±tan_h·fill. Vertically
+    // the image below the reserved band, [-tan_v, tan_v (1 - 2 top)], shrunk by the margin about
+    // its centre -top·tan_v: from v_lo (< 0) to v_hi, which must stay above the line of sight.
+    const double top = camera.top_reserved;
+    const double v_centre = -top * tan_v;
+    const double v_hi = v_centre + fill * (1.0 - top) * tan_v;
+    const double v_lo = v_centre - fill * (1.0 - top) * tan_v;
+    if (!(v_hi > 0.0))
+        throw std::invalid_argument("camera top_reserved leaves no room for the scene");
 
     CameraView view;
     view.camera = camera;
@@ -67,20 +78,23 @@ CameraView make_camera_view(const Camera& camera, const Bounds& scene, const Bou
     view.height = height;
     if (camera.distance <= 0.0) {
         if (scene.empty()) throw std::invalid_argument("cannot fit a camera to an empty scene");
-        // Move the eye back until every corner is inside the frustum, then centre the corners'
-        // image by shifting the target sideways; a few rounds settle both.
+        // Move the eye back until every corner is inside the window, then centre the corners'
+        // image in it by shifting the target sideways, and repeat.
         Eigen::Vector3d target = scene.centre();
-        double distance = 0.0;
         const std::vector<Eigen::Vector3d> box = corners(scene);
-        constexpr int kRounds = 6;
-        for (int round = 0; round < kRounds; ++round) {
-            distance = 1e-6;
+        const auto fit_distance = [&] {
+            double distance = 1e-6;
             for (const Eigen::Vector3d& p : box) {
                 const Eigen::Vector3d e = R * (p - target);  // eye axes, origin at the target
                 distance = std::max(distance, e.z() + std::abs(e.x()) / (tan_h * fill));
-                distance = std::max(distance, e.z() + std::abs(e.y()) / (tan_v * fill));
+                distance = std::max(distance, e.z() + e.y() / (e.y() >= 0.0 ? v_hi : v_lo));
             }
-            if (round + 1 == kRounds) break;  // the last distance fits the last target
+            return distance;
+        };
+        double distance = fit_distance();
+        // Perspective makes each shift change the depths, so repeat until the shift is a
+        // negligible fraction of the distance (it shrinks geometrically; 50 rounds bound it).
+        for (int round = 0; round < 50; ++round) {
             double sx_lo = 1e300, sx_hi = -1e300, sy_lo = 1e300, sy_hi = -1e300;
             for (const Eigen::Vector3d& p : box) {
                 const Eigen::Vector3d e = R * (p - target);
@@ -90,8 +104,12 @@ CameraView make_camera_view(const Camera& camera, const Bounds& scene, const Bou
                 sy_lo = std::min(sy_lo, e.y() / depth);
                 sy_hi = std::max(sy_hi, e.y() / depth);
             }
-            target += distance * (0.5 * (sx_lo + sx_hi) * R.row(0).transpose() +
-                                  0.5 * (sy_lo + sy_hi) * R.row(1).transpose());
+            const Eigen::Vector3d shift =
+                distance * (0.5 * (sx_lo + sx_hi) * R.row(0).transpose() +
+                            (0.5 * (sy_lo + sy_hi) - v_centre) * R.row(1).transpose());
+            target += shift;
+            distance = fit_distance();  // the distance always fits the current target
+            if (shift.norm() < 1e-9 * distance) break;
         }
         view.camera.target_in_0 = target;
         view.camera.distance = distance;

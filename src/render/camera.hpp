@@ -36,6 +36,9 @@ struct Camera {
     double elevation_deg = 25.0;      // above the x0-y0 plane
     double field_of_view_deg = 30.0;  // vertical, (0, 120)
     double margin = 0.05;             // fraction of each image half-size kept free when fitting
+    // Fraction of the image height at the top kept free when fitting, [0, 0.5): a picture's title
+    // lines are written there, so the fitted scene goes below them (the margin applies to the rest).
+    double top_reserved = 0.0;
     // distance <= 0: the target and the distance are fitted to the scene's bounding box.
     Eigen::Vector3d target_in_0 = Eigen::Vector3d::Zero();  // m
     double distance = 0.0;                                  // m, eye to target
@@ -69,8 +72,8 @@ Eigen::Vector3d make_view_direction(double azimuth_deg, double elevation_deg);
 // Resolves the camera for a width x height image. A camera with distance <= 0 is fitted to
 // `scene` (which must then not be empty); the clipping planes always enclose `scene` and
 // `extra` (things that are drawn but need not fit, such as the floor grid). Throws
-// std::invalid_argument for a field of view outside (0, 120)°, a margin outside [0, 0.9) or a
-// non-positive size.
+// std::invalid_argument for a field of view outside (0, 120)°, a margin outside [0, 0.9), a
+// top_reserved outside [0, 0.5) or one that leaves no room under it, or a non-positive size.
 CameraView make_camera_view(const Camera& camera, const Bounds& scene, const Bounds& extra,
                             int width, int height);
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "model/input_error.hpp"
 #include "render/decoration_tessellator.hpp"
@@ -30,6 +31,36 @@ constexpr int kMaxSupersampling = 8;
 constexpr double kFrameAxisFraction = 0.07;     // triad length: this times the robot's diagonal
 constexpr double kStickRadiusFraction = 0.015;  // stick radius: this times the chain's length
 constexpr double kReferenceRows = 960.0;
+
+// A title's lines ('\n' between them); none for an empty title.
+std::vector<std::string> split_title(const std::string& title) {
+    std::vector<std::string> lines;
+    for (std::size_t begin = 0; begin <= title.size() && !title.empty();) {
+        const std::size_t end = std::min(title.find('\n', begin), title.size());
+        lines.push_back(title.substr(begin, end - begin));
+        begin = end + 1;
+    }
+    return lines;
+}
+
+// The first title line is larger; each line's baseline sits this far (in reference pixels of a
+// kReferenceRows-high picture) below the previous one.
+double title_line_scale(int line) { return line == 0 ? 1.2 : 0.9; }
+double title_line_advance(int line) {
+    return (line == 0 ? 24.0 : 12.0) + 18.0 * title_line_scale(line);
+}
+
+// The fraction of the picture's height the title takes, with a line's gap under it: what a
+// fitted camera keeps free at the top (Camera::top_reserved), so nothing is drawn under the text.
+// The title scales with the picture, so its band is the same fraction at any size.
+double title_band_fraction(const std::string& title) {
+    const std::vector<std::string> lines = split_title(title);
+    if (lines.empty()) return 0.0;
+    double bottom = 0.0;
+    for (std::size_t line = 0; line < lines.size(); ++line)
+        bottom += title_line_advance(static_cast<int>(line));
+    return std::min(0.45, (bottom + 12.0) / kReferenceRows);
+}
 constexpr double kDetailFraction = 0.36;  // the inset's share of the picture's width and height
 
 void check_range(const char* name, double value, double lo, double hi) {
@@ -47,6 +78,7 @@ void check_options(const RenderOptions& options) {
     for (int k = 0; k < 3; ++k) check_range("background", options.background[k], 0.0, 1.0);
     check_range("camera.field_of_view_deg", options.camera.field_of_view_deg, 1.0, 119.0);
     check_range("camera.margin", options.camera.margin, 0.0, 0.8);
+    check_range("camera.top_reserved", options.camera.top_reserved, 0.0, 0.45);
     check_range("camera.azimuth_deg", options.camera.azimuth_deg, -1e6, 1e6);
     check_range("camera.elevation_deg", options.camera.elevation_deg, -90.0, 90.0);
 }
@@ -321,17 +353,30 @@ Image RobotRenderer::render_tiled(const std::vector<Scene>& scenes, int columns,
     if (scenes.empty() || columns < 1)
         throw std::invalid_argument("render_tiled needs scenes and at least one column");
     RenderOptions shared = options;
-    if (options.camera.distance <= 0.0) {
-        Bounds all;
-        for (const Scene& scene : scenes) all.add(compute_scene_bounds(scene, options));
-        if (all.empty()) all = Bounds{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 2)};
-        shared.camera =
-            make_camera_view(options.camera, all, Bounds(), options.width, options.height).camera;
-    }
+    shared.camera = fit_camera(scenes, options);
     std::vector<Image> images;
     for (const Scene& scene : scenes) images.push_back(render(scene, shared).image);
     const int gap = std::max(2, static_cast<int>(std::lround(6 * options.height / kReferenceRows)));
     return make_tiled_image(images, columns, gap, Eigen::Vector3d::Constant(0.75));
+}
+
+Camera fit_camera_to_scenes(const Bounds& bounds, const std::vector<Scene>& scenes,
+                            const RenderOptions& options) {
+    if (options.camera.distance > 0.0) return options.camera;
+    Camera camera = options.camera;
+    for (const Scene& scene : scenes)
+        camera.top_reserved = std::max(camera.top_reserved, title_band_fraction(scene.title));
+    const Bounds fitted =
+        bounds.empty() ? Bounds{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 2)} : bounds;
+    return make_camera_view(camera, fitted, Bounds(), options.width, options.height).camera;
+}
+
+Camera RobotRenderer::fit_camera(const std::vector<Scene>& scenes,
+                                 const RenderOptions& options) const {
+    if (options.camera.distance > 0.0) return options.camera;
+    Bounds all;
+    for (const Scene& scene : scenes) all.add(compute_scene_bounds(scene, options));
+    return fit_camera_to_scenes(all, scenes, options);
 }
 
 RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& options) const {
@@ -353,26 +398,25 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
     // The title, line by line at the top left: the first line larger.
     const double px = options.height / kReferenceRows;
     double title_bottom = 0.0;  // pixels
-    {
-        std::size_t begin = 0;
-        for (int line = 0; begin <= scene.title.size() && !scene.title.empty(); ++line) {
-            const std::size_t end = std::min(scene.title.find('\n', begin), scene.title.size());
-            const double scale = line == 0 ? 1.2 : 0.9;
-            title_bottom += (line == 0 ? 24.0 : 12.0) * px + 18.0 * scale * px;
-            Placement p = placed(SimTK::Transform(SimTK::Vec3(24 * px, title_bottom, 0)));
-            p.text_view = render::TextView::MainOnly;
-            tessellator.add(SimTK::DecorativeText(scene.title.substr(begin, end - begin))
-                                .setIsScreenText(true)
-                                .setScale(scale),
-                            p);
-            list.texts.back().centred = false;
-            begin = end + 1;
-        }
+    const std::vector<std::string> title_lines = split_title(scene.title);
+    for (std::size_t line = 0; line < title_lines.size(); ++line) {
+        title_bottom += title_line_advance(static_cast<int>(line)) * px;
+        Placement p = placed(SimTK::Transform(SimTK::Vec3(24 * px, title_bottom, 0)));
+        p.text_view = render::TextView::MainOnly;
+        tessellator.add(SimTK::DecorativeText(title_lines[line])
+                            .setIsScreenText(true)
+                            .setScale(title_line_scale(static_cast<int>(line))),
+                        p);
+        list.texts.back().centred = false;
     }
 
     RenderedImage out;
-    out.camera = make_camera_view(options.camera, list.fit_bounds, list.other_bounds, options.width,
-                                  options.height);
+    Camera camera = options.camera;  // a fitted camera leaves the title's band free
+    if (camera.distance <= 0.0)
+        camera.top_reserved =
+            std::max(camera.top_reserved, title_band_fraction(scene.title));
+    out.camera =
+        make_camera_view(camera, list.fit_bounds, list.other_bounds, options.width, options.height);
     if (std::max(options.width, options.height) > impl_->max_buffer_size)
         throw InputError("render options 'width' x 'height': OSMesa draws at most " +
                          std::to_string(impl_->max_buffer_size) + " pixels across");

@@ -73,6 +73,11 @@ public:
     Image render_tiled(const std::vector<Scene>& scenes, int columns,
                        const RenderOptions& options = {}) const;
 
+    // One camera for all these scenes: options.camera itself when its distance is set, else
+    // fitted to every scene's bounds with the tallest title's band kept free at the top. What
+    // render_tiled and animations use, so the view stays still from picture to picture.
+    Camera fit_camera(const std::vector<Scene>& scenes, const RenderOptions& options = {}) const;
+
     // The bounding box (frame 0, m) the camera is fitted to: robots, frames, arrows, paths and
     // labels, without the floor. For an animation: the union over its frames, then a Camera
     // fitted once (make_camera_view) keeps the view still.
@@ -84,5 +89,11 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// The camera fitted to `bounds` (the union of the scenes' bounds, frame 0, m; a 2 m cube on the
+// floor when empty), with the tallest of the scenes' titles kept free at the top; options.camera
+// itself when its distance is set.
+Camera fit_camera_to_scenes(const Bounds& bounds, const std::vector<Scene>& scenes,
+                            const RenderOptions& options);
 
 }  // namespace robomech

@@ -8,7 +8,7 @@ if(TARGET robomech_bench_engines)
       ROBOMECH_BENCH_EXE="$<TARGET_FILE:robomech_bench>")
     add_dependencies(test_bench robomech_bench)
   endif()
-  add_test(NAME "bench: robomech_bench runs with a tiny iteration count"
+  add_test(NAME "bench/robomech_bench runs with a tiny iteration count"
     COMMAND $<TARGET_FILE:robomech_bench> --calls 2 --repetitions 5
       --json ${CMAKE_CURRENT_BINARY_DIR}/bench_output.json)
 endif()

@@ -63,7 +63,7 @@ TEST_CASE("Lesson 7 integrates a motion of another robot from --q to --q-final",
     CHECK_THAT(result.err, Contains("--q-final"));
 }
 
-TEST_CASE("Lesson 7 runs with every solver; Euler is the least accurate", "[lesson07]") {
+TEST_CASE("Lesson 7 runs with every solver, Euler the least accurate", "[lesson07]") {
     double euler_error = 0.0, rk4_error = 0.0;
     for (const std::string solver : {"rkck54", "rkf78", "abm", "rk4", "euler"}) {
         const nlohmann::json json = run_and_read({"--solver", solver, "--frames", "400"});

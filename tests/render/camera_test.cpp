@@ -94,6 +94,57 @@ TEST_CASE("A fitted camera keeps every corner of the box inside the margin", "[c
     }
 }
 
+TEST_CASE("A band reserved at the top for a title stays free, the box fits below it", "[camera]") {
+    test::RandomStates random(11);
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::Vector3d lo = random.uniform_vector(3, -2, 0);
+        const Eigen::Vector3d hi = lo + random.uniform_vector(3, 0.05, 3);
+        Camera camera;
+        camera.azimuth_deg = random.uniform(-180, 180);
+        camera.elevation_deg = random.uniform(-60, 80);
+        camera.margin = 0.1;
+        camera.top_reserved = random.uniform(0.0, 0.3);
+        const int width = k % 2 ? 400 : 300, height = 300;
+        CAPTURE(lo, hi, camera.azimuth_deg, camera.elevation_deg, camera.top_reserved, width);
+        const CameraView view = make_camera_view(camera, make_box(lo, hi), Bounds(), width, height);
+        double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+        for (int c = 0; c < 8; ++c) {
+            const Eigen::Vector2d uv = view.project_to_pixel(Eigen::Vector3d(
+                c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z()));
+            u_lo = std::min(u_lo, uv.x());
+            u_hi = std::max(u_hi, uv.x());
+            v_lo = std::min(v_lo, uv.y());
+            v_hi = std::max(v_hi, uv.y());
+        }
+        // The free image is rows top·H..H; the margin takes 5% of its height at each end.
+        const double band = camera.top_reserved * height, free = height - band;
+        const double mx = 0.05 * width, my = 0.05 * free;
+        CHECK(u_lo >= mx - 1e-6);
+        CHECK(u_hi <= width - mx + 1e-6);
+        CHECK(v_lo >= band + my - 1e-6);
+        CHECK(v_hi <= height - my + 1e-6);
+        const bool tight =
+            std::abs(u_hi - u_lo - 0.9 * width) < 1.0 || std::abs(v_hi - v_lo - 0.9 * free) < 1.0;
+        CHECK(tight);
+        CHECK(0.5 * (u_lo + u_hi) == Approx(0.5 * width).margin(1.0));
+        CHECK(0.5 * (v_lo + v_hi) == Approx(band + 0.5 * free).margin(1.0));
+    }
+}
+
+TEST_CASE("A reserved band outside 0 to 0.5, or one leaving no room, is refused", "[camera]") {
+    const Bounds box = make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+    Camera camera;
+    for (const double top : {-0.1, 0.5, 0.7}) {
+        camera.top_reserved = top;
+        CHECK_THROWS_WITH(make_camera_view(camera, box, Bounds(), 100, 100),
+                          Catch::Contains("top_reserved must be in [0, 0.5)"));
+    }
+    camera.margin = 0.85;  // fill 0.15: a band of 0.2 leaves nothing above the line of sight
+    camera.top_reserved = 0.2;
+    CHECK_THROWS_WITH(make_camera_view(camera, box, Bounds(), 100, 100),
+                      Catch::Contains("leaves no room"));
+}
+
 TEST_CASE("The pixel matrix is the GL projection and view followed by the viewport", "[camera]") {
     Camera camera;
     camera.distance = 3.0;

@@ -75,7 +75,7 @@ TEST_CASE("Shaded meshes: a welded cube keeps its edges, a sphere is smooth", "[
     CHECK(worst > 0.99);  // the normals are close to radial
 }
 
-TEST_CASE("Normals follow non-uniform scaling; representations; greyed colours", "[tessellator]") {
+TEST_CASE("Normals follow non-uniform scaling, representations, greyed colours", "[tessellator]") {
     DrawList list;
     DecorationTessellator tessellator(list);
     // An ellipsoid as a sphere scaled (1, 1, 4): normals tilt towards the flat sides.

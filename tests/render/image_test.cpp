@@ -35,7 +35,7 @@ TEST_CASE("A PNG written and read back is the same image, and no temporary file 
     std::filesystem::remove_all(folder);
 }
 
-TEST_CASE("PNG errors name the path; a failed write leaves the old file", "[image]") {
+TEST_CASE("PNG errors name the path, a failed write leaves the old file", "[image]") {
     const std::string folder = test::make_temporary_folder("png-errors");
     const std::string missing_folder = folder + "/no/such/folder/picture.png";
     CHECK_THROWS_WITH(write_png(missing_folder, Image(2, 2)), Contains(missing_folder));

@@ -311,3 +311,44 @@ TEST_CASE("Solutions side by side: one camera for every tile, robots spread alon
     CHECK(picture.camera.project_to_pixel(2.0 * right).x() >
           picture.camera.project_to_pixel(-2.0 * right).x() + 50);
 }
+
+TEST_CASE("A title's lines get a band of their own: the fitted robot stays below them",
+          "[renderer]") {
+    const RenderOptions options = small_options();
+    // A short title at the left, so that right of column 100 its band holds only what is fitted.
+    const auto band_is_clear = [](const Image& image, int rows) {
+        for (int r = 0; r < rows; ++r)
+            for (int c = 100; c < image.width; ++c)
+                if (!is_background(image, Eigen::Vector2d(c + 0.5, r + 0.5))) return false;
+        return true;
+    };
+    // Four lines: 24 + 1.2·18 px, then 3 × (12 + 0.9·18) px on a 960-row picture; at 240 rows
+    // the last line's baseline is at 32.5 px.
+    const int band_rows = 32;
+    Scene scene;
+    scene.floor_grid = false;
+    scene.add_robot(make_qin());
+    const RenderedImage untitled = course_renderer().render(scene, options);
+    CHECK_FALSE(band_is_clear(untitled.image, band_rows));  // the column's top reaches up there
+
+    scene.title = "A\nB\nC\nD";
+    const RenderedImage titled = course_renderer().render(scene, options);
+    CHECK(band_is_clear(titled.image, band_rows));
+    const Bounds bounds = course_renderer().compute_scene_bounds(scene, options);
+    for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? bounds.hi.x() : bounds.lo.x(),
+                                     c & 2 ? bounds.hi.y() : bounds.lo.y(),
+                                     c & 4 ? bounds.hi.z() : bounds.lo.z());
+        CHECK(titled.camera.project_to_pixel(corner).y() > 32.5);
+    }
+    // One camera for several scenes keeps the tallest title's band free in every tile.
+    Scene untitled_scene = scene;
+    untitled_scene.title.clear();
+    const Camera shared = course_renderer().fit_camera({untitled_scene, scene}, options);
+    CHECK(shared.top_reserved > 32.5 / 240);
+    const Image tiled = course_renderer().render_tiled({untitled_scene, scene}, 2, options);
+    Image left(320, 240);
+    for (int r = 0; r < 240; ++r)
+        for (int c = 0; c < 320; ++c) left.set_pixel(c, r, tiled.pixel(2 + c, 2 + r));
+    CHECK(band_is_clear(left, band_rows));
+}

@@ -31,7 +31,7 @@ TEST_CASE("Every glyph stays in its 4 x 6 cell (descenders to -2)", "[font]") {
     CHECK(make_text_strokes(" ").empty());
 }
 
-TEST_CASE("Characters advance by 5 units; the degree sign and unknown ones are drawn", "[font]") {
+TEST_CASE("Characters advance by 5 units, the degree sign and unknown ones are drawn", "[font]") {
     const std::vector<StrokeLine> two = make_text_strokes("11");
     double max_x = 0.0;
     for (const StrokeLine& line : two)

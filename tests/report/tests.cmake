@@ -15,6 +15,6 @@ if(TARGET robomech_report)
     ROBOMECH_REPORT_EXE="$<TARGET_FILE:robomech_report>"
     ROBOMECH_CHROMIUM="${ROBOMECH_CHROMIUM}")
   add_dependencies(test_report robomech_report)
-  catch_discover_tests(test_report TEST_PREFIX "report: "
+  catch_discover_tests(test_report TEST_PREFIX "report/" EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()

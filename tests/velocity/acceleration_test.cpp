@@ -93,7 +93,7 @@ TEST_CASE("One revolute joint by hand: tangential a q̈ and centripetal -a q̇²
     }
 }
 
-TEST_CASE("One prismatic joint by hand: H = [0, q̈ z; 0 0]", "[acceleration]") {
+TEST_CASE("One prismatic joint by hand: H has q̈ z in its last column, nothing else", "[acceleration]") {
     const Robot robot = test::one_joint(JointType::Prismatic, 0.2);
     const test::MotionState s{Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 0.4),
                               Eigen::VectorXd::Constant(1, -0.7)};

@@ -70,7 +70,7 @@ TEST_CASE("One revolute joint by hand: ω = q̇ z, the link's origin moves with 
     }
 }
 
-TEST_CASE("One prismatic joint by hand: W = [0, q̇ z; 0 0]", "[velocity]") {
+TEST_CASE("One prismatic joint by hand: W has q̇ z in its last column, nothing else", "[velocity]") {
     const Robot robot = test::one_joint(JointType::Prismatic, 0.2);
     const ChainVelocities v =
         velocities_at(robot, Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Constant(1, -0.4));
