@@ -31,6 +31,7 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_pictures.hpp"
+#include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "model/dh.hpp"
@@ -282,18 +283,12 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
     return checked;
 }
 
-int run(LessonCli& cli, const std::vector<std::string>& q_text,
-        const std::vector<std::string>& qd_text, const std::string& tiny_text,
-        const std::string& damping_text, const Robot& robot) {
+int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const int n = robot.dof();
-    const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
-                                             : parse_joint_values(robot, q_text, "--q");
-    const Eigen::VectorXd qd = qd_text.empty()
-                                   ? default_lesson_velocities(robot)
-                                   : parse_joint_rates(robot, qd_text, "--qd", JointRate::Velocity);
-    InverseKinematicsOptions options;
-    if (!tiny_text.empty()) options.tiny = parse_positive_number(tiny_text, "--tiny");
-    if (!damping_text.empty()) options.max_damping = parse_positive_number(damping_text, "--damping");
+    const LessonState state = parse_lesson_state(robot, texts);
+    const Eigen::VectorXd& q = state.q;
+    const Eigen::VectorXd& qd = state.qd;
+    const InverseKinematicsOptions& options = state.inverse;
     const bool course = is_course_robot(robot);
 
     print_chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
@@ -304,7 +299,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
     print_step(1, "The state: joint values q and joint velocities q̇");
     std::cout << "q  = " << format_joint_values(robot, q) << '\n'
               << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n';
-    if (qd_text.empty()) std::cout << "(q̇ is the lesson's default; --qd gives your own.)\n";
+    if (!state.qd_given) std::cout << "(q̇ is the lesson's default; --qd gives your own.)\n";
 
     // Step 2: a joint's screw matrix in its own frame.
     print_step(2, "The screw matrix of a joint in its own frame, L(i)");
@@ -527,22 +522,9 @@ int main(int argc, char** argv) {
                   "Lesson 3: screw matrices L0i, velocity matrices W0i, the TCP's velocity, the "
                   "Jacobian and its inverse, the singular configurations, cross-checked against "
                   "Simbody.");
-    std::vector<std::string> q_text, qd_text;
-    std::string tiny_text, damping_text;
-    cli.add_joint_values_option("--q", q_text, "Configuration (default: the worked example's Qin)");
-    cli.app()
-        .add_option("--qd", qd_text,
-                    "Joint velocities (one value per joint: °/s for revolute, m/s for prismatic; "
-                    "default: the lesson's, inside every v_max)")
-        ->expected(1, 50)
-        ->allow_extra_args();
-    cli.app().add_option("--tiny", tiny_text,
-                         fmt::format("Below this |det J| the inverse becomes damped least squares "
-                                     "(default {:g})",
-                                     kDefaultTiny));
-    cli.app().add_option("--damping", damping_text,
-                         fmt::format("Damping λ at det J = 0 (default {:g})", kDefaultMaxDamping));
+    LessonStateTexts texts;
+    add_lesson_state_options(cli, texts, /*with_accelerations=*/false);
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, q_text, qd_text, tiny_text, damping_text, robot);
+        return run(cli, texts, robot);
     });
 }

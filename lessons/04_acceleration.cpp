@@ -32,6 +32,7 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_pictures.hpp"
+#include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
 #include "model/dh.hpp"
 #include "model/input_error.hpp"
@@ -68,21 +69,13 @@ nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
     return print_part3_formulas(course_notes_part3_acceleration(robot), state);
 }
 
-int run(LessonCli& cli, const std::vector<std::string>& q_text,
-        const std::vector<std::string>& qd_text, const std::vector<std::string>& qdd_text,
-        const std::string& tiny_text, const std::string& damping_text, const Robot& robot) {
+int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const int n = robot.dof();
-    const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
-                                             : parse_joint_values(robot, q_text, "--q");
-    const Eigen::VectorXd qd = qd_text.empty()
-                                   ? default_lesson_velocities(robot)
-                                   : parse_joint_rates(robot, qd_text, "--qd", JointRate::Velocity);
-    const Eigen::VectorXd qdd =
-        qdd_text.empty() ? default_lesson_accelerations(robot)
-                         : parse_joint_rates(robot, qdd_text, "--qdd", JointRate::Acceleration);
-    InverseKinematicsOptions options;
-    if (!tiny_text.empty()) options.tiny = parse_positive_number(tiny_text, "--tiny");
-    if (!damping_text.empty()) options.max_damping = parse_positive_number(damping_text, "--damping");
+    const LessonState state = parse_lesson_state(robot, texts);
+    const Eigen::VectorXd& q = state.q;
+    const Eigen::VectorXd& qd = state.qd;
+    const Eigen::VectorXd& qdd = state.qdd;
+    const InverseKinematicsOptions& options = state.inverse;
     const bool course = is_course_robot(robot);
 
     print_chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
@@ -94,7 +87,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text,
     std::cout << "q  = " << format_joint_values(robot, q) << '\n'
               << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n'
               << "q̈  = " << format_joint_rates(robot, qdd, JointRate::Acceleration) << '\n';
-    if (qd_text.empty() || qdd_text.empty())
+    if (!state.qd_given || !state.qdd_given)
         std::cout << "(Defaults of the lesson where --qd / --qdd were not given.)\n";
 
     // Step 2: what lesson 3 gave.
@@ -310,28 +303,9 @@ int main(int argc, char** argv) {
                   "Lesson 4: acceleration matrices H0i by the screw matrices and by the course's "
                   "derivatives of M(i-1,i), the TCP's acceleration, J̇ q̇ and the inverse "
                   "acceleration, cross-checked against Simbody.");
-    std::vector<std::string> q_text, qd_text, qdd_text;
-    std::string tiny_text, damping_text;
-    cli.add_joint_values_option("--q", q_text, "Configuration (default: the worked example's Qin)");
-    cli.app()
-        .add_option("--qd", qd_text,
-                    "Joint velocities (one value per joint: °/s for revolute, m/s for prismatic; "
-                    "default: the lesson's, inside every v_max)")
-        ->expected(1, 50)
-        ->allow_extra_args();
-    cli.app()
-        .add_option("--qdd", qdd_text,
-                    "Joint accelerations (one value per joint: °/s² for revolute, m/s² for "
-                    "prismatic; default: the lesson's, inside every a_max)")
-        ->expected(1, 50)
-        ->allow_extra_args();
-    cli.app().add_option("--tiny", tiny_text,
-                         fmt::format("Below this |det J| the inverse becomes damped least squares "
-                                     "(default {:g})",
-                                     kDefaultTiny));
-    cli.app().add_option("--damping", damping_text,
-                         fmt::format("Damping λ at det J = 0 (default {:g})", kDefaultMaxDamping));
+    LessonStateTexts texts;
+    add_lesson_state_options(cli, texts, /*with_accelerations=*/true);
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, q_text, qd_text, qdd_text, tiny_text, damping_text, robot);
+        return run(cli, texts, robot);
     });
 }
