@@ -11,7 +11,9 @@
 // feels with the other joints held. Every number is compared with the Simbody twin.
 //
 // Run: lesson06_inverse_dynamics [--profile quintic] [--payload P] [--no-motors] [--frames N]
-//      [--q V1..Vn] [--q-final V1..Vn | --pose x y z a b c --euler XYZ] [--robot FILE] [--json FILE]
+//      [--q V1..Vn] [--q-final V1..Vn | --pose x y z a b c --euler XYZ]
+//      [--tcp-force Fx Fy Fz] [--tcp-moment Cx Cy Cz] [--mass-from-meshes DENSITY]
+//      [--robot FILE] [--json FILE]
 #include <fmt/format.h>
 
 #include <cmath>
@@ -34,10 +36,12 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
+#include "lesson/mesh_masses.hpp"
 #include "lesson/narration.hpp"
 #include "model/input_error.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
+#include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
@@ -59,15 +63,30 @@ struct Instant {
     std::vector<Eigen::Matrix4d> J_in_0;
 };
 
-Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors) {
+// The wrench the environment applies on the tool at the TCP (--tcp-force, --tcp-moment), frame 0.
+struct ToolWrench {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, at the TCP
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m
+    bool given() const { return !force.isZero(0.0) || !moment.isZero(0.0); }
+    Eigen::VectorXd as_twist_dual() const {  // [C; F], paired with the tool Jacobian's rows
+        Eigen::VectorXd w(6);
+        w << moment, force;
+        return w;
+    }
+};
+
+Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors,
+                        const ToolWrench& wrench) {
     const ChainPoses poses = compute_forward_kinematics(robot, s.q);
     const ChainScrews screws = compute_screw_matrices(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, s.qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
     Instant instant;
     instant.J_in_0 = compute_pseudo_inertias_in_0(robot, poses);
-    instant.actions = compute_inverse_dynamics(robot, screws, instant.J_in_0, accelerations.H_0, s.qdd);
-    InverseDynamicsOptions with_motors;
+    InverseDynamicsOptions links;
+    links.external_on_last_link = make_tcp_action_matrix(robot, s.q, wrench.force, wrench.moment);
+    instant.actions = compute_inverse_dynamics(robot, screws, instant.J_in_0, accelerations.H_0, s.qdd, links);
+    InverseDynamicsOptions with_motors = links;
     with_motors.armature = true;
     instant.phi_motors =
         compute_inverse_dynamics(robot, screws, instant.J_in_0, accelerations.H_0, s.qdd, with_motors).phi;
@@ -81,24 +100,37 @@ std::string action_unit(const Robot& robot, int i) {
     return robot.joints[i].dh.type == JointType::Revolute ? "N m" : "N";
 }
 
-int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name, double payload,
-        bool no_motors, int frames, const std::vector<std::string>& q_text,
-        const std::vector<std::string>& q_final_text, const std::vector<std::string>& pose_text,
-        const std::string& euler_name) {
+// The command line as typed; parsed in run() once the robot is known.
+struct LessonOptions {
+    std::string profile = "quintic", euler = "XYZ";
+    double payload = 1.0;
+    bool no_motors = false;
+    int frames = 201;
+    std::vector<std::string> q, q_final, pose, tcp_force, tcp_moment;
+    std::string mesh_density;
+};
+
+int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
+    const int frames = typed.frames;
+    const double payload = typed.payload;
     if (frames < 3 || frames > kMaxLessonFrames)
         throw InputError(fmt::format("--frames: must be a whole number from 3 to {}, got {}", kMaxLessonFrames, frames));
     if (!(payload >= 0.0 && payload <= 1.0))
         throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
-    const Robot robot = with_payload_ratio(robot_file, payload);
+    const double mesh_density = parse_mass_from_meshes(typed.mesh_density);
+    const Robot robot = with_payload_ratio(apply_mass_from_meshes(robot_file, mesh_density), payload);
     const int n = robot.dof();
-    const bool motors = !no_motors;
-    const ProfileKind kind = parse_profile_kind(profile_name, "--profile");
-    const Eigen::VectorXd q_initial =
-        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
+    const bool motors = !typed.no_motors;
+    ToolWrench wrench;
+    if (!typed.tcp_force.empty()) wrench.force = parse_vector3(typed.tcp_force, "--tcp-force");
+    if (!typed.tcp_moment.empty()) wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment");
+    const ProfileKind kind = parse_profile_kind(typed.profile, "--profile");
+    const Eigen::VectorXd q_initial = typed.q.empty() ? default_lesson_configuration(robot)
+                                                      : parse_joint_values(robot, typed.q, "--q");
     std::optional<Eigen::Matrix4d> goal;
-    if (!pose_text.empty()) goal = parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
+    if (!typed.pose.empty()) goal = parse_pose_with_euler_angles(typed.pose, typed.euler, "--pose");
     std::optional<Eigen::VectorXd> q_final;
-    if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
+    if (!typed.q_final.empty()) q_final = parse_joint_values(robot, typed.q_final, "--q-final");
     if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
     const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
     check_motion_has_length(robot, motion.q_initial, motion.q_final,
@@ -108,6 +140,13 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
     print_chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
                   fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
                               robot.name, n, payload, motors ? "included" : "left out"));
+    const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
+    if (wrench.given())
+        std::cout << fmt::format("The environment pushes on the tool at the TCP with F = ({:g}, {:g}, "
+                                 "{:g}) N and C = ({:g}, {:g}, {:g}) N m (frame 0): the external "
+                                 "action Φ̃ on link {}.\n",
+                                 wrench.force.x(), wrench.force.y(), wrench.force.z(),
+                                 wrench.moment.x(), wrench.moment.y(), wrench.moment.z(), n);
 
     // Step 1: the motion.
     print_step(1, "The motion");
@@ -128,8 +167,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
     // Step 3: the start of the motion in detail.
     const PlannedState start = evaluate_plan(motion.plan, 0.0);
     const PlannedState middle = evaluate_plan(motion.plan, 0.5 * T);
-    const Instant at_start = compute_instant(robot, start, motors);
-    const Instant at_middle = compute_instant(robot, middle, motors);
+    const Instant at_start = compute_instant(robot, start, motors, wrench);
+    const Instant at_middle = compute_instant(robot, middle, motors, wrench);
     print_step(3, fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * T));
     std::cout << "q = " << format_joint_values(robot, middle.q) << '\n';
     for (int i = n; i >= 1; --i) print_matrix(fmt::format("Φ*{}", i), at_middle.actions.Phi_star[i]);
@@ -140,9 +179,30 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                         fmt::format("{:.4f} J", at_middle.energy.kinetic[i]),
                         fmt::format("{:.4f} {}", at_middle.equivalent_inertia[i],
                                     robot.joints[i].dh.type == JointType::Revolute ? "kg m²" : "kg")});
-    print_table({"joint", "φ = -Φ*•L (links only)", "with motors' armature", "link kinetic energy",
-                 "equivalent inertia"},
+    print_table({"joint", wrench.given() ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
+                 "with motors' armature", "link kinetic energy", "equivalent inertia"},
                 rows);
+    // The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
+    double wrench_share_gap = 0.0, wrench_share_scale = 0.0;
+    if (wrench.given()) {
+        print_matrix("Φ̃ (the tool wrench as an action matrix, frame 0)",
+                     make_tcp_action_matrix(robot, middle.q, wrench.force, wrench.moment));
+        const Eigen::VectorXd without =
+            compute_instant(robot, middle, motors, ToolWrench{}).actions.phi;
+        const Eigen::VectorXd share = at_middle.actions.phi - without;
+        const Eigen::VectorXd by_jacobian =
+            -compute_tool_jacobian(robot, middle.q).transpose() * wrench.as_twist_dual();
+        wrench_share_gap = (share - by_jacobian).cwiseAbs().maxCoeff();
+        wrench_share_scale = std::max(1.0, by_jacobian.cwiseAbs().maxCoeff());
+        print_paragraph("What the wrench costs in the joints is -J_tᵀ [C; F], the tool Jacobian's "
+                        "transpose (virtual work: C·ω + F·v = [C; F]ᵀ J_t q̇):");
+        std::vector<std::vector<std::string>> share_rows;
+        for (int i = 0; i < n; ++i)
+            share_rows.push_back({fmt::format("φ{}", i + 1),
+                                  fmt::format("{:.4f} {}", share[i], action_unit(robot, i)),
+                                  fmt::format("{:.4f} {}", by_jacobian[i], action_unit(robot, i))});
+        print_table({"joint", "φ with the wrench - φ without", "-J_tᵀ [C; F]"}, share_rows);
+    }
     std::cout << fmt::format("Kinetic energy {:.4f} J, potential energy {:.4f} J (zero at frame 0's origin)\n",
                              at_middle.energy.kinetic_total, at_middle.energy.potential_total);
     print_matrix("M(q) at t = 0", at_start.M);
@@ -157,25 +217,29 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
            power_scale = 0.0;
     const double h = 1e-5 * std::max(T, 1e-3);
     const auto total_energy = [&](double time) {
-        const Instant instant = compute_instant(robot, evaluate_plan(motion.plan, time), motors);
+        const Instant instant = compute_instant(robot, evaluate_plan(motion.plan, time), motors, wrench);
         return instant.energy.kinetic_total + instant.energy.potential_total;
     };
     for (int k = 0; k < frames; ++k) {
         const PlannedState s = evaluate_plan(motion.plan, t[k]);
-        const Instant instant = compute_instant(robot, s, motors);
+        const Instant instant = compute_instant(robot, s, motors, wrench);
         phi.col(k) = instant.actions.phi;
         phi_motors.col(k) = instant.phi_motors;
         equivalent.col(k) = instant.equivalent_inertia;
         kinetic[k] = instant.energy.kinetic_total;
         potential[k] = instant.energy.potential_total;
-        const Eigen::VectorXd phi_simbody = twin.calc_inverse_dynamics(s.q, s.qd, s.qdd);
+        const Eigen::VectorXd phi_simbody =
+            twin.calc_inverse_dynamics(s.q, s.qd, s.qdd, wrench.force, wrench.moment);
         phi_gap = std::max(phi_gap, (instant.actions.phi - phi_simbody).cwiseAbs().maxCoeff());
         phi_scale = std::max(phi_scale, phi_simbody.cwiseAbs().maxCoeff());
         energy_gap = std::max(energy_gap, std::abs(kinetic[k] - twin.calc_kinetic_energy(s.q, s.qd)));
         energy_scale = std::max(energy_scale, std::abs(kinetic[k]));
-        // Power balance: the links' actions put in what kinetic + potential energy gain.
+        // Power balance: the joints' actions and the tool wrench put in what kinetic + potential
+        // energy gain.
         if (t[k] > h && t[k] < T - h) {
-            const double power = instant.actions.phi.dot(s.qd);
+            double power = instant.actions.phi.dot(s.qd);
+            if (wrench.given())
+                power += wrench.as_twist_dual().dot(compute_tool_jacobian(robot, s.q) * s.qd);
             const double rate = (total_energy(t[k] + h) - total_energy(t[k] - h)) / (2 * h);
             power_gap = std::max(power_gap, std::abs(power - rate));
             power_scale = std::max(power_scale, std::abs(power));
@@ -186,7 +250,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
         peaks.push_back({fmt::format("φ{}", i + 1),
                          fmt::format("{:.4f} {}", phi.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i)),
                          fmt::format("{:.4f} {}", phi_motors.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i))});
-    print_table({"joint", "peak |φ| (links)", "peak |φ| with armature"}, peaks);
+    print_table({"joint", wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)", "peak |φ| with armature"}, peaks);
     std::cout << fmt::format("Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
                              kinetic.maxCoeff(), potential[0], potential[frames - 1]);
 
@@ -199,7 +263,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                      .maxCoeff(),
                  0.0);
     const PlannedState end = evaluate_plan(motion.plan, T);
-    const Eigen::MatrixXd M_end = compute_instant(robot, end, false).M;
+    const Eigen::MatrixXd M_end = compute_instant(robot, end, false, wrench).M;
     const double mass_gap_end = (M_end - twin.calc_mass_matrix(end.q)).cwiseAbs().maxCoeff();
     const double mass_scale = std::max(1.0, twin.calc_mass_matrix(start.q).cwiseAbs().maxCoeff());
 
@@ -210,11 +274,15 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                energy_gap / std::max(energy_scale, 1e-300), kDynamicsTolerance);
     checks.add("M(q) at t = 0 (relative)", "Simbody calcM", mass_gap / mass_scale, kMassMatrixTolerance);
     checks.add("M(q) at t = T (relative)", "Simbody calcM", mass_gap_end / mass_scale, kMassMatrixTolerance);
-    checks.add("power Σ φ q̇ (relative)", "d(E + U)/dt by central differences",
+    checks.add(wrench.given() ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
+               "d(E + U)/dt by central differences",
                power_gap / std::max(power_scale, 1e-300), kPowerTolerance);
     checks.add("equivalent inertia (course's route)", "diagonal of M(q)",
                (at_start.equivalent_inertia - at_start.M.diagonal()).cwiseAbs().maxCoeff() / mass_scale,
                kDynamicsTolerance);
+    if (wrench.given())
+        checks.add("the tool wrench's share of φ at t = T/2", "-J_tᵀ [C; F]",
+                   wrench_share_gap / wrench_share_scale, kDynamicsTolerance);
     checks.print("");
 
     // Step 5: the notes' own formulas, evaluated at the instant of step 3.
@@ -265,6 +333,9 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& profile_name
                            {"profile", profile_kind_name(kind)},
                            {"payload", payload},
                            {"motors", motors},
+                           {"tcp_force", to_json_array(wrench.force)},
+                           {"tcp_moment", to_json_array(wrench.moment)},
+                           {"mass_from_meshes", mesh_masses_json},
                            {"T", T},
                            {"t", to_json_array(t.transpose())},
                            {"phi", to_json_rows(phi)},
@@ -291,26 +362,31 @@ int main(int argc, char** argv) {
     LessonCli cli("lesson06_inverse_dynamics",
                   "Lesson 6: inverse dynamics with action matrices, kinetic and potential energy, "
                   "power balance and equivalent inertia along the worked example, checked on Simbody.");
-    std::string profile = "quintic", euler_name = "XYZ";
-    double payload = 1.0;
-    bool no_motors = false;
-    int frames = 201;
-    std::vector<std::string> q_text, q_final_text, pose_text;
-    cli.app().add_option("--profile", profile,
+    LessonOptions typed;
+    cli.app().add_option("--profile", typed.profile,
                          "Motion law: trapezoidal, quintic, asymmetric, cubic, cycloidal or septic")
         ->capture_default_str();
-    cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1] (1 = full load)")
+    cli.app().add_option("--payload", typed.payload, "Payload ratio p in [0, 1] (1 = full load)")
         ->capture_default_str();
-    cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
-    cli.app().add_option("--frames", frames, fmt::format("Samples along the motion (3 to {})", kMaxLessonFrames))
+    cli.app().add_flag("--no-motors", typed.no_motors, "Leave the motors' rotor inertia (armature) out");
+    cli.app().add_option("--frames", typed.frames, fmt::format("Samples along the motion (3 to {})", kMaxLessonFrames))
         ->capture_default_str();
-    cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
-    cli.add_joint_values_option("--q-final", q_final_text, "Final configuration (default: from the goal pose)");
-    cli.app().add_option("--pose", pose_text, "Goal of the tool: x y z (m) and Euler angles (degrees)")
+    cli.add_joint_values_option("--q", typed.q, "Initial configuration (default: Qin)");
+    cli.add_joint_values_option("--q-final", typed.q_final, "Final configuration (default: from the goal pose)");
+    cli.app().add_option("--pose", typed.pose, "Goal of the tool: x y z (m) and Euler angles (degrees)")
         ->expected(1, 6)
         ->allow_extra_args();
-    cli.app().add_option("--euler", euler_name, "Euler convention of --pose")->capture_default_str();
+    cli.app().add_option("--euler", typed.euler, "Euler convention of --pose")->capture_default_str();
+    cli.app().add_option("--tcp-force", typed.tcp_force,
+                         "Force the environment applies on the tool at the TCP: Fx Fy Fz (N, frame 0)")
+        ->expected(1, 3)
+        ->allow_extra_args();
+    cli.app().add_option("--tcp-moment", typed.tcp_moment,
+                         "Moment the environment applies on the tool: Cx Cy Cz (N m, frame 0)")
+        ->expected(1, 3)
+        ->allow_extra_args();
+    add_mass_from_meshes_option(cli, typed.mesh_density);
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, robot, profile, payload, no_motors, frames, q_text, q_final_text, pose_text, euler_name);
+        return run(cli, robot, typed);
     });
 }

@@ -32,10 +32,10 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
+#include "lesson/mesh_masses.hpp"
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
 #include "model/input_error.hpp"
-#include "render/mass_from_meshes.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
@@ -87,8 +87,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
         throw InputError(fmt::format("--frames: must be a whole number from 2 to {}, got {}", kMaxLessonFrames, frames));
     if (!(step_ratio >= kMinStepRatio && step_ratio <= 1.0))
         throw InputError(fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
-    const Robot robot = with_payload_ratio(
-        mesh_density > 0 ? with_mass_from_meshes(robot_file, mesh_density) : robot_file, payload);
+    const Robot robot =
+        with_payload_ratio(apply_mass_from_meshes(robot_file, mesh_density), payload);
     const int n = robot.dof();
     IntegrationOptions options;
     options.solver = parse_ode_solver(solver_name);
@@ -113,17 +113,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                               robot.name, n, to_string(options.solver),
                               options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
                               step_ratio, frames));
-    nlohmann::json mesh_masses_json;
-    if (mesh_density > 0) {
-        std::string masses;
-        for (int i = 1; i <= n; ++i)
-            masses += fmt::format("{}m{} = {:.3f} kg", i > 1 ? ", " : "", i, robot.links[i - 1].inertia.mass);
-        std::cout << fmt::format("--mass-from-meshes: each link's mass, centre of mass and inertia from "
-                                 "its meshes at ρ = {:g} kg/m³ (divergence theorem): {}\n",
-                                 mesh_density, masses);
-        mesh_masses_json = {{"density", mesh_density}, {"link_masses", nlohmann::json::array()}};
-        for (int i = 1; i <= n; ++i) mesh_masses_json["link_masses"].push_back(robot.links[i - 1].inertia.mass);
-    }
+    const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
 
     // Step 1: the equation of motion at the start.
     print_step(1, "The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
@@ -336,13 +326,11 @@ int main(int argc, char** argv) {
                          fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",
                                      kMinFrameSide, kMaxFrameSide))
         ->capture_default_str();
-    cli.app().add_option("--mass-from-meshes", density_text,
-                         "Each link's mass properties from its meshes at this density (kg/m³)");
+    add_mass_from_meshes_option(cli, density_text);
     return cli.run(argc, argv, [&](const Robot& robot) {
         const double fps = parse_frame_rate(fps_text, "--fps");
         const Eigen::Vector2i frame_size = parse_frame_size(frame_size_text, "--frame-size");
-        const double density =
-            density_text.empty() ? 0.0 : parse_positive_number(density_text, "--mass-from-meshes");
+        const double density = parse_mass_from_meshes(density_text);
         return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors, fps,
                    frame_size, density, q_text, q_final_text);
     });

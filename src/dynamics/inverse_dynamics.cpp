@@ -23,6 +23,12 @@ Eigen::Matrix4d make_action_matrix(const Eigen::Vector3d& force, const Eigen::Ve
     return Phi;
 }
 
+Eigen::Matrix4d make_tcp_action_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                       const Eigen::Vector3d& force, const Eigen::Vector3d& moment) {
+    std::vector<RigidTransform> M_0(robot.dof() + 1);
+    return make_action_matrix(force, moment, compute_frames(robot, q, M_0).p);
+}
+
 JointActions compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                                       const std::vector<Eigen::Matrix4d>& J_in_0,
                                       const std::vector<Eigen::Matrix4d>& H_in_0,

@@ -27,6 +27,12 @@ Eigen::Matrix4d make_gravity_acceleration_matrix(const Eigen::Vector3d& gravity_
 Eigen::Matrix4d make_action_matrix(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
                                    const Eigen::Vector3d& point);
 
+// The action matrix of a wrench the environment applies on the tool (a contact, a push): the
+// force F (N) at the TCP, P = the origin of M0t(q), and the moment C (N m), both in frame 0.
+// In the joints it costs φ_F = -J_tᵀ [C; F] (J_t the tool Jacobian, angular rows first).
+Eigen::Matrix4d make_tcp_action_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                       const Eigen::Vector3d& force, const Eigen::Vector3d& moment);
+
 struct InverseDynamicsOptions {
     bool gravity = true;
     bool armature = false;  // add armature_i · q̈_i (the motors' reflected rotor inertia)

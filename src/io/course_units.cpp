@@ -51,6 +51,16 @@ double parse_positive_number(const std::string& text, const std::string& what) {
     return value;
 }
 
+Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option) {
+    if (values.size() != 3)
+        throw InputError(fmt::format("{}: expected 3 values (x y z in frame 0), got {}", option,
+                                     values.size()));
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k)
+        v[k] = parse_number(values[k], fmt::format("{} value {}", option, k + 1));
+    return v;
+}
+
 Eigen::VectorXd parse_joint_values(const Robot& robot, const std::vector<std::string>& values,
                                    const std::string& option, RangePolicy range_policy) {
     const int n = robot.dof();

@@ -27,6 +27,10 @@ double parse_number(const std::string& text, const std::string& what);
 // A number that must be > 0 (a tolerance, a damping): InputError naming `what` otherwise.
 double parse_positive_number(const std::string& text, const std::string& what);
 
+// A vector typed as its three components (a force in N, a moment in N m): InputError naming the
+// option when there are not exactly three or one is not a finite number.
+Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option);
+
 enum class RangePolicy { Reject, Allow };
 
 // Joint values typed in course units (deg / m), one per joint, into SI. Throws InputError naming

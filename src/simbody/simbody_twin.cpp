@@ -282,6 +282,25 @@ Eigen::VectorXd SimbodyTwin::calc_inverse_dynamics(const Eigen::VectorXd& q,
     return s.from_mobility(residual);
 }
 
+Eigen::VectorXd SimbodyTwin::calc_inverse_dynamics(const Eigen::VectorXd& q,
+                                                   const Eigen::VectorXd& qd,
+                                                   const Eigen::VectorXd& qdd,
+                                                   const Eigen::Vector3d& force_in_G,
+                                                   const Eigen::Vector3d& moment_in_G) const {
+    const Impl& s = *impl_;
+    s.check_joint_vector(qdd, "qdd");
+    s.set_q_u(q, qd);
+    SimTK::Vector_<SimTK::SpatialVec> body_forces = s.gravity_forces();
+    s.matter.addInStationForce(s.state, s.body(s.n).getMobilizedBodyIndex(), s.X_BT.p(),
+                               bridge::to_simtk(force_in_G), body_forces);
+    s.matter.addInBodyTorque(s.state, s.body(s.n).getMobilizedBodyIndex(),
+                             bridge::to_simtk(moment_in_G), body_forces);
+    SimTK::Vector residual;
+    s.matter.calcResidualForceIgnoringConstraints(s.state, SimTK::Vector(0), body_forces,
+                                                  s.to_mobility(qdd), residual);
+    return s.from_mobility(residual);
+}
+
 Eigen::VectorXd SimbodyTwin::calc_forward_dynamics(const Eigen::VectorXd& q,
                                                    const Eigen::VectorXd& qd,
                                                    const Eigen::VectorXd& tau) const {

@@ -88,6 +88,13 @@ public:
     // Joint actions that produce qdd under gravity: τ = M q̈ + C(q, q̇) - τ_gravity.
     Eigen::VectorXd calc_inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                           const Eigen::VectorXd& qdd) const;
+    // The same with a wrench that the environment applies on the tool at the tool point (a
+    // contact, a push): force_in_G (N) at the TCP and moment_in_G (N m), both in Ground.
+    // Simbody adds them to the last body's applied forces (addInStationForce, addInBodyTorque).
+    Eigen::VectorXd calc_inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                          const Eigen::VectorXd& qdd,
+                                          const Eigen::Vector3d& force_in_G,
+                                          const Eigen::Vector3d& moment_in_G) const;
     // q̈ under the joint actions tau and gravity.
     Eigen::VectorXd calc_forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                           const Eigen::VectorXd& tau) const;

@@ -77,6 +77,34 @@ TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") 
     CHECK(full.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(26.8 + 3.0).epsilon(1e-12));
 }
 
+TEST_CASE("Lesson 6: a wrench on the tool costs -J_t transpose [C; F] in the joints", "[lesson06]") {
+    const nlohmann::json free = run_and_read({"--frames", "21"});
+    const nlohmann::json pushed =
+        run_and_read({"--frames", "21", "--tcp-force", "0", "0", "-40", "--tcp-moment", "0", "0", "2"});
+    CHECK(pushed.at("all_passed").get<bool>());
+    CHECK(pushed.at("tcp_force").at(2).get<double>() == -40.0);
+    CHECK(pushed.at("tcp_moment").at(2).get<double>() == 2.0);
+    // Joint 1 turns about z0 and joint 2 slides along it, at every instant: a push of 40 N down
+    // costs joint 2 exactly 40 N more, a moment of 2 N m about z0 costs joint 1 exactly 2 N m
+    // less; neither changes the other.
+    for (std::size_t k = 0; k < 21; ++k) {
+        CAPTURE(k);
+        CHECK(pushed.at("phi").at(0).at(k).get<double>() - free.at("phi").at(0).at(k).get<double>() ==
+              Approx(-2.0).margin(1e-9));
+        CHECK(pushed.at("phi").at(1).at(k).get<double>() - free.at("phi").at(1).at(k).get<double>() ==
+              Approx(40.0).margin(1e-9));
+    }
+}
+
+TEST_CASE("Lesson 6 takes the links' masses from their meshes on request", "[lesson06]") {
+    const nlohmann::json json = run_and_read({"--frames", "11", "--mass-from-meshes", "2700"});
+    CHECK(json.at("all_passed").get<bool>());
+    const nlohmann::json& masses = json.at("mass_from_meshes").at("link_masses");
+    REQUIRE(masses.size() == 6);
+    for (const nlohmann::json& mass : masses) CHECK(mass.get<double>() > 0.0);
+    CHECK(json.at("mass_from_meshes").at("density").get<double>() == 2700.0);
+}
+
 TEST_CASE("Lesson 6 refuses bad arguments with exit code 2", "[lesson06][errors]") {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
         {{"--payload", "1.5"}, "[0, 1]"},
@@ -84,6 +112,9 @@ TEST_CASE("Lesson 6 refuses bad arguments with exit code 2", "[lesson06][errors]
         {{"--profile", "bang-bang"}, "--profile"},
         {{"--frames", "0"}, "--frames"},
         {{"--q-final", "0", "0"}, "--q-final: expected 6 values"},
+        {{"--tcp-force", "1", "2"}, "--tcp-force: expected 3 values"},
+        {{"--tcp-moment", "1", "nan", "3"}, "--tcp-moment value 2"},
+        {{"--mass-from-meshes", "-5"}, "--mass-from-meshes"},
     };
     for (const auto& [arguments, says] : cases) {
         const auto result = robomech::test::run_program(kLesson, arguments);
