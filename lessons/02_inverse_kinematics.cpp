@@ -144,6 +144,15 @@ int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goa
     CrossCheckTable checks;
     checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame", simbody_error, kPoseTolerance);
     checks.print("");
+    nlohmann::json figures = nlohmann::json::array();
+    if (cli.figures_enabled()) {
+        const std::string picture = cli.output_folder() + "/ik_solutions.png";
+        write_numerical_ik_picture(robot, q_current, result, goal, picture);
+        std::cout << "\nPicture: " << picture
+                  << " (where the search started, greyed, and what it found; the goal frame as "
+                     "arrows)\n";
+        figures.push_back(picture);
+    }
     cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
@@ -156,6 +165,7 @@ int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goa
                                     {"simbody_pose_error", simbody_error},
                                     {"singular", false}}}},
                     {"nearest", result.converged && result.solution.admissible ? 0 : -1},
+                    {"figures", figures},
                     {"cross_checks", checks.to_json()},
                     {"all_passed", checks.all_passed()}});
     if (!result.converged)

@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The README's second command: set up, build, run the whole test suite through ctest, then
-# 60 s of libFuzzer per file loader (build-fuzz/, scripts/fuzz.sh). ROBOMECH_TEST_QUICK=1 stops
-# after the ctest run. The suite under AddressSanitizer + UndefinedBehaviorSanitizer
-# (scripts/sanitize.sh) is not part of it yet: it still reports in the KDL peer of the benchmark
-# and in one velocity test (issue 10's notes).
-# Extra arguments go to the first ctest run (e.g. -R lesson).
+# The README's second command, and what CI runs: set up, build, run the whole test suite through
+# ctest, then 60 s of libFuzzer per file loader (build-fuzz/, scripts/fuzz.sh), then the whole
+# suite again under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/,
+# scripts/sanitize.sh; about 35 min to build on a 2-core machine). ROBOMECH_TEST_QUICK=1 stops
+# after the first ctest run. Extra arguments go to the first ctest run (e.g. -R lesson).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 robomech_install_packages
@@ -15,3 +14,4 @@ if [ "${ROBOMECH_TEST_QUICK:-0}" = "1" ]; then
     exit 0
 fi
 bash "$ROBOMECH_ROOT/scripts/fuzz.sh" "${ROBOMECH_FUZZ_SECONDS:-60}"
+bash "$ROBOMECH_ROOT/scripts/sanitize.sh"

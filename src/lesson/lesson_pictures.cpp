@@ -82,6 +82,15 @@ double choose_azimuth_showing_arrows(const RobotRenderer& renderer, const Scene&
 // A number with three significant digits, without an exponent for everyday magnitudes.
 std::string show_magnitude(double x) { return fmt::format("{:.3g}", x); }
 
+// "admissible", or "inadmissible (q3 outside its range)" naming every joint outside its range.
+std::string describe_admissibility(const IkSolution& solution) {
+    if (solution.admissible) return "admissible";
+    std::string verdict = "inadmissible (";
+    for (std::size_t v = 0; v < solution.violations.size(); ++v)
+        verdict += fmt::format("{}q{}", v ? ", " : "", solution.violations[v].joint);
+    return verdict + " outside its range)";
+}
+
 }  // namespace
 
 RenderOptions make_ik_tile_options() {
@@ -97,10 +106,7 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
     std::vector<Scene> scenes;
     for (std::size_t k = 0; k < solutions.size(); ++k) {
         const IkSolution& solution = solutions[k];
-        std::string verdict = solution.admissible ? "admissible" : "inadmissible (";
-        for (std::size_t v = 0; v < solution.violations.size(); ++v)
-            verdict += fmt::format("{}q{}", v ? ", " : "", solution.violations[v].joint);
-        if (!solution.admissible) verdict += " outside its range)";
+        std::string verdict = describe_admissibility(solution);
         if (static_cast<int>(k) == chosen) verdict += ", chosen";
         Scene scene;
         scene.title = fmt::format("NS{}: {}\nq = {}", k + 1, verdict,
@@ -119,6 +125,43 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
                                    "the wrist: frames 4, 5 and t"};
         scenes.push_back(scene);
     }
+    write_png(path, renderer.render_tiled(scenes, 2, tile));
+}
+
+void write_numerical_ik_picture(const Robot& robot, const Eigen::VectorXd& q_start,
+                                const NumericalIkResult& search, const Eigen::Matrix4d& goal,
+                                const std::string& path, const RenderOptions& tile) {
+    const IkSolution& found = search.solution;
+    const RobotRenderer renderer(robot);
+    // The goal's axes as long as the robot's own frame triads: 7% of its size, at least 5 cm.
+    Scene sizing;
+    sizing.add_robot(q_start);
+    sizing.add_robot(found.q);
+    const Bounds bounds = renderer.compute_scene_bounds(sizing, tile);
+    const double axis = std::max(0.05, 0.1 * (bounds.hi - bounds.lo).norm());
+    const auto tile_of = [&](const std::string& title, const Eigen::VectorXd& q, bool greyed) {
+        Scene scene;
+        scene.title = fmt::format("{}\nq = {}", title, format_short_joint_values(robot, q));
+        scene.auto_detail = false;
+        SceneRobot& shown = scene.add_robot(q);
+        shown.greyed = greyed;
+        shown.show_tool_frame();
+        shown.frame_axis_length = 0.6 * axis;
+        const Eigen::Vector3d origin = goal.topRightCorner<3, 1>();
+        const Eigen::Vector3d colours[3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
+        for (int k = 0; k < 3; ++k)
+            scene.add_arrow(origin, axis * goal.block<3, 1>(0, k), colours[k]).shaft_radius =
+                0.004;
+        scene.add_text(origin + Eigen::Vector3d(0, 0, 0.3 * axis), "goal");
+        return scene;
+    };
+    const std::vector<Scene> scenes = {
+        tile_of("start of the search (the current q)", q_start, true),
+        tile_of(search.converged
+                    ? "numerical solution: " + describe_admissibility(found)
+                    : fmt::format("where the search stopped: the goal not reached (pose error {:.3g})",
+                                  found.pose_error),
+                found.q, !found.admissible)};
     write_png(path, renderer.render_tiled(scenes, 2, tile));
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "kinematics/ik_solution.hpp"
+#include "kinematics/numerical_inverse_kinematics.hpp"
 #include "model/robot.hpp"
 #include "render/animation.hpp"
 
@@ -26,6 +27,15 @@ RenderOptions make_ik_tile_options();
 // all) and an inset of the wrist, where the wrist branches differ. `tile` sets each tile's size.
 void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution>& solutions,
                                 int chosen, const std::string& path,
+                                const RenderOptions& tile = make_ik_tile_options());
+
+// Lesson 2 for a robot outside Paul's family: two tiles through one camera, the start of the
+// numerical search (greyed) and where it ended (greyed too when inadmissible; titled as not
+// reaching the goal when it did not converge), both with the goal frame drawn as three arrows
+// (x red, y green, z blue) and the robot's tool frame.
+void write_numerical_ik_picture(const Robot& robot, const Eigen::VectorXd& q_start,
+                                const NumericalIkResult& search, const Eigen::Matrix4d& goal,
+                                const std::string& path,
                                 const RenderOptions& tile = make_ik_tile_options());
 
 // A vector drawn at the TCP (lessons 3, 4): its name in the picture ("v", "ω"), what it is for

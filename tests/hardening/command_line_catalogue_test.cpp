@@ -190,6 +190,21 @@ TEST_CASE("command line: a payload outside [0, 1]", "[hardening][command_line]")
     }
 }
 
+TEST_CASE("command line: a wrench of the wrong length, a density that is not positive",
+          "[hardening][command_line]") {
+    expect_refused_argument(6, {"--tcp-force", "1", "2"},
+                            {"--tcp-force: expected 3 values (x y z in frame 0), got 2"});
+    expect_refused_argument(6, {"--tcp-moment", "1", "nan", "3"},
+                            {"--tcp-moment value 2: 'nan' is not a finite number"});
+    for (const int number : {6, 7}) {
+        CAPTURE(number);
+        expect_refused_argument(number, {"--mass-from-meshes", "0"},
+                                {"--mass-from-meshes: '0' must be a positive number"});
+        expect_refused_argument(number, {"--mass-from-meshes", "dense"},
+                                {"--mass-from-meshes: 'dense' is not a finite number"});
+    }
+}
+
 TEST_CASE("command line: an unknown profile or solver, a step ratio out of range",
           "[hardening][command_line]") {
     for (const int number : {5, 6}) {

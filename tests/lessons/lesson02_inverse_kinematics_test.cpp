@@ -198,3 +198,51 @@ TEST_CASE("Lesson 2 falls back to numerical IK for a robot outside the family", 
     CHECK(json.at("solutions").at(0).at("pose_error").get<double>() <= 1e-10);
     CHECK(json.at("solutions").at(0).at("simbody_pose_error").get<double>() <= 1e-10);
 }
+
+TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot outside the family",
+          "[lesson02][figures]") {
+    const Robot robot = load_robot(ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml");
+    Eigen::VectorXd q(3);
+    q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
+    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+    const std::string folder = test::make_temporary_folder("lesson02-numerical-picture");
+    std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
+                                          "--output", folder + "/figures", "--json",
+                                          folder + "/out.json", "--matrix"};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
+    const auto result = test::run_program(kLesson, arguments);
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    std::ifstream in(folder + "/out.json");
+    const nlohmann::json json = nlohmann::json::parse(in);
+    const std::string path = folder + "/figures/ik_solutions.png";
+    REQUIRE(json.at("figures").size() == 1);
+    CHECK(json.at("figures").at(0) == path);
+    // Two 640 x 480 tiles side by side, 3 px apart and around.
+    constexpr int kTileWidth = 640, kTileHeight = 480, kGap = 3;
+    const Image picture = test::check_picture(path, 2 * kTileWidth + 3 * kGap, kTileHeight + 2 * kGap);
+    std::vector<Image> tiles;
+    for (int k = 0; k < 2; ++k) {
+        Image tile(kTileWidth, kTileHeight);
+        for (int row = 0; row < kTileHeight; ++row)
+            for (int column = 0; column < kTileWidth; ++column)
+                tile.set_pixel(column, row,
+                               picture.pixel(kGap + k * (kTileWidth + kGap) + column, kGap + row));
+        tiles.push_back(tile);
+    }
+    int differing = 0;
+    for (int row = 0; row < kTileHeight; ++row)
+        for (int column = 0; column < kTileWidth; ++column) {
+            const auto a = tiles[0].pixel(column, row), b = tiles[1].pixel(column, row);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(a[c] - b[c]) > test::kBackgroundTolerance) {
+                    ++differing;
+                    break;
+                }
+        }
+    CHECK(differing > kTileWidth * kTileHeight / 200);  // another pose, not the same picture
+    // The goal frame's z arrow (blue) is drawn in both tiles, at the same place.
+    for (const Image& tile : tiles) CHECK(test::count_pixels_of_hue(tile, {0.1, 0.2, 0.85}) > 50);
+    std::filesystem::remove_all(folder);
+}
