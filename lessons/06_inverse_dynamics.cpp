@@ -289,6 +289,9 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     nlohmann::json notes_json = nlohmann::json::array();
     if (is_course_robot(robot)) {
         print_step(5, "The course notes' Part 5 formulas at t = T/2, as printed");
+        if (wrench.given())
+            std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
+                         "example, and compared with the library's values for Φ̃ = 0.)\n";
         notes_json = print_course_notes_formulas(
             5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
                                          make_part5_state(robot, middle.q, middle.qd, middle.qdd)));

@@ -182,7 +182,9 @@ std::string read_mesh_path(const Field& field, const Context& context) {
 VisualMesh read_visual(const Field& field, const Context& context) {
     const FieldMap map(field, {"mesh", "xyz", "rpy", "scale", "colour"});
     VisualMesh visual;
-    visual.file = read_mesh_path(map.required("mesh"), context);
+    const Field mesh = map.required("mesh");
+    visual.file = read_mesh_path(mesh, context);
+    visual.declared_at = mesh.where();
     visual.placement_in_link = read_placement(map, context);
     if (const std::optional<Field> scale = map.optional("scale")) {
         if (scale->node().IsScalar()) {

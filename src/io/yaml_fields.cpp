@@ -199,10 +199,11 @@ std::string format_number(double value) { return fmt::format("{}", value); }
 Field::Field(std::string source, YAML::Node node, std::string path, int line)
     : source_(std::move(source)), node_(std::move(node)), path_(std::move(path)), line_(line) {}
 
-void Field::fail(const std::string& message) const {
-    const std::string where = path_.empty() ? "top level" : "field '" + path_ + "'";
-    throw InputError(fmt::format("{}:{}: {}: {}", source_, line_, where, message));
+std::string Field::where() const {
+    return fmt::format("{}:{}: {}", source_, line_, path_.empty() ? "top level" : "field '" + path_ + "'");
 }
+
+void Field::fail(const std::string& message) const { throw InputError(where() + ": " + message); }
 
 std::string Field::describe() const {
     if (!node_.IsDefined() || node_.IsNull()) return "nothing (an empty value)";

@@ -28,6 +28,8 @@ public:
     const std::string& path() const { return path_; }  // "" for the top level
     int line() const { return line_; }                 // 1-based
 
+    // "SOURCE:LINE: field 'PATH'" ("SOURCE:LINE: top level" for the top level).
+    std::string where() const;
     // Throws robomech::InputError("SOURCE:LINE: field 'PATH': MESSAGE").
     [[noreturn]] void fail(const std::string& message) const;
     // The value as a message shows it: -3, "heavy", .nan, a map, a list of 2 items, nothing.

@@ -59,6 +59,10 @@ struct VisualMesh {
     Eigen::Matrix4d placement_in_link = Eigen::Matrix4d::Identity();  // mesh -> link frame
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
     Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);     // RGBA in [0, 1]
+    // Where the robot file names it ("robots/arm.yaml:16: field 'joints[0].link.visual[0].mesh'"),
+    // for a message about the mesh's content, which is read only when the robot is drawn; empty
+    // for a robot built in code.
+    std::string declared_at;
 };
 
 struct Link {

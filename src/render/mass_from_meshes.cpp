@@ -21,14 +21,16 @@ Robot with_mass_from_meshes(const Robot& robot, double density) {
         Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
         std::vector<MeshMassProperties> parts;
         for (const VisualMesh& visual : link.visuals) {
-            TriangleMesh mesh = load_mesh_file(visual.file);
+            TriangleMesh mesh = load_visual_mesh(visual);
             const Eigen::Matrix3d R = visual.placement_in_link.topLeftCorner<3, 3>();
             const Eigen::Vector3d p = visual.placement_in_link.topRightCorner<3, 1>();
             for (Eigen::Vector3d& v : mesh.vertices) v = R * visual.scale.cwiseProduct(v) + p;
             try {
                 parts.push_back(compute_mesh_mass_properties(mesh.vertices, mesh.triangles, density));
             } catch (const InputError& e) {
-                throw InputError("--mass-from-meshes: mesh file '" + visual.file + "': " + e.what());
+                throw InputError("--mass-from-meshes: " +
+                                 (visual.declared_at.empty() ? "" : visual.declared_at + ": ") +
+                                 "mesh file '" + visual.file + "': " + e.what());
             }
             mass += parts.back().mass;
             first_moment += parts.back().mass * parts.back().com;

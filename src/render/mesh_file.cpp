@@ -75,4 +75,13 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> compute_bounding_box(const TriangleM
     return {lo, hi};
 }
 
+TriangleMesh load_visual_mesh(const VisualMesh& visual) {
+    try {
+        return load_mesh_file(visual.file);
+    } catch (const InputError& e) {
+        if (visual.declared_at.empty()) throw;
+        throw InputError(visual.declared_at + ": " + e.what());
+    }
+}
+
 }  // namespace robomech

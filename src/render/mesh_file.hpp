@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "model/robot.hpp"
+
 namespace robomech {
 
 struct TriangleMesh {
@@ -22,6 +24,11 @@ struct TriangleMesh {
 // Throws InputError naming the path when the file is missing, empty, unreadable or holds no
 // triangle ("mesh file '/.../arm.obj': ...").
 TriangleMesh load_mesh_file(const std::string& path);
+
+// A robot's visual mesh, its file loaded: the InputError for a file that holds no mesh also names
+// where the robot file declares it (VisualMesh::declared_at), so the student knows which line
+// to fix.
+TriangleMesh load_visual_mesh(const VisualMesh& visual);
 
 // The axis-aligned bounding box of the vertices: (min, max), m. Zero for an empty mesh.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> compute_bounding_box(const TriangleMesh& mesh);

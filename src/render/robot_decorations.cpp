@@ -54,7 +54,7 @@ std::map<const void*, ShadedMesh> add_visual_meshes(SimbodyTwin& twin, const Rob
         auto found = loaded.find(visual.file);
         if (found == loaded.end()) {
             found =
-                loaded.emplace(visual.file, to_polygonal_mesh(load_mesh_file(visual.file))).first;
+                loaded.emplace(visual.file, to_polygonal_mesh(load_visual_mesh(visual))).first;
             shaded.emplace(&found->second.getImpl(), make_shaded_mesh(found->second));
         }
         SimTK::DecorativeMesh mesh(found->second);

@@ -235,13 +235,15 @@ TEST_CASE("robot file: a mesh path that is not a mesh", "[hardening][robot_file]
                           "extensions .obj, .stl"},
                          folder);
     // A file named like a mesh holding something else is read when the robot is drawn: still a
-    // bad-input exit naming the file, never a crash.
+    // bad-input exit naming the file and the robot file's line that declares it, never a crash.
     folder.write("broken.obj", std::string("\x00\x01\x02 this is no mesh", 20));
     const std::string path = folder.write("robot.yaml", append("      visual: [{mesh: broken.obj}]\n"));
     const RunOutcome drawn = run_limited(lesson(1).path, {"--robot", path, "--output", folder.file("out")});
     INFO(drawn.err);
     CHECK(drawn.exit_code == 2);
     CHECK_THAT(drawn.err, Catch::Matchers::Contains(folder.file("broken.obj")));
+    CHECK_THAT(drawn.err, Catch::Matchers::Contains(path + ":" + std::to_string(kLineAppended) +
+                                                    ": field 'joints[0].link.visual[0].mesh'"));
 }
 
 TEST_CASE("robot file: a duplicate key", "[hardening][robot_file]") {

@@ -17,25 +17,10 @@ using robomech::test::max_abs;
 
 namespace {
 
-struct Motion {
-    ChainPoses poses;
-    ChainVelocities velocities;
-    ChainAccelerations accelerations;
-};
-
-Motion motion_at(const Robot& robot, const test::MotionState& s) {
-    Motion m;
-    m.poses = compute_forward_kinematics(robot, s.q);
-    const ChainScrews screws = compute_screw_matrices(robot, m.poses);
-    m.velocities = compute_velocities(screws, s.qd);
-    m.accelerations = compute_accelerations(screws, m.velocities, s.qdd);
-    return m;
-}
-
 // The largest difference between our H0i (and α, a_Oi read from it) and the twin's body
 // accelerations (calcBodyAccelerationFromUDot).
 double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test::MotionState& s) {
-    const Motion m = motion_at(robot, s);
+    const test::ChainMotion m = test::compute_chain_motion(robot, s);
     const TwinMotion motion = twin.calc_motion(s.q, s.qd, s.qdd);
     double largest = 0.0;
     for (int i = 1; i <= robot.dof(); ++i) {
@@ -50,7 +35,7 @@ double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test
 }
 
 double compare_with_differences(const Robot& robot, const test::MotionState& s) {
-    const Motion m = motion_at(robot, s);
+    const test::ChainMotion m = test::compute_chain_motion(robot, s);
     const test::DifferencedMotion fd = test::difference_motion(robot, s);
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
@@ -60,7 +45,7 @@ double compare_with_differences(const Robot& robot, const test::MotionState& s) 
 
 // Legnani's route against the course's route through Ṁ(i-1,i) and M̈(i-1,i).
 double compare_routes(const Robot& robot, const test::MotionState& s) {
-    const Motion m = motion_at(robot, s);
+    const test::ChainMotion m = test::compute_chain_motion(robot, s);
     const DhDerivativeRoute course =
         compute_motion_by_dh_derivatives(robot, m.poses, s.q, s.qd, s.qdd);
     double largest = 0.0;
@@ -80,7 +65,7 @@ TEST_CASE("One revolute joint by hand: tangential a q̈ and centripetal -a q̇²
     test::RandomStates random(421);
     for (int k = 0; k < 20; ++k) {
         const test::MotionState s = test::draw_state(random, robot);
-        const Motion m = motion_at(robot, s);
+        const test::ChainMotion m = test::compute_chain_motion(robot, s);
         const double c = std::cos(s.q[0]), sn = std::sin(s.q[0]);
         const double qd = s.qd[0], qdd = s.qdd[0];
         const Eigen::Vector3d expected(0.5 * (-sn * qdd - c * qd * qd),
@@ -99,7 +84,7 @@ TEST_CASE("One prismatic joint by hand: H has q̈ z in its last column, nothing 
                               Eigen::VectorXd::Constant(1, -0.7)};
     Eigen::Matrix4d expected = Eigen::Matrix4d::Zero();
     expected(2, 3) = -0.7;
-    CHECK(max_abs(motion_at(robot, s).accelerations.H_0[1] - expected) == 0.0);
+    CHECK(max_abs(test::compute_chain_motion(robot, s).accelerations.H_0[1] - expected) == 0.0);
 }
 
 TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[acceleration]") {
@@ -108,7 +93,7 @@ TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[accelerat
     test::RandomStates random(422);
     for (int k = 0; k < 50; ++k) {
         const test::MotionState s = test::draw_state(random, robot);
-        const Motion m = motion_at(robot, s);
+        const test::ChainMotion m = test::compute_chain_motion(robot, s);
         const double s1 = std::sin(s.q[0]), c1 = std::cos(s.q[0]);
         const double s12 = std::sin(s.q[0] + s.q[1]), c12 = std::cos(s.q[0] + s.q[1]);
         const double w1 = s.qd[0], w12 = s.qd[0] + s.qd[1];

@@ -28,14 +28,11 @@ struct Forward {
 
 // The forward problem: J, J̇, the tool twist and its rate from the joint state.
 Forward forward_at(const Robot& robot, const test::MotionState& s) {
-    const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
-    const ChainVelocities velocities = compute_velocities(screws, s.qd);
-    const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
-    return {compute_tool_jacobian(poses, screws),
-            compute_tool_jacobian_derivative(poses, screws, velocities),
-            to_twist(make_tcp_velocity(poses, velocities)),
-            to_twist_rate(make_tcp_acceleration(poses, velocities, accelerations))};
+    const test::ChainMotion m = test::compute_chain_motion(robot, s);
+    return {compute_tool_jacobian(m.poses, m.screws),
+            compute_tool_jacobian_derivative(m.poses, m.screws, m.velocities),
+            to_twist(make_tcp_velocity(m.poses, m.velocities)),
+            to_twist_rate(make_tcp_acceleration(m.poses, m.velocities, m.accelerations))};
 }
 
 // Away from singularities: a well-conditioned J, far above tiny.

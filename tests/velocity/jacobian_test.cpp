@@ -22,20 +22,14 @@ using robomech::test::max_abs;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-struct Kinematics {
-    ChainPoses poses;
-    ChainScrews screws;
-    ChainVelocities velocities;
-    ChainAccelerations accelerations;
+// The chain's motion with the tool Jacobian and its derivative.
+struct Kinematics : test::ChainMotion {
     Eigen::MatrixXd J, J_dot;
 };
 
 Kinematics kinematics_at(const Robot& robot, const test::MotionState& s) {
     Kinematics k;
-    k.poses = compute_forward_kinematics(robot, s.q);
-    k.screws = compute_screw_matrices(robot, k.poses);
-    k.velocities = compute_velocities(k.screws, s.qd);
-    k.accelerations = compute_accelerations(k.screws, k.velocities, s.qdd);
+    static_cast<test::ChainMotion&>(k) = test::compute_chain_motion(robot, s);
     k.J = compute_tool_jacobian(k.poses, k.screws);
     k.J_dot = compute_tool_jacobian_derivative(k.poses, k.screws, k.velocities);
     return k;

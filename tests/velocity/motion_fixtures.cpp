@@ -20,6 +20,15 @@ Eigen::VectorXd joint_path(const MotionState& s, double t) {
     return s.q + s.qd * t + 0.5 * s.qdd * t * t;
 }
 
+ChainMotion compute_chain_motion(const Robot& robot, const MotionState& s) {
+    ChainMotion m;
+    m.poses = compute_forward_kinematics(robot, s.q);
+    m.screws = compute_screw_matrices(robot, m.poses);
+    m.velocities = compute_velocities(m.screws, s.qd);
+    m.accelerations = compute_accelerations(m.screws, m.velocities, s.qdd);
+    return m;
+}
+
 DifferencedMotion difference_motion(const Robot& robot, const MotionState& s) {
     const ChainPoses now = compute_forward_kinematics(robot, s.q);
     DifferencedMotion motion;

@@ -11,6 +11,9 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "model/robot.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "velocity/acceleration.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
 #include "support/random_states.hpp"
 
 namespace robomech::test {
@@ -24,6 +27,16 @@ struct MotionState {
 inline MotionState draw_state(RandomStates& random, const Robot& robot) {
     return {random.configuration(robot), random.velocities(robot), random.accelerations(robot)};
 }
+
+// Every level of the recursion at one state, by the library: frames, screws L0i, velocity
+// matrices W0i and acceleration matrices H0i (frame 0).
+struct ChainMotion {
+    ChainPoses poses;
+    ChainScrews screws;
+    ChainVelocities velocities;
+    ChainAccelerations accelerations;
+};
+ChainMotion compute_chain_motion(const Robot& robot, const MotionState& s);
 
 // Central differences of a smooth matrix function f(t) at t = 0 with the five-point stencils
 //   f'  ≈ (f(-2h) - 8 f(-h) + 8 f(h) - f(2h)) / 12h

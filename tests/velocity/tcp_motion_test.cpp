@@ -22,12 +22,9 @@ struct Tcp {
 };
 
 Tcp tcp_at(const Robot& robot, const test::MotionState& s) {
-    const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
-    const ChainVelocities velocities = compute_velocities(screws, s.qd);
-    const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
-    return {make_tcp_velocity(poses, velocities),
-            make_tcp_acceleration(poses, velocities, accelerations)};
+    const test::ChainMotion m = test::compute_chain_motion(robot, s);
+    return {make_tcp_velocity(m.poses, m.velocities),
+            make_tcp_acceleration(m.poses, m.velocities, m.accelerations)};
 }
 
 double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test::MotionState& s) {
