@@ -182,6 +182,9 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     print_table({"joint", wrench.given() ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
                  "with motors' armature", "link kinetic energy", "equivalent inertia"},
                 rows);
+    if (motors && middle.qdd.cwiseAbs().maxCoeff() <= 1e-12)
+        std::cout << "(At T/2 every q̈i is zero, so the armature, which adds armature_i·q̈i, adds "
+                     "nothing here; it shows along the motion in step 4.)\n";
     // The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
     double wrench_share_gap = 0.0, wrench_share_scale = 0.0;
     if (wrench.given()) {
