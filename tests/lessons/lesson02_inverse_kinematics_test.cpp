@@ -84,28 +84,15 @@ TEST_CASE("Lesson 2 draws the four solutions side by side, each its own, inadmis
     const Image picture =
         test::check_picture(path, 2 * kTileWidth + 3 * kGap, 2 * kTileHeight + 3 * kGap);
     std::vector<Image> tiles;
-    for (int k = 0; k < 4; ++k) {
-        Image tile(kTileWidth, kTileHeight);
-        const int x0 = kGap + (k % 2) * (kTileWidth + kGap), y0 = kGap + (k / 2) * (kTileHeight + kGap);
-        for (int row = 0; row < kTileHeight; ++row)
-            for (int column = 0; column < kTileWidth; ++column)
-                tile.set_pixel(column, row, picture.pixel(x0 + column, y0 + row));
-        tiles.push_back(tile);
-    }
+    for (int k = 0; k < 4; ++k)
+        tiles.push_back(test::crop_image(picture, kGap + (k % 2) * (kTileWidth + kGap),
+                                         kGap + (k / 2) * (kTileHeight + kGap), kTileWidth,
+                                         kTileHeight));
     // Each solution is posed differently: every pair of tiles differs in many pixels (the
     // wrist branches at least in the enlarged wrist, the arm branches everywhere).
     for (int a = 0; a < 4; ++a)
         for (int b = a + 1; b < 4; ++b) {
-            int differing = 0;
-            for (int row = 0; row < kTileHeight; ++row)
-                for (int column = 0; column < kTileWidth; ++column) {
-                    const auto p = tiles[a].pixel(column, row), q = tiles[b].pixel(column, row);
-                    for (int c = 0; c < 3; ++c)
-                        if (std::abs(p[c] - q[c]) > test::kBackgroundTolerance) {
-                            ++differing;
-                            break;
-                        }
-                }
+            const int differing = test::count_differing_pixels(tiles[a], tiles[b]);
             CAPTURE(a, b, differing);
             CHECK(differing > kTileWidth * kTileHeight / 200);  // the same pose: none
         }
@@ -223,25 +210,11 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     constexpr int kTileWidth = 640, kTileHeight = 480, kGap = 3;
     const Image picture = test::check_picture(path, 2 * kTileWidth + 3 * kGap, kTileHeight + 2 * kGap);
     std::vector<Image> tiles;
-    for (int k = 0; k < 2; ++k) {
-        Image tile(kTileWidth, kTileHeight);
-        for (int row = 0; row < kTileHeight; ++row)
-            for (int column = 0; column < kTileWidth; ++column)
-                tile.set_pixel(column, row,
-                               picture.pixel(kGap + k * (kTileWidth + kGap) + column, kGap + row));
-        tiles.push_back(tile);
-    }
-    int differing = 0;
-    for (int row = 0; row < kTileHeight; ++row)
-        for (int column = 0; column < kTileWidth; ++column) {
-            const auto a = tiles[0].pixel(column, row), b = tiles[1].pixel(column, row);
-            for (int c = 0; c < 3; ++c)
-                if (std::abs(a[c] - b[c]) > test::kBackgroundTolerance) {
-                    ++differing;
-                    break;
-                }
-        }
-    CHECK(differing > kTileWidth * kTileHeight / 200);  // another pose, not the same picture
+    for (int k = 0; k < 2; ++k)
+        tiles.push_back(
+            test::crop_image(picture, kGap + k * (kTileWidth + kGap), kGap, kTileWidth, kTileHeight));
+    // Another pose, not the same picture.
+    CHECK(test::count_differing_pixels(tiles[0], tiles[1]) > kTileWidth * kTileHeight / 200);
     // The goal frame's z arrow (blue) is drawn in both tiles, at the same place.
     for (const Image& tile : tiles) CHECK(test::count_pixels_of_hue(tile, {0.1, 0.2, 0.85}) > 50);
     std::filesystem::remove_all(folder);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
+#include <vector>
 #include <cmath>
 
 #include "support/random_states.hpp"
@@ -19,6 +20,30 @@ Bounds make_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
     b.add(lo);
     b.add(hi);
     return b;
+}
+
+std::vector<Eigen::Vector3d> box_corners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    std::vector<Eigen::Vector3d> corners;
+    for (int c = 0; c < 8; ++c)
+        corners.emplace_back(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
+                             c & 4 ? hi.z() : lo.z());
+    return corners;
+}
+
+// The pixel rectangle the points project to.
+struct PixelExtent {
+    double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+};
+PixelExtent project_points(const CameraView& view, const std::vector<Eigen::Vector3d>& points) {
+    PixelExtent e;
+    for (const Eigen::Vector3d& p : points) {
+        const Eigen::Vector2d uv = view.project_to_pixel(p);
+        e.u_lo = std::min(e.u_lo, uv.x());
+        e.u_hi = std::max(e.u_hi, uv.x());
+        e.v_lo = std::min(e.v_lo, uv.y());
+        e.v_hi = std::max(e.v_hi, uv.y());
+    }
+    return e;
 }
 
 }  // namespace
@@ -68,15 +93,9 @@ TEST_CASE("A fitted camera keeps every corner of the box inside the margin", "[c
         CAPTURE(lo, hi, camera.azimuth_deg, camera.elevation_deg, width);
         const Bounds box = make_box(lo, hi);
         const CameraView view = make_camera_view(camera, box, Bounds(), width, height);
-        double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
-        for (int c = 0; c < 8; ++c) {
-            const Eigen::Vector3d p(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(),
-                                    c & 4 ? hi.z() : lo.z());
-            const Eigen::Vector2d uv = view.project_to_pixel(p);
-            u_lo = std::min(u_lo, uv.x());
-            u_hi = std::max(u_hi, uv.x());
-            v_lo = std::min(v_lo, uv.y());
-            v_hi = std::max(v_hi, uv.y());
+        const std::vector<Eigen::Vector3d> corners = box_corners(lo, hi);
+        const auto [u_lo, u_hi, v_lo, v_hi] = project_points(view, corners);
+        for (const Eigen::Vector3d& p : corners) {
             CHECK(view.compute_depth(p) > view.near_plane);
             CHECK(view.compute_depth(p) < view.far_plane);
         }
@@ -107,15 +126,7 @@ TEST_CASE("A band reserved at the top for a title stays free, the box fits below
         const int width = k % 2 ? 400 : 300, height = 300;
         CAPTURE(lo, hi, camera.azimuth_deg, camera.elevation_deg, camera.top_reserved, width);
         const CameraView view = make_camera_view(camera, make_box(lo, hi), Bounds(), width, height);
-        double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
-        for (int c = 0; c < 8; ++c) {
-            const Eigen::Vector2d uv = view.project_to_pixel(Eigen::Vector3d(
-                c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z()));
-            u_lo = std::min(u_lo, uv.x());
-            u_hi = std::max(u_hi, uv.x());
-            v_lo = std::min(v_lo, uv.y());
-            v_hi = std::max(v_hi, uv.y());
-        }
+        const auto [u_lo, u_hi, v_lo, v_hi] = project_points(view, box_corners(lo, hi));
         // The free image is rows top·H..H; the margin takes 5% of its height at each end.
         const double band = camera.top_reserved * height, free = height - band;
         const double mx = 0.05 * width, my = 0.05 * free;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -31,6 +32,31 @@ inline int count_pixels_of_hue(const Image& image, const Eigen::Vector3d& colour
             if (rgb.sum() >= 60.0 && (rgb / rgb.sum() - hue).cwiseAbs().maxCoeff() < 0.06) ++count;
         }
     return count;
+}
+
+// The width x height pixels of `image` from (x0, y0): one tile of a tiled picture.
+inline Image crop_image(const Image& image, int x0, int y0, int width, int height) {
+    Image tile(width, height);
+    for (int row = 0; row < height; ++row)
+        for (int column = 0; column < width; ++column)
+            tile.set_pixel(column, row, image.pixel(x0 + column, y0 + row));
+    return tile;
+}
+
+// The pixels where two pictures of the same size differ by more than the background tolerance
+// in some channel: 0 for the same picture.
+inline int count_differing_pixels(const Image& a, const Image& b) {
+    int differing = 0;
+    for (int row = 0; row < a.height; ++row)
+        for (int column = 0; column < a.width; ++column) {
+            const auto p = a.pixel(column, row), q = b.pixel(column, row);
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(p[c] - q[c]) > kBackgroundTolerance) {
+                    ++differing;
+                    break;
+                }
+        }
+    return differing;
 }
 
 // Reads the PNG at `path` after checking it exists, its size and that at least `min_drawn` (a

@@ -14,6 +14,7 @@
 #include "render/decoration_tessellator.hpp"
 #include "render/offscreen_gl.hpp"
 #include "support/random_states.hpp"
+#include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -347,8 +348,5 @@ TEST_CASE("A title's lines get a band of their own: the fitted robot stays below
     const Camera shared = course_renderer().fit_camera({untitled_scene, scene}, options);
     CHECK(shared.top_reserved > 32.5 / 240);
     const Image tiled = course_renderer().render_tiled({untitled_scene, scene}, 2, options);
-    Image left(320, 240);
-    for (int r = 0; r < 240; ++r)
-        for (int c = 0; c < 320; ++c) left.set_pixel(c, r, tiled.pixel(2 + c, 2 + r));
-    CHECK(band_is_clear(left, band_rows));
+    CHECK(band_is_clear(test::crop_image(tiled, 2, 2, 320, 240), band_rows));
 }
