@@ -25,8 +25,83 @@ if(ROBOMECH_SANITIZE)
   # aligned on x86-64, so keep Eigen on malloc in both.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
+# The core alone (math to dynamics) and its tests, with Eigen and Catch2: nothing else is looked
+# for. Core test files that include a header above the core are left out (tests/core_only.cmake).
+option(ROBOMECH_CORE_ONLY "Configure, build and test only the Eigen-only core" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
+
+# ---- layers -----------------------------------------------------------------------------------
+# One static library per layer of src/, each linking only the layers below it. Each layer also
+# compiles against a view of src/ that holds only the folders it may use (symbolic links in
+# build/layer_views/<layer>/), so an #include that points up the stack fails to build: the
+# dependencies docs/architecture.md draws are the ones the compiler enforces.
+#   robomech_add_layer(<layer> USES <lower layers, transitively> [LINK <other libraries>])
+set(ROBOMECH_LAYER_VIEWS ${CMAKE_BINARY_DIR}/layer_views)
+function(robomech_make_layer_view name)
+  set(view ${ROBOMECH_LAYER_VIEWS}/${name})
+  file(MAKE_DIRECTORY ${view})
+  foreach(visible ${ARGN})
+    if(NOT EXISTS ${view}/${visible})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${visible} ${view}/${visible} SYMBOLIC)
+    endif()
+  endforeach()
+endfunction()
+function(robomech_add_layer layer)
+  cmake_parse_arguments(ARG "" "" "USES;LINK;SOURCES" ${ARGN})
+  set(view ${ROBOMECH_LAYER_VIEWS}/${layer})
+  robomech_make_layer_view(${layer} ${layer} ${ARG_USES})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(robomech_${layer} STATIC ${sources} ${ARG_SOURCES})
+  add_library(robomech::${layer} ALIAS robomech_${layer})
+  # Installed, the layers' headers sit side by side in include/robomech/<layer>/, so the same
+  # "<layer>/<file>.hpp" includes work in a program that uses the package.
+  target_include_directories(robomech_${layer} PUBLIC $<BUILD_INTERFACE:${view}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/robomech>)
+  target_compile_features(robomech_${layer} PUBLIC cxx_std_17)
+  set_target_properties(robomech_${layer} PROPERTIES EXPORT_NAME ${layer})
+  foreach(lower ${ARG_USES})
+    if(TARGET robomech_${lower})
+      target_link_libraries(robomech_${layer} PUBLIC robomech_${lower})
+    endif()
+  endforeach()
+  if(ARG_LINK)
+    target_link_libraries(robomech_${layer} ${ARG_LINK})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY ROBOMECH_LAYERS robomech_${layer})
+endfunction()
+
+# ---- the core: Legnani's notation, the model, kinematics, velocity, trajectories, dynamics.
+# Eigen only. -------------------------------------------------------------------------------------
+set(ROBOMECH_CORE_LAYERS math model kinematics velocity trajectory dynamics)
+robomech_add_layer(math LINK PUBLIC Eigen3::Eigen)
+robomech_add_layer(model USES math)
+robomech_add_layer(kinematics USES math model)
+robomech_add_layer(velocity USES math model kinematics)
+robomech_add_layer(trajectory USES math model kinematics velocity)
+robomech_add_layer(dynamics USES math model kinematics velocity)
+add_library(robomech_core INTERFACE)
+add_library(robomech::core ALIAS robomech_core)
+set_target_properties(robomech_core PROPERTIES EXPORT_NAME core)
+foreach(layer ${ROBOMECH_CORE_LAYERS})
+  target_link_libraries(robomech_core INTERFACE robomech_${layer})
+endforeach()
+
+# ---- -DROBOMECH_CORE_ONLY=ON stops here: the six core layers, their tests and their install. --
+if(ROBOMECH_CORE_ONLY)
+  include(cmake/robomech_install.cmake)
+  if(ROBOMECH_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
+
+# ---- the libraries the layers above the core use ----------------------------------------------
 find_package(Simbody REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -39,73 +114,44 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
-# ---- the core: Legnani's notation, the model, kinematics, dynamics. Eigen only. ----------------
-file(GLOB ROBOMECH_CORE_SOURCES CONFIGURE_DEPENDS
-  src/math/*.cpp src/model/*.cpp src/kinematics/*.cpp src/velocity/*.cpp
-  src/trajectory/*.cpp src/dynamics/*.cpp)
-add_library(robomech_core STATIC ${ROBOMECH_CORE_SOURCES})
-target_include_directories(robomech_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(robomech_core PUBLIC Eigen3::Eigen)
-
 # ---- I/O: robot files (YAML), JSON output, atomic writes. The course robot is embedded. -------
 set(ROBOMECH_EMBEDDED_ROBOT ${CMAKE_CURRENT_SOURCE_DIR}/robots/cylindrical.yaml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ROBOMECH_EMBEDDED_ROBOT})
 file(READ ${ROBOMECH_EMBEDDED_ROBOT} ROBOMECH_EMBEDDED_ROBOT_TEXT)
 configure_file(src/io/embedded_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
   @ONLY)
-file(GLOB ROBOMECH_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
-add_library(robomech_io STATIC ${ROBOMECH_IO_SOURCES}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp)
-target_link_libraries(robomech_io PUBLIC robomech_core PRIVATE yaml-cpp nlohmann_json::nlohmann_json
-  fmt::fmt PkgConfig::MATIO)
+robomech_add_layer(io USES ${ROBOMECH_CORE_LAYERS}
+  SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_robot.cpp
+  LINK PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt PkgConfig::MATIO)
 
 # ---- simulation: forward dynamics integrated in time with Boost.Odeint (header-only). ----------
-file(GLOB ROBOMECH_SIMULATION_SOURCES CONFIGURE_DEPENDS src/simulation/*.cpp)
-add_library(robomech_simulation STATIC ${ROBOMECH_SIMULATION_SOURCES})
-target_link_libraries(robomech_simulation PUBLIC robomech_core PRIVATE robomech_io Boost::headers)
+robomech_add_layer(simulation USES ${ROBOMECH_CORE_LAYERS} LINK PRIVATE Boost::headers)
 
 # ---- the Simbody twin. Debian's Simbody is built without NDEBUG and some of its class layouts
-# depend on it (platform-notes.md), so everything that includes a Simbody header is compiled with
+# depend on it (docs/platform.md), so everything that includes a Simbody header is compiled with
 # -UNDEBUG. The twin's public header is Eigen-only, so nothing above it sees Simbody. -----------
-file(GLOB ROBOMECH_SIMBODY_SOURCES CONFIGURE_DEPENDS src/simbody/*.cpp)
-add_library(robomech_simbody STATIC ${ROBOMECH_SIMBODY_SOURCES})
+robomech_add_layer(simbody USES ${ROBOMECH_CORE_LAYERS} LINK PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(robomech_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_compile_options(robomech_simbody PRIVATE -UNDEBUG)
-target_link_libraries(robomech_simbody PUBLIC robomech_core PRIVATE ${Simbody_LIBRARIES})
 
 # ---- rendering: meshes loaded with assimp become Simbody decorations on the twin's bodies, and
 # an OSMesa renderer draws the twin's decorations to PNG. Sees Simbody, so -UNDEBUG too. --------
-file(GLOB ROBOMECH_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
-if(ROBOMECH_RENDER_SOURCES)
-  add_library(robomech_render STATIC ${ROBOMECH_RENDER_SOURCES})
-  target_include_directories(robomech_render SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
-  target_compile_options(robomech_render PRIVATE -UNDEBUG)
-  target_link_libraries(robomech_render PUBLIC robomech_core robomech_simbody
-    PRIVATE robomech_io ${Simbody_LIBRARIES} assimp::assimp PkgConfig::OSMESA PNG::PNG)
-endif()
+robomech_add_layer(render USES ${ROBOMECH_CORE_LAYERS} io simbody
+  LINK PRIVATE ${Simbody_LIBRARIES} assimp::assimp PkgConfig::OSMESA PNG::PNG)
+target_include_directories(robomech_render SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_compile_options(robomech_render PRIVATE -UNDEBUG)
 
 # ---- figures: CSV data and gnuplot line plots (PNG and SVG). ----------------------------------
-file(GLOB ROBOMECH_FIGURES_SOURCES CONFIGURE_DEPENDS src/figures/*.cpp)
-if(ROBOMECH_FIGURES_SOURCES)
-  add_library(robomech_figures STATIC ${ROBOMECH_FIGURES_SOURCES})
-  target_link_libraries(robomech_figures PUBLIC robomech_core robomech_io PRIVATE fmt::fmt)
-endif()
+robomech_add_layer(figures USES ${ROBOMECH_CORE_LAYERS} io LINK PRIVATE fmt::fmt)
 
-# ---- what lessons share: command line, narration, cross-check tables. --------------------------
-file(GLOB ROBOMECH_LESSON_SOURCES CONFIGURE_DEPENDS src/lesson/*.cpp)
-add_library(robomech_lesson STATIC ${ROBOMECH_LESSON_SOURCES})
-target_link_libraries(robomech_lesson PUBLIC robomech_core robomech_io robomech_simbody
-  robomech_simulation fmt::fmt
-  nlohmann_json::nlohmann_json)
-target_link_libraries(robomech_lesson PUBLIC CLI11::CLI11)
-foreach(optional robomech_render robomech_figures)
-  if(TARGET ${optional})
-    target_link_libraries(robomech_lesson PUBLIC ${optional})
-  endif()
-endforeach()
+# ---- what lessons share: command line, narration, cross-check tables, the course notes. -------
+robomech_add_layer(lesson USES ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures
+  LINK PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The programs on top see every layer: the report (and its answers checker) below the benchmark.
+set(ROBOMECH_ALL_LAYERS ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures lesson)
+robomech_make_layer_view(report ${ROBOMECH_ALL_LAYERS} report)
+robomech_make_layer_view(bench ${ROBOMECH_ALL_LAYERS} report bench)
 
 # ---- lessons: lessons/NN_topic.cpp -> lessonNN_topic ------------------------------------------
 file(GLOB ROBOMECH_LESSONS CONFIGURE_DEPENDS lessons/[0-9][0-9]_*.cpp)
@@ -125,6 +171,14 @@ foreach(part src/report src/bench)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# ---- the installed package: `cmake --install build --prefix P` gives P/include/robomech/<layer>/
+# (the headers), P/lib/librobomech_<layer>.a, the course robot and its meshes in
+# P/share/robomech/, and P/lib/cmake/robomech/ (robomechConfig.cmake), so another project writes
+# find_package(robomech REQUIRED) and links robomech::core, robomech::<layer> or
+# robomech::robomech. The static libraries keep their private links (yaml-cpp, Simbody, ...):
+# the config finds those packages for the consumer. ------------------------------------------
+include(cmake/robomech_install.cmake)
 
 # ---- libFuzzer targets for the file loaders (clang only; scripts/fuzz.sh builds them). -------
 option(ROBOMECH_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)

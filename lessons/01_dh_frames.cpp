@@ -27,17 +27,17 @@
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
 #include "render/robot_renderer.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
 
-constexpr double kFrameTolerance = 1e-12;  // published in the README: kinematics, max abs
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 std::string describe_theta(const Joint& joint, int i) {
     const double constant = joint.dh.theta * kDegreesPerRadian;
@@ -61,7 +61,7 @@ void print_dh_table(const Robot& robot) {
         const Joint& joint = robot.joints[i - 1];
         rows.push_back({std::to_string(i), to_string(joint.dh.type), describe_theta(joint, i),
                         describe_d(joint, i), fmt::format("{:g} m", joint.dh.a),
-                        fmt::format("{:g}°", joint.dh.alpha * kDegreesPerRadian),
+                        fmt::format("{:g}°", joint.dh.alpha() * kDegreesPerRadian),
                         fmt::format("[{:g}, {:g}]{}",
                                     to_course_units(joint.dh.type, joint.limits.q_min),
                                     to_course_units(joint.dh.type, joint.limits.q_max),
@@ -123,7 +123,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     print_step(2, "The DH table of the robot");
     print_dh_table(robot);
     std::cout << "Tool frame t in frame " << n << ":\n";
-    print_matrix(fmt::format("M{}t", n), robot.M_n_t);
+    print_matrix(fmt::format("M{}t", n), robot.M_n_t.to_matrix());
 
     // Step 3: one matrix per joint.
     print_step(3, "The joint matrices M(i-1,i)(qi)");
@@ -134,27 +134,27 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
         std::cout << fmt::format("θ{} = {:.4f}°, d{} = {:.4f} m, a = {:g} m, α = {:g}°\n", i,
                                  joint_theta(joint.dh, q[i - 1]) * kDegreesPerRadian, i,
                                  joint_d(joint.dh, q[i - 1]), joint.dh.a,
-                                 joint.dh.alpha * kDegreesPerRadian);
-        print_matrix(frame_pair(i), poses.M_prev[i]);
+                                 joint.dh.alpha() * kDegreesPerRadian);
+        print_matrix(frame_pair(i), poses.M_im1_i[i]);
         std::cout << '\n';
     }
 
     // Step 4: the chain.
     print_step(4, "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)");
     for (int i = 1; i <= n; ++i) {
-        print_matrix(fmt::format("M0{}", i), poses.M_0[i]);
+        print_matrix(fmt::format("M0{}", i), poses.M_0[i].to_matrix());
         std::cout << '\n';
     }
 
     // Step 5: the tool.
     print_step(5, "The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles");
-    print_matrix("M0t", poses.M_0_t);
-    const Eigen::Vector3d p_tcp = poses.M_0_t.topRightCorner<3, 1>();
+    print_matrix("M0t", poses.M_0_t.to_matrix());
+    const Eigen::Vector3d p_tcp = poses.M_0_t.p;
     std::cout << fmt::format("\nTCP position in frame 0: ({:.4f}, {:.4f}, {:.4f}) m\n", p_tcp[0],
                              p_tcp[1], p_tcp[2]);
     std::cout << "Orientation of the tool, R0t = R1(φ) R2(θ) R3(ψ), both angle sets:\n";
     nlohmann::json euler_json, euler_details;
-    const Eigen::Matrix3d R_0_t = poses.M_0_t.topLeftCorner<3, 3>();
+    const Eigen::Matrix3d R_0_t = poses.M_0_t.R;
     print_euler_angles(R_0_t, euler_json, euler_details);
 
     // Step 6: where the course notes print something else.
@@ -162,7 +162,8 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
         print_step(6, "The course notes' printed matrices at this configuration");
         int slips = 0;
         for (const PrintedFrame& frame : course_notes_part1_frames(robot)) {
-            const Eigen::Matrix4d correct = compute_relative_pose(poses, frame.from, frame.to);
+            const Eigen::Matrix4d correct =
+                compute_relative_pose(poses, frame.from, frame.to).to_matrix();
             const double gap = (frame.printed(q) - correct).cwiseAbs().maxCoeff();
             if (gap <= 1e-9) continue;
             ++slips;
@@ -184,16 +185,16 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     CrossCheckTable checks;
     double simbody_max = 0.0;
     for (int i = 1; i <= n; ++i) {
-        const double gap = (poses.M_0[i] - twin.calc_body_pose(q, i)).cwiseAbs().maxCoeff();
+        const double gap = (poses.M_0[i].to_matrix() - twin.calc_body_pose(q, i)).cwiseAbs().maxCoeff();
         simbody_max = std::max(simbody_max, gap);
         checks.add(fmt::format("M0{}", i), fmt::format("Simbody X_GB of body {}", i), gap,
-                   kFrameTolerance);
+                   kKinematicsTol);
     }
     const Eigen::Matrix4d X_GT = twin.calc_motion(q, Eigen::VectorXd::Zero(n),
                                                   Eigen::VectorXd::Zero(n)).X_GT;
-    const double tool_gap = (poses.M_0_t - X_GT).cwiseAbs().maxCoeff();
+    const double tool_gap = (poses.M_0_t.to_matrix() - X_GT).cwiseAbs().maxCoeff();
     simbody_max = std::max(simbody_max, tool_gap);
-    checks.add("M0t", "Simbody tool frame X_GT", tool_gap, kFrameTolerance);
+    checks.add("M0t", "Simbody tool frame X_GT", tool_gap, kKinematicsTol);
     double euler_gap = 0.0;
     for (const EulerConvention convention : kEulerConventions) {
         const EulerAngles angles = to_euler_angles(convention, R_0_t);
@@ -203,7 +204,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
                                                 .maxCoeff());
     }
     checks.add("Euler angles (3 conventions, 2 sets)", "R0t rebuilt from the angles", euler_gap,
-               kFrameTolerance);
+               kKinematicsTol);
     checks.print("");
 
     // The picture: the robot at q with every DH frame, drawn from the Simbody twin's bodies.
@@ -221,8 +222,8 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
 
     nlohmann::json M_0_i = nlohmann::json::array(), M_prev = nlohmann::json::array();
     for (int i = 1; i <= n; ++i) {
-        M_0_i.push_back(to_json_rows(poses.M_0[i]));
-        M_prev.push_back(to_json_rows(poses.M_prev[i]));
+        M_0_i.push_back(to_json_rows(poses.M_0[i].to_matrix()));
+        M_prev.push_back(to_json_rows(poses.M_im1_i[i]));
     }
     cli.write_json({{"lesson", "lesson01_dh_frames"},
                     {"robot", robot.name},
@@ -230,7 +231,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
                     {"q", to_json_array(q)},
                     {"M_prev_i", M_prev},
                     {"M0i", M_0_i},
-                    {"M0t", to_json_rows(poses.M_0_t)},
+                    {"M0t", to_json_rows(poses.M_0_t.to_matrix())},
                     {"tcp_position", to_json_array(p_tcp)},
                     {"euler", euler_json},
                     {"euler_both_branches", euler_details},

@@ -22,7 +22,6 @@
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "kinematics/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
@@ -32,15 +31,16 @@
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
 
-constexpr double kPoseTolerance = 1e-10;  // issue 3: every solution reproduces the goal
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 std::string show_value(const Robot& robot, int i, double value) {
     const JointType type = robot.joints[i].dh.type;
@@ -74,13 +74,13 @@ void print_solution_table(const Robot& robot, const std::vector<IkSolution>& sol
 // is from the goal, in which joints it differs from the correct solution of the same arm branch,
 // and why.
 void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
-    constexpr double kTwoPi = 2 * 3.14159265358979323846;
+    constexpr double kTwoPi = 2 * kPi;
     const auto printed = course_notes_part2_solutions(robot, result.steps.M_0_n);
     const auto joint_gap = [&](int i, double a, double b) {
         return robot.joints[i].dh.type == JointType::Revolute ? std::remainder(a - b, kTwoPi) : a - b;
     };
     for (std::size_t k = 0; k < printed.size(); ++k) {
-        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, printed[k]).M_0_t;
+        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, printed[k]).M_0_t.to_matrix();
         const double miss = (reached - result.steps.M_0_t).cwiseAbs().maxCoeff();
         if (miss <= 1e-9) {
             std::cout << fmt::format("Course notes, Part 2, NS{}: the printed formulas reach the goal.\n", k + 1);
@@ -142,7 +142,7 @@ int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goa
     const double simbody_error =
         (twin.calc_motion(result.solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
     CrossCheckTable checks;
-    checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame", simbody_error, kPoseTolerance);
+    checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame", simbody_error, kPoseTol);
     checks.print("");
     nlohmann::json figures = nlohmann::json::array();
     if (cli.figures_enabled()) {
@@ -213,7 +213,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
 
     // Step 2: remove the tool.
     print_step(2, "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
-    print_matrix("M6t", robot.M_n_t);
+    print_matrix("M6t", robot.M_n_t.to_matrix());
     print_matrix("M06", steps.M_0_n);
     std::cout << fmt::format(
         "Wrist centre Pw = ({:.4f}, {:.4f}, {:.4f}) m: radius r = sqrt(x² + y²) = {:.4f} m, "
@@ -280,9 +280,9 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
         const double simbody_error =
             (twin.calc_motion(solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
         checks.add(fmt::format("NS{}: FK(q) - goal", k + 1), "our forward kinematics",
-                   solution.pose_error, kPoseTolerance);
+                   solution.pose_error, kPoseTol);
         checks.add(fmt::format("NS{}: X_GT(q) - goal", k + 1), "Simbody tool frame", simbody_error,
-                   kPoseTolerance);
+                   kPoseTol);
         solutions_json.push_back({{"q", to_json_array(solution.q)},
                                   {"admissible", solution.admissible},
                                   {"pose_error", solution.pose_error},
@@ -297,7 +297,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
         for (int i = 0; i < n; ++i) {
             const double d = solution.q[i] - numerical.solution.q[i];
             gap = std::max(gap, std::abs(robot.joints[i].dh.type == JointType::Revolute
-                                             ? std::remainder(d, 2 * 3.14159265358979323846)
+                                             ? std::remainder(d, 2 * kPi)
                                              : d));
         }
         numerical_gap = std::min(numerical_gap, gap);

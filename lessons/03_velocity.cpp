@@ -34,8 +34,9 @@
 #include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/inverse_velocity.hpp"
 #include "velocity/jacobian.hpp"
@@ -43,16 +44,12 @@
 #include "velocity/singularities.hpp"
 #include "velocity/tcp_motion.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
 
-constexpr double kJacobianTolerance = 1e-12;  // README: kinematics (frames, Jacobians), max abs
-constexpr double kMotionTolerance = 1e-11;    // README: velocities against Simbody, max abs
-constexpr double kRoundTripTolerance = 1e-9;  // README: inverse velocity round trip, max abs
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegreesPerRadian = 180.0 / kPi;
 
 // A number with `precision` decimals; a -0.0000 of round-off is shown as 0.
 std::string show_number(double x, int precision = 4) {
@@ -89,7 +86,7 @@ VelocityKinematics compute_all(const Robot& robot, const Eigen::VectorXd& q,
                                const Eigen::VectorXd& qd) {
     VelocityKinematics k;
     k.poses = compute_forward_kinematics(robot, q);
-    k.screws = compute_screw_matrices(robot, k.poses);
+    k.screws = compute_screws(robot, k.poses);
     k.velocities = compute_velocities(k.screws, qd);
     k.tcp = make_tcp_velocity(k.poses, k.velocities);
     k.J = compute_tool_jacobian(k.poses, k.screws);
@@ -211,7 +208,7 @@ void print_sweeps(const Robot& robot, const Eigen::VectorXd& q, bool square) {
 // Step 6, the analytic Jacobians of the three Euler conventions and the angle rates they give.
 nlohmann::json print_analytic_jacobians(const VelocityKinematics& now, const Eigen::VectorXd& qd) {
     nlohmann::json analytic_json;
-    const Eigen::Matrix3d R_0_t = now.poses.M_0_t.topLeftCorner<3, 3>();
+    const Eigen::Matrix3d R_0_t = now.poses.M_0_t.R;
     for (const EulerConvention convention : kEulerConventions) {
         const AnalyticJacobian analytic = compute_analytic_jacobian(now.J, R_0_t, convention);
         const Eigen::Vector3d rates = analytic.J_A.topRows<3>() * qd;
@@ -260,23 +257,23 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
     for (int i = 1; i <= n; ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
         const double gap = std::max(
-            max_abs(make_angular_velocity(now.velocities.W_0[i]) - body.w_GB),
-            max_abs(make_origin_velocity(now.velocities.W_0[i], now.poses.M_0[i]) - body.v_GB));
+            max_abs(now.velocities.W_0[i].omega - body.w_GB),
+            max_abs(now.velocities.W_0[i].apply(now.poses.M_0[i].p) - body.v_GB));
         add_simbody(fmt::format("ω, v(O{}) from W0{}", i, i),
-                    fmt::format("Simbody V_GB of body {}", i), gap, kMotionTolerance);
+                    fmt::format("Simbody V_GB of body {}", i), gap, kMotionTol);
     }
     add_simbody("Ṗ = W0t · P", "Simbody tool station velocity",
-                max_abs(now.tcp.P_dot_0 - motion.v_GT), kMotionTolerance);
+                max_abs(now.tcp.P_dot_0 - motion.v_GT), kMotionTol);
     add_simbody("J", "Simbody calcFrameJacobian (tool)",
-                max_abs(now.J - twin.calc_tool_jacobian(q)), kJacobianTolerance);
+                max_abs(now.J - twin.calc_tool_jacobian(q)), kKinematicsTol);
     const Eigen::VectorXd twist = to_twist(now.tcp);
-    checks.add("J · q̇", "(ω, Ṗ) from W0t", max_abs(now.J * qd - twist), kMotionTolerance);
+    checks.add("J · q̇", "(ω, Ṗ) from W0t", max_abs(now.J * qd - twist), kMotionTol);
     if (!inverse.singular())
         checks.add(n > 6   ? "J · J⁺(ω, Ṗ)"
                    : n < 6 ? "J⁺ · (ω, Ṗ)"
                            : "J⁻¹ · (ω, Ṗ)",
                    n > 6 ? "(ω, Ṗ)" : "q̇ given", n > 6 ? inverse.residual : max_abs(inverse.x - qd),
-                   kRoundTripTolerance);
+                   kInverseRoundTripTol);
     else
         checks.add("damped q̇ (singular)", "bound |v| / 2λ",
                    std::max(0.0, inverse.x.norm() - twist.norm() / (2 * inverse.damping)), 0.0);
@@ -329,13 +326,13 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
             "In the modified convention joint i turns about (or slides along) Z(i), "
             "the z axis of its own frame, so frame i carries L(i) into frame 0.");
     for (int i = 1; i <= n; ++i) {
-        const ScrewAxis axis = to_screw_axis(now.screws.L_in_0[i]);
+        const ScrewAxis axis = to_screw_axis(now.screws.L_0[i]);
         std::cout << fmt::format("Joint {} ({}): axis direction {}", i, to_string(axis.type),
                                  show(axis.direction));
         if (axis.type == JointType::Revolute)
             std::cout << fmt::format(", through {} m", show(axis.point));
         std::cout << '\n';
-        print_matrix(fmt::format("L0{}", i), now.screws.L_in_0[i]);
+        print_matrix(fmt::format("L0{}", i), now.screws.L_0[i]);
         std::cout << '\n';
     }
 
@@ -349,8 +346,8 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     for (int i = 1; i <= n; ++i) {
         print_matrix(fmt::format("W0{}", i), now.velocities.W_0[i]);
         std::cout << '\n';
-        link_rows.push_back({std::to_string(i), show(make_angular_velocity(now.velocities.W_0[i])),
-                             show(make_origin_velocity(now.velocities.W_0[i], now.poses.M_0[i]))});
+        link_rows.push_back({std::to_string(i), show(now.velocities.W_0[i].omega),
+                             show(now.velocities.W_0[i].apply(now.poses.M_0[i].p))});
     }
     print_table({"link", "ω (rad/s, frame 0)", "velocity of O_i (m/s, frame 0)"}, link_rows);
 
@@ -472,7 +469,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
 
     nlohmann::json L_json = nlohmann::json::array(), W_json = nlohmann::json::array();
     for (int i = 1; i <= n; ++i) {
-        L_json.push_back(to_json_rows(now.screws.L_in_0[i]));
+        L_json.push_back(to_json_rows(now.screws.L_0[i]));
         W_json.push_back(to_json_rows(now.velocities.W_0[i]));
     }
     nlohmann::json properties_json = {

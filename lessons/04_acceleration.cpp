@@ -34,8 +34,9 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/dh_derivatives.hpp"
@@ -48,9 +49,6 @@
 namespace {
 
 using namespace robomech;
-
-constexpr double kMotionTolerance = 1e-11;    // README: accelerations against Simbody, max abs
-constexpr double kRoundTripTolerance = 1e-9;  // README: inverse acceleration round trip, max abs
 
 // "(x, y, z)"; a -0.0000 of round-off is shown as 0.
 std::string show(const Eigen::VectorXd& v, int precision = 4) {
@@ -92,7 +90,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
 
     // Step 2: what lesson 3 gave.
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
     print_step(2, "From lesson 3: the screw matrices L0i and the velocity matrices W0i");
     print_paragraph(
@@ -125,12 +123,12 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     std::vector<std::vector<std::string>> route_rows;
     double route_gap = 0.0;
     for (int i = 1; i <= n; ++i) {
-        print_matrix(fmt::format("Ṁ{}{}", i - 1, i), route.M_dot_prev[i]);
+        print_matrix(fmt::format("Ṁ{}{}", i - 1, i), route.M_dot_im1_i[i]);
         std::cout << '\n';
-        print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_prev[i]);
+        print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_im1_i[i]);
         std::cout << '\n';
-        const double gap_W = max_abs(route.velocities.W_0[i] - velocities.W_0[i]);
-        const double gap_H = max_abs(route.accelerations.H_0[i] - accelerations.H_0[i]);
+        const double gap_W = max_abs(route.velocities.W_0[i].to_matrix() - velocities.W_0[i].to_matrix());
+        const double gap_H = max_abs(route.accelerations.H_0[i].to_matrix() - accelerations.H_0[i].to_matrix());
         route_gap = std::max({route_gap, gap_W, gap_H});
         route_rows.push_back(
             {std::to_string(i), fmt::format("{:.3e}", gap_W), fmt::format("{:.3e}", gap_H)});
@@ -148,14 +146,14 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     for (int i = 1; i <= n; ++i)
         link_rows.push_back(
             {std::to_string(i),
-             show(make_angular_acceleration(accelerations.H_0[i], velocities.W_0[i])),
-             show(make_origin_acceleration(accelerations.H_0[i], poses.M_0[i]))});
+             show(make_angular_acceleration(accelerations.H_0[i])),
+             show(accelerations.H_0[i].apply(poses.M_0[i].p))});
     print_table({"link", "α (rad/s², frame 0)", "acceleration of O_i (m/s², frame 0)"}, link_rows);
 
     // Step 6: the TCP.
     print_step(6, "The tool centre point: P̈ = H0t · P, and (ω̇, P̈) = J q̈ + J̇ q̇");
     const TcpVelocity tcp_velocity = make_tcp_velocity(poses, velocities);
-    const TcpAcceleration tcp = make_tcp_acceleration(poses, velocities, accelerations);
+    const TcpAcceleration tcp = make_tcp_acceleration(poses, accelerations);
     const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
     const Eigen::MatrixXd J_dot = compute_tool_jacobian_derivative(poses, screws, velocities);
     const Eigen::VectorXd J_dot_qd = J_dot * qd;
@@ -214,25 +212,25 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     for (int i = 1; i <= n; ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
         const double gap = std::max(
-            max_abs(make_angular_acceleration(accelerations.H_0[i], velocities.W_0[i]) - body.b_GB),
-            max_abs(make_origin_acceleration(accelerations.H_0[i], poses.M_0[i]) - body.a_GB));
+            max_abs(make_angular_acceleration(accelerations.H_0[i]) - body.b_GB),
+            max_abs(accelerations.H_0[i].apply(poses.M_0[i].p) - body.a_GB));
         simbody_max = std::max(simbody_max, gap);
         checks.add(fmt::format("α, a(O{}) from H0{}", i, i),
-                   fmt::format("Simbody A_GB of body {}", i), gap, kMotionTolerance);
+                   fmt::format("Simbody A_GB of body {}", i), gap, kMotionTol);
     }
     const double tool_gap = std::max(max_abs(tcp.P_ddot_0 - motion.a_GT),
                                      max_abs(tcp.omega_dot_0 - motion.bodies[n].b_GB));
     simbody_max = std::max(simbody_max, tool_gap);
-    checks.add("P̈ = H0t · P, ω̇", "Simbody tool station acceleration", tool_gap, kMotionTolerance);
-    checks.add("H0i, route 2", "H0i, route 1 (and W0i)", route_gap, kMotionTolerance);
+    checks.add("P̈ = H0t · P, ω̇", "Simbody tool station acceleration", tool_gap, kMotionTol);
+    checks.add("H0i, route 2", "H0i, route 1 (and W0i)", route_gap, kMotionTol);
     checks.add("J q̈ + J̇ q̇", "(ω̇, P̈) from H0t", max_abs(J * qdd + J_dot_qd - twist_rate),
-               kMotionTolerance);
+               kMotionTol);
     if (!inverse.singular())
         checks.add(n > 6   ? "J · q̈ from J⁺"
                    : n < 6 ? "q̈ from J⁺"
                            : "q̈ from J⁻¹",
                    n > 6 ? "(ω̇, P̈) - J̇ q̇" : "q̈ given",
-                   n > 6 ? inverse.residual : max_abs(inverse.x - qdd), kRoundTripTolerance);
+                   n > 6 ? inverse.residual : max_abs(inverse.x - qdd), kInverseRoundTripTol);
     else
         checks.add("damped q̈ (singular)", "bound |rhs| / 2λ",
                    std::max(0.0, inverse.x.norm() -
@@ -262,8 +260,8 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     for (int i = 1; i <= n; ++i) {
         H_json.push_back(to_json_rows(accelerations.H_0[i]));
         H_route_json.push_back(to_json_rows(route.accelerations.H_0[i]));
-        M_dot_json.push_back(to_json_rows(route.M_dot_prev[i]));
-        M_ddot_json.push_back(to_json_rows(route.M_ddot_prev[i]));
+        M_dot_json.push_back(to_json_rows(route.M_dot_im1_i[i]));
+        M_ddot_json.push_back(to_json_rows(route.M_ddot_im1_i[i]));
     }
     cli.write_json({{"lesson", "lesson04_acceleration"},
                     {"robot", robot.name},

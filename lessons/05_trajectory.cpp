@@ -33,32 +33,29 @@
 #include "io/trajectory_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "lesson/course_notes_part4.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/narration.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "trajectory/cartesian_line.hpp"
-#include "trajectory/course_notes_part4.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"
 #include "trajectory/trapezoid.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/tcp_motion.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
 
-constexpr double kKinematicsTolerance = 1e-12;  // README: kinematics against Simbody, max abs
-constexpr double kLimitTolerance = 1e-9;    // README: a peak may pass its limit by rounding only
-constexpr double kSettingTolerance = 1e-6;  // issue 5: the joint that sets T reaches a limit
-constexpr double kExactTolerance = 1e-12;   // closed forms that agree to rounding, relative
-constexpr double kLineTolerance = 1e-10;    // issue 3: inverse kinematics reproduces a pose
 constexpr int kMaxFrames = 100000;
 
 std::string show(const Robot& robot, int i, double value, const std::string& per = "") {
@@ -206,11 +203,11 @@ nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
         "V_r = {} < v_max; case 3 just touches v_max.\n",
         show(robot, j, examples[1].profile.ramps.V, "/s"));
     checks.add("trapezoid T, three cases (relative)", "the Part 4 formula of each case, by hand",
-               formula_gap, kExactTolerance);
+               formula_gap, kTrajectoryExactTol);
     checks.add("trapezoid case of 2.4, 0.4 and 1·S_lim", "classify_trapezoid (1 = a mismatch)",
                case_mismatch, 0.0);
     checks.add("trapezoid A_r, D_r (and V_r in cases 1, 3) at T", "a_max, d_max, v_max (ratio − 1)",
-               limit_gap, kLimitTolerance);
+               limit_gap, kTrajectoryLimitTol);
 
     if (outputs.cli.figures_enabled()) {
         LinePlot plot;
@@ -403,7 +400,7 @@ LineReport report_line(const Robot& robot, const SimbodyTwin& twin, const Cartes
     std::cout << fmt::format(
         "{}: {:.4f} m and {:.4f}° of turn about a fixed axis; inverse "
         "kinematics: {}.\n",
-        title, line.path.length, line.path.angle * 180.0 / 3.14159265358979323846, line.ik_method);
+        title, line.path.length, line.path.angle * 180.0 / kPi, line.ik_method);
     report.json = {{"length", line.path.length},
                    {"angle", line.path.angle},
                    {"ik_method", line.ik_method},
@@ -500,14 +497,14 @@ nlohmann::json run_cartesian(const Robot& robot, ProfileKind kind, const LessonM
     }
     for (const LineReport& report : planned) {
         checks.add("straight line: Simbody X_GT along the frames",
-                   "the line's pose P(s), slerp R(s)", report.tcp_gap, kLineTolerance);
+                   "the line's pose P(s), slerp R(s)", report.tcp_gap, kPoseTol);
         checks.add("straight line: Simbody v_GT and ω", "(P_B − P_A)·ṡ and θu·ṡ",
-                   report.velocity_gap, kLineTolerance);
+                   report.velocity_gap, kPoseTol);
         checks.add("straight line: every joint's peak ratio − 1 (if > 0)", "v_max, a_max, d_max",
-                   std::max(0.0, report.worst_ratio - 1.0), kLimitTolerance);
+                   std::max(0.0, report.worst_ratio - 1.0), kTrajectoryLimitTol);
         if (report.setting_ratio)
             checks.add("straight line: the setting joint's ratio", "1",
-                       std::abs(*report.setting_ratio - 1.0), kSettingTolerance);
+                       std::abs(*report.setting_ratio - 1.0), kTrajectorySettingTol);
     }
     return json;
 }
@@ -629,7 +626,7 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
         print_step(step++, "Beyond the course: the tool on a straight line");
         const Eigen::Matrix4d line_goal = goal ? *goal
                                           : q_final
-                                              ? compute_forward_kinematics(robot, *q_final).M_0_t
+                                              ? compute_forward_kinematics(robot, *q_final).M_0_t.to_matrix()
                                               : worked_example_goal_pose();
         cartesian_json =
             run_cartesian(robot, kind, motion, line_goal, frames, twin, outputs, checks);
@@ -646,13 +643,13 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
         const Eigen::VectorXd q = samples.Q.col(k), qd = samples.Qd.col(k);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
         const ChainVelocities velocities =
-            compute_velocities(compute_screw_matrices(robot, poses), qd);
+            compute_velocities(compute_screws(robot, poses), qd);
         const TcpVelocity tcp = make_tcp_velocity(poses, velocities);
         const TwinMotion twin_motion = twin.calc_motion(q, qd, samples.Qdd.col(k));
         position_gap =
             std::max(position_gap,
                      (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
-        frame_gap = std::max(frame_gap, (twin_motion.X_GT - poses.M_0_t).cwiseAbs().maxCoeff());
+        frame_gap = std::max(frame_gap, (twin_motion.X_GT - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff());
         velocity_gap =
             std::max(velocity_gap, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
         omega_gap =
@@ -676,21 +673,21 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
                                            (sampled.acceleration - acceleration_ratio).maxCoeff());
     const double end_gap = (samples.Q.col(frames - 1) - motion.q_final).cwiseAbs().maxCoeff();
     checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin",
-               position_gap, kKinematicsTolerance);
-    checks.add("tool frame M0t", "Simbody X_GT", frame_gap, kKinematicsTolerance);
-    checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", velocity_gap, kKinematicsTolerance);
+               position_gap, kKinematicsTol);
+    checks.add("tool frame M0t", "Simbody X_GT", frame_gap, kKinematicsTol);
+    checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", velocity_gap, kKinematicsTol);
     checks.add("tool angular velocity ω of W0n", "Simbody w_GB of link n", omega_gap,
-               kKinematicsTolerance);
+               kKinematicsTol);
     checks.add("every joint's peak ratio − 1 (if > 0)", "v_max, a_max, d_max",
-               std::max(0.0, worst_ratio - 1.0), kLimitTolerance);
+               std::max(0.0, worst_ratio - 1.0), kTrajectoryLimitTol);
     if (plan.setting_joint >= 0)
         checks.add(fmt::format("joint {}'s ratio (it sets T)", plan.setting_joint + 1), "1",
                    std::abs(std::max(velocity_ratio[plan.setting_joint],
                                      acceleration_ratio[plan.setting_joint]) -
                             1.0),
-                   kSettingTolerance);
+                   kTrajectorySettingTol);
     checks.add("peak ratios on the frames − exact peaks (if > 0)", "each law's exact peaks",
-               std::max(0.0, sampled_excess), kExactTolerance);
+               std::max(0.0, sampled_excess), kTrajectoryExactTol);
     checks.add("Q at the last frame", "the goal configuration", end_gap, 0.0);
     checks.print("");
 

@@ -38,7 +38,8 @@
 #include "lesson/lesson_motion.hpp"
 #include "lesson/mesh_masses.hpp"
 #include "lesson/narration.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/jacobian.hpp"
@@ -49,10 +50,6 @@ namespace {
 
 using namespace robomech;
 
-constexpr double kDynamicsTolerance = 1e-9;   // relative to the largest action / energy
-constexpr double kMassMatrixTolerance = 1e-10;
-constexpr double kPowerTolerance = 1e-6;      // central differences of E(t), relative
-
 // Everything the lesson prints at one instant, by the matrix method.
 struct Instant {
     JointActions actions;        // without the motors' armature (what Simbody models)
@@ -60,7 +57,7 @@ struct Instant {
     ChainEnergy energy;
     Eigen::VectorXd equivalent_inertia;
     Eigen::MatrixXd M;
-    std::vector<Eigen::Matrix4d> J_in_0;
+    std::vector<PseudoInertiaMatrix> J_0;
 };
 
 // The wrench the environment applies on the tool at the TCP (--tcp-force, --tcp-moment), frame 0.
@@ -78,21 +75,21 @@ struct ToolWrench {
 Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors,
                         const ToolWrench& wrench) {
     const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, s.qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
     Instant instant;
-    instant.J_in_0 = compute_pseudo_inertias_in_0(robot, poses);
+    instant.J_0 = compute_pseudo_inertias_in_0(robot, poses);
     InverseDynamicsOptions links;
-    links.external_on_last_link = make_tcp_action_matrix(robot, s.q, wrench.force, wrench.moment);
-    instant.actions = compute_inverse_dynamics(robot, screws, instant.J_in_0, accelerations.H_0, s.qdd, links);
+    links.external_on_last_link = make_tcp_action_matrix(poses, wrench.force, wrench.moment);
+    instant.actions = compute_inverse_dynamics(robot, screws, instant.J_0, accelerations, s.qdd, links);
     InverseDynamicsOptions with_motors = links;
     with_motors.armature = true;
     instant.phi_motors =
-        compute_inverse_dynamics(robot, screws, instant.J_in_0, accelerations.H_0, s.qdd, with_motors).phi;
-    instant.energy = compute_energy(robot, velocities.W_0, instant.J_in_0);
+        compute_inverse_dynamics(robot, screws, instant.J_0, accelerations, s.qdd, with_motors).phi;
+    instant.energy = compute_energy(robot, velocities, instant.J_0);
     instant.equivalent_inertia = compute_equivalent_inertias(robot, poses, motors);
-    instant.M = compute_mass_matrix(robot, screws, instant.J_in_0, motors);
+    instant.M = compute_mass_matrix(robot, screws, compute_composite_pseudo_inertias(instant.J_0), motors);
     return instant;
 }
 
@@ -122,8 +119,8 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     const int n = robot.dof();
     const bool motors = !typed.no_motors;
     ToolWrench wrench;
-    if (!typed.tcp_force.empty()) wrench.force = parse_vector3(typed.tcp_force, "--tcp-force");
-    if (!typed.tcp_moment.empty()) wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment");
+    if (!typed.tcp_force.empty()) wrench.force = parse_vector3(typed.tcp_force, "--tcp-force", physical::kForce);
+    if (!typed.tcp_moment.empty()) wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment", physical::kMoment);
     const ProfileKind kind = parse_profile_kind(typed.profile, "--profile");
     const Eigen::VectorXd q_initial = typed.q.empty() ? default_lesson_configuration(robot)
                                                       : parse_joint_values(robot, typed.q, "--q");
@@ -171,7 +168,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     const Instant at_middle = compute_instant(robot, middle, motors, wrench);
     print_step(3, fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * T));
     std::cout << "q = " << format_joint_values(robot, middle.q) << '\n';
-    for (int i = n; i >= 1; --i) print_matrix(fmt::format("Φ*{}", i), at_middle.actions.Phi_star[i]);
+    for (int i = n; i >= 1; --i) print_matrix(fmt::format("Φ*{}", i), at_middle.actions.Phi_star_0[i]);
     std::vector<std::vector<std::string>> rows;
     for (int i = 0; i < n; ++i)
         rows.push_back({fmt::format("φ{}", i + 1), fmt::format("{:.4f} {}", at_middle.actions.phi[i], action_unit(robot, i)),
@@ -189,7 +186,8 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     double wrench_share_gap = 0.0, wrench_share_scale = 0.0;
     if (wrench.given()) {
         print_matrix("Φ̃ (the tool wrench as an action matrix, frame 0)",
-                     make_tcp_action_matrix(robot, middle.q, wrench.force, wrench.moment));
+                     make_tcp_action_matrix(compute_forward_kinematics(robot, middle.q),
+                                            wrench.force, wrench.moment));
         const Eigen::VectorXd without =
             compute_instant(robot, middle, motors, ToolWrench{}).actions.phi;
         const Eigen::VectorXd share = at_middle.actions.phi - without;
@@ -272,20 +270,22 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
 
     CrossCheckTable checks;
     checks.add(fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", frames, phi_scale),
-               "Simbody inverse dynamics", phi_gap / std::max(phi_scale, 1e-300), kDynamicsTolerance);
+               "Simbody inverse dynamics", phi_gap / std::max(phi_scale, 1e-300), kDynamicsTol);
     checks.add("kinetic energy ½ trace{W J Wᵀ} (relative)", "Simbody calcKineticEnergy",
-               energy_gap / std::max(energy_scale, 1e-300), kDynamicsTolerance);
-    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", mass_gap / mass_scale, kMassMatrixTolerance);
-    checks.add("M(q) at t = T (relative)", "Simbody calcM", mass_gap_end / mass_scale, kMassMatrixTolerance);
+               energy_gap / std::max(energy_scale, 1e-300), kDynamicsTol);
+    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", mass_gap / mass_scale, kMassMatrixTol);
+    checks.add("M(q) at t = T (relative)", "Simbody calcM", mass_gap_end / mass_scale,
+               kMassMatrixTol);
     checks.add(wrench.given() ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
-               "d(E + U)/dt by central differences",
-               power_gap / std::max(power_scale, 1e-300), kPowerTolerance);
-    checks.add("equivalent inertia (course's route)", "diagonal of M(q)",
-               (at_start.equivalent_inertia - at_start.M.diagonal()).cwiseAbs().maxCoeff() / mass_scale,
-               kDynamicsTolerance);
+               "d(E + U)/dt by central differences", power_gap / std::max(power_scale, 1e-300),
+               kFiniteDifferenceTol);
+    checks.add(
+        "equivalent inertia (course's route)", "diagonal of M(q)",
+        (at_start.equivalent_inertia - at_start.M.diagonal()).cwiseAbs().maxCoeff() / mass_scale,
+        kDynamicsTol);
     if (wrench.given())
         checks.add("the tool wrench's share of φ at t = T/2", "-J_tᵀ [C; F]",
-                   wrench_share_gap / wrench_share_scale, kDynamicsTolerance);
+                   wrench_share_gap / wrench_share_scale, kDynamicsTol);
     checks.print("");
 
     // Step 5: the notes' own formulas, evaluated at the instant of step 3.

@@ -26,16 +26,18 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
+#include "io/progress_bar.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
-#include "lesson/mesh_masses.hpp"
 #include "lesson/lesson_pictures.hpp"
+#include "lesson/mesh_masses.hpp"
 #include "lesson/narration.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
@@ -46,17 +48,13 @@ namespace {
 
 using namespace robomech;
 
-constexpr double kTrackingTolerance = 1e-5;       // issue 6: open loop with dopri5
-constexpr double kFeedbackTolerance = 1e-6;       // with the computed-torque loop
-constexpr double kEnergyDriftTolerance = 1e-8;    // free motion, relative
-constexpr double kSimbodyMotionTolerance = 1e-6;  // our integration against Simbody's
 constexpr double kFeedbackFrequency = 20.0;       // rad/s: Kp = ω², Kd = 2ω
 
 // Links' kinetic and potential energy, plus the rotors' when the motors are modelled.
 double total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, bool motors) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainVelocities velocities = compute_velocities(compute_screw_matrices(robot, poses), qd);
-    const ChainEnergy energy = compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses));
+    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
+    const ChainEnergy energy = compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
     return energy.kinetic_total + energy.potential_total +
            (motors ? compute_rotor_kinetic_energy(robot, qd) : 0.0);
 }
@@ -94,7 +92,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     options.solver = parse_ode_solver(solver_name);
     options.step_ratio = step_ratio;
     options.frames = frames;
-    options.progress_bar = true;
+    options.on_progress = make_progress_callback("integrating (" + to_string(options.solver) + ")");
     InverseDynamicsOptions dynamics;
     dynamics.armature = !no_motors;
 
@@ -106,6 +104,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     check_motion_has_length(robot, motion.q_initial, motion.q_final, q_final ? "--q-final" : "--q");
     const SynchronisedPlan& plan = motion.plan;
     const double T = plan.T;
+    if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, T);
     const PlannedMotion planned = [&plan](double t) { return evaluate_plan(plan, t); };
 
     print_chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
@@ -143,7 +142,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     // for comparison, and only the adaptive solvers are held to the tolerances.
     if (adaptive)
         checks.add("open-loop tracking, every joint", "the planned motion", open_error.maxCoeff(),
-                   kTrackingTolerance);
+                   kOpenLoopTrackingTol);
     Eigen::VectorXd feedback_error;
     if (feedback) {
         print_step(3, "The same motion with a computed-torque loop");
@@ -159,7 +158,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
         print_tracking(robot, feedback_error);
         if (adaptive)
             checks.add("computed-torque tracking", "the planned motion", feedback_error.maxCoeff(),
-                       kFeedbackTolerance);
+                       kFeedbackTrackingTol);
     }
 
     // Step 4: free motion keeps its energy.
@@ -182,7 +181,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                              E0, T, relative_drift);
     if (adaptive)
         checks.add("free-motion energy drift (relative)", "energy conservation", relative_drift,
-                   kEnergyDriftTolerance);
+                   kEnergyDriftTol);
     else
         std::cout << "(" << to_string(options.solver)
                   << " is a fixed-step solver: its accuracy is set by the step, so its tracking and "
@@ -204,8 +203,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     const Eigen::MatrixXd Q_simbody = twin.simulate(motion.q_initial, Eigen::VectorXd::Zero(n),
                                                     open_loop_links, ours.t, 1e-10);
     const double simbody_gap = (ours.Q - Q_simbody).cwiseAbs().maxCoeff();
-    checks.add("integrated motion (dopri5, ours)", "Simbody RungeKuttaMerson on the twin", simbody_gap,
-               kSimbodyMotionTolerance);
+    checks.add("integrated motion (dopri5, ours)", "Simbody RungeKuttaMerson on the twin",
+               simbody_gap, kIntegrationAgreementTol);
     checks.print("");
 
     // The figures: planned against integrated, and the tracking error.
@@ -320,7 +319,7 @@ int main(int argc, char** argv) {
     cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1]")->capture_default_str();
     cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
     cli.app().add_option("--fps", fps_text,
-                         fmt::format("Animation frames per second, in (0, {:g}]", kMaxFrameRate))
+                         fmt::format("Animation frames per second, in [{:g}, {:g}]", kMinFrameRate, kMaxFrameRate))
         ->capture_default_str();
     cli.app().add_option("--frame-size", frame_size_text,
                          fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The course robot: a cylindrical arm (R-P-P) with a spherical wrist (R-R-R).
-# Every number is from the course's reference sheet, shared/reference-robot.md
-# ("DH table", "Mass properties", "Limits"). The format is described in docs/robot-file.md.
+# Every number is from the course's reference sheet: its "DH table", "Mass properties" and
+# "Limits". The format is described in docs/robot-file.md.
 # This file is compiled into the library (load_default_robot()): a program run without
 # --robot uses it.
 

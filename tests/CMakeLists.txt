@@ -3,22 +3,40 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# The suite's main and its support (random states, running a program): core only, so that a
+# core-only build has them too.
 add_library(robomech_test_main STATIC test_main.cpp support/random_states.cpp
   support/run_program.cpp)
 target_include_directories(robomech_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(robomech_test_main PUBLIC Catch2::Catch2 robomech_core robomech_io)
+target_link_libraries(robomech_test_main PUBLIC Catch2::Catch2 robomech_core)
+if(NOT ROBOMECH_CORE_ONLY)
+  target_link_libraries(robomech_test_main PUBLIC robomech_io)
+endif()
 target_compile_definitions(robomech_test_main PUBLIC
   ROBOMECH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOMECH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# In a core-only build each core area keeps the files that include nothing above the core.
+if(ROBOMECH_CORE_ONLY)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/core_only.cmake)
+endif()
+
 function(robomech_add_test_area area)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  set(libraries ${ARGN})
+  if(ROBOMECH_CORE_ONLY)
+    list(LENGTH sources all_files)
+    robomech_keep_core_sources(sources)
+    list(LENGTH sources core_files)
+    message(STATUS "core only: tests/${area} builds ${core_files} of its ${all_files} files")
+    set(libraries "")  # the core comes with robomech_test_main
+  endif()
   if(NOT sources)
     return()
   endif()
   set(target test_${area})
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE robomech_test_main ${ARGN})
+  target_link_libraries(${target} PRIVATE robomech_test_main ${libraries})
   # "area/": CatchAddTests drops a prefix's trailing space. --warn NoTests makes a ctest case
   # that matches no Catch test fail: a name CMake splits (a ';' or an unmatched '[' in it) would
   # otherwise pass without running anything.
@@ -26,12 +44,51 @@ function(robomech_add_test_area area)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
+# The layers are enforced: an include that points up the stack does not compile (the probe is
+# compiled against the kinematics layer's view of src/, as the layer itself is), and the same
+# view compiles the layer's own headers.
+get_target_property(ROBOMECH_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+foreach(probe back_edge same_layer)
+  add_test(NAME "architecture/${probe} probe against the kinematics layer"
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -isystem ${ROBOMECH_EIGEN_INCLUDES}
+      -I ${ROBOMECH_LAYER_VIEWS}/kinematics
+      ${CMAKE_CURRENT_SOURCE_DIR}/architecture/${probe}_probe.cpp)
+endforeach()
+set_tests_properties("architecture/back_edge probe against the kinematics layer" PROPERTIES
+  PASS_REGULAR_EXPRESSION "velocity/jacobian.hpp: No such file or directory")
+
+# The core needs Eigen (and Catch2) alone: a core-only build of this source tree, with every
+# other package disabled, configures, builds and passes the core's tests. Not in a core-only
+# build itself, nor under the sanitizers (the property does not depend on them).
+if(NOT ROBOMECH_CORE_ONLY AND NOT ROBOMECH_SANITIZE)
+  set(ROBOMECH_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+  if(NOT ROBOMECH_LAUNCHER)
+    find_program(ROBOMECH_CCACHE ccache)
+    set(ROBOMECH_LAUNCHER ${ROBOMECH_CCACHE})
+  endif()
+  set(ROBOMECH_CORE_ONLY_ARGUMENTS -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/core_only_build -DCXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(ROBOMECH_LAUNCHER)
+    list(APPEND ROBOMECH_CORE_ONLY_ARGUMENTS -DCXX_LAUNCHER=${ROBOMECH_LAUNCHER})
+  endif()
+  add_test(NAME "architecture/the core builds and passes its tests with Eigen and Catch2 alone"
+    COMMAND ${CMAKE_COMMAND} ${ROBOMECH_CORE_ONLY_ARGUMENTS}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/core_only_build.cmake)
+  set_tests_properties(
+    "architecture/the core builds and passes its tests with Eigen and Catch2 alone"
+    PROPERTIES TIMEOUT 900)
+endif()
+
 robomech_add_test_area(math)
 robomech_add_test_area(model)
 robomech_add_test_area(kinematics robomech_simbody)
 robomech_add_test_area(velocity robomech_simbody)
 robomech_add_test_area(trajectory)
 robomech_add_test_area(dynamics robomech_simbody)
+# A core-only build has nothing above the core to test.
+if(ROBOMECH_CORE_ONLY)
+  return()
+endif()
 if(TARGET robomech_render)
   robomech_add_test_area(render robomech_render)
   if(TARGET test_render)
@@ -65,6 +122,10 @@ endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/report/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bench/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/hardening/tests.cmake OPTIONAL)
+# The installed package serves another project: the README's example is built against it.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install/tests.cmake)
+# Checks on the repository's text: file paths named in comments exist, no issue numbers.
+include(${CMAKE_CURRENT_SOURCE_DIR}/habits/tests.cmake)
 
 # Every lesson also runs on its own, as a user runs it: the exit code is non-zero when a
 # cross-check against Simbody fails.

@@ -1,5 +1,5 @@
 // make_meshes.cpp - generates the visual meshes of the robomech course robot
-// (a cylindrical R-P-P arm with a spherical R-R-R wrist, /work/shared/reference-robot.md).
+// (a cylindrical R-P-P arm with a spherical R-R-R wrist; its numbers: robots/cylindrical.yaml).
 //
 // Every mesh is modelled in its own link's standard-DH frame (placement identity), in metres.
 // The files are Wavefront OBJ with per-vertex normals ("vn", faces "f v//n"), outward-facing

@@ -17,10 +17,10 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
 endif()
 
 add_library(robomech_bench_engines STATIC ${sources})
-target_include_directories(robomech_bench_engines PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(robomech_bench_engines PUBLIC ${ROBOMECH_LAYER_VIEWS}/bench)
 target_link_libraries(robomech_bench_engines PUBLIC robomech_core robomech_io robomech_simbody
   nlohmann_json::nlohmann_json PRIVATE fmt::fmt ${Simbody_LIBRARIES})
-# The Simbody engine reads the twin's SimTK state: Simbody headers, so -UNDEBUG (platform-notes).
+# The Simbody engine reads the twin's SimTK state: Simbody headers, so -UNDEBUG (docs/platform.md).
 set_source_files_properties(simbody_engine.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 target_include_directories(robomech_bench_engines SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 if(orocos_kdl_FOUND)

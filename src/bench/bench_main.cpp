@@ -14,8 +14,9 @@
 #include "bench/measurement.hpp"
 #include "bench/report.hpp"
 #include "io/atomic_file.hpp"
+#include "io/cli_numbers.hpp"
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech::bench {
 namespace {
@@ -78,7 +79,8 @@ int run(int argc, char** argv) {
     TimingSettings settings;
     std::string json_path;
     std::vector<int> sizes = {6, 12, 24, 48};
-    app.add_option("--json", json_path, "Write the results to this JSON file");
+    app.add_option("--json", json_path, "Write the results to this JSON file")
+        ->check(non_empty_path_validator());
     app.add_option("--repetitions", settings.repetitions,
                    "Repetitions per operation and engine (median and spread over them)")
         ->check(CLI::Range(5, 1000));
@@ -92,6 +94,7 @@ int run(int argc, char** argv) {
         ->check(CLI::Range(1, 50));
     app.footer("Exit codes: 0 all engines agree, 1 an engine disagreed (no time reported for "
                "it), 2 bad arguments.");
+    require_strict_numbers(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -7,11 +7,11 @@
 
 #include "dynamics/joint_space_dynamics.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/units.hpp"
 
 namespace robomech::bench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d random_rotation(std::mt19937_64& engine) {
     std::normal_distribution<double> gauss;
@@ -52,8 +52,8 @@ Robot make_random_revolute_chain(int n, std::uint64_t seed) {
         link.inertia.inertia_about_com = R * principal.asDiagonal() * R.transpose();
         robot.links.push_back(link);
     }
-    robot.M_n_t.topLeftCorner<3, 3>() = random_rotation(engine);
-    robot.M_n_t.topRightCorner<3, 1>() = Eigen::Vector3d(0.0, 0.0, 0.1);
+    robot.M_n_t.R = random_rotation(engine);
+    robot.M_n_t.p = Eigen::Vector3d(0.0, 0.0, 0.1);
     robot.payload.ratio = 0.0;
     return robot;
 }
@@ -77,7 +77,7 @@ std::vector<BenchState> make_state_pool(const Robot& robot, int count, std::uint
         }
         state.phi = compute_joint_actions(robot, state.q, state.qd, state.qdd);
         state.t = uniform(0.0, 1.0);  // a fraction of the plan's T, scaled by the engine
-        state.M_0_t = compute_forward_kinematics(robot, state.q).M_0_t;
+        state.M_0_t = compute_forward_kinematics(robot, state.q).M_0_t.to_matrix();
     }
     return pool;
 }

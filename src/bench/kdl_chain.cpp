@@ -44,12 +44,12 @@ KDL::Chain make_kdl_chain(const Robot& robot) {
     for (int i = 1; i <= robot.dof(); ++i) {
         // At q = 0 both conventions give M(i-1,i) = (joint motion) · M(i-1,i)(0).
         const Eigen::Matrix4d M_prev_at_zero =
-            make_dh_transform(robot.convention, robot.joints[i - 1].dh, 0.0);
+            make_dh_transform(robot.convention, robot.joints[i - 1].dh, 0.0).to_matrix();
         chain.addSegment(KDL::Segment(robot.joints[i - 1].name,
                                       make_joint(robot, i, M_prev_at_zero), to_kdl(M_prev_at_zero),
                                       to_kdl(make_link_inertia(robot, i))));
     }
-    chain.addSegment(KDL::Segment("tool", KDL::Joint(KDL::Joint::Fixed), to_kdl(robot.M_n_t)));
+    chain.addSegment(KDL::Segment("tool", KDL::Joint(KDL::Joint::Fixed), to_kdl(robot.M_n_t.to_matrix())));
     return chain;
 }
 

@@ -4,7 +4,7 @@
 // fixed segment to the tool frame. Standard DH: the joint turns about (slides along) the z axis
 // of the segment's root, frame i-1 (KDL's RotZ/TransZ), and the tip is M(i-1,i) at q = 0.
 // Modified DH: the joint axis is the z axis of frame i itself, M(i-1,i)(0) · z through its
-// origin (RotAxis/TransAxis). Tests: tests/bench/kdl_chain_test.cpp.
+// origin (RotAxis/TransAxis). Tests: tests/bench/peers_agree_test.cpp.
 #pragma once
 
 #include <kdl/chain.hpp>

@@ -60,7 +60,7 @@ std::string make_mjcf(const Robot& robot) {
     Eigen::Matrix4d M_prev_at_zero = Eigen::Matrix4d::Identity();  // M(i-2,i-1)(0), standard
     for (int i = 1; i <= n; ++i) {
         const Joint& joint = robot.joints[i - 1];
-        const Eigen::Matrix4d M_at_zero = make_dh_transform(robot.convention, joint.dh, 0.0);
+        const Eigen::Matrix4d M_at_zero = make_dh_transform(robot.convention, joint.dh, 0.0).to_matrix();
         const std::string indent(2 * i + 2, ' ');
         xml += indent + "<body name=\"link" + std::to_string(i) + "\" " +
                placement(standard ? M_prev_at_zero : M_at_zero) + ">\n";
@@ -71,7 +71,7 @@ std::string make_mjcf(const Robot& robot) {
         xml += indent + "  " + inertial(make_link_inertia(robot, i), M_body_link) + "\n";
         if (i == n)
             xml += indent + "  <site name=\"" + kMjcfToolSite + "\" " +
-                   placement(M_body_link * robot.M_n_t) + "/>\n";
+                   placement(M_body_link * robot.M_n_t.to_matrix()) + "/>\n";
         M_prev_at_zero = M_at_zero;
     }
     for (int i = n; i >= 1; --i) xml += std::string(2 * i + 2, ' ') + "</body>\n";

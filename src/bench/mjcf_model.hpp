@@ -5,8 +5,8 @@
 // i-1), so link i's frame is M(i-1,i)(0) inside it; modified DH: body i is frame i itself,
 // placed at M(i-1,i)(0). Inertias go in as principal moments (diaginertia) and the rotation of
 // the principal axes (quat), which MuJoCo keeps exactly (a fullinertia is diagonalised by its
-// compiler to ~1e-12, platform-notes.md). No geoms, contacts, limits, damping or armature.
-// Tests: tests/bench/mjcf_model_test.cpp.
+// compiler to ~1e-12, docs/platform.md). No geoms, contacts, limits, damping or armature.
+// Tests: tests/bench/peers_agree_test.cpp.
 #pragma once
 
 #include <string>

@@ -138,7 +138,7 @@ std::string format_table(const RobotReport& report) {
 }
 
 std::string format_targets(const std::vector<Target>& targets) {
-    std::string text = "speed targets (issue 9), robomech's time as a ratio of the peer's:\n";
+    std::string text = "speed targets, robomech's time as a ratio of the peer's:\n";
     int met = 0;
     for (const Target& target : targets) {
         text += fmt::format("  {:<4} {:<52} {:.3f}\n", target.met() ? "met" : "MISS",

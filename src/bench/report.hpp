@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // What the benchmark prints and writes: per robot the agreement of every engine, the table of
 // ns per call (median ± spread) with robomech's time as a ratio of each peer's, the speed
-// targets of issue 9 met or not, and the same numbers as JSON
+// targets (docs/performance.md) met or not, and the same numbers as JSON
 //   {"machine", "results": [{"robot", "n", "operation", "engine", "ns_median", "ns_min",
 //   "ns_max", "calls"}], "agreement": [...], "targets": [...]}.
 #pragma once

@@ -1,23 +1,16 @@
 // SPDX-License-Identifier: MIT
-// robomech itself: for each operation the library's entry point that starts from the joint state
-// (forward kinematics: compute_frames, the recursion the Jacobian and the dynamics start from,
-// into frames that are reused, as KDL's frames and MuJoCo's mjData are; the lessons'
-// compute_forward_kinematics runs the same steps and also writes the 4x4 views they print).
-#include <algorithm>
-#include <stdexcept>
+// robomech itself: for each operation the library's one implementation, the function the lessons
+// print, run from the joint state into a ChainDynamicsData that is reused across calls (as KDL's
+// frames and MuJoCo's mjData are), so a call allocates only its returned vector or matrix.
 #include <string>
 
 #include "bench/engine.hpp"
-#include "dynamics/energy.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
-#include "dynamics/mass_matrix.hpp"
-#include "dynamics/pseudo_inertia.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "trajectory/synchronise.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
-#include "velocity/velocity.hpp"
 
 namespace robomech::bench {
 namespace {
@@ -45,19 +38,12 @@ public:
     EngineResults evaluate(const BenchState& s) override {
         EngineResults r;
         const ChainPoses poses = compute_forward_kinematics(robot_, s.q);
-        const ChainScrews screws = compute_screw_matrices(robot_, poses);
-        r.M_0_t = poses.M_0_t;
-        r.tool_jacobian = compute_tool_jacobian(poses, screws);
+        r.M_0_t = poses.M_0_t.to_matrix();
+        r.tool_jacobian = compute_tool_jacobian(poses, compute_screws(robot_, poses));
         r.phi = compute_joint_actions(robot_, s.q, s.qd, s.qdd);
-        r.M = compute_mass_matrix(robot_, screws, compute_pseudo_inertias_in_0(robot_, poses));
+        r.M = compute_mass_matrix(robot_, s.q);
         r.qdd = compute_forward_dynamics(robot_, s.q, s.qd, s.phi);
-        r.kinetic_energy = kinetic_energy(s);
-        // The entry points the clock runs give the same as the lessons' 4x4 route.
-        check_same(compute_frames(robot_, s.q, frames_).to_matrix(), r.M_0_t, "tool frame");
-        check_same(compute_tool_jacobian(robot_, s.q), r.tool_jacobian, "jacobian");
-        check_same(compute_mass_matrix(robot_, s.q), r.M, "mass matrix");
-        check_same(Eigen::MatrixXd::Constant(1, 1, compute_kinetic_energy(robot_, s.q, s.qd)),
-                   Eigen::MatrixXd::Constant(1, 1, r.kinetic_energy), "kinetic energy");
+        r.kinetic_energy = compute_kinetic_energy(robot_, s.q, s.qd);
         return r;
     }
 
@@ -72,17 +58,20 @@ private:
     double call(Operation operation, const BenchState& s) {
         switch (operation) {
             case Operation::ForwardKinematics:
-                return compute_frames(robot_, s.q, frames_).p[0];
+                compute_forward_kinematics(robot_, s.q, data_.poses);
+                return data_.poses.M_0_t.p[0];
             case Operation::ToolJacobian:
-                return compute_tool_jacobian(robot_, s.q)(3, 0);
+                compute_forward_kinematics(robot_, s.q, data_.poses);
+                compute_screws(robot_, data_.poses, data_.screws);
+                return compute_tool_jacobian(data_.poses, data_.screws)(3, 0);
             case Operation::InverseDynamics:
-                return compute_joint_actions(robot_, s.q, s.qd, s.qdd)[0];
+                return compute_joint_actions(robot_, s.q, s.qd, s.qdd, {}, data_)[0];
             case Operation::MassMatrix:
-                return compute_mass_matrix(robot_, s.q)(0, 0);
+                return compute_mass_matrix(robot_, s.q, false, data_)(0, 0);
             case Operation::ForwardDynamics:
-                return compute_forward_dynamics(robot_, s.q, s.qd, s.phi)[0];
+                return compute_forward_dynamics(robot_, s.q, s.qd, s.phi, {}, data_)[0];
             case Operation::KineticEnergy:
-                return compute_kinetic_energy(robot_, s.q, s.qd);
+                return compute_kinetic_energy(robot_, s.q, s.qd, data_);
             case Operation::InverseKinematics:
                 return solve_paul_inverse_kinematics(robot_, s.M_0_t, s.q).solutions[0].q[0];
             case Operation::TrajectoryPoint: {
@@ -97,23 +86,8 @@ private:
         return 0.0;
     }
 
-    static void check_same(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const char* what) {
-        const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
-        if (!((a - b).cwiseAbs().maxCoeff() <= 1e-12 * scale))
-            throw std::runtime_error(std::string("robomech: the fast ") + what +
-                                     " differs from the 4x4 route");
-    }
-
-    double kinetic_energy(const BenchState& s) const {
-        const ChainPoses poses = compute_forward_kinematics(robot_, s.q);
-        const ChainVelocities velocities =
-            compute_velocities(compute_screw_matrices(robot_, poses), s.qd);
-        return compute_energy(robot_, velocities.W_0, compute_pseudo_inertias_in_0(robot_, poses))
-            .kinetic_total;
-    }
-
     Robot robot_;
-    std::vector<RigidTransform> frames_ = std::vector<RigidTransform>(robot_.dof() + 1);
+    ChainDynamicsData data_;  // the chain's storage, reused by every call
     bool has_ik_;
     SynchronisedPlan plan_;
 };

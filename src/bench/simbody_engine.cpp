@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The Simbody twin, through its own queries; forward kinematics reads every body's transform
 // after one realize(Position) (the twin's per-body query would realize n times). Includes
-// Simbody headers: compiled with -UNDEBUG (platform-notes.md, "The NDEBUG trap").
+// Simbody headers: compiled with -UNDEBUG (docs/platform.md, "The NDEBUG trap").
 #include "bench/engine.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simbody/twin_internals.hpp"

@@ -9,7 +9,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "math/pseudo_inertia_matrix.hpp"
 #include "model/robot.hpp"
+#include "velocity/velocity.hpp"
 
 namespace robomech {
 
@@ -20,15 +22,12 @@ struct ChainEnergy {
     double potential_total = 0.0;
 };
 
-// W_in_0[i] = W0i (i = 0..n), J_in_0 from compute_pseudo_inertias_in_0.
-ChainEnergy compute_energy(const Robot& robot, const std::vector<Eigen::Matrix4d>& W_in_0,
-                           const std::vector<Eigen::Matrix4d>& J_in_0);
-
-// Σ Ei of the links (J) from the joint values and rates alone (rad, rad/s or m, m/s; size n):
-// frames, screws, velocities and pseudo-inertias in one pass, in this thread's workspace.
-// No rotor energy (compute_rotor_kinetic_energy).
-double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& qd);
+// From the chain's velocities (compute_velocities) and pseudo-inertias in frame 0
+// (compute_pseudo_inertias_in_0). No rotor energy (compute_rotor_kinetic_energy). The one energy
+// loop of the library. Tests: tests/dynamics/structured_dynamics_test.cpp, the Simbody
+// cross-check in tests/dynamics/joint_space_dynamics_test.cpp.
+ChainEnergy compute_energy(const Robot& robot, const ChainVelocities& velocities,
+                           const std::vector<PseudoInertiaMatrix>& J_0);
 
 // The motors' rotors: ½ Σ armature_i q̇i² (J), the kinetic energy the armature adds to M(q).
 double compute_rotor_kinetic_energy(const Robot& robot, const Eigen::VectorXd& qd);

@@ -14,11 +14,11 @@ Eigen::VectorXd compute_equivalent_inertias(const Robot& robot, const ChainPoses
         // The frame whose z axis is joint i's axis (i-1 standard, i modified).
         const int a = joint_axis_frame(robot.convention, i);
         for (int k = i; k <= n; ++k) {
-            const Eigen::Matrix4d J_k = to_pseudo_inertia(make_link_inertia(robot, k));
-            const Eigen::Matrix4d I_ak = to_frame_pseudo_inertia(compute_relative_pose(poses, a, k), J_k);
+            const PseudoInertiaMatrix I_ak = to_frame(compute_relative_pose(poses, a, k),
+                                                      to_pseudo_inertia(make_link_inertia(robot, k)));
             inertia[i - 1] += robot.joints[i - 1].dh.type == JointType::Revolute
-                                  ? I_ak(0, 0) + I_ak(1, 1)
-                                  : I_ak(3, 3);
+                                  ? I_ak.S(0, 0) + I_ak.S(1, 1)
+                                  : I_ak.m;
         }
         if (with_armature) inertia[i - 1] += robot.joints[i - 1].armature;
     }

@@ -7,10 +7,6 @@
 
 #include "dynamics/mass_matrix.hpp"
 #include "dynamics/pseudo_inertia.hpp"
-#include "kinematics/chain_workspace.hpp"
-#include "kinematics/forward_kinematics.hpp"
-#include "velocity/acceleration.hpp"
-#include "velocity/screw.hpp"
 
 namespace robomech {
 namespace {
@@ -22,83 +18,114 @@ void check_size(const Eigen::VectorXd& x, int n, const char* function, const cha
                                     std::to_string(n) + " joints");
 }
 
-Eigen::Vector3d gravity(const Robot& robot, const InverseDynamicsOptions& options) {
-    return options.gravity ? robot.gravity_in_0 : Eigen::Vector3d::Zero();
+// Poses, screws and pseudo-inertias at q: what every quantity below starts from.
+void compute_chain(const Robot& robot, const Eigen::VectorXd& q, ChainDynamicsData& data) {
+    compute_forward_kinematics(robot, q, data.poses);
+    compute_screws(robot, data.poses, data.screws);
+    compute_pseudo_inertias_in_0(robot, data.poses, data.J_0);
 }
 
-// Frames, screws and pseudo-inertias of the chain at q, into the workspace.
-ChainWorkspace& compute_chain(const Robot& robot, const Eigen::VectorXd& q) {
-    ChainWorkspace& w = chain_workspace(robot.dof());
-    compute_frames(robot, q, w.M_0);
-    compute_screws(robot, w.M_0, w.L_0);
-    compute_pseudo_inertias_in_0(robot, w.M_0, w.J_0);
-    return w;
+// The chain's velocities, accelerations and actions at (q̇, q̈), after compute_chain.
+void compute_actions(const Robot& robot, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                     const InverseDynamicsOptions& options, ChainDynamicsData& data) {
+    compute_velocities(data.screws, qd, data.velocities);
+    compute_accelerations(data.screws, data.velocities, qdd, data.accelerations);
+    compute_inverse_dynamics(robot, data.screws, data.J_0, data.accelerations, qdd, options,
+                             data.actions);
 }
 
-// M and F = -φ(q, q̇, 0) into `M` and `F` (already sized n).
-void compute_M_and_F(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                     const InverseDynamicsOptions& options, Eigen::MatrixXd& M,
-                     Eigen::VectorXd& F) {
-    ChainWorkspace& w = compute_chain(robot, q);
-    compute_motion(w.L_0, qd, nullptr, w.W_0, w.H_0);
-    compute_joint_actions(w.L_0, w.J_0, w.H_0, gravity(robot, options),
-                          ActionMatrix::from_matrix(options.external_on_last_link), F);
-    F = -F;
-    compute_mass_matrix(w.L_0, w.J_0, w.J_hat, M);
-    if (options.armature)
-        for (int i = 0; i < robot.dof(); ++i) M(i, i) += robot.joints[i].armature;
+void compute_mass_matrix_after_chain(const Robot& robot, bool with_armature,
+                                     ChainDynamicsData& data) {
+    compute_composite_pseudo_inertias(data.J_0, data.composites);
+    compute_mass_matrix(robot, data.screws, data.composites, with_armature, data.M);
 }
 
 }  // namespace
 
+const Eigen::VectorXd& compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                             const InverseDynamicsOptions& options,
+                                             ChainDynamicsData& data) {
+    check_size(qd, robot.dof(), "compute_joint_actions", "qd");
+    check_size(qdd, robot.dof(), "compute_joint_actions", "qdd");
+    compute_chain(robot, q, data);
+    compute_actions(robot, qd, qdd, options, data);
+    return data.actions.phi;
+}
+
 Eigen::VectorXd compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                       const InverseDynamicsOptions& options) {
+    ChainDynamicsData data;
+    return compute_joint_actions(robot, q, qd, qdd, options, data);
+}
+
+const Eigen::MatrixXd& compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                           bool with_armature, ChainDynamicsData& data) {
+    compute_chain(robot, q, data);
+    compute_mass_matrix_after_chain(robot, with_armature, data);
+    return data.M;
+}
+
+Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                    bool with_armature) {
+    ChainDynamicsData data;
+    return compute_mass_matrix(robot, q, with_armature, data);
+}
+
+double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd, ChainDynamicsData& data) {
+    check_size(qd, robot.dof(), "compute_kinetic_energy", "qd");
+    compute_chain(robot, q, data);
+    compute_velocities(data.screws, qd, data.velocities);
+    return compute_energy(robot, data.velocities, data.J_0).kinetic_total;
+}
+
+double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd) {
+    ChainDynamicsData data;
+    return compute_kinetic_energy(robot, q, qd, data);
+}
+
+void compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd, const InverseDynamicsOptions& options,
+                                  ChainDynamicsData& data) {
     const int n = robot.dof();
-    check_size(qd, n, "compute_joint_actions", "qd");
-    check_size(qdd, n, "compute_joint_actions", "qdd");
-    ChainWorkspace& w = compute_chain(robot, q);
-    compute_motion(w.L_0, qd, &qdd, w.W_0, w.H_0);
-    Eigen::VectorXd phi(n);
-    compute_joint_actions(w.L_0, w.J_0, w.H_0, gravity(robot, options),
-                          ActionMatrix::from_matrix(options.external_on_last_link), phi);
-    if (options.armature)
-        for (int i = 0; i < n; ++i) phi[i] += robot.joints[i].armature * qdd[i];
-    return phi;
+    check_size(qd, n, "compute_joint_space_dynamics", "qd");
+    compute_chain(robot, q, data);
+    data.zero.setZero(n);
+    compute_actions(robot, qd, data.zero, options, data);
+    data.F = -data.actions.phi;
+    compute_mass_matrix_after_chain(robot, options.armature, data);
 }
 
 JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                                 const Eigen::VectorXd& qd,
                                                 const InverseDynamicsOptions& options) {
-    const int n = robot.dof();
-    check_size(qd, n, "compute_joint_space_dynamics", "qd");
-    JointSpaceDynamics dynamics;
-    dynamics.M.resize(n, n);
-    dynamics.F.resize(n);
-    compute_M_and_F(robot, q, qd, options, dynamics.M, dynamics.F);
-    return dynamics;
+    ChainDynamicsData data;
+    compute_joint_space_dynamics(robot, q, qd, options, data);
+    return {data.M, data.F};
+}
+
+Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
+                                         const InverseDynamicsOptions& options,
+                                         ChainDynamicsData& data) {
+    check_size(phi, robot.dof(), "compute_forward_dynamics", "phi");
+    compute_joint_space_dynamics(robot, q, qd, options, data);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(data.M);
+    if (cholesky.info() != Eigen::Success)
+        throw std::runtime_error("compute_forward_dynamics: the mass matrix is not positive definite");
+    Eigen::VectorXd qdd = data.F + phi;
+    cholesky.solveInPlace(qdd);
+    return qdd;
 }
 
 Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
                                          const InverseDynamicsOptions& options) {
-    const int n = robot.dof();
-    if (phi.size() != n)
-        throw std::invalid_argument("compute_forward_dynamics: phi has the wrong size");
-    check_size(qd, n, "compute_forward_dynamics", "qd");
-    // M and the right-hand side live in this thread's scratch; the factorisation runs in place
-    // (LLT on a Ref), so the only allocation is the returned q̈.
-    thread_local Eigen::MatrixXd M;
-    thread_local Eigen::VectorXd F;
-    M.resize(n, n);
-    F.resize(n);
-    compute_M_and_F(robot, q, qd, options, M, F);
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(M);
-    if (cholesky.info() != Eigen::Success)
-        throw std::runtime_error("compute_forward_dynamics: the mass matrix is not positive definite");
-    Eigen::VectorXd qdd = F + phi;
-    cholesky.solveInPlace(qdd);
-    return qdd;
+    ChainDynamicsData data;
+    return compute_forward_dynamics(robot, q, qd, phi, options, data);
 }
 
 }  // namespace robomech

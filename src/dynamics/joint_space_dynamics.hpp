@@ -2,35 +2,93 @@
 // The equation of motion in joint space (course notes Part 5, "Forward Dynamics"):
 //   M(q) q̈ = F(q, q̇) + φ,     F = -φ(q, q̇, q̈ = 0)
 // where F gathers everything that does not multiply q̈ (gravity, centrifugal and Coriolis terms,
-// external actions) and φ are the motors' actions. Forward dynamics solves it for q̈ with a
-// Cholesky factorisation of M (symmetric positive definite). Each function runs the whole chain
-// (poses, screws, velocities, accelerations, pseudo-inertias) from the joint state it is given,
-// in one pass on the structured matrices (math/) in this thread's workspace: the same steps as
-// the 4x4 functions the lessons call, without building the 4x4 views.
+// external actions) and φ are the motors' actions (the notes put φ inside F; here it stands on
+// its own so that F is what the robot does by itself). Forward dynamics solves it for q̈ with a
+// Cholesky factorisation of M (symmetric positive definite).
+//
+// Every function here starts from a joint state and runs the chain through the library's one
+// implementation of each step — compute_forward_kinematics, compute_screws, compute_velocities,
+// compute_accelerations, compute_pseudo_inertias_in_0, compute_inverse_dynamics,
+// compute_composite_pseudo_inertias, compute_mass_matrix, compute_energy — keeping every
+// intermediate result in a ChainDynamicsData the caller owns (Pinocchio's Data): after a call it
+// holds that state's poses, screws, ..., and reusing it across calls allocates nothing. The forms
+// without a ChainDynamicsData make a fresh one.
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
+#include <vector>
 
+#include "dynamics/energy.hpp"
 #include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/mass_matrix.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "model/robot.hpp"
+#include "velocity/acceleration.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
 
 namespace robomech {
 
+// The motors' actions as a function of time and state (N m or N per joint): what a forward
+// dynamics simulation is driven by.
+using ActionLaw =
+    std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+
+// Every intermediate result of the last computation, in the storage the caller owns.
+struct ChainDynamicsData {
+    ChainPoses poses;
+    ChainScrews screws;
+    ChainVelocities velocities;
+    ChainAccelerations accelerations;
+    std::vector<PseudoInertiaMatrix> J_0;    // J0i
+    CompositePseudoInertias composites;      // Ĵh, after a mass matrix
+    JointActions actions;
+    Eigen::MatrixXd M;
+    Eigen::VectorXd F;
+    Eigen::VectorXd zero;  // q̈ = 0, for F
+};
+
 // φ for a motion (q, q̇, q̈): rad, rad/s, rad/s² or m, m/s, m/s²; N m or N.
+const Eigen::VectorXd& compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                             const InverseDynamicsOptions& options,
+                                             ChainDynamicsData& data);
 Eigen::VectorXd compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                       const InverseDynamicsOptions& options = {});
+
+// M(q) (with armature when asked), from the joint values alone.
+const Eigen::MatrixXd& compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                           bool with_armature, ChainDynamicsData& data);
+Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
+                                    bool with_armature = false);
+
+// Σ Ei of the links (J) from the joint values and rates; no rotor energy.
+double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd, ChainDynamicsData& data);
+double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& qd);
 
 struct JointSpaceDynamics {
     Eigen::MatrixXd M;  // mass matrix (with armature when options.armature)
     Eigen::VectorXd F;  // the course's F: -φ(q, q̇, 0)
 };
 
+// M and F into data.M and data.F.
+void compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
+                                  const Eigen::VectorXd& qd, const InverseDynamicsOptions& options,
+                                  ChainDynamicsData& data);
 JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                                 const Eigen::VectorXd& qd,
                                                 const InverseDynamicsOptions& options = {});
 
-// q̈ = M⁻¹ (F + φ). Throws std::runtime_error if M is not positive definite.
+// q̈ = M⁻¹ (F + φ). Throws std::runtime_error if M is not positive definite. The factorisation
+// runs in place on data.M.
+Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
+                                         const InverseDynamicsOptions& options,
+                                         ChainDynamicsData& data);
 Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
                                          const InverseDynamicsOptions& options = {});

@@ -12,30 +12,33 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
 #include "model/robot.hpp"
 #include "velocity/screw.hpp"
 
 namespace robomech {
 
-// Ĵh = Σ_(k ≥ h) J0k for h = 1..n (index 0 unused): the pseudo-inertia of links h..n together.
-std::vector<Eigen::Matrix4d> compute_composite_pseudo_inertias(const std::vector<Eigen::Matrix4d>& J_in_0);
+// Ĵh = Σ_(k ≥ h) J0k for h = 1..n (index 0 unused, index n + 1 zero): the pseudo-inertia of
+// links h..n together, in frame 0. A type of its own, so that the pseudo-inertias of the single
+// links (the J0i the other functions take) cannot be passed where the composites are meant.
+struct CompositePseudoInertias {
+    std::vector<PseudoInertiaMatrix> J_hat;
+};
+// The second form reuses `composites`' storage.
+CompositePseudoInertias compute_composite_pseudo_inertias(
+    const std::vector<PseudoInertiaMatrix>& J_0);
+void compute_composite_pseudo_inertias(const std::vector<PseudoInertiaMatrix>& J_0,
+                                       CompositePseudoInertias& composites);
 
-// M(q), n x n: kg m² (revolute-revolute), kg m (mixed), kg (prismatic-prismatic).
+// M(q), n x n: kg m² (revolute-revolute), kg m (mixed), kg (prismatic-prismatic), from the
+// chain's screws and the composite pseudo-inertias. The one mass-matrix loop of the library.
+// Tests: tests/dynamics/mass_matrix_test.cpp.
 Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const ChainScrews& screws,
-                                    const std::vector<Eigen::Matrix4d>& J_in_0,
+                                    const CompositePseudoInertias& composites,
                                     bool with_armature = false);
-
-// M(q) from the joint values alone (rad or m, size n): frames, screws, pseudo-inertias and the
-// matrix in one pass on structured matrices, in this thread's workspace.
-Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
-                                    bool with_armature = false);
-
-// The recursion's form: M (n x n, already sized) from the structured L_0 and J_0 (indices
-// 1..n); J_hat (n + 2 entries) receives the composite pseudo-inertias. No armature.
-void compute_mass_matrix(const std::vector<MotionMatrix>& L_0,
-                         const std::vector<PseudoInertiaMatrix>& J_0,
-                         std::vector<PseudoInertiaMatrix>& J_hat, Eigen::MatrixXd& M);
+// The same into M (resized to n x n; no allocation once it has that size).
+void compute_mass_matrix(const Robot& robot, const ChainScrews& screws,
+                         const CompositePseudoInertias& composites, bool with_armature,
+                         Eigen::MatrixXd& M);
 
 }  // namespace robomech

@@ -17,7 +17,7 @@ Eigen::Matrix3d tensor_from_second_moments(const Eigen::Matrix3d& S) {
 
 }  // namespace
 
-PseudoInertiaMatrix to_pseudo_inertia_matrix(const LinkInertia& inertia) {
+PseudoInertiaMatrix to_pseudo_inertia(const LinkInertia& inertia) {
     const double m = inertia.mass;
     const Eigen::Vector3d& c = inertia.com_in_link;
     const Eigen::Matrix3d second_moments =
@@ -27,43 +27,34 @@ PseudoInertiaMatrix to_pseudo_inertia_matrix(const LinkInertia& inertia) {
     return {0.5 * (second_moments + second_moments.transpose()), m * c, m};
 }
 
-Eigen::Matrix4d to_pseudo_inertia(const LinkInertia& inertia) {
-    return to_pseudo_inertia_matrix(inertia).to_matrix();
-}
-
-LinkInertia from_pseudo_inertia(const Eigen::Matrix4d& J) {
+LinkInertia from_pseudo_inertia(const PseudoInertiaMatrix& J) {
     LinkInertia inertia;
-    inertia.mass = J(3, 3);
+    inertia.mass = J.m;
     if (!(inertia.mass > 0.0))
         throw std::invalid_argument("from_pseudo_inertia: the mass J(4,4) must be > 0");
-    inertia.com_in_link = J.topRightCorner<3, 1>() / inertia.mass;
+    inertia.com_in_link = J.h / inertia.mass;
     const Eigen::Vector3d& c = inertia.com_in_link;
-    const Eigen::Matrix3d about_com =
-        J.topLeftCorner<3, 3>() - inertia.mass * c * c.transpose();
-    inertia.inertia_about_com = tensor_from_second_moments(about_com);
+    inertia.inertia_about_com = tensor_from_second_moments(J.S - inertia.mass * c * c.transpose());
     return inertia;
 }
 
-Eigen::Matrix4d to_frame_pseudo_inertia(const Eigen::Matrix4d& M_a_b, const Eigen::Matrix4d& J_in_b) {
-    const Eigen::Matrix4d J = M_a_b * J_in_b * M_a_b.transpose();
-    return 0.5 * (J + J.transpose());  // exactly symmetric, as in to_pseudo_inertia
-}
-
-std::vector<Eigen::Matrix4d> compute_pseudo_inertias_in_0(const Robot& robot, const ChainPoses& poses) {
-    std::vector<Eigen::Matrix4d> J_in_0(robot.dof() + 1, Eigen::Matrix4d::Zero());
-    for (int i = 1; i <= robot.dof(); ++i)
-        J_in_0[i] = to_frame(RigidTransform::from_matrix(poses.M_0[i]),
-                             to_pseudo_inertia_matrix(make_link_inertia(robot, i)))
-                        .to_matrix();
-    return J_in_0;
-}
-
-void compute_pseudo_inertias_in_0(const Robot& robot, const std::vector<RigidTransform>& M_0,
+void compute_pseudo_inertias_in_0(const Robot& robot, const ChainPoses& poses,
                                   std::vector<PseudoInertiaMatrix>& J_0) {
     const int n = robot.dof();
+    if (static_cast<int>(poses.M_0.size()) != n + 1)
+        throw std::invalid_argument("compute_pseudo_inertias_in_0: poses of another chain");
+    J_0.resize(n + 1);
+    J_0[0] = PseudoInertiaMatrix();
     for (int i = 1; i < n; ++i)
-        J_0[i] = to_frame(M_0[i], to_pseudo_inertia_matrix(robot.links[i - 1].inertia));
-    J_0[n] = to_frame(M_0[n], to_pseudo_inertia_matrix(make_last_link_with_payload(robot)));
+        J_0[i] = to_frame(poses.M_0[i], to_pseudo_inertia(robot.links[i - 1].inertia));
+    J_0[n] = to_frame(poses.M_0[n], to_pseudo_inertia(make_last_link_with_payload(robot)));
+}
+
+std::vector<PseudoInertiaMatrix> compute_pseudo_inertias_in_0(const Robot& robot,
+                                                              const ChainPoses& poses) {
+    std::vector<PseudoInertiaMatrix> J_0;
+    compute_pseudo_inertias_in_0(robot, poses, J_0);
+    return J_0;
 }
 
 }  // namespace robomech

@@ -10,7 +10,8 @@
 
 #include "io/external_program.hpp"
 #include "io/atomic_file.hpp"
-#include "model/input_error.hpp"
+#include "io/output_staging.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 
@@ -122,8 +123,6 @@ std::string make_script(const LinePlot& plot, const std::string& csv, const std:
     return text;
 }
 
-std::string temporary_name(const std::string& path) { return path + ".tmp"; }
-
 }  // namespace
 
 std::vector<std::string> FigureFiles::written() const {
@@ -159,20 +158,24 @@ FigureFiles write_line_plot(const std::string& folder, const std::string& stem,
         std::cerr << "warning: " << files.message << '\n';
         return files;
     }
-    const std::string run_script_path = base + ".gp.tmp";
+    // Temporary names unique to this process, so that runs drawing into the same folder at the
+    // same time never draw into, or rename, each other's files. In a staged output set gnuplot
+    // reads the staged CSV and draws beside it; the kept script names the final files.
+    const std::string drawn_in = staged_path(folder);
+    const std::string run_script_path = make_temporary_path(drawn_in);
+    const std::string png_drawn = png.empty() ? "" : make_temporary_path(drawn_in);
+    const std::string svg_drawn = svg.empty() ? "" : make_temporary_path(drawn_in);
     write_file_atomically(run_script_path,
-                          make_script(plot, files.csv, png.empty() ? "" : temporary_name(png),
-                                      svg.empty() ? "" : temporary_name(svg), options),
+                          make_script(plot, staged_path(files.csv), png_drawn, svg_drawn, options),
                           "figure script");
     const ProgramRun run = run_external_program(gnuplot, {run_script_path});
     std::remove(run_script_path.c_str());
     bool complete = run.exit_code == 0;
-    for (const std::string& target : {png, svg}) {
+    for (const auto& [target, drawn] : {std::pair{png, png_drawn}, std::pair{svg, svg_drawn}}) {
         if (target.empty()) continue;
-        const std::string drawn = temporary_name(target);
         std::error_code ec;
         if (complete && std::filesystem::file_size(drawn, ec) > 0 && !ec &&
-            std::rename(drawn.c_str(), target.c_str()) == 0)
+            std::rename(drawn.c_str(), staged_path(target).c_str()) == 0)
             continue;
         complete = false;
         std::remove(drawn.c_str());

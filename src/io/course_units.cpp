@@ -8,11 +8,12 @@
 #include <cstdlib>
 
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
+#include "io/number_text.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 }
 
 double to_course_units(JointType type, double si_value) {
@@ -35,13 +36,17 @@ std::string course_unit(JointType type, const std::string& per) {
 }
 
 double parse_number(const std::string& text, const std::string& what) {
-    const char* begin = text.c_str();
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(begin, &end);
-    const bool whole_text = end != begin && *end == '\0';
-    if (!whole_text || errno == ERANGE || !std::isfinite(value))
-        throw InputError(what + ": '" + text + "' is not a finite number");
+    const NumberText number = read_number_text(text);
+    if (number.kind != NumberTextKind::Number)
+        throw InputError(what + ": '" + text + "' " + describe_number_problem(number.kind));
+    return number.value;
+}
+
+double parse_number_in(const std::string& text, const std::string& what,
+                       const PhysicalRange& range) {
+    const double value = parse_number(text, what);
+    if (!is_in_range(value, range))
+        throw InputError(fmt::format("{}: expected {}, got {}", what, describe_range(range), text));
     return value;
 }
 
@@ -51,13 +56,14 @@ double parse_positive_number(const std::string& text, const std::string& what) {
     return value;
 }
 
-Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option) {
+Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option,
+                              const PhysicalRange& range) {
     if (values.size() != 3)
         throw InputError(fmt::format("{}: expected 3 values (x y z in frame 0), got {}", option,
                                      values.size()));
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k)
-        v[k] = parse_number(values[k], fmt::format("{} value {}", option, k + 1));
+        v[k] = parse_number_in(values[k], fmt::format("{} value {}", option, k + 1), range);
     return v;
 }
 

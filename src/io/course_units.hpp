@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "io/physical_ranges.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -20,16 +21,22 @@ Eigen::VectorXd to_course_units(const Robot& robot, const Eigen::VectorXd& si_va
 // "°" or "m" (and "°/s", "m/s" ... via the suffix, e.g. course_unit(type, "/s")).
 std::string course_unit(JointType type, const std::string& per = "");
 
-// A number typed by a person: the whole text must be a finite number. Throws InputError naming
-// `what` (e.g. "--q value 3").
+// A number typed by a person, in the one grammar of io/number_text.hpp: the whole text must be
+// a finite decimal number. Throws InputError naming `what` (e.g. "--q value 3").
 double parse_number(const std::string& text, const std::string& what);
+
+// A number that must lie in its physical range: "--mass-from-meshes: expected a density in
+// [1, 1e+05] kg/m³, got 1e-300".
+double parse_number_in(const std::string& text, const std::string& what,
+                       const PhysicalRange& range);
 
 // A number that must be > 0 (a tolerance, a damping): InputError naming `what` otherwise.
 double parse_positive_number(const std::string& text, const std::string& what);
 
 // A vector typed as its three components (a force in N, a moment in N m): InputError naming the
-// option when there are not exactly three or one is not a finite number.
-Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option);
+// option when there are not exactly three or one is not a finite number inside `range`.
+Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option,
+                              const PhysicalRange& range);
 
 enum class RangePolicy { Reject, Allow };
 

@@ -6,9 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -17,6 +20,10 @@ extern char** environ;
 
 namespace robomech {
 namespace {
+
+// The program being waited for and its log's name, for a signal handler (plain values only).
+volatile pid_t running_program = 0;
+char running_log_name[64];
 
 bool is_executable_file(const std::string& path) {
     std::error_code ec;
@@ -45,6 +52,7 @@ ProgramRun run_external_program(const std::string& program, const std::vector<st
     char log_name[] = "/tmp/robomech-program-XXXXXX";
     const int log = ::mkstemp(log_name);
     if (log < 0) return result;
+    std::memcpy(running_log_name, log_name, sizeof log_name);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
@@ -57,9 +65,11 @@ ProgramRun run_external_program(const std::string& program, const std::vector<st
     const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (spawned == 0) {
+        running_program = pid;
         int status = 0;
         while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
+        running_program = 0;
         if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
     }
     ::close(log);
@@ -68,7 +78,19 @@ ProgramRun run_external_program(const std::string& program, const std::vector<st
     text << in.rdbuf();
     result.output = text.str();
     std::remove(log_name);
+    running_log_name[0] = '\0';
     return result;
+}
+
+void stop_external_program_for_signal() {
+    const pid_t pid = running_program;
+    if (pid > 0) {
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        }
+    }
+    if (running_log_name[0] != '\0') ::unlink(running_log_name);
 }
 
 }  // namespace robomech

@@ -21,4 +21,9 @@ struct ProgramRun {
 // Runs `program arguments...` and waits for it to finish.
 ProgramRun run_external_program(const std::string& program, const std::vector<std::string>& arguments);
 
+// For a SIGINT or SIGTERM handler (async-signal-safe): kills the program run_external_program
+// is waiting for, waits for it, and removes its output log, so that a gnuplot or ffmpeg cannot
+// go on writing into a staging folder the handler is about to remove.
+void stop_external_program_for_signal();
+
 }  // namespace robomech

@@ -8,7 +8,7 @@
 
 #include "io/course_units.hpp"
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 namespace {

@@ -20,7 +20,7 @@ std::string rate_suffix(JointRate rate);
 
 // One value per joint, course units -> SI. Throws InputError naming the option, the joint, its
 // value and its limit when the count is wrong, a value is not a finite number or |value| exceeds
-// the limit. Tests: tests/velocity/joint_rates_test.cpp.
+// the limit. Tests: tests/io/joint_rates_test.cpp.
 Eigen::VectorXd parse_joint_rates(const Robot& robot, const std::vector<std::string>& values,
                                   const std::string& option, JointRate rate);
 

@@ -2,14 +2,24 @@
 #include "io/pose_input.hpp"
 
 #include "io/course_units.hpp"
+#include "io/physical_ranges.hpp"
 #include "kinematics/ik_solution.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
-constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+
+// Value k of `option` inside `range` (the goal's position in m, its angles in degrees).
+void check_value_range(double value, const std::string& text, const std::string& option,
+                       std::size_t k, const PhysicalRange& range, double per_si,
+                       const std::string& unit) {
+    if (value / per_si >= range.min && value / per_si <= range.max) return;
+    throw InputError(option + " value " + std::to_string(k + 1) + ": expected " +
+                     describe_range(range, per_si, unit) + ", got " + text);
+}
 
 std::vector<double> parse_numbers(const std::vector<std::string>& values, std::size_t count,
                                   const std::string& option, const std::string& meaning) {
@@ -33,6 +43,10 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
                                              const std::string& option) {
     const std::vector<double> v =
         parse_numbers(values, 6, option, "x y z in m, then three Euler angles in degrees");
+    for (std::size_t k = 0; k < 6; ++k) {
+        if (k < 3) check_value_range(v[k], values[k], option, k, physical::kLength, 1.0, "");
+        else check_value_range(v[k], values[k], option, k, physical::kAngle, 1.0 / kRadiansPerDegree, "°");
+    }
     EulerConvention euler = EulerConvention::XYZ;
     try {
         euler = parse_euler_convention(convention);
@@ -46,6 +60,8 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
 
 Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values, const std::string& option) {
     const std::vector<double> v = parse_numbers(values, 16, option, "a 4x4 matrix, row by row");
+    for (std::size_t k = 0; k < 16; ++k)  // a rotation's entries are within 1, a position's 1 km
+        check_value_range(v[k], values[k], option, k, physical::kLength, 1.0, "");
     Eigen::Matrix4d M;
     for (int k = 0; k < 16; ++k) M(k / 4, k % 4) = v[static_cast<std::size_t>(k)];
     if (M.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 namespace robomech {
 
@@ -35,6 +36,17 @@ void ProgressBar::finish() {
     }
     drawn_ = false;
     active_ = false;
+}
+
+std::function<void(double fraction)> make_progress_callback(std::string label) {
+    // The bar and the last fraction belong to the callback the caller holds: nothing global.
+    auto bar = std::make_shared<std::unique_ptr<ProgressBar>>();
+    auto last = std::make_shared<double>(0.0);
+    return [label = std::move(label), bar, last](double fraction) {
+        if (!*bar || fraction < *last) *bar = std::make_unique<ProgressBar>(label);
+        *last = fraction;
+        (*bar)->update(fraction);
+    };
 }
 
 }  // namespace robomech

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace robomech {
@@ -25,5 +26,9 @@ private:
     bool drawn_ = false;
     std::chrono::steady_clock::time_point last_draw_;
 };
+
+// A progress callback for a computation that reports the fraction done (0..1): it draws a bar
+// labelled `label`, and starts a new one whenever the fraction goes back (a new run).
+std::function<void(double fraction)> make_progress_callback(std::string label);
 
 }  // namespace robomech

@@ -4,7 +4,7 @@
 
 #include "io/embedded_robot.hpp"
 #include "io/yaml_fields.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -19,6 +19,7 @@
 #include <fstream>
 #include <optional>
 #include <vector>
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
@@ -31,9 +32,13 @@ using yaml_fields::NumberRule;
 using yaml_fields::read_number;
 using yaml_fields::read_numbers;
 using yaml_fields::read_string;
+using yaml_fields::read_number_in;
+using yaml_fields::read_numbers_in;
 using yaml_fields::read_vector3;
+using yaml_fields::read_vector3_in;
+using yaml_fields::TypedUnit;
+namespace physical = robomech::physical;
 
-constexpr double kPi = 3.14159265358979323846;
 // A principal moment may exceed the sum of the other two by this fraction of the trace:
 // typed decimals round, and a flat plate sits exactly on the bound.
 constexpr double kTriangleRelativeTolerance = 1e-9;
@@ -47,6 +52,10 @@ struct Context {
     // An angle, angular rate or angular acceleration as written -> rad, rad/s, rad/s^2.
     // Dividing first keeps 90, 180, 270 degrees exact multiples of pi.
     double to_si_angle(double value) const { return degrees ? value / 180.0 * kPi : value; }
+    // How angles (and angular rates) are typed in this file, for range checks and messages.
+    TypedUnit angle_unit(const std::string& per = "") const {
+        return degrees ? TypedUnit{180.0 / kPi, "°" + per} : TypedUnit{1.0, "rad" + per};
+    }
 };
 
 std::string axis_name(const Eigen::Vector3d& axis) {
@@ -104,11 +113,11 @@ Eigen::Matrix3d read_inertia_tensor(const Field& field) {
     const FieldMap map(field, {"xx", "yy", "zz", "xy", "xz", "yz"});
     const auto off_diagonal = [&](const char* key) {
         const std::optional<Field> value = map.optional(key);
-        return value ? read_number(*value) : 0.0;
+        return value ? read_number_in(*value, physical::kInertiaEntry) : 0.0;
     };
-    const double xx = read_number(map.required("xx"));
-    const double yy = read_number(map.required("yy"));
-    const double zz = read_number(map.required("zz"));
+    const double xx = read_number_in(map.required("xx"), physical::kInertiaEntry);
+    const double yy = read_number_in(map.required("yy"), physical::kInertiaEntry);
+    const double zz = read_number_in(map.required("zz"), physical::kInertiaEntry);
     const double xy = off_diagonal("xy");
     const double xz = off_diagonal("xz");
     const double yz = off_diagonal("yz");
@@ -123,9 +132,11 @@ Eigen::Matrix3d read_inertia_tensor(const Field& field) {
 Eigen::Matrix4d read_placement(const FieldMap& map, const Context& context) {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
     Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-    if (const std::optional<Field> value = map.optional("xyz")) xyz = read_vector3(*value);
+    if (const std::optional<Field> value = map.optional("xyz"))
+        xyz = read_vector3_in(*value, physical::kLength);
     if (const std::optional<Field> value = map.optional("rpy")) {
-        const Eigen::Vector3d written = read_vector3(*value);
+        const Eigen::Vector3d written =
+            read_vector3_in(*value, physical::kAngle, context.angle_unit());
         for (int k = 0; k < 3; ++k) rpy[k] = context.to_si_angle(written[k]);
     }
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
@@ -160,6 +171,9 @@ std::string read_mesh_path(const Field& field, const Context& context) {
     path = path.lexically_normal();
     std::error_code error;
     const fs::file_status status = fs::status(path, error);
+    if (error && status.type() != fs::file_type::not_found)  // a symbolic-link loop, no access
+        field.fail(fmt::format("mesh file '{}' cannot be opened: {}", path.string(),
+                               error.message()));
     if (status.type() == fs::file_type::not_found || (error && !fs::exists(status))) {
         std::string hint;
         if (relative) {
@@ -188,9 +202,9 @@ VisualMesh read_visual(const Field& field, const Context& context) {
     visual.placement_in_link = read_placement(map, context);
     if (const std::optional<Field> scale = map.optional("scale")) {
         if (scale->node().IsScalar()) {
-            visual.scale = Eigen::Vector3d::Constant(read_number(*scale, NumberRule::Positive));
+            visual.scale = Eigen::Vector3d::Constant(read_number_in(*scale, physical::kMeshScale));
         } else if (scale->node().IsSequence() && scale->node().size() == 3) {
-            visual.scale = read_vector3(*scale, NumberRule::Positive);
+            visual.scale = read_vector3_in(*scale, physical::kMeshScale);
         } else {
             scale->fail("expected a number > 0 or a list of 3 numbers > 0, got " +
                         scale->describe());
@@ -213,10 +227,11 @@ std::vector<VisualMesh> read_visuals(const std::optional<Field>& field, const Co
 }
 
 // mass > 0 kg, com in m (link frame), inertia about the com; positive definite for a link.
-LinkInertia read_mass_properties(const FieldMap& map, NumberRule mass_rule, InertiaRule rule) {
+LinkInertia read_mass_properties(const FieldMap& map, const PhysicalRange& mass_range,
+                                 InertiaRule rule) {
     LinkInertia body;
-    body.mass = read_number(map.required("mass"), mass_rule);
-    body.com_in_link = read_vector3(map.required("com"));
+    body.mass = read_number_in(map.required("mass"), mass_range);
+    body.com_in_link = read_vector3_in(map.required("com"), physical::kLength);
     const Field inertia = map.required("inertia");
     body.inertia_about_com = read_inertia_tensor(inertia);
     check_inertia(inertia, body.inertia_about_com, rule);
@@ -228,7 +243,7 @@ Link read_link(const Field& field, int number, const Context& context) {
     Link link;
     const std::optional<Field> name = map.optional("name");
     link.name = name ? read_string(*name) : fmt::format("link {}", number);
-    link.inertia = read_mass_properties(map, NumberRule::Positive, InertiaRule::PositiveDefinite);
+    link.inertia = read_mass_properties(map, physical::kLinkMass, InertiaRule::PositiveDefinite);
     link.visuals = read_visuals(map.optional("visual"), context);
     return link;
 }
@@ -242,17 +257,21 @@ void read_joint(const Field& field, int number, const Context& context, Joint* j
     const bool revolute =
         yaml_fields::read_choice(map.required("type"), {"revolute", "prismatic"}) == "revolute";
     joint->dh.type = revolute ? JointType::Revolute : JointType::Prismatic;
-    joint->dh.theta = context.to_si_angle(read_number(map.required("theta")));
-    joint->dh.d = read_number(map.required("d"));
-    joint->dh.a = read_number(map.required("a"));
-    joint->dh.alpha = context.to_si_angle(read_number(map.required("alpha")));
+    const TypedUnit angle = context.angle_unit();
+    joint->dh.theta = context.to_si_angle(read_number_in(map.required("theta"), physical::kAngle, angle));
+    joint->dh.d = read_number_in(map.required("d"), physical::kLength);
+    joint->dh.a = read_number_in(map.required("a"), physical::kLength);
+    joint->dh.set_alpha(
+        context.to_si_angle(read_number_in(map.required("alpha"), physical::kAngle, angle)));
 
     // Joint-space values are angles for a revolute joint, lengths for a prismatic one.
     const auto to_si_joint = [&](double value) {
         return revolute ? context.to_si_angle(value) : value;
     };
     const Field range = map.required("range");
-    const std::vector<double> bounds = read_numbers(range, 2, 2);
+    const std::vector<double> bounds =
+        revolute ? read_numbers_in(range, 2, 2, physical::kAngle, angle)
+                 : read_numbers_in(range, 2, 2, physical::kLength);
     if (bounds[0] > bounds[1]) {
         range.fail(fmt::format("expected [min, max] with min <= max, got [{}, {}]",
                                format_number(bounds[0]), format_number(bounds[1])));
@@ -260,12 +279,22 @@ void read_joint(const Field& field, int number, const Context& context, Joint* j
     JointLimits& limits = joint->limits;
     limits.q_min = to_si_joint(bounds[0]);
     limits.q_max = to_si_joint(bounds[1]);
-    limits.v_max = to_si_joint(read_number(map.required("v_max"), NumberRule::Positive));
-    limits.a_max = to_si_joint(read_number(map.required("a_max"), NumberRule::Positive));
+    // Rates are typed per second in the file's angle unit (revolute) or in metres (prismatic).
+    const auto read_rate = [&](const Field& field, const PhysicalRange& revolute_range,
+                               const PhysicalRange& prismatic_range, const std::string& per) {
+        return to_si_joint(revolute ? read_number_in(field, revolute_range, context.angle_unit(per))
+                                    : read_number_in(field, prismatic_range));
+    };
+    limits.v_max = read_rate(map.required("v_max"), physical::kRevoluteSpeed,
+                             physical::kPrismaticSpeed, "/s");
+    limits.a_max = read_rate(map.required("a_max"), physical::kRevoluteAcceleration,
+                             physical::kPrismaticAcceleration, "/s²");
     const std::optional<Field> d_max = map.optional("d_max");
-    limits.d_max = d_max ? to_si_joint(read_number(*d_max, NumberRule::Positive)) : limits.a_max;
+    limits.d_max = d_max ? read_rate(*d_max, physical::kRevoluteAcceleration,
+                                     physical::kPrismaticAcceleration, "/s²")
+                         : limits.a_max;
     const std::optional<Field> armature = map.optional("armature");
-    joint->armature = armature ? read_number(*armature, NumberRule::NonNegative) : 0.0;
+    joint->armature = armature ? read_number_in(*armature, physical::kArmature) : 0.0;
     *link = read_link(map.required("link"), number, context);
 }
 
@@ -274,7 +303,7 @@ Payload read_payload(const Field& field) {
     Payload payload;
     // A payload may be a point mass (zero inertia); a massless one must have no inertia.
     payload.full_load =
-        read_mass_properties(map, NumberRule::NonNegative, InertiaRule::PositiveSemidefinite);
+        read_mass_properties(map, physical::kPayloadMass, InertiaRule::PositiveSemidefinite);
     if (payload.full_load.mass == 0.0 && !payload.full_load.inertia_about_com.isZero(0.0)) {
         map.required("inertia").fail(
             "a payload of mass 0 cannot have inertia; set every entry "
@@ -293,7 +322,7 @@ Robot read_robot(const YAML::Node& root, const std::string& source, const fs::pa
     robot.source = source;
     robot.name = read_string(map.required("name"));
     if (const std::optional<Field> description = map.optional("description"))
-        read_string(*description);  // for people; checked to be text, not kept
+        yaml_fields::read_text(*description);  // for people; checked to be text, not kept
     robot.convention = yaml_fields::read_choice(map.required("dh_convention"),
                                                 {"standard", "modified"}) == "standard"
                            ? DhConvention::Standard
@@ -302,7 +331,7 @@ Robot read_robot(const YAML::Node& root, const std::string& source, const fs::pa
     context.base_directory = base;
     context.degrees = yaml_fields::read_choice(map.required("angle_unit"), {"deg", "rad"}) == "deg";
     if (const std::optional<Field> gravity = map.optional("gravity"))
-        robot.gravity_in_0 = read_vector3(*gravity);
+        robot.gravity_in_0 = read_vector3_in(*gravity, physical::kGravity);
 
     const std::vector<Field> joints =
         yaml_fields::read_list(map.required("joints"), 1, kMaxJoints, "joints");
@@ -316,7 +345,8 @@ Robot read_robot(const YAML::Node& root, const std::string& source, const fs::pa
         robot.base_visuals = read_visuals(base_map.optional("visual"), context);
     }
     if (const std::optional<Field> tool = map.optional("tool"))
-        robot.M_n_t = read_placement(FieldMap(*tool, {"xyz", "rpy"}), context);
+        robot.M_n_t =
+            RigidTransform::from_matrix(read_placement(FieldMap(*tool, {"xyz", "rpy"}), context));
     if (const std::optional<Field> payload = map.optional("payload"))
         robot.payload = read_payload(*payload);
     return robot;

@@ -12,7 +12,8 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
-#include "model/input_error.hpp"
+#include "io/output_staging.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 namespace fs = std::filesystem;
@@ -98,11 +99,11 @@ void write_trajectory_csv(const std::string& path, const SampledTrajectory& samp
 void write_trajectory_mat(const std::string& path, const SampledTrajectory& samples,
                           const std::string& what) {
     check_shapes(samples, what);
-    check_output_path(path, what);
-    const fs::path target(path);
-    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    const fs::path temporary =
-        folder / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+    // In a staged output set the file goes to its staged copy; messages name `path`.
+    const std::string where = staged_path(path);
+    check_output_path(where, what);
+    const fs::path target(where);
+    const fs::path temporary = make_temporary_path(folder_of_path(where));
     mat_t* file = Mat_CreateVer(temporary.c_str(),
                                 "robomech trajectory: Q, Qd, Qdd, t, "
                                 "execution_time (SI)",

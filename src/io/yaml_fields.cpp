@@ -2,7 +2,8 @@
 // Checked reading of YAML values with file, line and field path in every message.
 #include "io/yaml_fields.hpp"
 
-#include "model/input_error.hpp"
+#include "io/number_text.hpp"
+#include "math/input_error.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -22,46 +24,28 @@
 namespace robomech::yaml_fields {
 namespace {
 
-enum class Parsed { Number, NotFinite, NotNumber };
+enum class Parsed { Number, NotFinite, TooSmall, NotNumber };
 
-// A plain scalar read as a number. Quoted scalars ('3', "3") and !!str are strings, not numbers.
-// YAML's .nan/.inf spellings (and C's nan/inf) are recognised so the message can say why.
+// A plain scalar read as a number, with the grammar of io/number_text.hpp. Quoted scalars ('3',
+// "3") and !!str are strings, not numbers. YAML's .nan/.inf spellings (and C's nan/inf) are
+// recognised so the message can say why.
 Parsed parse_number(const YAML::Node& node, double* value) {
     if (!node.IsScalar()) return Parsed::NotNumber;
     const std::string& tag = node.Tag();
     if (tag == "!" || tag == "tag:yaml.org,2002:str") return Parsed::NotNumber;
-    const std::string& text = node.Scalar();
-    std::string_view body = text;
-    if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
-    std::string lower(body);
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    static const std::array<std::string_view, 6> kNonFinite = {".nan", ".inf",     "nan",
-                                                               "inf",  "infinity", ".infinity"};
-    if (std::find(kNonFinite.begin(), kNonFinite.end(), lower) != kNonFinite.end())
-        return Parsed::NotFinite;
-    // from_chars takes no leading '+'; a second sign after it is not a number.
-    std::string_view digits = text;
-    if (!digits.empty() && digits.front() == '+') {
-        digits.remove_prefix(1);
-        if (!digits.empty() && (digits.front() == '+' || digits.front() == '-'))
-            return Parsed::NotNumber;
+    const NumberText number = read_number_text(node.Scalar());
+    switch (number.kind) {
+        case NumberTextKind::Number:
+            *value = number.value;
+            return Parsed::Number;
+        case NumberTextKind::NotFinite:
+            return Parsed::NotFinite;
+        case NumberTextKind::TooSmall:
+            return Parsed::TooSmall;
+        case NumberTextKind::NotNumber:
+            break;
     }
-    if (digits.empty()) return Parsed::NotNumber;
-    double parsed = 0.0;
-    const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), parsed,
-                                              std::chars_format::general);
-    if (error == std::errc::invalid_argument || end != digits.data() + digits.size())
-        return Parsed::NotNumber;
-    if (error == std::errc::result_out_of_range) {
-        // Overflow (1e999) is not finite; underflow (1e-999) is a tiny number, kept as strtod
-        // rounds it.
-        parsed = std::strtod(std::string(digits).c_str(), nullptr);
-        if (!std::isfinite(parsed)) return Parsed::NotFinite;
-    }
-    if (!std::isfinite(parsed)) return Parsed::NotFinite;
-    *value = parsed;
-    return Parsed::Number;
+    return Parsed::NotNumber;
 }
 
 std::string rule_text(NumberRule rule) {
@@ -131,22 +115,74 @@ std::string count_text(std::size_t min_count, std::size_t max_count, const std::
     return fmt::format("{} to {} {}", min_count, max_count, noun);
 }
 
-// Listens to the parser only for where each document starts.
-class DocumentStarts : public YAML::EventHandler {
+// Listens to the parser for where each document starts, and counts what the document would
+// make yaml-cpp build: each node once, an alias as many nodes as the value it repeats. Stops
+// the read (throws) as soon as the count or the nesting passes its bound, so a file crafted to
+// expand (aliases of aliases) or to exhaust the memory is refused after reading a part of it.
+class DocumentEvents : public YAML::EventHandler {
 public:
+    DocumentEvents(std::string source, std::string kind)
+        : source_(std::move(source)), kind_(std::move(kind)) {}
+
     std::vector<YAML::Mark> marks;
     void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
     void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  const std::string&) override {}
-    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                         YAML::EmitterStyle::value) override {}
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                    YAML::EmitterStyle::value) override {}
-    void OnMapEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const auto it = anchor_sizes_.find(anchor);
+        add(mark, it == anchor_sizes_.end() ? 1 : it->second);
+    }
+    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  const std::string&) override {
+        leaf(mark, anchor);
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value) override {
+        open(mark, anchor);
+    }
+    void OnSequenceEnd() override { close(); }
+    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value) override {
+        open(mark, anchor);
+    }
+    void OnMapEnd() override { close(); }
+
+private:
+    struct Open {
+        YAML::anchor_t anchor;
+        std::size_t count_before;
+    };
+    void add(const YAML::Mark& mark, std::size_t nodes) {
+        count_ += nodes;
+        if (count_ > kMaxYamlNodes)
+            throw InputError(fmt::format(
+                "{}:{}: the file describes more than {} YAML values (each alias counted as the "
+                "values it repeats); {} needs far fewer: is it the right file?",
+                source_, mark.line + 1, kMaxYamlNodes, kind_));
+    }
+    void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        add(mark, 1);
+        if (anchor != YAML::NullAnchor) anchor_sizes_[anchor] = 1;
+    }
+    void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+        add(mark, 1);
+        if (static_cast<int>(stack_.size()) >= kMaxYamlDepth)
+            throw InputError(fmt::format("{}:{}: lists and maps nested more than {} deep; {} "
+                                         "needs a few levels",
+                                         source_, mark.line + 1, kMaxYamlDepth, kind_));
+        stack_.push_back({anchor, count_ - 1});
+    }
+    void close() {
+        if (stack_.empty()) return;
+        const Open done = stack_.back();
+        stack_.pop_back();
+        if (done.anchor != YAML::NullAnchor) anchor_sizes_[done.anchor] = count_ - done.count_before;
+    }
+
+    std::string source_, kind_;
+    std::size_t count_ = 0;
+    std::vector<Open> stack_;
+    std::map<YAML::anchor_t, std::size_t> anchor_sizes_;
 };
 
 [[noreturn]] void fail_syntax(const std::string& source, const YAML::ParserException& e) {
@@ -161,9 +197,10 @@ YAML::Node load_one_document(const std::string& text, const std::string& source,
     try {
         // Count the documents first, stopping at the second: the parser does not advance past
         // a stray ',' and would report an empty document there forever.
+        check_text_encoding(text, source);
         std::istringstream stream(text);
         YAML::Parser parser(stream);
-        DocumentStarts starts;
+        DocumentEvents starts(source, kind);
         std::size_t documents = 0;
         while (documents < 2 && parser.HandleNextDocument(starts)) ++documents;
         if (documents == 2) {
@@ -184,6 +221,42 @@ YAML::Node load_one_document(const std::string& text, const std::string& source,
         fail_syntax(source, e);
     } catch (const YAML::Exception& e) {
         throw InputError(fmt::format("{}: not valid YAML: {}", source, e.msg));
+    }
+}
+
+void check_text_encoding(const std::string& text, const std::string& source) {
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t k = 0; k < text.size();) {
+        const unsigned char c = static_cast<unsigned char>(text[k]);
+        const auto refuse = [&](const std::string& what) {
+            throw InputError(fmt::format("{}:{}: the file is not valid UTF-8 text ({} at column "
+                                         "{}); save it as UTF-8",
+                                         source, line, what, k - line_start + 1));
+        };
+        if (c == 0) refuse("a NUL byte");
+        if (c == '\n') {
+            ++line, ++k, line_start = k;
+            continue;
+        }
+        if (c < 0x80) {
+            ++k;
+            continue;
+        }
+        // The length of the sequence from its first byte, and the smallest code point it may
+        // encode (a longer form than needed is not UTF-8).
+        const int length = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+        if (length == 0 || k + length > text.size()) refuse(fmt::format("byte 0x{:02x}", c));
+        unsigned code = c & (0x7f >> length);
+        for (int j = 1; j < length; ++j) {
+            const unsigned char next = static_cast<unsigned char>(text[k + j]);
+            if ((next & 0xc0) != 0x80) refuse(fmt::format("byte 0x{:02x}", c));
+            code = (code << 6) | (next & 0x3f);
+        }
+        static const unsigned kSmallest[5] = {0, 0, 0x80, 0x800, 0x10000};
+        if (code < kSmallest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff))
+            refuse(fmt::format("byte 0x{:02x}", c));
+        k += length;
     }
 }
 
@@ -293,6 +366,10 @@ double read_number(const Field& field, NumberRule rule) {
         case Parsed::NotFinite:
             field.fail(fmt::format("expected {}, got {} (NaN and infinity are not allowed)",
                                    rule_text(rule), field.describe()));
+        case Parsed::TooSmall:
+            field.fail(fmt::format("expected {}, got {}, which {}", rule_text(rule),
+                                   field.describe(),
+                                   describe_number_problem(NumberTextKind::TooSmall)));
         case Parsed::Number:
             break;
     }
@@ -301,12 +378,66 @@ double read_number(const Field& field, NumberRule rule) {
     return value;
 }
 
-std::string read_string(const Field& field) {
+double read_number_in(const Field& field, const PhysicalRange& range, const TypedUnit& unit) {
+    const std::string wanted = describe_range(range, unit.per_si, unit.name);
+    double value = 0.0;
+    switch (parse_number(field.node(), &value)) {
+        case Parsed::NotNumber:
+            field.fail(fmt::format("expected {}, got {}", wanted, field.describe()));
+        case Parsed::NotFinite:
+            field.fail(fmt::format("expected {}, got {} (NaN and infinity are not allowed)",
+                                   wanted, field.describe()));
+        case Parsed::TooSmall:
+            field.fail(fmt::format("expected {}, got {}, which {}", wanted, field.describe(),
+                                   describe_number_problem(NumberTextKind::TooSmall)));
+        case Parsed::Number:
+            break;
+    }
+    if (!is_in_range(value / unit.per_si, range))
+        field.fail(fmt::format("expected {}, got {}", wanted, field.describe()));
+    return value;
+}
+
+std::vector<double> read_numbers_in(const Field& field, std::size_t min_count,
+                                    std::size_t max_count, const PhysicalRange& range,
+                                    const TypedUnit& unit) {
+    const YAML::Node& node = field.node();
+    const std::string wanted = count_text(min_count, max_count, "numbers");
+    if (!node.IsSequence() || node.size() < min_count || node.size() > max_count)
+        field.fail(fmt::format("expected a list of {}, got {}", wanted, field.describe()));
+    std::vector<double> values;
+    values.reserve(node.size());
+    for (std::size_t i = 0; i < node.size(); ++i)
+        values.push_back(read_number_in(field.item(i), range, unit));
+    return values;
+}
+
+Eigen::Vector3d read_vector3_in(const Field& field, const PhysicalRange& range,
+                                const TypedUnit& unit) {
+    const std::vector<double> values = read_numbers_in(field, 3, 3, range, unit);
+    return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+namespace {
+std::string read_checked_text(const Field& field, bool line_breaks_allowed) {
     if (!field.node().IsScalar()) field.fail("expected a text (a name), got " + field.describe());
     const std::string text = field.node().Scalar();
     if (text.empty()) field.fail("expected a non-empty text, got \"\"");
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const unsigned char c = static_cast<unsigned char>(text[k]);
+        const bool allowed_break = line_breaks_allowed && (c == '\n' || c == '\t');
+        if ((c < 0x20 || c == 0x7f) && !allowed_break)
+            field.fail(fmt::format("the text holds a control character (0x{:02x}) at position "
+                                   "{}; names and paths must be printable",
+                                   c, k + 1));
+    }
     return text;
 }
+}  // namespace
+
+std::string read_string(const Field& field) { return read_checked_text(field, false); }
+
+std::string read_text(const Field& field) { return read_checked_text(field, true); }
 
 std::string read_choice(const Field& field, const std::vector<std::string>& choices) {
     const std::string allowed = "expected one of: " + join(choices);

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "io/physical_ranges.hpp"
+
 namespace robomech::yaml_fields {
 
 // What a number must satisfy besides being finite (NaN and infinity are always refused).
@@ -70,15 +72,43 @@ private:
 // "SOURCE:LINE: a second YAML document starts here; KIND holds exactly one" (KIND: "a robot
 // file") when there are more. Use it instead of YAML::LoadAll, which in yaml-cpp 0.7 never
 // returns (and fills the memory) on a ',' outside a flow collection, e.g. the text "[a],".
+// Before the document is built, it is read once as a stream of events, which bounds what the
+// file may make yaml-cpp build: at most kMaxYamlNodes nodes counting every alias as the size of
+// what it repeats (so "a billion laughs" is refused after reading, never expanded), and nesting
+// at most kMaxYamlDepth deep. The text must be valid UTF-8 without NUL bytes.
 YAML::Node load_one_document(const std::string& text, const std::string& source,
                              const std::string& kind);
+constexpr std::size_t kMaxYamlNodes = 100000;
+constexpr int kMaxYamlDepth = 64;
+
+// InputError "SOURCE:LINE: the file is not valid UTF-8 (byte 0xff at column 7)" (or a NUL byte):
+// YAML requires UTF-8, and every name read from the file goes into a JSON file.
+void check_text_encoding(const std::string& text, const std::string& source);
 
 // The 1-based line of a node; `fallback` for an empty value (whose mark is the next token's).
 int line_of(const YAML::Node& node, int fallback);
 
 double read_number(const Field& field, NumberRule rule = NumberRule::Any);
-// A scalar as text, not empty.
+
+// The unit a value is typed in, relative to SI: degrees are {180/π, "°"}, SI itself {1, ""}.
+struct TypedUnit {
+    double per_si = 1.0;
+    std::string name;  // empty: the range's own SI unit
+};
+// A number inside its physical range (given in SI), typed in `unit`; returns it as typed.
+// "FILE:LINE: field 'joints[0].a': expected a length in [-1000, 1000] m, got 1e308".
+double read_number_in(const Field& field, const PhysicalRange& range, const TypedUnit& unit = {});
+std::vector<double> read_numbers_in(const Field& field, std::size_t min_count,
+                                    std::size_t max_count, const PhysicalRange& range,
+                                    const TypedUnit& unit = {});
+Eigen::Vector3d read_vector3_in(const Field& field, const PhysicalRange& range,
+                                const TypedUnit& unit = {});
+
+// A scalar as text, not empty, holding no control character (a name, a path: it goes to the
+// terminal and into JSON). The file's text as a whole is valid UTF-8 (check_text_encoding).
 std::string read_string(const Field& field);
+// A free text (a description): as read_string, but line breaks and tabs are allowed.
+std::string read_text(const Field& field);
 // A scalar that must be one of `choices` (exact, case-sensitive).
 std::string read_choice(const Field& field, const std::vector<std::string>& choices);
 // A list of min_count..max_count numbers.

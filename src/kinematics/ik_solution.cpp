@@ -7,12 +7,12 @@
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kRangeMargin = 1e-12;
 constexpr double kRigidityLimit = 1e-9;
 
@@ -21,7 +21,7 @@ std::string format_value(JointType type, double value) {
     text.setf(std::ios::fixed);
     text.precision(4);
     if (type == JointType::Revolute)
-        text << value * 180.0 / kPi << "°";
+        text << value * kDegreesPerRadian << "°";
     else
         text << value << " m";
     return text.str();
@@ -58,7 +58,7 @@ IkSolution make_ik_solution(const Robot& robot, const Eigen::VectorXd& q,
     }
     solution.admissible = solution.violations.empty() && q.allFinite();
     solution.pose_error =
-        (compute_forward_kinematics(robot, q).M_0_t - M_0_t_goal).cwiseAbs().maxCoeff();
+        (compute_forward_kinematics(robot, q).M_0_t.to_matrix() - M_0_t_goal).cwiseAbs().maxCoeff();
     return solution;
 }
 

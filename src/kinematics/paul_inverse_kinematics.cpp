@@ -6,12 +6,12 @@
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
 #include "model/dh.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kStructureTolerance = 1e-12;
 
 bool is_zero(double value) { return std::abs(value) <= kStructureTolerance; }
@@ -34,10 +34,10 @@ std::string describe_paul_family_mismatch(const Robot& robot) {
     const auto& j = robot.joints;
     for (int i = 0; i < 6; ++i)
         if (!is_zero(j[i].dh.a)) return "a" + std::to_string(i + 1) + " is not 0";
-    if (!is_zero(std::sin(j[0].dh.alpha))) return "joint 2 is not parallel to joint 1 (α1 ≠ 0, 180°)";
-    if (!is_unit(std::sin(j[1].dh.alpha))) return "joint 3 is not perpendicular to joint 2 (α2 ≠ ±90°)";
+    if (!is_zero(std::sin(j[0].dh.alpha()))) return "joint 2 is not parallel to joint 1 (α1 ≠ 0, 180°)";
+    if (!is_unit(std::sin(j[1].dh.alpha()))) return "joint 3 is not perpendicular to joint 2 (α2 ≠ ±90°)";
     if (!is_zero(j[3].dh.d) || !is_zero(j[4].dh.d)) return "the wrist is not spherical (d4 or d5 ≠ 0)";
-    if (!is_unit(std::sin(j[3].dh.alpha)) || !is_unit(std::sin(j[4].dh.alpha)))
+    if (!is_unit(std::sin(j[3].dh.alpha())) || !is_unit(std::sin(j[4].dh.alpha())))
         return "the wrist is not spherical (α4 or α5 ≠ ±90°)";
     return "";
 }
@@ -55,11 +55,11 @@ PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Eigen::Matr
     PaulIkResult result;
     PaulSteps& steps = result.steps;
     steps.M_0_t = M_0_t_goal;
-    steps.M_0_n = M_0_t_goal * invert_homogeneous(robot.M_n_t);
+    steps.M_0_n = M_0_t_goal * robot.M_n_t.inverse().to_matrix();
 
     // Step 1: the wrist centre, where joints 4, 5 and 6 meet (frame 5's origin; d6 sits on Z5).
     const Eigen::Matrix3d R_0_6 = rotation_of(steps.M_0_n);
-    const Eigen::Vector3d z_5 = R_0_6 * rotation_of(make_Rx(-joints[5].dh.alpha)).col(2);
+    const Eigen::Vector3d z_5 = R_0_6 * rotation_of(make_Rx(-joints[5].dh.alpha())).col(2);
     steps.wrist_centre = steps.M_0_n.topRightCorner<3, 1>() - joints[5].dh.d * z_5;
     const Eigen::Vector3d& p_w = steps.wrist_centre;
     steps.radius = std::hypot(p_w.x(), p_w.y());
@@ -68,20 +68,20 @@ PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Eigen::Matr
 
     // Step 2: q1, q2, q3. With the arm at q = 0 the carriage sits at height z_at_zero on Z0 and
     // joint 3 slides along the horizontal direction of azimuth azimuth_at_zero; joint 1 turns it.
-    const Eigen::Matrix4d M_0_2_at_zero =
+    const RigidTransform M_0_2_at_zero =
         make_dh_transform(standard, joints[0].dh, 0.0) * make_dh_transform(standard, joints[1].dh, 0.0);
-    const double z_at_zero = M_0_2_at_zero(2, 3);
-    const double lift_direction = std::cos(joints[0].dh.alpha);  // Z1 = ±Z0
-    const double azimuth_at_zero = std::atan2(M_0_2_at_zero(1, 2), M_0_2_at_zero(0, 2));
+    const double z_at_zero = M_0_2_at_zero.p.z();
+    const double lift_direction = joints[0].dh.cos_alpha();  // Z1 = ±Z0
+    const double azimuth_at_zero = std::atan2(M_0_2_at_zero.R(1, 2), M_0_2_at_zero.R(0, 2));
     const double q2 = lift_direction * (steps.height - z_at_zero);
     const double azimuth =
         result.on_base_axis ? q_current[0] + azimuth_at_zero : std::atan2(p_w.y(), p_w.x());
 
     // The wrist's twists: R36 = Rz(θ4) Ry(s·θ5) Rz(c·θ6) Rx(α4 + α5 + α6) (tests: derivation).
-    const double s = -std::sin(joints[3].dh.alpha);
-    const double c = std::cos(joints[3].dh.alpha + joints[4].dh.alpha);
+    const double s = -joints[3].dh.sin_alpha();
+    const double c = std::cos(joints[3].dh.alpha() + joints[4].dh.alpha());
     const Eigen::Matrix3d Rx_tail =
-        rotation_of(make_Rx(joints[3].dh.alpha + joints[4].dh.alpha + joints[5].dh.alpha));
+        rotation_of(make_Rx(joints[3].dh.alpha() + joints[4].dh.alpha() + joints[5].dh.alpha()));
 
     for (int branch = 0; branch < 2; ++branch) {
         PaulArmBranch& arm = steps.arm[branch];
@@ -89,10 +89,10 @@ PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Eigen::Matr
         const double q1 = azimuth + (branch == 0 ? 0.0 : kPi) - azimuth_at_zero;
         const double q3 = arm.radius_sign * steps.radius - joints[2].dh.d;
         arm.q_arm = Eigen::Vector3d(q1, q2, q3);
-        const Eigen::Matrix4d M_0_3 = make_dh_transform(standard, joints[0].dh, q1) *
-                                      make_dh_transform(standard, joints[1].dh, q2) *
-                                      make_dh_transform(standard, joints[2].dh, q3);
-        arm.R_0_3 = rotation_of(M_0_3);
+        const RigidTransform M_0_3 = make_dh_transform(standard, joints[0].dh, q1) *
+                                     make_dh_transform(standard, joints[1].dh, q2) *
+                                     make_dh_transform(standard, joints[2].dh, q3);
+        arm.R_0_3 = M_0_3.R;
         arm.R_3_6 = arm.R_0_3.transpose() * R_0_6;
 
         // Step 3: q4, q5, q6 from the ZYZ angles of R36 (two wrist branches).

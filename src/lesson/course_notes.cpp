@@ -5,11 +5,11 @@
 
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix4d rows(std::initializer_list<double> values) {
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
@@ -42,7 +42,7 @@ bool is_course_robot(const Robot& robot) {
         const double theta_gap = std::remainder(dh.theta - c.theta, 2.0 * kPi);
         if (dh.type != c.type || std::abs(theta_gap) > tol || std::abs(dh.d - c.d) > tol ||
             std::abs(dh.a - c.a) > tol ||
-            std::abs(std::remainder(dh.alpha - c.alpha, 2.0 * kPi)) > tol)
+            std::abs(std::remainder(dh.alpha() - c.alpha, 2.0 * kPi)) > tol)
             return false;
     }
     return true;
@@ -50,18 +50,18 @@ bool is_course_robot(const Robot& robot) {
 
 Eigen::VectorXd worked_example_q_initial() {
     Eigen::VectorXd q(6);
-    q << -kPi / 2, 0.10, 0.40, kPi / 3, 50.0 * kPi / 180.0, 20.0 * kPi / 180.0;
+    q << -kPi / 2, 0.10, 0.40, kPi / 3, to_radians(50.0), to_radians(20.0);
     return q;
 }
 
 Eigen::Matrix4d worked_example_goal_pose() {
-    const Eigen::Vector3d angles(kPi, 0.0, 11.0 * kPi / 180.0);
+    const Eigen::Vector3d angles(kPi, 0.0, to_radians(11.0));
     return make_homogeneous(make_rotation_from_euler(EulerConvention::XYZ, angles),
                             Eigen::Vector3d(0.12, 1.23, 1.30));
 }
 
 Eigen::VectorXd default_lesson_velocities(const Robot& robot) {
-    constexpr double deg = kPi / 180.0;
+    constexpr double deg = kRadiansPerDegree;
     if (is_course_robot(robot)) return (Eigen::VectorXd(6) << 30 * deg, 0.20, -0.10, 45 * deg, -60 * deg, 90 * deg).finished();
     Eigen::VectorXd qd(robot.dof());
     for (int i = 0; i < robot.dof(); ++i) qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
@@ -69,7 +69,7 @@ Eigen::VectorXd default_lesson_velocities(const Robot& robot) {
 }
 
 Eigen::VectorXd default_lesson_accelerations(const Robot& robot) {
-    constexpr double deg = kPi / 180.0;
+    constexpr double deg = kRadiansPerDegree;
     if (is_course_robot(robot))
         return (Eigen::VectorXd(6) << 60 * deg, 0.30, -0.20, 90 * deg, -120 * deg, 150 * deg).finished();
     Eigen::VectorXd qdd(robot.dof());
@@ -201,12 +201,13 @@ std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {
 
 // ---- Part 3: velocity and acceleration, as printed ------------------------------------------
 #include "math/homogeneous.hpp"
+#include "math/matrix_views.hpp"
 #include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
 
 std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot) {
-    const Eigen::Matrix4d M_6_t = course_robot.M_n_t;  // the TCP, 0.10 m along Z6
+    const Eigen::Matrix4d M_6_t = course_robot.M_n_t.to_matrix();  // the TCP, 0.10 m along Z6
     const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
     std::vector<PrintedPart3Formula> formulas;
     formulas.push_back(
@@ -215,13 +216,13 @@ std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course
              Eigen::MatrixXd stacked(24, 4);
              for (int i = 1; i <= 6; ++i)
                  stacked.middleRows<4>(4 * (i - 1)) =
-                     s.poses.M_0[i - 1] * make_screw_matrix_in_own_frame(s.screws.types[i]) *
-                     invert_homogeneous(s.poses.M_0[i - 1]);
+                     s.poses.M_0[i - 1].to_matrix() * make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() *
+                     invert_homogeneous(s.poses.M_0[i - 1].to_matrix());
              return stacked;
          },
          [](const Part3State& s) {
              Eigen::MatrixXd stacked(24, 4);
-             for (int i = 1; i <= 6; ++i) stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_in_0[i];
+             for (int i = 1; i <= 6; ++i) stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_0[i].to_matrix();
              return stacked;
          }});
     formulas.push_back(
@@ -229,12 +230,13 @@ std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course
          // The screw of joint 6 seen from frame 1, carried to frame 2 by the printed rule.
          [](const Part3State& s) -> Eigen::MatrixXd {
              const Eigen::Matrix4d L_in_1 =
-                 to_frame(invert_homogeneous(s.poses.M_0[1]), s.screws.L_in_0[6]);
-             const Eigen::Matrix4d M_2_1 = invert_homogeneous(s.poses.M_prev[2]);
+                 change_frame(invert_homogeneous(s.poses.M_0[1].to_matrix()), s.screws.L_0[6].to_matrix());
+             const Eigen::Matrix4d M_2_1 = invert_homogeneous(s.poses.M_im1_i[2].to_matrix());
              return M_2_1 * L_in_1 * invert_homogeneous(M_2_1);
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return to_frame(invert_homogeneous(s.poses.M_0[2]), s.screws.L_in_0[6]);
+             return change_frame(invert_homogeneous(s.poses.M_0[2].to_matrix()),
+                                 s.screws.L_0[6].to_matrix());
          }});
     formulas.push_back(
         {"velocity matrix of the hand", "W01 = L01·q̇1, W12 = L12·q̇2, W0i = W0,i-1 + W(i-1,i)",
@@ -245,37 +247,37 @@ std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course
          [](const Part3State& s) -> Eigen::MatrixXd {
              Eigen::Matrix4d W = Eigen::Matrix4d::Zero();
              for (int i = 1; i <= 6; ++i)
-                 W += make_screw_matrix_in_own_frame(s.screws.types[i]) * s.qd[i - 1];
+                 W += make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() * s.qd[i - 1];
              return W;
          },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6]; }});
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6].to_matrix(); }});
     formulas.push_back(
         {"velocity of the wrist centre O6", "W0i = [ω V_O(i)], \"linear velocity of that joint\"",
          "v(O_i) = W0i · O_i",
          "the last column of W0i is the velocity of the point of link i passing through the "
          "origin of frame 0, not of O_i",
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return s.velocities.W_0[6].topRightCorner<3, 1>();
+             return s.velocities.W_0[6].to_matrix().topRightCorner<3, 1>();
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return make_origin_velocity(s.velocities.W_0[6], s.poses.M_0[6]);
+             return s.velocities.W_0[6].apply(s.poses.M_0[6].p);
          }});
     formulas.push_back(
         {"position of the TCP", "P(0) = W0i · P(i)", "P(0) = M0i · P(i)",
          "W0i gives the velocity of a point, not its position: P(0) = M06 · P(6)",
          [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.velocities.W_0[6] * tcp_in_6()).head<3>();
+             return (s.velocities.W_0[6].to_matrix() * tcp_in_6()).head<3>();
          },
          [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.poses.M_0[6] * tcp_in_6()).head<3>();
+             return (s.poses.M_0[6].to_matrix() * tcp_in_6()).head<3>();
          }});
     formulas.push_back(
         {"velocity of the TCP", "Ṗ(0) = W06 · P(0)", "the same", "",
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.velocities.W_0[6] * s.poses.M_0_t.col(3)).head<3>();
+             return (s.velocities.W_0[6].to_matrix() * s.poses.M_0_t.to_matrix().col(3)).head<3>();
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return make_point_velocity(s.velocities.W_0.back(), s.poses.M_0_t.col(3).head<3>());
+             return s.velocities.W_0.back().apply(s.poses.M_0_t.p);
          }});
     formulas.push_back({"size of the Jacobian", "\"number of joint x number of joint\"", "6 × n",
                         "J has 6 rows (3 angular, 3 linear) and one column per joint: 6 × n, "
@@ -297,9 +299,9 @@ std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& co
          [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
              const DhDerivativeRoute route =
                  compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
-             return route.accelerations.H_0[6];
+             return route.accelerations.H_0[6].to_matrix();
          },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[6]; }});
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[6].to_matrix(); }});
     formulas.push_back(
         {"acceleration matrix of link 1", "H01 = d²M01/dt²", "H01 = (d²M01/dt²) · M(1,0)",
          "the general formula with M00 = I gives H01 = M̈01 · M10; M̈01 alone equals it only at "
@@ -310,7 +312,7 @@ std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& co
                         s.qd[0] +
                     make_dh_transform_derivative(robot.convention, row, s.q[0]) * s.qdd[0];
          },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[1]; }});
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[1].to_matrix(); }});
     formulas.push_back(
         {"second derivative of M(i-1,i)",
          "d²M/dt² = (d²(dM(i-1,i))/d²t)·(dQ/dt)² + (dM(i-1,i)/dt)·(d²Q/dt²)",
@@ -321,20 +323,19 @@ std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& co
         {"angular acceleration of the hand", "H0i - W0i² = [ω̇ ...]", "α = axial(H06 - W06²)", "",
          [](const Part3State& s) -> Eigen::MatrixXd {
              const Eigen::Matrix4d D =
-                 s.accelerations.H_0[6] - s.velocities.W_0[6] * s.velocities.W_0[6];
+                 s.accelerations.H_0[6].to_matrix() - s.velocities.W_0[6].to_matrix() * s.velocities.W_0[6].to_matrix();
              return Eigen::Vector3d(D(2, 1), D(0, 2), D(1, 0));
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return make_angular_acceleration(s.accelerations.H_0[6], s.velocities.W_0[6]);
+             return make_angular_acceleration(s.accelerations.H_0[6]);
          }});
     formulas.push_back(
         {"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.accelerations.H_0[6] * s.poses.M_0_t.col(3)).head<3>();
+             return (s.accelerations.H_0[6].to_matrix() * s.poses.M_0_t.to_matrix().col(3)).head<3>();
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
-             return make_point_acceleration(s.accelerations.H_0.back(),
-                                            s.poses.M_0_t.col(3).head<3>());
+             return s.accelerations.H_0.back().apply(s.poses.M_0_t.p);
          }});
     return formulas;
 }

@@ -9,6 +9,7 @@
 #include "dynamics/inverse_dynamics.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
+#include "math/matrix_views.hpp"
 
 namespace robomech {
 namespace {
@@ -48,7 +49,7 @@ Eigen::Matrix4d printed_pseudo_inertia(const LinkInertia& link) {
 // Ĵi = Σ_{j ≥ i} J0j, and H*j = H0j at q̈ = 0 (the velocity products alone).
 std::vector<Eigen::Matrix4d> velocity_product_accelerations(const Part5State& s) {
     const Eigen::VectorXd no_qdd = Eigen::VectorXd::Zero(s.q.size());
-    return compute_accelerations(s.screws, s.velocities, no_qdd).H_0;
+    return to_matrices(compute_accelerations(s.screws, s.velocities, no_qdd).H_0);
 }
 
 // The printed H*j = Σ_{h ≤ j} L²h q̇h² + 2 Σ_{r ≤ j} Σ_{s < r} Ls Lr q̇s q̇r.
@@ -58,10 +59,10 @@ std::vector<Eigen::Matrix4d> printed_velocity_product_accelerations(const Part5S
     for (int j = 1; j <= n; ++j) {
         Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();
         for (int h = 1; h <= j; ++h)
-            sum += s.screws.L_in_0[h] * s.screws.L_in_0[h] * s.qd[h - 1] * s.qd[h - 1];
+            sum += s.screws.L_0[h].to_matrix() * s.screws.L_0[h].to_matrix() * s.qd[h - 1] * s.qd[h - 1];
         for (int r = 2; r <= j; ++r)
             for (int k = 1; k < r; ++k)
-                sum += 2.0 * s.screws.L_in_0[k] * s.screws.L_in_0[r] * s.qd[k - 1] * s.qd[r - 1];
+                sum += 2.0 * s.screws.L_0[k].to_matrix() * s.screws.L_0[r].to_matrix() * s.qd[k - 1] * s.qd[r - 1];
         H_star[j] = sum;
     }
     return H_star;
@@ -71,12 +72,12 @@ std::vector<Eigen::Matrix4d> printed_velocity_product_accelerations(const Part5S
 // φi = -Φ*i • L0i. No external action, the motors' φ = 0.
 Eigen::MatrixXd f_vector(const Robot& robot, const Part5State& s, double sign_of_velocity_terms) {
     const int n = robot.dof();
-    const std::vector<Eigen::Matrix4d> J_hat = compute_composite_pseudo_inertias(s.J_in_0);
+    const std::vector<Eigen::Matrix4d> J_hat = to_matrices(compute_composite_pseudo_inertias(s.J_0).J_hat);
     const std::vector<Eigen::Matrix4d> H_star = velocity_product_accelerations(s);
-    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
     Eigen::VectorXd F(n);
     for (int i = 1; i <= n; ++i) {
-        const Eigen::Matrix4d& L_i = s.screws.L_in_0[i];
+        const Eigen::Matrix4d L_i = s.screws.L_0[i].to_matrix();
         double f = trace(L_i * J_hat[i] * Hg.transpose());
         for (int j = i; j <= n; ++j)
             f += sign_of_velocity_terms * trace(L_i * s.J_in_0[j] * H_star[j].transpose());
@@ -90,12 +91,12 @@ Eigen::MatrixXd f_vector(const Robot& robot, const Part5State& s, double sign_of
 std::vector<Eigen::Matrix4d> action_matrices(const Robot& robot, const Part5State& s,
                                              double sign_of_weight) {
     const int n = robot.dof();
-    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
     std::vector<Eigen::Matrix4d> Phi_star(n + 1, Eigen::Matrix4d::Zero());
     Eigen::Matrix4d next = Eigen::Matrix4d::Zero();
     for (int i = n; i >= 1; --i) {
         const Eigen::Matrix4d& J = s.J_in_0[i];
-        Phi_star[i] = -skew(s.accelerations.H_0[i] * J) + sign_of_weight * skew(Hg * J) + next;
+        Phi_star[i] = -skew(s.accelerations.H_0[i].to_matrix() * J) + sign_of_weight * skew(Hg * J) + next;
         next = Phi_star[i];
     }
     return Phi_star;
@@ -103,7 +104,8 @@ std::vector<Eigen::Matrix4d> action_matrices(const Robot& robot, const Part5Stat
 
 // The library's Φ*i at the state (inverse dynamics, no armature).
 std::vector<Eigen::Matrix4d> library_action_matrices(const Robot& robot, const Part5State& s) {
-    return compute_inverse_dynamics(robot, s.screws, s.J_in_0, s.accelerations.H_0, s.qdd).Phi_star;
+    return to_matrices(
+        compute_inverse_dynamics(robot, s.screws, s.J_0, s.accelerations, s.qdd).Phi_star_0);
 }
 
 }  // namespace
@@ -115,10 +117,11 @@ Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const 
     s.qd = qd;
     s.qdd = qdd;
     s.poses = compute_forward_kinematics(robot, q);
-    s.screws = compute_screw_matrices(robot, s.poses);
+    s.screws = compute_screws(robot, s.poses);
     s.velocities = compute_velocities(s.screws, qd);
     s.accelerations = compute_accelerations(s.screws, s.velocities, qdd);
-    s.J_in_0 = compute_pseudo_inertias_in_0(robot, s.poses);
+    s.J_0 = compute_pseudo_inertias_in_0(robot, s.poses);
+    s.J_in_0 = to_matrices(s.J_0);
     return s;
 }
 
@@ -140,7 +143,7 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          },
          [robot, n](const Part5State&) -> Eigen::MatrixXd {
              std::vector<Eigen::Matrix4d> library(n + 1, Eigen::Matrix4d::Zero());
-             for (int i = 1; i <= n; ++i) library[i] = to_pseudo_inertia(make_link_inertia(robot, i));
+             for (int i = 1; i <= n; ++i) library[i] = to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
              return stack(library, 1);
          }});
     formulas.push_back(
@@ -148,8 +151,9 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          [robot, n](const Part5State& s) -> Eigen::MatrixXd {
              std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
              for (int i = 1; i <= n; ++i)
-                 printed[i] = s.poses.M_0[i] * to_pseudo_inertia(make_link_inertia(robot, i)) *
-                              s.poses.M_0[i].transpose();
+                 printed[i] = s.poses.M_0[i].to_matrix() *
+                              to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
+                              s.poses.M_0[i].to_matrix().transpose();
              return stack(printed, 1);
          },
          [](const Part5State& s) -> Eigen::MatrixXd { return stack(s.J_in_0, 1); }});
@@ -163,16 +167,17 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          "the second screw matrix is Lj, not Li (the block diagram prints it right); with Li "
          "twice M is not even symmetric",
          [n](const Part5State& s) -> Eigen::MatrixXd {
-             const std::vector<Eigen::Matrix4d> J_hat = compute_composite_pseudo_inertias(s.J_in_0);
+             const std::vector<Eigen::Matrix4d> J_hat =
+                 to_matrices(compute_composite_pseudo_inertias(s.J_0).J_hat);
              Eigen::MatrixXd M(n, n);
              for (int i = 1; i <= n; ++i)
                  for (int j = 1; j <= n; ++j)
-                     M(i - 1, j - 1) = trace(s.screws.L_in_0[i] * J_hat[std::max(i, j)] *
-                                             s.screws.L_in_0[i].transpose());
+                     M(i - 1, j - 1) = trace(s.screws.L_0[i].to_matrix() * J_hat[std::max(i, j)] *
+                                             s.screws.L_0[i].to_matrix().transpose());
              return M;
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return compute_mass_matrix(robot, s.screws, s.J_in_0, false);
+             return compute_mass_matrix(robot, s.screws, compute_composite_pseudo_inertias(s.J_0));
          }});
     formulas.push_back(
         {"mass matrix (block diagram)", "mij = trace{Li Îh Ljᵀ}, Îi = Σ_{j≥i} Ij", "the same", "",
@@ -183,12 +188,12 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
                      Eigen::Matrix4d I_hat = Eigen::Matrix4d::Zero();
                      for (int k = std::max(i, j); k <= n; ++k) I_hat += s.J_in_0[k];
                      M(i - 1, j - 1) =
-                         trace(s.screws.L_in_0[i] * I_hat * s.screws.L_in_0[j].transpose());
+                         trace(s.screws.L_0[i].to_matrix() * I_hat * s.screws.L_0[j].to_matrix().transpose());
                  }
              return M;
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return compute_mass_matrix(robot, s.screws, s.J_in_0, false);
+             return compute_mass_matrix(robot, s.screws, compute_composite_pseudo_inertias(s.J_0));
          }});
     formulas.push_back(
         {"velocity-product accelerations", "H*j = Σ_{h≤j} L²h q̇h² + 2 Σ_{r≤j} Σ_{s<r} Ls Lr q̇s q̇r",
@@ -232,7 +237,7 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
              const std::vector<Eigen::Matrix4d> Phi_star = action_matrices(robot, s, +1.0);
              Eigen::VectorXd phi(n);
              for (int i = 1; i <= n; ++i)
-                 phi[i - 1] = -pseudo_scalar_product(Phi_star[i], s.screws.L_in_0[i]);
+                 phi[i - 1] = -pseudo_scalar_product(Phi_star[i], s.screws.L_0[i].to_matrix());
              return phi;
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
@@ -245,13 +250,13 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          [n](const Part5State& s) -> Eigen::MatrixXd {
              Eigen::VectorXd E(n);
              for (int i = 1; i <= n; ++i) {
-                 const Eigen::Matrix4d W_i_0 = -s.velocities.W_0[i];
-                 E[i - 1] = 0.5 * trace(s.velocities.W_0[i] * s.J_in_0[i] * W_i_0.transpose());
+                 const Eigen::Matrix4d W_i_0 = -s.velocities.W_0[i].to_matrix();
+                 E[i - 1] = 0.5 * trace(s.velocities.W_0[i].to_matrix() * s.J_in_0[i] * W_i_0.transpose());
              }
              return E;
          },
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return compute_energy(robot, s.velocities.W_0, s.J_in_0).kinetic;
+             return compute_energy(robot, s.velocities, s.J_0).kinetic;
          }});
     formulas.push_back(
         {"gravity's acceleration matrix", "\"Ii(0) = M0i · Hi(i) · M0iᵗ\"", "Hg(0) = M0i · Hg(i) · M(i,0)",
@@ -259,13 +264,13 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          "is printed, with I for H); Hg is given in frame 0 and needs no change at all",
          // Gravity seen from link 6, carried back to frame 0 by the printed rule.
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
-             const Eigen::Matrix4d& M_0_6 = s.poses.M_0[6];
-             const Eigen::Matrix4d Hg_in_6 = to_frame(invert_homogeneous(M_0_6), Hg);
+             const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
+             const Eigen::Matrix4d M_0_6 = s.poses.M_0[6].to_matrix();
+             const Eigen::Matrix4d Hg_in_6 = change_frame(invert_homogeneous(M_0_6), Hg);
              return M_0_6 * Hg_in_6 * M_0_6.transpose();
          },
          [robot](const Part5State&) -> Eigen::MatrixXd {
-             return make_gravity_acceleration_matrix(robot.gravity_in_0);
+             return make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
          }});
     formulas.push_back(
         {"equivalent inertia", "prismatic: Σ_{j>i} Ixx(i,j) + Iyy(i,j); revolute: Σ_{j>i} m(i,j)",
@@ -276,9 +281,10 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
              Eigen::VectorXd inertia = Eigen::VectorXd::Zero(n);
              for (int i = 0; i < n; ++i)  // axis of joint i+1 is z of frame i (standard DH)
                  for (int k = i + 1; k <= n; ++k) {
-                     const Eigen::Matrix4d I_ik = to_frame_pseudo_inertia(
-                         compute_relative_pose(s.poses, i, k),
-                         to_pseudo_inertia(make_link_inertia(robot, k)));
+                     const Eigen::Matrix4d I_ik =
+                         to_frame(compute_relative_pose(s.poses, i, k),
+                                  to_pseudo_inertia(make_link_inertia(robot, k)))
+                             .to_matrix();
                      inertia[i] += robot.joints[i].dh.type == JointType::Prismatic
                                        ? I_ik(0, 0) + I_ik(1, 1)
                                        : I_ik(3, 3);

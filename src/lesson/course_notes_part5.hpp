@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lesson/course_notes.hpp"
+#include "math/pseudo_inertia_matrix.hpp"
 #include "model/robot.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
@@ -27,7 +28,8 @@ struct Part5State {
     ChainScrews screws;
     ChainVelocities velocities;
     ChainAccelerations accelerations;
-    std::vector<Eigen::Matrix4d> J_in_0;  // pseudo-inertias J0i, i = 1..n (index 0 zero)
+    std::vector<PseudoInertiaMatrix> J_0;  // pseudo-inertias J0i, i = 1..n (index 0 zero)
+    std::vector<Eigen::Matrix4d> J_in_0;   // their 4x4 views, for the notes' 4x4 formulas
 };
 
 Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,

@@ -4,10 +4,16 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 namespace robomech {
 
 nlohmann::json to_json_rows(const Eigen::MatrixXd& M);
 nlohmann::json to_json_array(const Eigen::VectorXd& v);
+// A structured matrix of the library (RigidTransform, MotionMatrix, ...) as its 4x4 view's rows.
+template <typename Structured, typename = decltype(std::declval<const Structured&>().to_matrix())>
+nlohmann::json to_json_rows(const Structured& X) {
+    return to_json_rows(Eigen::MatrixXd(X.to_matrix()));
+}
 
 }  // namespace robomech

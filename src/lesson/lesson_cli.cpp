@@ -6,9 +6,13 @@
 #include <iostream>
 
 #include "io/atomic_file.hpp"
+#include "io/cli_numbers.hpp"
 #include "io/course_units.hpp"
+#include "io/output_staging.hpp"
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "lesson/finite_results.hpp"
+#include "lesson/process_signals.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 
@@ -16,12 +20,19 @@ LessonCli::LessonCli(std::string program, std::string description)
     : program_(std::move(program)), app_(std::move(description), program_) {
     app_.add_option("--robot", robot_file_,
                     "Robot description file (YAML, see docs/robot-file.md). Default: the course "
-                    "robot, robots/cylindrical.yaml, built into the program");
-    app_.add_option("--json", json_path_, "Write the results to this JSON file (SI units)");
+                    "robot, robots/cylindrical.yaml, built into the program")
+        ->check(non_empty_path_validator());
+    app_.add_option("--json", json_path_, "Write the results to this JSON file (SI units)")
+        ->check(non_empty_path_validator());
     output_folder_ = "output/" + program_;
     app_.add_option("--output", output_folder_,
-                    "Folder for this lesson's figures and pictures (default output/<lesson>)");
+                    "Folder for this lesson's figures and pictures (default output/<lesson>)")
+        ->check(non_empty_path_validator());
     app_.add_flag("--no-figures", no_figures_, "Skip figures and rendering (fast runs)");
+    // Not in --help: robomech_report's way to stage a lesson inside its own output set.
+    app_.add_option("--staged-in", staged_in_,
+                    "Write --output and --json into this staging folder; the caller swaps them in")
+        ->group("");
     app_.footer(
         "Units: joint values on the command line are in degrees for revolute joints and in\n"
         "metres for prismatic joints, as in the course tables. Every JSON output is SI (rad, m).\n"
@@ -58,6 +69,9 @@ std::string LessonCli::describe_option_in(const std::string& message) const {
 }
 
 int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>& body) {
+    report_file_size_limit_as_error();
+    clean_up_on_interrupt(program_);
+    require_strict_numbers(app_);
     try {
         app_.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -75,6 +89,11 @@ int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>
         std::cerr << program_ << ": error: " << e.what() << describe_option_in(e.what())
                   << "\nRun with --help for the options.\n";
         return kExitBadInput;
+    } catch (const CLI::ValidationError& e) {
+        // "--payload: 'nan' is not a finite number": add what the option takes.
+        std::cerr << program_ << ": error: " << e.what() << describe_option_in(e.what())
+                  << "\nRun with --help for the options.\n";
+        return kExitBadInput;
     } catch (const CLI::ParseError& e) {
         std::cerr << program_ << ": error: " << e.what() << "\nRun with --help for the options.\n";
         return kExitBadInput;
@@ -85,11 +104,31 @@ int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>
         if (!json_path_.empty()) check_output_path(json_path_, "--json");
         if (figures_enabled() || app_.count("--output") > 0)
             check_output_folder(output_folder_, "--output");
-        return body(robot);
+        if (staged_in_.empty()) {
+            // What a run killed earlier (SIGKILL) left beside these outputs goes now.
+            std::error_code ec;
+            if (!json_path_.empty()) remove_stale_outputs_in(folder_of_path(json_path_));
+            const std::filesystem::path above =
+                std::filesystem::absolute(output_folder_, ec).lexically_normal().parent_path();
+            if (std::filesystem::is_directory(above, ec)) remove_stale_outputs_in(above.string());
+        }
+        const int code = body(robot);
+        commit_output_set();
+        return code;
     } catch (const InputError& e) {
+        // A run that wrote its JSON is complete, failure included (lesson 2's unreachable goal).
+        try {
+            if (json_written_)
+                commit_output_set();
+            else
+                discard_output_set();
+        } catch (const InputError& swap_error) {
+            std::cerr << program_ << ": error: " << swap_error.what() << '\n';
+        }
         std::cerr << program_ << ": error: " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {
+        discard_output_set();
         std::cerr << program_ << ": internal error: " << e.what() << '\n';
         return kExitInternalError;
     }
@@ -106,18 +145,32 @@ void check_motion_has_length(const Robot& robot, const Eigen::VectorXd& q_initia
 }
 
 std::string LessonCli::output_folder() const {
-    std::error_code ec;
-    std::filesystem::create_directories(output_folder_, ec);
-    if (ec || !std::filesystem::is_directory(output_folder_)) {
-        throw InputError("--output: cannot create folder '" + output_folder_ + "': " +
-                         (ec ? ec.message() : "a file of that name is in the way"));
+    if (!output_staged_) {
+        if (staged_in_.empty())
+            stage_output(output_folder_, OutputKind::Folder, "--output");
+        else
+            stage_output_in(output_folder_, OutputKind::Folder, staged_in_);
+        output_staged_ = true;
     }
     return output_folder_;
 }
 
 void LessonCli::write_json(const nlohmann::json& document) const {
+    check_results_are_finite(document);
     if (json_path_.empty()) return;
+    // A JSON inside the output folder belongs to the folder's set, staged with it.
+    std::error_code ec;
+    const std::filesystem::path json = std::filesystem::absolute(json_path_, ec).lexically_normal();
+    const std::filesystem::path folder =
+        std::filesystem::absolute(output_folder_, ec).lexically_normal();
+    const std::filesystem::path inside = json.lexically_relative(folder);
+    if (!inside.empty() && *inside.begin() != "..") output_folder();
+    if (staged_in_.empty())
+        stage_output(json_path_, OutputKind::File, "--json");
+    else
+        stage_output_in(json_path_, OutputKind::File, staged_in_);
     write_file_atomically(json_path_, document.dump(2) + "\n", "--json");
+    json_written_ = true;
 }
 
 }  // namespace robomech

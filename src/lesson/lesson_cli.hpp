@@ -36,16 +36,20 @@ public:
                                  const std::string& description);
 
     // Parses argv, loads the robot (--robot or the embedded course robot), checks that --json
-    // can be written, then calls `body`. Returns the process exit code.
+    // and --output can be written (and --output replaced whole), then calls `body`. The run's
+    // outputs (--output's folder and --json) are staged (io/output_staging.hpp) and swapped in
+    // together when `body` returns, or when it fails after its JSON was written; any other
+    // failure leaves the previous outputs as they were. Returns the process exit code.
     int run(int argc, char** argv, const std::function<int(const Robot&)>& body);
 
-    // Writes the document to --json (atomically) when the option was given.
+    // Writes the document to --json (in the staged set) when the option was given.
     void write_json(const nlohmann::json& document) const;
 
     const std::string& program() const { return program_; }
 
-    // Where figures and pictures go: --output DIR (default output/<program>), created on first
-    // use. figures_enabled() is false with --no-figures.
+    // Where figures and pictures go: --output DIR (default output/<program>). The name is the
+    // final one, for content; on first use the folder is staged, and what is written under it
+    // goes to its staged copy. figures_enabled() is false with --no-figures.
     std::string output_folder() const;
     bool figures_enabled() const { return !no_figures_; }
 
@@ -59,6 +63,10 @@ private:
     std::string json_path_;
     std::string output_folder_;
     bool no_figures_ = false;
+    // Set by robomech_report: it stages this run's outputs in this folder and swaps them in.
+    std::string staged_in_;
+    mutable bool output_staged_ = false;
+    mutable bool json_written_ = false;
 };
 
 }  // namespace robomech

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/lesson_motion.hpp"
 
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 

@@ -11,7 +11,8 @@
 #include "io/course_units.hpp"
 #include "io/progress_bar.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "model/input_error.hpp"
+#include "io/number_text.hpp"
+#include "math/input_error.hpp"
 #include "render/animation_timing.hpp"
 #include "render/arrow_scale.hpp"
 #include "render/robot_renderer.hpp"
@@ -32,7 +33,7 @@ std::string format_short_joint_values(const Robot& robot, const Eigen::VectorXd&
 }
 
 Eigen::Vector3d tcp_of(const Robot& robot, const Eigen::VectorXd& q) {
-    return compute_forward_kinematics(robot, q).M_0_t.topRightCorner<3, 1>();
+    return compute_forward_kinematics(robot, q).M_0_t.p;
 }
 
 // The pixels of `image` whose hue is that of `colour` (chromaticity r, g, b / (r + g + b) within
@@ -118,8 +119,8 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
         const int n = robot.dof();
         shown.show_frames({std::min(4, n), std::min(5, n)}).show_tool_frame();
         const ChainPoses poses = compute_forward_kinematics(robot, solution.q);
-        const Eigen::Vector3d wrist = poses.M_0[std::min(4, n)].topRightCorner<3, 1>();
-        const double reach = (poses.M_0_t.topRightCorner<3, 1>() - wrist).norm();
+        const Eigen::Vector3d wrist = poses.M_0[std::min(4, n)].p;
+        const double reach = (poses.M_0_t.p - wrist).norm();
         shown.frame_axis_length = std::max(0.05, 1.2 * reach);  // m: out of the meshes, in the inset
         scene.detail = SceneDetail{wrist, 1.8 * std::max(reach, shown.frame_axis_length),
                                    "the wrist: frames 4, 5 and t"};
@@ -226,16 +227,12 @@ void write_tcp_path_picture(const Robot& robot, const Eigen::MatrixXd& Q, const 
 }
 
 double parse_frame_rate(const std::string& text, const std::string& option) {
-    const std::string allowed =
-        fmt::format("expected a frame rate in (0, {:g}] frames per second", kMaxFrameRate);
-    const char* begin = text.c_str();
-    char* end = nullptr;
-    errno = 0;
-    const double fps = std::strtod(begin, &end);
-    if (end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(fps) || !(fps > 0.0) ||
-        fps > kMaxFrameRate)
+    const std::string allowed = fmt::format("expected a frame rate in [{:g}, {:g}] frames per second",
+                                            kMinFrameRate, kMaxFrameRate);
+    const NumberText fps = read_number_text(text);
+    if (fps.kind != NumberTextKind::Number || !is_within(fps.value, kMinFrameRate, kMaxFrameRate))
         throw InputError(fmt::format("{}: {}, got '{}'", option, allowed, text));
-    return fps;
+    return fps.value;
 }
 
 Eigen::Vector2i parse_frame_size(const std::string& text, const std::string& option) {

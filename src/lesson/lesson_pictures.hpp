@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "kinematics/ik_solution.hpp"
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "model/robot.hpp"
 #include "render/animation.hpp"
 
@@ -70,10 +70,11 @@ void write_tcp_path_picture(const Robot& robot, const Eigen::MatrixXd& Q, const 
 // frames per second from t = t_0 to the last sample (animation_timing.hpp), each frame showing
 // the robot, the TCP's path so far and a title with the time; written by write_animation into
 // `folder`, with a progress bar on standard error when it is a terminal.
-// The animation's command line. --fps: a number in (0, kMaxFrameRate] frames per second;
+// The animation's command line. --fps: a number in [kMinFrameRate, kMaxFrameRate] per second;
 // --frame-size: WIDTHxHEIGHT in pixels, each from kMinFrameSide to kMaxFrameSide ("640x480").
 // Throws InputError naming `option`, what it got and the allowed range.
-constexpr double kMaxFrameRate = 120.0;
+// At least one frame per second: a slower rate (1e-300) is no animation, and ffmpeg refuses it.
+constexpr double kMinFrameRate = 1.0, kMaxFrameRate = 120.0;
 constexpr int kMinFrameSide = 16, kMaxFrameSide = 3840;
 double parse_frame_rate(const std::string& text, const std::string& option);
 Eigen::Vector2i parse_frame_size(const std::string& text, const std::string& option);

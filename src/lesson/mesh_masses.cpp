@@ -16,7 +16,9 @@ void add_mass_from_meshes_option(LessonCli& cli, std::string& density_text) {
 }
 
 double parse_mass_from_meshes(const std::string& density_text) {
-    return density_text.empty() ? 0.0 : parse_positive_number(density_text, "--mass-from-meshes");
+    return density_text.empty()
+               ? 0.0
+               : parse_number_in(density_text, "--mass-from-meshes", physical::kDensity);
 }
 
 Robot apply_mass_from_meshes(const Robot& robot, double density) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace robomech {
@@ -16,6 +17,16 @@ void print_paragraph(const std::string& text);
 // "name = " followed by the matrix, aligned, `precision` decimals.
 void print_matrix(const std::string& name, const Eigen::MatrixXd& M, int precision = 4);
 std::string format_matrix(const std::string& name, const Eigen::MatrixXd& M, int precision = 4);
+// The same for the library's structured matrices (RigidTransform, MotionMatrix, ...): their 4x4
+// view, as the course prints them.
+template <typename Structured, typename = decltype(std::declval<const Structured&>().to_matrix())>
+void print_matrix(const std::string& name, const Structured& X, int precision = 4) {
+    print_matrix(name, Eigen::MatrixXd(X.to_matrix()), precision);
+}
+template <typename Structured, typename = decltype(std::declval<const Structured&>().to_matrix())>
+std::string format_matrix(const std::string& name, const Structured& X, int precision = 4) {
+    return format_matrix(name, Eigen::MatrixXd(X.to_matrix()), precision);
+}
 
 // A plain text table: a header row, a rule, the rows; columns sized to fit.
 void print_table(const std::vector<std::string>& header,

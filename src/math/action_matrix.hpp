@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "math/cross_product.hpp"
 #include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
 
@@ -21,16 +22,13 @@ struct ActionMatrix {
     Eigen::Vector3d F = Eigen::Vector3d::Zero();  // N
 
     static ActionMatrix from_matrix(const Eigen::Matrix4d& Phi) {
-        return {0.5 * Eigen::Vector3d(Phi(2, 1) - Phi(1, 2), Phi(0, 2) - Phi(2, 0),
-                                      Phi(1, 0) - Phi(0, 1)),
-                Phi.topRightCorner<3, 1>()};
+        return {make_axial_vector(Phi.topLeftCorner<3, 3>()), Phi.topRightCorner<3, 1>()};
     }
     Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d Phi;
-        Phi << 0.0, -C.z(), C.y(), F.x(),  //
-            C.z(), 0.0, -C.x(), F.y(),     //
-            -C.y(), C.x(), 0.0, F.z(),     //
-            -F.x(), -F.y(), -F.z(), 0.0;
+        Eigen::Matrix4d Phi = Eigen::Matrix4d::Zero();
+        Phi.topLeftCorner<3, 3>() = make_cross_product_matrix(C);
+        Phi.topRightCorner<3, 1>() = F;
+        Phi.bottomLeftCorner<1, 3>() = -F.transpose();
         return Phi;
     }
 };
@@ -40,6 +38,14 @@ inline ActionMatrix operator+(const ActionMatrix& a, const ActionMatrix& b) {
 }
 inline ActionMatrix operator-(const ActionMatrix& a, const ActionMatrix& b) {
     return {a.C - b.C, a.F - b.F};
+}
+inline ActionMatrix operator-(const ActionMatrix& a) { return {-a.C, -a.F}; }
+
+// The action of a force F (N) applied at the point P (m) with a moment C (N m), all in one frame:
+// Φ = [[C + P × F]× F; -Fᵀ 0] (the moment taken about the frame's origin).
+inline ActionMatrix make_action_matrix(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
+                                       const Eigen::Vector3d& point) {
+    return {moment + point.cross(force), force};
 }
 
 // skew{H J} of an acceleration-type matrix H = [A a; 0 0].

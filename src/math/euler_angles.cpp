@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d rotation_about(char axis, double angle) {
     switch (axis) {
@@ -29,6 +29,14 @@ std::array<char, 3> axes_of(EulerConvention convention) {
     }
 }
 
+Eigen::Vector3d unit_axis(char axis) {
+    switch (axis) {
+        case 'X': return Eigen::Vector3d::UnitX();
+        case 'Y': return Eigen::Vector3d::UnitY();
+        default: return Eigen::Vector3d::UnitZ();
+    }
+}
+
 double wrap_to_pi(double angle) {
     double wrapped = std::remainder(angle, 2.0 * kPi);
     if (wrapped <= -kPi) wrapped += 2.0 * kPi;
@@ -36,6 +44,10 @@ double wrap_to_pi(double angle) {
 }
 
 }  // namespace
+
+Eigen::Vector3d make_euler_axis(EulerConvention convention, int k) {
+    return unit_axis(axes_of(convention)[k]);
+}
 
 // Given φ, the rest R' = R1(φ)ᵀ R = R2(θ) R3(ψ) determines θ and ψ exactly.
 Eigen::Vector3d complete_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,

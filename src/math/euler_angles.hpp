@@ -23,6 +23,10 @@ std::string to_string(EulerConvention convention);
 // "XYZ", "ZXZ" or "ZYZ" (case-insensitive); throws InputError naming the allowed values.
 EulerConvention parse_euler_convention(const std::string& name);
 
+// The unit axis of the k-th rotation (k = 0, 1, 2) of the convention, in its own frame:
+// XYZ gives x, y, z; ZXZ z, x, z; ZYZ z, y, z.
+Eigen::Vector3d make_euler_axis(EulerConvention convention, int k);
+
 // The rotation R for angles (φ, θ, ψ) in rad.
 Eigen::Matrix3d make_rotation_from_euler(EulerConvention convention, const Eigen::Vector3d& angles);
 

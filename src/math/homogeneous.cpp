@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "math/homogeneous.hpp"
 
+#include "math/rigid_transform.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -63,8 +65,7 @@ Eigen::Matrix4d make_homogeneous(const Eigen::Matrix3d& R, const Eigen::Vector3d
 }
 
 Eigen::Matrix4d invert_homogeneous(const Eigen::Matrix4d& M) {
-    const Eigen::Matrix3d R_transposed = M.topLeftCorner<3, 3>().transpose();
-    return make_homogeneous(R_transposed, -R_transposed * M.topRightCorner<3, 1>());
+    return RigidTransform::from_matrix(M).inverse().to_matrix();
 }
 
 double measure_rigidity_error(const Eigen::Matrix4d& M) {

@@ -18,7 +18,8 @@ Eigen::Matrix4d make_Tz(double distance);
 // [R p; 0 1] from a rotation and a translation.
 Eigen::Matrix4d make_homogeneous(const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
 
-// The course's M_rec: the inverse of a rigid transform, [Rᵀ -Rᵀp; 0 1].
+// The course's M_rec: the inverse of a rigid transform, [Rᵀ -Rᵀp; 0 1], for a matrix met as a
+// 4x4 (a goal pose, a printed matrix of the notes): RigidTransform::inverse on its blocks.
 Eigen::Matrix4d invert_homogeneous(const Eigen::Matrix4d& M);
 
 // Largest deviation from rigidity: max(|RᵀR - I|max, |det R - 1|, |bottom row - [0 0 0 1]|max).

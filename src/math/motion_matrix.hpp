@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "math/cross_product.hpp"
 #include "math/rigid_transform.hpp"
 
 namespace robomech {
@@ -21,15 +22,12 @@ struct MotionMatrix {
 
     // The antisymmetric part of the 3x3 block (so round-off in a symmetric part is ignored).
     static MotionMatrix from_matrix(const Eigen::Matrix4d& X) {
-        return {0.5 * Eigen::Vector3d(X(2, 1) - X(1, 2), X(0, 2) - X(2, 0), X(1, 0) - X(0, 1)),
-                X.topRightCorner<3, 1>()};
+        return {make_axial_vector(X.topLeftCorner<3, 3>()), X.topRightCorner<3, 1>()};
     }
     Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d X;
-        X << 0.0, -omega.z(), omega.y(), v.x(),  //
-            omega.z(), 0.0, -omega.x(), v.y(),   //
-            -omega.y(), omega.x(), 0.0, v.z(),   //
-            0.0, 0.0, 0.0, 0.0;
+        Eigen::Matrix4d X = Eigen::Matrix4d::Zero();
+        X.topLeftCorner<3, 3>() = make_cross_product_matrix(omega);
+        X.topRightCorner<3, 1>() = v;
         return X;
     }
     // X · [x; 1] = ω × x + v: the velocity of the body point at x.
@@ -39,13 +37,22 @@ struct MotionMatrix {
 inline MotionMatrix operator+(const MotionMatrix& a, const MotionMatrix& b) {
     return {a.omega + b.omega, a.v + b.v};
 }
+inline MotionMatrix operator-(const MotionMatrix& a, const MotionMatrix& b) {
+    return {a.omega - b.omega, a.v - b.v};
+}
 inline MotionMatrix operator*(const MotionMatrix& a, double s) { return {a.omega * s, a.v * s}; }
 
 // M X M⁻¹: a motion matrix given in frame b, expressed in frame a (M = M_a_b):
-// [[Rω]×, R v + p × (R ω)... ] written out: ω' = R ω, v' = R v - ω' × p.
+// ω' = R ω, v' = R v - ω' × p.
 inline MotionMatrix to_frame(const RigidTransform& M_a_b, const MotionMatrix& X_in_b) {
     const Eigen::Vector3d omega = M_a_b.R * X_in_b.omega;
     return {omega, M_a_b.R * X_in_b.v - omega.cross(M_a_b.p)};
+}
+
+// The commutator X Y - Y X of two motion matrices, again a motion matrix:
+// (ωx × ωy, ωx × vy - ωy × vx). How a screw carried by a moving link changes: L̇ = W L - L W.
+inline MotionMatrix commutator(const MotionMatrix& x, const MotionMatrix& y) {
+    return {x.omega.cross(y.omega), x.omega.cross(y.v) - y.omega.cross(x.v)};
 }
 
 struct AccelerationMatrix {
@@ -56,17 +63,12 @@ struct AccelerationMatrix {
         return {H.topLeftCorner<3, 3>(), H.topRightCorner<3, 1>()};
     }
     static AccelerationMatrix from_motion(const MotionMatrix& X) {
-        AccelerationMatrix H;
-        H.A << 0.0, -X.omega.z(), X.omega.y(), X.omega.z(), 0.0, -X.omega.x(), -X.omega.y(),
-            X.omega.x(), 0.0;
-        H.a = X.v;
-        return H;
+        return {make_cross_product_matrix(X.omega), X.v};
     }
     Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d H;
+        Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
         H.topLeftCorner<3, 3>() = A;
         H.topRightCorner<3, 1>() = a;
-        H.row(3).setZero();
         return H;
     }
     Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return A * x + a; }
@@ -74,6 +76,9 @@ struct AccelerationMatrix {
 
 inline AccelerationMatrix operator+(const AccelerationMatrix& x, const AccelerationMatrix& y) {
     return {x.A + y.A, x.a + y.a};
+}
+inline AccelerationMatrix operator-(const AccelerationMatrix& x, const AccelerationMatrix& y) {
+    return {x.A - y.A, x.a - y.a};
 }
 
 // W1 W2 for two motion matrices: [[ω1]×[ω2]×, ω1 × v2; 0 0].
@@ -83,6 +88,13 @@ inline AccelerationMatrix operator*(const MotionMatrix& w1, const MotionMatrix& 
     H.A.diagonal().array() -= w1.omega.dot(w2.omega);
     H.a = w1.omega.cross(w2.v);
     return H;
+}
+
+// M H M⁻¹: an acceleration matrix given in frame b, expressed in frame a (M = M_a_b):
+// A' = R A Rᵀ, a' = R a - A' p.
+inline AccelerationMatrix to_frame(const RigidTransform& M_a_b, const AccelerationMatrix& H_in_b) {
+    const Eigen::Matrix3d A = M_a_b.R * H_in_b.A * M_a_b.R.transpose();
+    return {A, M_a_b.R * H_in_b.a - A * M_a_b.p};
 }
 
 }  // namespace robomech

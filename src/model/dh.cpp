@@ -13,25 +13,50 @@ double joint_d(const DhRow& row, double q) {
     return row.type == JointType::Prismatic ? q + row.d : row.d;
 }
 
-Eigen::Matrix4d make_dh_transform(DhConvention convention, const DhRow& row, double q) {
-    const double theta = joint_theta(row, q);
-    const double d = joint_d(row, q);
-    const double ct = std::cos(theta), st = std::sin(theta);
-    const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
-    const double a = row.a;
-    Eigen::Matrix4d M;
+RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double ct, double st,
+                                 double d) {
+    const double ca = row.cos_alpha(), sa = row.sin_alpha(), a = row.a;
+    RigidTransform M;
     if (convention == DhConvention::Standard) {
-        M << ct, -st * ca, st * sa, a * ct,
-             st, ct * ca, -ct * sa, a * st,
-             0, sa, ca, d,
-             0, 0, 0, 1;
+        M.R << ct, -st * ca, st * sa,  //
+            st, ct * ca, -ct * sa,     //
+            0.0, sa, ca;
+        M.p << a * ct, a * st, d;
     } else {
-        M << ct, -st, 0, a,
-             st * ca, ct * ca, -sa, -d * sa,
-             st * sa, ct * sa, ca, d * ca,
-             0, 0, 0, 1;
+        M.R << ct, -st, 0.0,         //
+            st * ca, ct * ca, -sa,   //
+            st * sa, ct * sa, ca;
+        M.p << a, -d * sa, d * ca;
     }
     return M;
+}
+
+RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double q) {
+    const double theta = joint_theta(row, q);
+    return make_dh_transform(convention, row, std::cos(theta), std::sin(theta), joint_d(row, q));
+}
+
+RigidTransform compose_with_dh_transform(const RigidTransform& M, DhConvention convention,
+                                         const DhRow& row, double ct, double st, double d) {
+    const double ca = row.cos_alpha(), sa = row.sin_alpha();
+    const auto x = M.R.col(0), y = M.R.col(1), z = M.R.col(2);
+    RigidTransform out;
+    if (convention == DhConvention::Standard) {
+        const Eigen::Vector3d x1 = ct * x + st * y;  // R Rz(θ)
+        const Eigen::Vector3d y1 = ct * y - st * x;
+        out.R.col(0) = x1;
+        out.R.col(1) = ca * y1 + sa * z;  // · Rx(α)
+        out.R.col(2) = ca * z - sa * y1;
+        out.p = M.p + row.a * x1 + d * z;
+    } else {
+        const Eigen::Vector3d y1 = ca * y + sa * z;  // R Rx(α)
+        const Eigen::Vector3d z1 = ca * z - sa * y;
+        out.R.col(0) = ct * x + st * y1;  // · Rz(θ)
+        out.R.col(1) = ct * y1 - st * x;
+        out.R.col(2) = z1;
+        out.p = M.p + row.a * x + d * z1;
+    }
+    return out;
 }
 
 std::string to_string(JointType type) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "model/robot.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,12 @@ LinkInertia combine(const LinkInertia& a, const LinkInertia& b) {
 }
 
 }  // namespace
+
+void DhRow::set_alpha(double alpha) {
+    alpha_ = alpha;
+    cos_alpha_ = std::cos(alpha);
+    sin_alpha_ = std::sin(alpha);
+}
 
 LinkInertia make_last_link_with_payload(const Robot& robot) {
     LinkInertia payload = robot.payload.full_load;

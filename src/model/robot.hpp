@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "math/rigid_transform.hpp"
+
 namespace robomech {
 
 enum class JointType { Revolute, Prismatic };
@@ -21,12 +23,29 @@ enum class DhConvention { Standard, Modified };
 
 // The constant parts of one DH row. For a revolute joint theta_i = q_i + theta, d_i = d;
 // for a prismatic joint theta_i = theta, d_i = q_i + d. Radians and metres.
+// The twist α is a constant of the robot, and so are its cosine and sine, which every frame
+// product needs: they are computed here, once, when the row is built or its twist is set (α is
+// reached through alpha() and set_alpha() so the three can never disagree).
 struct DhRow {
     JointType type = JointType::Revolute;
     double theta = 0.0;
     double d = 0.0;
     double a = 0.0;
-    double alpha = 0.0;
+
+    DhRow() = default;
+    DhRow(JointType type_, double theta_, double d_, double a_, double alpha_)
+        : type(type_), theta(theta_), d(d_), a(a_) {
+        set_alpha(alpha_);
+    }
+    double alpha() const { return alpha_; }
+    double cos_alpha() const { return cos_alpha_; }
+    double sin_alpha() const { return sin_alpha_; }
+    void set_alpha(double alpha);
+
+private:
+    double alpha_ = 0.0;
+    double cos_alpha_ = 1.0;
+    double sin_alpha_ = 0.0;
 };
 
 // Joint-space limits: rad, rad/s, rad/s^2 for revolute joints; m, m/s, m/s^2 for prismatic.
@@ -85,7 +104,7 @@ struct Robot {
     std::vector<Joint> joints;  // joints[k] is joint k+1 of the course, moving link k+1
     std::vector<Link> links;    // links[k] is link k+1 (the base, link 0, is fixed)
     std::vector<VisualMesh> base_visuals;
-    Eigen::Matrix4d M_n_t = Eigen::Matrix4d::Identity();  // tool frame t in the last frame n
+    RigidTransform M_n_t;  // tool frame t in the last frame n
     Payload payload;
     Eigen::Vector3d gravity_in_0 = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2, frame 0
 

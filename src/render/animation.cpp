@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <regex>
 
-#include "model/input_error.hpp"
+#include "io/output_staging.hpp"
+#include "math/input_error.hpp"
+#include <fmt/format.h>
+
 
 namespace robomech {
 
@@ -24,6 +27,17 @@ void remove_old_frames(const std::string& folder) {
 
 }  // namespace
 
+void check_animation_budget(int width, int height, double fps, double seconds) {
+    const double frames = std::floor(fps * seconds) + 1.0;
+    const double pixels = static_cast<double>(width) * height * frames;
+    if (pixels <= kMaxAnimationPixels) return;  // (NaN fails the check below, never passes)
+    throw InputError(fmt::format(
+        "--frame-size {}x{} at --fps {:g} over the motion's {:.3g} s is {:.0f} frames, {:.3g} "
+        "pixels in all; an animation may draw at most {:.3g} pixels (640x480 at 25 fps for 32 "
+        "s): lower --fps or --frame-size",
+        width, height, fps, seconds, frames, pixels, kMaxAnimationPixels));
+}
+
 RenderOptions make_default_frame_options() {
     RenderOptions options;
     options.width = 640;
@@ -36,17 +50,23 @@ AnimationResult write_animation(const RobotRenderer& renderer, const std::vector
                                 const std::function<Scene(double)>& scene_at,
                                 const std::string& output_folder, const AnimationOptions& options) {
     if (times.empty()) throw InputError("animation: no frame times");
+    if (static_cast<double>(options.render.width) * options.render.height * times.size() >
+        kMaxAnimationPixels)
+        check_animation_budget(options.render.width, options.render.height, options.fps,
+                               (times.size() - 1) / options.fps);
     if (!(std::isfinite(options.fps) && options.fps > 0.0))
         throw InputError("animation option 'fps': expected a number > 0, got " +
                          std::to_string(options.fps));
     AnimationResult result;
     result.times = times;
     result.frames_folder = output_folder + "/frames";
+    // The frames are drawn into the staged copy of the folder when the run's outputs are staged.
+    const std::string frames_written_in = staged_path(result.frames_folder);
     std::error_code ec;
-    std::filesystem::create_directories(result.frames_folder, ec);
-    if (ec || !std::filesystem::is_directory(result.frames_folder))
+    std::filesystem::create_directories(frames_written_in, ec);
+    if (ec || !std::filesystem::is_directory(frames_written_in))
         throw InputError("animation: cannot create the folder '" + result.frames_folder + "'");
-    remove_old_frames(result.frames_folder);
+    remove_old_frames(frames_written_in);
 
     // One camera for the whole motion, fitted to the union of every frame's scene.
     std::vector<Scene> scenes;

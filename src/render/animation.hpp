@@ -41,6 +41,17 @@ struct AnimationResult {
     CameraView camera;            // the one camera every frame was seen through
 };
 
+// The most pixels an animation may draw, width x height x frames (before supersampling):
+// 2.5e8 is 640x480 at 25 fps for 32 s, or 1920x1080 at 25 fps for 4.8 s. Rendering runs at tens
+// of megapixels a second here, so an animation within it takes well under a minute and its
+// frames a few hundred megabytes at most; the limits on --fps and --frame-size alone allow
+// 3840x3840 at 120 fps, over 1.7e9 pixels a second of motion.
+constexpr double kMaxAnimationPixels = 2.5e8;
+
+// InputError naming --frame-size, --fps and the motion's duration when an animation of
+// `seconds` at `fps` frames per second of width x height pixels would pass kMaxAnimationPixels.
+void check_animation_budget(int width, int height, double fps, double seconds);
+
 // Draws scene_at(t) for each time into OUTPUT/frames/frame_00000.png, ... (frames of an earlier
 // run there are removed first, so ffmpeg never picks up a stale one), then joins them into
 // OUTPUT/<video_stem>.mp4 and .gif at options.fps. Throws InputError for options outside their

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "render/camera.hpp"
+#include "math/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -11,8 +12,6 @@ namespace robomech {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadiansPerDegree = kPi / 180.0;
 
 // Rows: the eye's x (right), y (up) and z (towards the viewer) axes in frame 0.
 Eigen::Matrix3d make_eye_rotation(double azimuth_deg, double elevation_deg) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "render/decoration_tessellator.hpp"
+#include "math/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -9,7 +10,6 @@ namespace robomech::render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kArrowShaftRadiusPerThickness = 0.004;  // m per unit of line thickness
 constexpr double kDefaultArrowThickness = 2.0;
 constexpr double kTextCapHeightPx = 18.0;  // at scale 1 on a 960-row image
@@ -51,7 +51,7 @@ ShadedMesh make_shaded_mesh(const SimTK::PolygonalMesh& mesh, double crease_angl
             length > 0 ? Eigen::Vector3d(area_normal[t] / length) : Eigen::Vector3d::Zero();
         for (const int v : tri) around[v].push_back(static_cast<int>(t));
     }
-    const double cos_crease = std::cos(crease_angle_deg * kPi / 180.0);
+    const double cos_crease = std::cos(crease_angle_deg * kRadiansPerDegree);
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         if (unit_normal[t].isZero()) continue;  // a degenerate triangle shades nothing
         for (const int v : triangles[t]) {

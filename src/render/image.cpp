@@ -11,7 +11,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "model/input_error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/output_staging.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 
@@ -46,14 +48,15 @@ std::array<std::uint8_t, 3> to_rgb8(const Eigen::Vector3d& colour) {
 void write_png(const std::string& path, const Image& image) {
     if (image.width <= 0 || image.height <= 0)
         throw InputError("PNG '" + path + "': the image is empty");
-    const std::filesystem::path target(path);
-    const std::filesystem::path folder =
-        target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+    // In a staged output set the picture goes to its staged copy; messages name `path`.
+    const std::string where = staged_path(path);
+    const std::string folder = folder_of_path(where);
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec))
-        throw InputError("PNG '" + path + "': folder '" + folder.string() + "' does not exist");
+        throw InputError("PNG '" + path + "': folder '" + folder + "' does not exist");
 
-    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    // A short name unique to the process, removed by the SIGINT / SIGTERM handler.
+    const std::string temporary = make_temporary_path(folder);
     png_image png;
     std::memset(&png, 0, sizeof png);
     png.version = PNG_IMAGE_VERSION;
@@ -68,7 +71,7 @@ void write_png(const std::string& path, const Image& image) {
         std::remove(temporary.c_str());
         throw InputError("PNG '" + path + "': cannot write (" + why + ")");
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    if (std::rename(temporary.c_str(), where.c_str()) != 0) {
         const std::string why = std::strerror(errno);
         std::remove(temporary.c_str());
         throw InputError("PNG '" + path + "': cannot replace the file (" + why + ")");

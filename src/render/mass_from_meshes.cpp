@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "model/mesh_mass_properties.hpp"
 #include "render/mesh_file.hpp"
 

@@ -9,12 +9,17 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "model/robot.hpp"
 
 namespace robomech {
+
+// The largest mesh file read, and the largest file it may refer to (materials, buffers,
+// textures): a robot's meshes are a few megabytes; anything larger is not one.
+constexpr std::uintmax_t kMaxMeshFileBytes = 64u * 1024u * 1024u;
 
 struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;      // in the file's frame and units

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/stroke_font.hpp"
+#include "math/units.hpp"
 
 namespace robomech::render {
 
@@ -116,7 +117,7 @@ std::vector<PlacedLabel> layout_labels(const DrawList& list, const CameraView& v
             bool found = screen;  // screen texts stay where they were put
             for (int ring = 0; ring <= 5 && !found; ++ring)
                 for (int k = 0; k < (ring == 0 ? 1 : 8) && !found; ++k) {
-                    const double a = k * 3.14159265358979323846 / 4;
+                    const double a = k * kPi / 4;
                     const double r = 0.6 * ring * label.cap;
                     const double dx = r * std::cos(a) * std::max(1.0, 0.5 * width / label.cap);
                     const double dy = -r * std::sin(a);
@@ -201,7 +202,7 @@ void draw_overlay(const DrawList& list, const std::vector<LabelStrokes>& labels,
             glColor4f(0.35f, 0.35f, 0.38f, 1.0f);
             glBegin(GL_LINE_LOOP);
             for (int k = 0; k < 72; ++k) {
-                const double a = 2 * 3.14159265358979323846 * k / 72;
+                const double a = 2 * kPi * k / 72;
                 glVertex2d(c.x() + r * std::cos(a), h - (c.y() + r * std::sin(a)));
             }
             glEnd();

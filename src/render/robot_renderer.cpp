@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "render/decoration_tessellator.hpp"
 #include "render/offscreen_gl.hpp"
 #include "render/robot_decorations.hpp"
 #include "simbody/conversions.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simbody/twin_internals.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 
@@ -432,7 +433,7 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
         const int h = std::max(16, static_cast<int>(std::lround(kDetailFraction * options.height)));
         Camera camera = out.camera.camera;
         camera.target_in_0 = detail->centre_in_0;
-        const double half_fov = 0.5 * camera.field_of_view_deg * 3.14159265358979323846 / 180;
+        const double half_fov = 0.5 * camera.field_of_view_deg * kPi / 180;
         camera.distance = 1.05 * detail->radius / std::sin(std::min(half_fov, half_fov * w / h));
         Bounds region;
         region.add(detail->centre_in_0 - Eigen::Vector3d::Constant(detail->radius));

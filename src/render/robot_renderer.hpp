@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Pictures of the robot (course issue 7): the robot's Simbody twin carries its visual meshes as
+// Pictures of the robot: the robot's Simbody twin carries its visual meshes as
 // decorations, a Scene adds frames, arrows, paths, labels and a floor as decorations too, and an
 // off-screen OpenGL renderer (OSMesa, software, no display) draws them for the twin's state at
 // each configuration — one scene description (Simbody's), one renderer. Eigen only: lessons

@@ -2,6 +2,7 @@
 #include "render/scene.hpp"
 
 #include <cmath>
+#include "math/units.hpp"
 
 namespace robomech {
 
@@ -53,7 +54,7 @@ SceneText& Scene::add_text(const Eigen::Vector3d& position_in_0, const std::stri
 }
 
 void Scene::arrange_robots_side_by_side(double spacing, double azimuth_deg) {
-    const double az = azimuth_deg * 3.14159265358979323846 / 180.0;
+    const double az = azimuth_deg * kPi / 180.0;
     const Eigen::Vector3d right(std::cos(az), std::sin(az), 0.0);
     const double middle = 0.5 * (static_cast<double>(robots.size()) - 1.0);
     for (std::size_t k = 0; k < robots.size(); ++k)

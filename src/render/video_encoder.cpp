@@ -7,7 +7,9 @@
 #include <sstream>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/external_program.hpp"
+#include "io/output_staging.hpp"
 
 namespace robomech {
 
@@ -28,11 +30,14 @@ std::string last_line(const std::string& text) {
     return last.empty() ? "no output" : last;
 }
 
-// Runs ffmpeg writing `format` to a temporary name, renamed to `path` when it succeeded.
-// Returns an empty string on success, else what went wrong.
+// Runs ffmpeg writing `format` to a temporary name, renamed to `path` (its staged copy in a
+// staged output set) when it succeeded. Returns an empty string on success, else what went
+// wrong.
 std::string encode(const std::string& ffmpeg, std::vector<std::string> arguments,
                    const std::string& format, const std::string& path) {
-    const std::string partial = path + ".part";
+    const std::string where = staged_path(path);
+    // A temporary name unique to this process: concurrent runs never share one.
+    const std::string partial = make_temporary_path(folder_of_path(where));
     arguments.insert(arguments.end(), {"-f", format, partial});
     const ProgramRun run = run_external_program(ffmpeg, arguments);
     std::error_code ec;
@@ -42,7 +47,7 @@ std::string encode(const std::string& ffmpeg, std::vector<std::string> arguments
                                    : "ffmpeg failed (exit " + std::to_string(run.exit_code) +
                                          "): " + last_line(run.output);
     }
-    std::filesystem::rename(partial, path, ec);
+    std::filesystem::rename(partial, where, ec);
     if (ec) {
         std::filesystem::remove(partial, ec);
         return "could not rename '" + partial + "' to '" + path + "'";
@@ -74,7 +79,7 @@ VideoFiles join_frames_into_videos(const std::string& frames_folder, double fps,
     std::snprintf(rate, sizeof rate, "%.6g", fps);
     const std::vector<std::string> input = {"-nostdin",     "-y",   "-hide_banner", "-loglevel",
                                             "error",        "-framerate", rate,     "-start_number",
-                                            "0",            "-i",   make_frame_pattern(frames_folder)};
+                                            "0",            "-i",   make_frame_pattern(staged_path(frames_folder))};
     std::vector<std::string> problems;
     if (!mp4_path.empty()) {
         // H.264 wants even sizes and 4:2:0 chroma for players to accept it.

@@ -4,7 +4,8 @@
 
 # The answers-file reader alone (core + io + yaml-cpp), so a fuzz target can link just it.
 add_library(robomech_answers STATIC answers_file.cpp)
-target_link_libraries(robomech_answers PUBLIC robomech_core PRIVATE robomech_io yaml-cpp fmt::fmt)
+target_include_directories(robomech_answers PUBLIC ${ROBOMECH_LAYER_VIEWS}/report)
+target_link_libraries(robomech_answers PUBLIC robomech_core robomech_io PRIVATE yaml-cpp fmt::fmt)
 
 file(GLOB ROBOMECH_REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM ROBOMECH_REPORT_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/answers_file.cpp

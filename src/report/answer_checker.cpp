@@ -12,9 +12,9 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/course_units.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "trajectory/profile.hpp"
 #include "trajectory/synchronise.hpp"
 #include "velocity/acceleration.hpp"
@@ -124,7 +124,7 @@ void check_pose(const Robot& robot, const PoseAnswer& answer, CheckedAnswer* out
     const Eigen::VectorXd q = to_si_joint_values(robot, answer.q, "", true);
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const Eigen::Matrix4d correct =
-        answer.frame == kToolFrame ? poses.M_0_t : poses.M_0[static_cast<std::size_t>(answer.frame)];
+        answer.frame == kToolFrame ? poses.M_0_t.to_matrix() : poses.M_0[static_cast<std::size_t>(answer.frame)].to_matrix();
     const double error = measure_relative_error(to_list(answer.M), to_list(correct),
                                                 std::vector<int>(16, 0), {false});
     out->quantities.push_back(judge(frame_name(robot, answer.frame), format_matrix(answer.M),
@@ -218,7 +218,7 @@ void check_joint_actions(const Robot& robot_file, const JointActionsAnswer& answ
     const Eigen::VectorXd qdd = to_si_joint_values(robot, answer.qdd, "/s²", false);
     require_joint_count(robot, answer.phi, "N m or N");
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, qdd);
     InverseDynamicsOptions options;
@@ -226,7 +226,7 @@ void check_joint_actions(const Robot& robot_file, const JointActionsAnswer& answ
     options.armature = answer.armature;
     const Eigen::VectorXd phi = compute_inverse_dynamics(robot, screws,
                                                          compute_pseudo_inertias_in_0(robot, poses),
-                                                         accelerations.H_0, qdd, options)
+                                                         accelerations, qdd, options)
                                     .phi;
     const double error =
         measure_relative_error(answer.phi.values, to_list(phi), joint_groups(robot), {false, false});

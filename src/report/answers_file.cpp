@@ -10,13 +10,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "io/yaml_fields.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "trajectory/profile.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
@@ -26,20 +28,30 @@ using yaml_fields::FieldMap;
 using yaml_fields::NumberRule;
 using yaml_fields::read_number;
 using yaml_fields::read_numbers;
+using yaml_fields::read_number_in;
+using yaml_fields::read_numbers_in;
 
-constexpr double kPi = 3.14159265358979323846;
 // A goal matrix copied from a sheet with 4 decimals is rigid only to about 1e-4: it is accepted
 // up to this deviation and made exactly rigid (the nearest rotation, by SVD).
 constexpr double kGoalRigidityAccepted = 1e-3;
 // The longest list of joint values or solutions accepted (a robot has at most 50 joints).
 constexpr std::size_t kMaxValues = 50;
 
+// What an answer's numbers may be, in the course units they are typed in (degrees or metres,
+// per second, per second squared): ten turns or a kilometre-scale displacement at most, so that
+// no typed value can make the library's answer inf or NaN (docs/bad-input.md, physical bounds).
+constexpr PhysicalRange kJointValue{-3600.0, 3600.0, "° or m", "a joint value"};
+constexpr PhysicalRange kJointSpeed{-1e5, 1e5, "°/s or m/s", "a joint speed"};
+constexpr PhysicalRange kJointAcceleration{-1e7, 1e7, "°/s² or m/s²", "a joint acceleration"};
+constexpr PhysicalRange kMatrixEntry{-1000.0, 1000.0, "", "a matrix entry (m for the last column)"};
+constexpr PhysicalRange kPoseAngle{-3600.0, 3600.0, "°", "an angle"};
+
 AnswerLocation location_of(const Field& field) {
     return AnswerLocation{field.source(), field.line(), field.path()};
 }
 
-LocatedNumbers read_located_numbers(const Field& field, NumberRule rule = NumberRule::Any) {
-    return LocatedNumbers{read_numbers(field, 1, kMaxValues, rule), location_of(field)};
+LocatedNumbers read_located_numbers(const Field& field, const PhysicalRange& range) {
+    return LocatedNumbers{read_numbers_in(field, 1, kMaxValues, range), location_of(field)};
 }
 
 bool read_bool(const Field& field) {
@@ -62,7 +74,7 @@ Eigen::Matrix4d read_matrix4(const Field& field) {
         const Field row = field.item(r);
         if (!row.node().IsSequence() || row.node().size() != 4)
             row.fail("expected a row of 4 numbers, got " + row.describe());
-        const std::vector<double> values = read_numbers(row, 4, 4);
+        const std::vector<double> values = read_numbers_in(row, 4, 4, kMatrixEntry);
         for (std::size_t c = 0; c < 4; ++c)
             M(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = values[c];
     }
@@ -97,7 +109,11 @@ Eigen::Matrix4d read_goal(const Field& field) {
         return read_goal_matrix(*matrix);
     }
     const Field pose = goal.required("pose");
-    const std::vector<double> values = read_numbers(pose, 6, 6);
+    const std::vector<double> values = read_numbers_in(pose, 6, 6, kPoseAngle);
+    for (int k = 0; k < 3; ++k)
+        if (!is_in_range(values[k], physical::kLength))
+            pose.item(k).fail(fmt::format("expected {}, got {}", describe_range(physical::kLength),
+                                          pose.item(k).describe()));
     EulerConvention convention = EulerConvention::XYZ;
     if (const auto euler = goal.optional("euler"))
         convention = parse_euler_convention(
@@ -146,7 +162,7 @@ std::vector<std::string> answer_keys(const std::string& kind) {
 
 PoseAnswer read_pose(const FieldMap& map) {
     PoseAnswer answer;
-    answer.q = read_located_numbers(map.required("q"));
+    answer.q = read_located_numbers(map.required("q"), kJointValue);
     const Field frame = map.required("frame");
     answer.frame_where = location_of(frame);
     if (frame.node().IsScalar() && frame.node().Scalar() == "tool") {
@@ -162,20 +178,20 @@ InverseKinematicsAnswer read_inverse_kinematics(const FieldMap& map) {
     InverseKinematicsAnswer answer;
     answer.goal = read_goal(map.required("goal"));
     if (const auto q_current = map.optional("q_current"))
-        answer.q_current = read_located_numbers(*q_current);
+        answer.q_current = read_located_numbers(*q_current, kJointValue);
     for (const Field& row : yaml_fields::read_list(map.required("solutions"), 1, 4, "solutions"))
-        answer.solutions.push_back(read_located_numbers(row));
+        answer.solutions.push_back(read_located_numbers(row, kJointValue));
     return answer;
 }
 
 MotionTimeAnswer read_motion_time(const FieldMap& map) {
     MotionTimeAnswer answer;
     answer.profile = read_profile(map, &answer.profile_where);
-    answer.q_initial = read_located_numbers(map.required("q_initial"));
-    answer.q_final = read_located_numbers(map.required("q_final"));
-    answer.T = read_number(map.required("T"), NumberRule::NonNegative);
+    answer.q_initial = read_located_numbers(map.required("q_initial"), kJointValue);
+    answer.q_final = read_located_numbers(map.required("q_final"), kJointValue);
+    answer.T = read_number_in(map.required("T"), physical::kDuration);
     if (const auto T_joints = map.optional("T_joints"))
-        answer.T_joints = read_located_numbers(*T_joints, NumberRule::NonNegative);
+        answer.T_joints = read_located_numbers(*T_joints, physical::kDuration);
     return answer;
 }
 
@@ -185,21 +201,21 @@ JointTimeAnswer read_joint_time(const FieldMap& map) {
     answer.joint_where = location_of(joint);
     answer.joint = read_small_whole_number(joint, "a joint number 1..n");
     answer.profile = read_profile(map, &answer.profile_where);
-    answer.displacement = read_number(map.required("displacement"));
-    answer.T = read_number(map.required("T"), NumberRule::NonNegative);
+    answer.displacement = read_number_in(map.required("displacement"), kJointValue);
+    answer.T = read_number_in(map.required("T"), physical::kDuration);
     return answer;
 }
 
 JointActionsAnswer read_joint_actions(const FieldMap& map) {
     JointActionsAnswer answer;
-    answer.q = read_located_numbers(map.required("q"));
-    answer.qd = read_located_numbers(map.required("qd"));
-    answer.qdd = read_located_numbers(map.required("qdd"));
+    answer.q = read_located_numbers(map.required("q"), kJointValue);
+    answer.qd = read_located_numbers(map.required("qd"), kJointSpeed);
+    answer.qdd = read_located_numbers(map.required("qdd"), kJointAcceleration);
     if (const auto gravity = map.optional("gravity")) answer.gravity = read_bool(*gravity);
     if (const auto armature = map.optional("armature")) answer.armature = read_bool(*armature);
     if (const auto payload = map.optional("payload"))
         answer.payload_ratio = read_number(*payload, NumberRule::UnitInterval);
-    answer.phi = read_located_numbers(map.required("phi"));
+    answer.phi = read_located_numbers(map.required("phi"), physical::kJointAction);
     return answer;
 }
 
@@ -224,7 +240,7 @@ Answer read_answer(const Field& field, std::size_t index, double default_toleran
     else answer.body = read_joint_actions(map);
     if (const auto name = map.optional("name")) answer.name = yaml_fields::read_string(*name);
     if (const auto tolerance = map.optional("tolerance"))
-        answer.tolerance = read_number(*tolerance, NumberRule::Positive);
+        answer.tolerance = read_number_in(*tolerance, physical::kTolerance);
     return answer;
 }
 
@@ -234,7 +250,7 @@ AnswersFile read_answers_document(const YAML::Node& root, const std::string& sou
     AnswersFile file;
     file.source = source;
     if (const auto tolerance = map.optional("tolerance"))
-        file.tolerance = read_number(*tolerance, NumberRule::Positive);
+        file.tolerance = read_number_in(*tolerance, physical::kTolerance);
     const std::vector<Field> items =
         yaml_fields::read_list(map.required("answers"), 1, kMaxAnswers, "answers");
     for (std::size_t k = 0; k < items.size(); ++k)
@@ -273,6 +289,19 @@ AnswersFile parse_answers(const std::string& text, const std::string& source_nam
 }
 
 AnswersFile load_answers(const std::string& path) {
+    if (path.empty()) throw InputError("--check: the answers file's path is empty");
+    // Checked before opening: opening a FIFO for reading would wait for a writer forever.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (status.type() == std::filesystem::file_type::not_found)
+        throw InputError(fmt::format("{}: cannot open the answers file: no such file", path));
+    if (error)
+        throw InputError(fmt::format("{}: cannot open the answers file: {}", path, error.message()));
+    if (std::filesystem::is_directory(status))
+        throw InputError(fmt::format("{}: is a folder, not an answers file", path));
+    if (!std::filesystem::is_regular_file(status))
+        throw InputError(fmt::format(
+            "{}: is not a regular file; an answers file is a YAML text file", path));
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw InputError(fmt::format("{}: cannot open the answers file: {}", path,

@@ -5,23 +5,72 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "io/atomic_file.hpp"
+#include "io/output_staging.hpp"
 
 namespace robomech {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The process group of the lesson running now (0: none), for the interrupt handler: a lesson
+// runs in a group of its own, so a Ctrl-C at the terminal does not reach it by itself.
+volatile sig_atomic_t running_group = 0;
+
+// Waits up to about two seconds for the lesson (the group's leader) to end, then kills the group.
+void wait_for_lesson_to_end(pid_t group) {
+    const timespec pause{0, 20 * 1000 * 1000};
+    for (int k = 0; k < 100; ++k) {
+        int status = 0;
+        const pid_t ended = ::waitpid(group, &status, WNOHANG);
+        if (ended == group || (ended < 0 && errno != EINTR)) return;
+        ::nanosleep(&pause, nullptr);
+    }
+    ::kill(-group, SIGKILL);
+    int status = 0;
+    ::waitpid(group, &status, 0);
+}
+
+void on_report_interrupt(int signal_number) {
+    const pid_t group = running_group;
+    if (group > 0) {
+        ::kill(-group, signal_number);  // the lesson cleans up its own temporaries
+        wait_for_lesson_to_end(group);  // before its staging folder goes, it must stop writing
+    }
+    remove_output_staging_for_signal();
+    remove_temporaries_of_this_process();
+    const char* message =
+        output_set_was_committed()
+            ? (signal_number == SIGINT
+                   ? "robomech_report: stopped by SIGINT after the report was complete and in place\n"
+                   : "robomech_report: stopped by SIGTERM after the report was complete and in place\n")
+            : (signal_number == SIGINT
+                   ? "robomech_report: stopped by SIGINT; the running lesson was stopped too, the "
+                     "previous report and lesson outputs are unchanged, no staging folder or "
+                     "temporary file is left\n"
+                   : "robomech_report: stopped by SIGTERM; the running lesson was stopped too, the "
+                     "previous report and lesson outputs are unchanged, no staging folder or "
+                     "temporary file is left\n");
+    ssize_t ignored = ::write(STDERR_FILENO, message, std::strlen(message));
+    (void)ignored;
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+}
 
 std::string read_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -47,6 +96,14 @@ bool drain(int fd, std::string* into) {
 
 }  // namespace
 
+void stop_lessons_on_interrupt() {
+    struct sigaction action {};
+    action.sa_handler = on_report_interrupt;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, nullptr);
+    ::sigaction(SIGTERM, &action, nullptr);
+}
+
 std::vector<LessonProgram> find_lesson_programs(const std::string& folder) {
     static const std::regex kLessonName("lesson[0-9][0-9]_[A-Za-z0-9_]+");
     std::vector<LessonProgram> programs;
@@ -70,7 +127,8 @@ std::string running_executable_folder() {
 
 int run_program(const std::string& path, const std::vector<std::string>& arguments,
                 const std::string& stdout_path, std::string* error_output,
-                double timeout_seconds) {
+                double timeout_seconds, bool* timed_out) {
+    if (timed_out) *timed_out = false;
     int out_pipe[2], err_pipe[2];
     if (::pipe(out_pipe) != 0) return 127;
     if (::pipe(err_pipe) != 0) {
@@ -89,6 +147,12 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
         return 127;
     }
     if (pid == 0) {
+        // A process group of its own, so that a timeout stops the lesson and everything it
+        // started (gnuplot, ffmpeg), which may hold the pipes open after the lesson is gone.
+        ::setpgid(0, 0);
+        // A report killed outright (SIGKILL) takes its lesson with it: nothing goes on writing
+        // into the staging folder that the next run removes.
+        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         const int in = ::open("/dev/null", O_RDONLY);
         ::dup2(in, 0);
         ::dup2(out_pipe[1], 1);
@@ -97,6 +161,8 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
         ::execv(path.c_str(), argv.data());
         ::_exit(127);
     }
+    ::setpgid(pid, pid);  // also here: whichever of the two runs first makes the group
+    running_group = pid;
     ::close(out_pipe[1]);
     ::close(err_pipe[1]);
     ::fcntl(out_pipe[0], F_SETFL, O_NONBLOCK);
@@ -107,7 +173,11 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
     bool out_open = true, err_open = true, killed = false;
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration<double>(timeout_seconds);
+    // After the kill, the pipes are read for at most this long: a process that left the group
+    // (setsid) may hold them open for ever, and the report must go on.
+    constexpr auto kDrainAfterKill = std::chrono::seconds(2);
     while (out_open || err_open) {
+        if (killed && std::chrono::steady_clock::now() > deadline + kDrainAfterKill) break;
         pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
         const int ready = ::poll(fds, 2, 100);
         if (ready < 0 && errno != EINTR) break;
@@ -116,6 +186,7 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
         if (err_open && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)))
             err_open = drain(err_pipe[0], &err_text);
         if (!killed && std::chrono::steady_clock::now() > deadline) {
+            ::kill(-pid, SIGKILL);
             ::kill(pid, SIGKILL);
             killed = true;
         }
@@ -125,8 +196,13 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
-    if (killed)
-        err_text += "\nrobomech_report: stopped after " + std::to_string(timeout_seconds) + " s\n";
+    running_group = 0;
+    if (killed) {
+        err_text += fmt::format("\nrobomech_report: timed out after {:g} s (--timeout); the "
+                                "lesson and every program it started were stopped\n",
+                                timeout_seconds);
+        if (timed_out) *timed_out = true;
+    }
     if (error_output) *error_output = err_text;
     if (!stdout_path.empty()) write_file_atomically(stdout_path, out_text, "lesson narration");
     if (WIFEXITED(status)) return WEXITSTATUS(status);
@@ -156,16 +232,17 @@ LessonRun run_lesson(const LessonProgram& program, const std::string& output_fol
     run.json_path = (fs::path(output_folder) / (program.name + ".json")).string();
     run.figures_folder = (fs::path(output_folder) / program.name).string();
     std::error_code error;
-    fs::remove(run.json_path, error);
     run.arguments = {"--json", run.json_path, "--output", run.figures_folder};
     run.arguments.insert(run.arguments.end(), extra_arguments.begin(), extra_arguments.end());
     const auto start = std::chrono::steady_clock::now();
     run.exit_code = run_program(program.path, run.arguments, run.narration_path,
-                                &run.error_output, timeout_seconds);
+                                &run.error_output, timeout_seconds, &run.timed_out);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (fs::exists(run.json_path, error)) {
+    // Read where the lesson wrote it: in the report's staged set, when it is staged.
+    const std::string json_written = staged_path(run.json_path);
+    if (fs::exists(json_written, error)) {
         try {
-            run.json = nlohmann::json::parse(read_text(run.json_path));
+            run.json = nlohmann::json::parse(read_text(json_written));
         } catch (const nlohmann::json::exception& e) {
             run.error_output += std::string("\nrobomech_report: unreadable JSON: ") + e.what();
         }

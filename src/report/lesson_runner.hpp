@@ -17,6 +17,10 @@ struct LessonProgram {
     std::string path;  // absolute path of the executable
 };
 
+// On SIGINT or SIGTERM the report passes the signal on to the lesson running (which removes its
+// temporaries and says so), removes its own, says so and ends with the signal.
+void stop_lessons_on_interrupt();
+
 // The executables named lessonNN_* in `folder`, in lesson order.
 std::vector<LessonProgram> find_lesson_programs(const std::string& folder);
 
@@ -33,22 +37,25 @@ struct LessonRun {
     std::optional<nlohmann::json> json;  // empty when the lesson wrote none (or it is unreadable)
     std::string error_output;     // its standard error (the bad-input message, a crash)
     double seconds = 0.0;         // wall-clock time
+    bool timed_out = false;       // stopped by the report's --timeout
 };
 
 // Starts `path` with `arguments`, standard output to `stdout_path` (written atomically once the
 // program ends), standard error captured. Returns the exit code (128 + signal number when the
-// program was killed, 127 when it could not be started). Kills it after `timeout_seconds`.
+// program was killed, 127 when it could not be started). After `timeout_seconds` kills its
+// whole process group (it runs in one of its own) and sets *timed_out.
 int run_program(const std::string& path, const std::vector<std::string>& arguments,
                 const std::string& stdout_path, std::string* error_output,
-                double timeout_seconds);
+                double timeout_seconds, bool* timed_out = nullptr);
 
 // True when `program --help` lists `option` (e.g. "--q-final"): lessons grow options over
 // time, and the report passes only those a lesson understands.
 bool program_accepts_option(const std::string& path, const std::string& option);
 
 // Runs one lesson: `program --json OUT/<name>.json --output OUT/<name> <extra...>` with its
-// narration in OUT/<name>.txt. A stale JSON from an earlier run is removed first, so a lesson
-// that fails to write one is never reported with old results.
+// narration in OUT/<name>.txt. When those are entries of the report's staged set (the report
+// passes --staged-in), they start empty and are read there, so a lesson that fails to write a
+// JSON is never reported with old results.
 LessonRun run_lesson(const LessonProgram& program, const std::string& output_folder,
                      const std::vector<std::string>& extra_arguments, double timeout_seconds);
 

@@ -10,13 +10,13 @@
 
 #include "io/course_units.hpp"
 #include "report/html.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
 // ---- reading the lesson's JSON without trusting its shape -----------------------------------
 
@@ -164,7 +164,7 @@ std::string lesson01_body(const SectionContext& context, const json& j) {
                                        "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"});
     out += subheading("The DH table");
     out += make_dh_table(robot);
-    out += html::matrix(n < 10 ? fmt::format("M{}t", n) : "Mnt", robot.M_n_t);
+    out += html::matrix(n < 10 ? fmt::format("M{}t", n) : "Mnt", robot.M_n_t.to_matrix());
     const auto q = read_vector(member(j, "q"));
     out += subheading("Forward kinematics at q");
     out += joint_rows_table(robot, {{"q", q, ""}});
@@ -516,7 +516,7 @@ std::string make_dh_table(const Robot& robot) {
                         type == JointType::Revolute ? "revolute" : "prismatic",
                         dh_angle(robot, i, joint.dh.theta), dh_length(robot, i, joint.dh.d),
                         html::number(joint.dh.a, 6) + " m",
-                        html::number(joint.dh.alpha * kDegreesPerRadian, 6) + "°",
+                        html::number(joint.dh.alpha() * kDegreesPerRadian, 6) + "°",
                         "[" + html::number(to_course_units(type, joint.limits.q_min), 6) + ", " +
                             html::number(to_course_units(type, joint.limits.q_max), 6) + "] " +
                             course_unit(type)});

@@ -13,12 +13,14 @@
 
 #include "io/atomic_file.hpp"
 #include "io/course_units.hpp"
+#include "io/output_staging.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "report/report_page.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
@@ -26,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kGoalFraction = 0.3;
-constexpr double kLargestRevoluteStep = 60.0 / 180.0 * 3.14159265358979323846;
+constexpr double kLargestRevoluteStep = 60.0 / 180.0 * kPi;
 
 std::string read_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
@@ -46,22 +48,28 @@ std::string utc_now() {
     return text;
 }
 
-// The report's own files are rebuilt on every run; anything else in output/report is kept.
-void clear_report_media(const fs::path& report_folder) {
-    std::error_code error;
-    for (const char* owned : {"media", "data"}) fs::remove_all(report_folder / owned, error);
-    fs::create_directories(report_folder, error);
-    if (error)
-        throw InputError(fmt::format("--output: cannot create the folder {}: {}",
-                                     report_folder.string(), error.message()));
+// The report's set: its page folder and each lesson's folder, JSON and narration, staged in one
+// staging folder in `output` and swapped in together once the page is written. Anything else
+// in `output` is never touched.
+void stage_report_outputs(const fs::path& output, const fs::path& report_folder,
+                          const std::vector<LessonProgram>& programs) {
+    stage_output(report_folder.string(), OutputKind::Folder, "--output");
+    for (const LessonProgram& program : programs) {
+        stage_output((output / program.name).string(), OutputKind::Folder, "--output");
+        for (const char* extension : {".json", ".txt"})
+            stage_output((output / (program.name + extension)).string(), OutputKind::File,
+                         "--output");
+    }
 }
 
 // Copies `source` into report_folder/data/ when it exists; returns its path relative to the
-// report folder, or "" when there was nothing to copy.
-std::string copy_data_file(const std::string& source, const fs::path& report_folder) {
+// report folder, or "" when there was nothing to copy. Both are read and written in the staged
+// set.
+std::string copy_data_file(const std::string& source_named, const fs::path& report_folder) {
     std::error_code error;
+    const std::string source = staged_path(source_named);
     if (!fs::exists(source, error)) return "";
-    const fs::path target_folder = report_folder / "data";
+    const fs::path target_folder = staged_path((report_folder / "data").string());
     fs::create_directories(target_folder, error);
     fs::copy_file(source, target_folder / fs::path(source).filename(),
                   fs::copy_options::overwrite_existing, error);
@@ -114,7 +122,7 @@ std::vector<std::string> make_lesson_arguments(const Robot& robot, bool course_r
             arguments.push_back(
                 exact(to_course_units(robot.joints[static_cast<std::size_t>(i)].dh.type, goal[i])));
     } else if (program_accepts_option(program.path, "--matrix")) {
-        const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, goal).M_0_t;
+        const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, goal).M_0_t.to_matrix();
         arguments.push_back("--matrix");
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c) arguments.push_back(exact(M_0_t(r, c)));
@@ -122,29 +130,16 @@ std::vector<std::string> make_lesson_arguments(const Robot& robot, bool course_r
     return arguments;
 }
 
-ReportSummary build_report(const ReportOptions& options_in, std::ostream& progress) {
-    ReportOptions options = options_in;
-    if (!options.robot_file.empty()) options.robot_file = fs::absolute(options.robot_file).string();
-    const Robot robot = load_robot_or_default(options.robot_file);
-    const bool course_robot = is_course_robot(robot);
+namespace {
 
-    std::error_code error;
-    const fs::path output = fs::absolute(options.output_folder).lexically_normal();
-    fs::create_directories(output, error);
-    if (error || !fs::is_directory(output, error))
-        throw InputError(fmt::format("--output: cannot create the folder {}{}", output.string(),
-                                     error ? ": " + error.message() : std::string()));
+// Runs every lesson into the staged set and writes the page there.
+ReportSummary run_lessons_and_write_page(const ReportOptions& options, const Robot& robot,
+                                         bool course_robot, const fs::path& output,
+                                         const std::vector<LessonProgram>& programs,
+                                         std::ostream& progress) {
     const fs::path report_folder = output / "report";
     const std::string index_path = (report_folder / "index.html").string();
-
-    const std::string lessons_folder =
-        options.lessons_folder.empty() ? running_executable_folder() : options.lessons_folder;
-    const std::vector<LessonProgram> programs = find_lesson_programs(lessons_folder);
-    if (programs.empty())
-        throw InputError("no lesson programs (lessonNN_*) in " + lessons_folder +
-                         ": build them first (scripts/lessons.sh does)");
-    clear_report_media(report_folder);
-    check_output_path(index_path, "the report");
+    const std::string staging = staging_folder_for(output.string());
 
     ReportContent content{robot,    course_robot,    describe_paul_family_mismatch(robot),
                           options.command_line, utc_now(), options.figures, {}};
@@ -152,11 +147,12 @@ ReportSummary build_report(const ReportOptions& options_in, std::ostream& progre
     summary.index_path = index_path;
     for (const LessonProgram& program : programs) {
         const auto started = fs::file_time_type::clock::now() - std::chrono::seconds(2);
-        const std::vector<std::string> arguments =
+        std::vector<std::string> arguments =
             make_lesson_arguments(robot, course_robot, program, options);
+        arguments.insert(arguments.end(), {"--staged-in", staging});
         ReportLesson lesson{run_lesson(program, output.string(), arguments, options.timeout_seconds),
                             {}, {}, {}};
-        lesson.narration = read_text(lesson.run.narration_path);
+        lesson.narration = read_text(staged_path(lesson.run.narration_path));
         lesson.figures = collect_lesson_figures(lesson.run.json ? &*lesson.run.json : nullptr,
                                                 lesson.run.figures_folder, program.name, started);
         copy_figures(lesson.figures, report_folder.string());
@@ -169,13 +165,49 @@ ReportSummary build_report(const ReportOptions& options_in, std::ostream& progre
         if (!passed) ++summary.lessons_failed;
         summary.checks_failed += count_failed_checks(lesson.run, &summary.checks);
         progress << fmt::format("robomech_report: {} {} ({:.1f} s, {} figure{})\n", program.name,
-                                passed ? "ok" : fmt::format("FAILED (exit {})", lesson.run.exit_code),
+                                passed                 ? "ok"
+                                : lesson.run.timed_out ? fmt::format("timed out after {:g} s (--timeout)",
+                                                                     options.timeout_seconds)
+                                                       : fmt::format("FAILED (exit {})", lesson.run.exit_code),
                                 lesson.run.seconds, lesson.figures.size(),
                                 lesson.figures.size() == 1 ? "" : "s");
         content.lessons.push_back(std::move(lesson));
     }
     write_file_atomically(index_path, make_report_html(content), "the report");
     return summary;
+}
+
+}  // namespace
+
+ReportSummary build_report(const ReportOptions& options_in, std::ostream& progress) {
+    ReportOptions options = options_in;
+    if (!options.robot_file.empty()) options.robot_file = fs::absolute(options.robot_file).string();
+    const Robot robot = load_robot_or_default(options.robot_file);
+    const bool course_robot = is_course_robot(robot);
+
+    check_output_folder(options.output_folder, "--output");
+    std::error_code error;
+    const fs::path output = fs::absolute(options.output_folder).lexically_normal();
+    fs::create_directories(output, error);
+    if (error || !fs::is_directory(output, error))
+        throw InputError(fmt::format("--output: cannot create the folder {}{}", output.string(),
+                                     error ? ": " + error.message() : std::string()));
+    const std::string lessons_folder =
+        options.lessons_folder.empty() ? running_executable_folder() : options.lessons_folder;
+    const std::vector<LessonProgram> programs = find_lesson_programs(lessons_folder);
+    if (programs.empty())
+        throw InputError("no lesson programs (lessonNN_*) in " + lessons_folder +
+                         ": build them first (scripts/lessons.sh does)");
+    try {
+        stage_report_outputs(output, output / "report", programs);
+        ReportSummary summary = run_lessons_and_write_page(options, robot, course_robot, output,
+                                                           programs, progress);
+        commit_output_set();
+        return summary;
+    } catch (...) {
+        discard_output_set();  // the previous report and lesson outputs stay as they were
+        throw;
+    }
 }
 
 }  // namespace robomech

@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <map>
 
-#include "model/input_error.hpp"
+#include "io/output_staging.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 namespace {
@@ -62,12 +63,14 @@ std::vector<LessonFigure> collect_lesson_figures(const nlohmann::json* lesson_js
         std::vector<std::string> named;
         collect_strings(*lesson_json, &named);
         for (const std::string& text : named) {
-            const fs::path path(text);
+            // The JSON names final paths; while the report's set is staged they are read there.
+            const fs::path path(staged_path(text));
             if (is_media(path) && fs::is_regular_file(path, error)) files.push_back(path);
         }
     }
     std::vector<fs::path> in_folder;
-    for (const fs::directory_entry& entry : fs::directory_iterator(figures_folder, error))
+    for (const fs::directory_entry& entry :
+         fs::directory_iterator(staged_path(figures_folder), error))
         if (is_media(entry.path()) && entry.is_regular_file(error) &&
             entry.last_write_time(error) >= written_since)
             in_folder.push_back(entry.path());
@@ -100,7 +103,8 @@ std::vector<LessonFigure> collect_lesson_figures(const nlohmann::json* lesson_js
 void copy_figures(const std::vector<LessonFigure>& figures, const std::string& report_folder) {
     for (const LessonFigure& figure : figures) {
         for (const MediaFormat& format : figure.formats) {
-            const fs::path target = fs::path(report_folder) / format.report_path;
+            const fs::path target =
+                staged_path((fs::path(report_folder) / format.report_path).string());
             std::error_code error;
             fs::create_directories(target.parent_path(), error);
             if (!error)

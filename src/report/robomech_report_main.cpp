@@ -15,10 +15,12 @@
 
 #include <iostream>
 
+#include "io/cli_numbers.hpp"
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "report/answer_checker.hpp"
 #include "report/answers_file.hpp"
+#include "report/lesson_runner.hpp"
 #include "report/report_builder.hpp"
 
 namespace {
@@ -68,24 +70,31 @@ int main(int argc, char** argv) {
     ReportOptions options;
     std::string answers_path;
     app.add_option("--robot", options.robot_file,
-                   "Robot description file (docs/robot-file.md). Default: the course robot");
+                   "Robot description file (docs/robot-file.md). Default: the course robot")
+        ->check(non_empty_path_validator());
     app.add_option("--output", options.output_folder,
                    "Folder for the lessons' results; the page goes to DIR/report/index.html")
         ->capture_default_str()
+        ->check(non_empty_path_validator())
         // scripts/lessons.sh passes output/ first; a user's own --output after it wins.
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     bool no_figures = false;
     app.add_flag("--no-figures", no_figures, "Run the lessons without figures (fast)");
     app.add_option("--check", answers_path,
                    "Mark the answers in this YAML file (docs/answers-format.md) instead of "
-                   "writing the report");
+                   "writing the report")
+        ->check(non_empty_path_validator());
     app.add_option("--lessons", options.lessons_folder,
-                   "Folder of the lesson programs (default: beside this program)");
-    app.add_option("--timeout", options.timeout_seconds, "Seconds one lesson may take")
+                   "Folder of the lesson programs (default: beside this program)")
+        ->check(non_empty_path_validator());
+    app.add_option("--timeout", options.timeout_seconds,
+                   fmt::format("Seconds one lesson may take, in [{:g}, {:g}]",
+                               physical::kLessonTimeout.min, physical::kLessonTimeout.max))
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(physical_range_validator(physical::kLessonTimeout));
     app.footer("Exit codes: 0 all pass (or all answers right), 1 a cross-check failed (or an "
                "answer is wrong),\n2 bad input, naming the argument or the file, line and field.\n");
+    require_strict_numbers(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -95,6 +104,7 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     options.figures = !no_figures;
+    stop_lessons_on_interrupt();
     options.command_line = join_arguments(argc, argv);
     try {
         if (!answers_path.empty()) return run_check(answers_path, options.robot_file);

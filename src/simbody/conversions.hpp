@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Conversions between our types (Eigen, LinkInertia) and Simbody's (SimTK), internal to the
 // Simbody bridge: this header includes Simbody, so only files compiled with -UNDEBUG see it
-// (platform-notes.md, "The NDEBUG trap"). A homogeneous matrix M = [R p; 0 1] is the Transform
+// (docs/platform.md, "The NDEBUG trap"). A homogeneous matrix M = [R p; 0 1] is the Transform
 // X = (R, p); MassProperties take the inertia about the body origin, I_O = I_C + m (|c|² 1 - c cᵀ).
 // Tested in tests/simbody/conversions_test.cpp.
 #pragma once

@@ -28,15 +28,15 @@ MobilizerFrames make_mobilizer_frames(const DhRow& row, DhConvention convention)
     SimTK::Transform X_PF, X_MB;
     if (row.type == JointType::Revolute) {
         // The joint turns about z between Rz(θ0) and Tz(d): Rz(q + θ0) = Rz(θ0) Rz(q).
-        X_PF = standard ? rot_z(row.theta) : rot_x(row.alpha) * trans_x(row.a) * rot_z(row.theta);
-        X_MB = standard ? trans_z(row.d) * trans_x(row.a) * rot_x(row.alpha) : trans_z(row.d);
+        X_PF = standard ? rot_z(row.theta) : rot_x(row.alpha()) * trans_x(row.a) * rot_z(row.theta);
+        X_MB = standard ? trans_z(row.d) * trans_x(row.a) * rot_x(row.alpha()) : trans_z(row.d);
     } else {
         // The joint slides along z after Tz(d0): Tz(d0 + q) = Tz(d0) Ry(-90°) Tx(q) Ry(90°).
         const SimTK::Transform before =
             standard ? rot_z(row.theta) * trans_z(row.d)
-                     : rot_x(row.alpha) * trans_x(row.a) * rot_z(row.theta) * trans_z(row.d);
+                     : rot_x(row.alpha()) * trans_x(row.a) * rot_z(row.theta) * trans_z(row.d);
         X_PF = before * rot_y(-kQuarterTurn);
-        X_MB = standard ? rot_y(kQuarterTurn) * trans_x(row.a) * rot_x(row.alpha)
+        X_MB = standard ? rot_y(kQuarterTurn) * trans_x(row.a) * rot_x(row.alpha())
                         : rot_y(kQuarterTurn);
     }
     frames.X_PF = X_PF;

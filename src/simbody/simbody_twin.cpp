@@ -90,7 +90,7 @@ SimbodyTwin::Impl::Impl(const Robot& robot)
             bodies.push_back(
                 SimTK::MobilizedBody::Slider(bodies.back(), frames.X_PF, link, frames.X_BM));
     }
-    X_BT = bridge::to_simtk_transform(robot.M_n_t);
+    X_BT = bridge::to_simtk_transform(robot.M_n_t.to_matrix());
     SimTK::Force::Custom(forces, new JointActionForce(*this));
     state = system.realizeTopology();
     system.realizeModel(state);

@@ -10,12 +10,13 @@
 #pragma once
 
 // Eigen only: code built with -DNDEBUG includes this header, and Simbody's headers must not be
-// seen there (platform-notes.md, "The NDEBUG trap").
+// seen there (docs/platform.md, "The NDEBUG trap").
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
 #include <vector>
 
+#include "dynamics/joint_space_dynamics.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -103,9 +104,8 @@ public:
     // -Σ m g·p_com over the links (J): zero with every centre of mass at the ground origin.
     double calc_potential_energy(const Eigen::VectorXd& q) const;
 
-    // Joint actions as a function of time and state (N m or N per joint).
-    using ActionLaw = std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q,
-                                                    const Eigen::VectorXd& qd)>;
+    // The motors' actions as a function of time and state (dynamics/joint_space_dynamics.hpp).
+    using ActionLaw = robomech::ActionLaw;
     // Integrates the twin from (q0, q̇0) at t = 0 under gravity and the actions, with Simbody's
     // own RungeKuttaMersonIntegrator at the given accuracy, and returns q at each of `times`
     // (which start at 0 and increase): n x times.size().

@@ -3,8 +3,8 @@
 // renderer): its system and matter subsystem, its bodies, a state realized at q, and the
 // decorations fixed on its bodies, generated for a state as Simbody's own Visualizer does
 // (System::calcDecorativeGeometryAndAppend, stages Topology..Position). This header includes
-// Simbody, so only files compiled with -UNDEBUG may include it (platform-notes.md).
-// Tested in tests/render/twin_decorations_test.cpp.
+// Simbody, so only files compiled with -UNDEBUG may include it (docs/platform.md).
+// Tested in tests/render/robot_decorations_test.cpp.
 #pragma once
 
 #include <Simbody.h>

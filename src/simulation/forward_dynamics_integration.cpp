@@ -8,8 +8,7 @@
 #include <vector>
 
 #include "dynamics/joint_space_dynamics.hpp"
-#include "io/progress_bar.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 namespace odeint = boost::numeric::odeint;
@@ -86,8 +85,9 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
     if (!(t_end > 0.0) || !std::isfinite(t_end))
         throw InputError("integration: the time span must be a finite number > 0");
     if (!(options.step_ratio >= kMinStepRatio && options.step_ratio <= 1.0))
-        throw InputError("--step-ratio: must lie in [1e-4, 1], got " + std::to_string(options.step_ratio));
-    if (options.frames < 2) throw InputError("--frames: must be at least 2");
+        throw InputError("integration: the step ratio (max step / time span) must lie in [1e-4, 1], "
+                         "got " + std::to_string(options.step_ratio));
+    if (options.frames < 2) throw InputError("integration: at least 2 frames are needed");
     if (options.max_evaluations <= 0)
         throw std::invalid_argument("integrate_forward_dynamics: max_evaluations must be > 0");
 
@@ -97,6 +97,7 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
     motion.Qd = Eigen::MatrixXd::Zero(n, options.frames);
 
     long evaluations = 0;
+    ChainDynamicsData data;  // the chain's storage, reused by every evaluation
     // Where the right-hand side was last evaluated: what a failure message reports.
     double last_t = 0.0;
     Eigen::VectorXd last_q = q0, last_qd = qd0;
@@ -112,7 +113,7 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         last_q = q;
         last_qd = qd;
         const Eigen::VectorXd phi = actions(t, q, qd);
-        const Eigen::VectorXd qdd = compute_forward_dynamics(robot, q, qd, phi, dynamics);
+        const Eigen::VectorXd qdd = compute_forward_dynamics(robot, q, qd, phi, dynamics, data);
         if (!qdd.allFinite() || !phi.allFinite() || !q.allFinite() || !qd.allFinite()) {
             std::ostringstream text;
             text << "the state became non-finite at t = " << t << " s: " << describe_state(q, qd);
@@ -125,7 +126,6 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         ++evaluations;
     };
 
-    ProgressBar progress("integrating (" + to_string(options.solver) + ")", options.progress_bar);
     int recorded = 0;
     const auto observer = [&](const State& x, double t) {
         if (recorded >= options.frames) return;
@@ -134,7 +134,7 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
             motion.Qd(i, recorded) = x[n + i];
         }
         ++recorded;
-        progress.update(t / t_end);
+        if (options.on_progress) options.on_progress(t / t_end);
     };
 
     State x(2 * n);

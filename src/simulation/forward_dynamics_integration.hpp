@@ -12,6 +12,7 @@
 #include <string>
 
 #include "dynamics/inverse_dynamics.hpp"
+#include "dynamics/joint_space_dynamics.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -34,17 +35,15 @@ struct IntegrationOptions {
     double absolute_tolerance = 1e-10;
     double relative_tolerance = 1e-10;
     int frames = 101;             // samples returned, t = 0 .. t_end evenly
-    bool progress_bar = false;
+    // Told the fraction of the time span done (0..1) after each sample: how a program shows
+    // progress (io/progress_bar.hpp's make_progress_callback); empty by default.
+    std::function<void(double fraction)> on_progress;
     // At most this many evaluations of M(q) q̈ = F + φ in the whole run (the course robot takes
     // ~1.4 µs each, so the default stops within seconds). A step size that collapses, or a step
     // so small that the run would take hours, ends the run instead of hanging it. Lesson 7 needs
     // about 2,300 with dopri5 and at most ~270,000 (rkf78 stopping at 20,000 frames).
     long max_evaluations = 1'000'000;
 };
-
-// The motors' actions as a function of time and state (N m or N per joint).
-using ActionLaw =
-    std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
 
 struct IntegratedMotion {
     Eigen::VectorXd t;   // frames

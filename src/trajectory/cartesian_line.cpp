@@ -9,19 +9,18 @@
 
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_solution.hpp"
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/singularities.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegreesPerRadian = 180.0 / kPi;
 // Limits so generous that the unit duration is never shorter than the law's minimum time over a
 // unit displacement, so plan_with_duration keeps the law's own shape (the trapezoid: ramps of
 // T/3, the minimum-power choice).
@@ -128,7 +127,7 @@ SampleRates compute_rates(const Robot& robot, const Eigen::VectorXd& q,
                           const InverseKinematicsOptions& options) {
     SampleRates rates;
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
     const InverseSolution velocity = compute_inverse_velocity(J, x_s, options);
     const WristDecoupling wrist = compute_wrist_decoupling(screws);
@@ -322,7 +321,7 @@ CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
 
     CartesianLine line;
     line.kind = kind;
-    line.path = make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t, M_0_t_goal);
+    line.path = make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t.to_matrix(), M_0_t_goal);
     line.law = make_unit_law(kind);
     const bool closed_form = describe_paul_family_mismatch(robot).empty();
     line.ik_method = closed_form ? "closed form (Paul)" : "numerical (damped least squares)";

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "trajectory/asymmetric.hpp"
 #include "trajectory/cycloidal.hpp"
 #include "trajectory/polynomial.hpp"

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech {
 

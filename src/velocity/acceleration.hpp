@@ -4,7 +4,8 @@
 //   H(i-1,i) = L0i q̈i + (L0i q̇i)²,    H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)
 // and the course's own route through the derivatives of the DH matrices (dh_derivatives.hpp):
 //   H0i = H0,i-1 + M0,i-1 M̈(i-1,i) M(i,0) + 2 W0,i-1 W(i-1,i),   M(i,0) = M0i⁻¹
-// H = [[α]× + [ω]×²  a_O; 0 0]: α = axial(H - W²), and a point P of the link has P̈ = H P.
+// H = [[α]× + [ω]×²  a_O; 0 0]: α = axial(H) ([ω]×² is symmetric), and a point P of the link has
+// P̈ = H P (AccelerationMatrix::apply).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,36 +22,27 @@ namespace robomech {
 // Indexed by frame number (0..n, index 0 the fixed base: zero). All in frame 0, rad/s² in the
 // rotation block (Ω̇ + Ω²), m/s² in the last column.
 struct ChainAccelerations {
-    std::vector<Eigen::Matrix4d> H_rel_in_0;  // H(i-1,i): link i relative to link i-1
-    std::vector<Eigen::Matrix4d> H_0;         // H0i: link i relative to the base
+    std::vector<AccelerationMatrix> H_im1_i_in_0;  // H(i-1,i): link i relative to link i-1
+    std::vector<AccelerationMatrix> H_0;           // H0i: link i relative to the base
 };
 
 // qdd: joint accelerations, rad/s² or m/s², one per joint; `velocities` from compute_velocities
-// with the same screws. Throws std::invalid_argument on a wrong size.
-// Tests: tests/velocity/acceleration_test.cpp.
+// with the same screws. Throws std::invalid_argument on a wrong size. The one W/H recursion of
+// the library. Tests: tests/velocity/acceleration_test.cpp.
 ChainAccelerations compute_accelerations(const ChainScrews& screws,
                                          const ChainVelocities& velocities,
                                          const Eigen::VectorXd& qdd);
+void compute_accelerations(const ChainScrews& screws, const ChainVelocities& velocities,
+                           const Eigen::VectorXd& qdd, ChainAccelerations& accelerations);
 
-// One step of Legnani's recursion on structured matrices (math/motion_matrix.hpp), with
-// W(i-1,i) = L0i q̇i:  H0i = H0,i-1 + L0i q̈i + (W(i-1,i) + 2 W0,i-1) W(i-1,i)
-// — the same sum as H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i), with one product instead of two.
-AccelerationMatrix make_acceleration_step(const AccelerationMatrix& H_0_prev,
-                                          const MotionMatrix& W_0_prev, const MotionMatrix& L_0_i,
-                                          double qd_i, double qdd_i);
-
-// The forward pass for links 1..n from the screws L_0 (compute_screws): W_0[i] = W0i and
-// H_0[i] = H0i (index 0, the base, set to zero). qdd == nullptr stands for q̈ = 0.
-void compute_motion(const std::vector<MotionMatrix>& L_0, const Eigen::VectorXd& qd,
-                    const Eigen::VectorXd* qdd, std::vector<MotionMatrix>& W_0,
-                    std::vector<AccelerationMatrix>& H_0);
-
-// The course's route, from the joint values and rates alone (no screw matrix):
+// The course's route, from the joint values and rates alone (no screw matrix), kept because it
+// teaches and checks the recursion above:
 //   W(i-1,i) = M0,i-1 Ṁ(i-1,i) M(i,0),  W0i = W0,i-1 + W(i-1,i),
 //   H0i = H0,i-1 + M0,i-1 M̈(i-1,i) M(i,0) + 2 W0,i-1 W(i-1,i).
+// Ṁ and M̈ are general 4x4 matrices (not rigid), so this route multiplies 4x4s.
 struct DhDerivativeRoute {
-    std::vector<Eigen::Matrix4d> M_dot_prev;   // Ṁ(i-1,i), in frame i-1 (m/s, rad/s)
-    std::vector<Eigen::Matrix4d> M_ddot_prev;  // M̈(i-1,i), in frame i-1
+    std::vector<Eigen::Matrix4d> M_dot_im1_i;   // Ṁ(i-1,i), in frame i-1 (m/s, rad/s)
+    std::vector<Eigen::Matrix4d> M_ddot_im1_i;  // M̈(i-1,i), in frame i-1
     ChainVelocities velocities;
     ChainAccelerations accelerations;
 };
@@ -60,18 +52,13 @@ DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const Cha
                                                    const Eigen::VectorXd& qd,
                                                    const Eigen::VectorXd& qdd);
 
-// α = axial(H - W²) of a link (rad/s², in the frame H and W are expressed in). [ω]×² is
-// symmetric, so the antisymmetric part of H alone holds α; taking W² off makes the block exactly
-// [α]×, the course's "H0i - W0i²".
-Eigen::Vector3d make_angular_acceleration(const Eigen::Matrix4d& H, const Eigen::Matrix4d& W);
-// P̈ = H P of a point P of the link (m, m/s², the frame H is expressed in).
-Eigen::Vector3d make_point_acceleration(const Eigen::Matrix4d& H, const Eigen::Vector3d& P);
-// The acceleration of the origin O_i of frame i: H0i applied to the last column of M0i.
-Eigen::Vector3d make_origin_acceleration(const Eigen::Matrix4d& H_0_i,
-                                         const Eigen::Matrix4d& M_0_i);
+// α of a link (rad/s², in the frame H is expressed in): the axial vector of H's rotation block,
+// whose [ω]×² part is symmetric — the course's "H0i - W0i²".
+Eigen::Vector3d make_angular_acceleration(const AccelerationMatrix& H);
 // H from α, ω and the acceleration a_P of one point P of the link (frame 0):
-// [[α]× + [ω]×², a_P - ([α]× + [ω]×²) P; 0 0].
-Eigen::Matrix4d make_acceleration_matrix(const Eigen::Vector3d& alpha, const Eigen::Vector3d& omega,
-                                         const Eigen::Vector3d& a_P, const Eigen::Vector3d& P);
+// ([α]× + [ω]×², a_P - ([α]× + [ω]×²) P).
+AccelerationMatrix make_acceleration_matrix(const Eigen::Vector3d& alpha,
+                                            const Eigen::Vector3d& omega,
+                                            const Eigen::Vector3d& a_P, const Eigen::Vector3d& P);
 
 }  // namespace robomech

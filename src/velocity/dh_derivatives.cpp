@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/dh.hpp"
+#include "math/units.hpp"
 
 namespace robomech {
 namespace {
@@ -12,7 +13,7 @@ namespace {
 // is the same expression taken at θ + 90°: so ∂²M/∂θ² is this function at θ + 90°.
 Eigen::Matrix4d d_by_dtheta(DhConvention convention, const DhRow& row, double theta) {
     const double ct = std::cos(theta), st = std::sin(theta);
-    const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
+    const double ca = row.cos_alpha(), sa = row.sin_alpha();
     const double a = row.a;
     Eigen::Matrix4d D;
     if (convention == DhConvention::Standard) {
@@ -38,8 +39,8 @@ Eigen::Matrix4d d_by_dd(DhConvention convention, const DhRow& row) {
     if (convention == DhConvention::Standard) {
         D(2, 3) = 1.0;
     } else {
-        D(1, 3) = -std::sin(row.alpha);
-        D(2, 3) = std::cos(row.alpha);
+        D(1, 3) = -row.sin_alpha();
+        D(2, 3) = row.cos_alpha();
     }
     return D;
 }
@@ -54,8 +55,7 @@ Eigen::Matrix4d make_dh_transform_derivative(DhConvention convention, const DhRo
 Eigen::Matrix4d make_dh_transform_second_derivative(DhConvention convention, const DhRow& row,
                                                     double q) {
     if (row.type == JointType::Prismatic) return Eigen::Matrix4d::Zero();
-    constexpr double kQuarterTurn = 1.57079632679489661923;
-    return d_by_dtheta(convention, row, joint_theta(row, q) + kQuarterTurn);
+    return d_by_dtheta(convention, row, joint_theta(row, q) + kPi / 2);
 }
 
 }  // namespace robomech

@@ -8,38 +8,22 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinematics/chain_workspace.hpp"
 
 namespace robomech {
 namespace {
 
 void check_frame(const ChainScrews& screws, int frame) {
-    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    const int n = static_cast<int>(screws.L_0.size()) - 1;
     if (frame < 1 || frame > n)
         throw std::out_of_range("Jacobian of frame " + std::to_string(frame) + ": frames are 1.." +
                                 std::to_string(n));
 }
 
-// The column [axial(X); X P] of a screw-like matrix X at the point P.
-Eigen::Matrix<double, 6, 1> column_at(const Eigen::Matrix4d& X, const Eigen::Vector3d& P) {
+// The column [ω; X P] of a screw-like matrix X = (ω, v) at the point P.
+Eigen::Matrix<double, 6, 1> column_at(const MotionMatrix& X, const Eigen::Vector3d& P) {
     Eigen::Matrix<double, 6, 1> column;
-    column << make_axial_vector(X.topLeftCorner<3, 3>()), make_point_velocity(X, P);
+    column << X.omega, X.apply(P);
     return column;
-}
-
-Eigen::Vector3d axis_of(EulerConvention convention, int k) {
-    const char axes[3][3] = {{'X', 'Y', 'Z'}, {'Z', 'X', 'Z'}, {'Z', 'Y', 'Z'}};
-    const int c = convention == EulerConvention::XYZ   ? 0
-                  : convention == EulerConvention::ZXZ ? 1
-                                                       : 2;
-    switch (axes[c][k]) {
-        case 'X':
-            return Eigen::Vector3d::UnitX();
-        case 'Y':
-            return Eigen::Vector3d::UnitY();
-        default:
-            return Eigen::Vector3d::UnitZ();
-    }
 }
 
 }  // namespace
@@ -47,54 +31,43 @@ Eigen::Vector3d axis_of(EulerConvention convention, int k) {
 Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
                                        const Eigen::Vector3d& P_0) {
     check_frame(screws, frame);
-    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
+    const int n = static_cast<int>(screws.L_0.size()) - 1;
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, n);
-    for (int i = 1; i <= frame; ++i) J.col(i - 1) = column_at(screws.L_in_0[i], P_0);
+    for (int i = 1; i <= frame; ++i) J.col(i - 1) = column_at(screws.L_0[i], P_0);
     return J;
 }
 
 Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws) {
-    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
-    return compute_frame_jacobian(screws, n, poses.M_0_t.topRightCorner<3, 1>());
+    const int n = static_cast<int>(screws.L_0.size()) - 1;
+    return compute_frame_jacobian(screws, n, poses.M_0_t.p);
 }
 
 Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q) {
-    const int n = robot.dof();
-    ChainWorkspace& w = chain_workspace(n);
-    const Eigen::Vector3d P = compute_frames(robot, q, w.M_0).p;
-    compute_screws(robot, w.M_0, w.L_0);
-    Eigen::MatrixXd J(6, n);
-    for (int i = 1; i <= n; ++i) {
-        const MotionMatrix& L = w.L_0[i];
-        J.col(i - 1) << L.omega, L.apply(P);
-    }
-    return J;
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    return compute_tool_jacobian(poses, compute_screws(robot, poses));
 }
 
 Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,
                                                   const ChainVelocities& velocities, int frame,
                                                   const Eigen::Vector3d& P_0) {
     check_frame(screws, frame);
-    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
-    const Eigen::Vector3d P_dot_0 = make_point_velocity(velocities.W_0[frame], P_0);
+    const int n = static_cast<int>(screws.L_0.size()) - 1;
+    const Eigen::Vector3d P_dot_0 = velocities.W_0[frame].apply(P_0);
     Eigen::MatrixXd J_dot = Eigen::MatrixXd::Zero(6, n);
     for (int i = 1; i <= frame; ++i) {
-        const Eigen::Matrix4d& L = screws.L_in_0[i];
-        const Eigen::Matrix4d& W = velocities.W_0[i - 1];
+        const MotionMatrix& L = screws.L_0[i];
         // The axis of joint i moves with link i-1 (standard) or link i (modified): both give
         // L̇0i = [W0,i-1, L0i], because L0i commutes with its own W(i-1,i) = L0i q̇i.
-        const Eigen::Matrix4d L_dot = W * L - L * W;
-        J_dot.col(i - 1) = column_at(L_dot, P_0);
-        J_dot.col(i - 1).tail<3>() += L.topLeftCorner<3, 3>() * P_dot_0;
+        J_dot.col(i - 1) = column_at(commutator(velocities.W_0[i - 1], L), P_0);
+        J_dot.col(i - 1).tail<3>() += L.omega.cross(P_dot_0);
     }
     return J_dot;
 }
 
 Eigen::MatrixXd compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
                                                  const ChainVelocities& velocities) {
-    const int n = static_cast<int>(screws.L_in_0.size()) - 1;
-    return compute_frame_jacobian_derivative(screws, velocities, n,
-                                             poses.M_0_t.topRightCorner<3, 1>());
+    const int n = static_cast<int>(screws.L_0.size()) - 1;
+    return compute_frame_jacobian_derivative(screws, velocities, n, poses.M_0_t.p);
 }
 
 JacobianProperties compute_jacobian_properties(const Eigen::MatrixXd& J) {
@@ -120,9 +93,9 @@ Eigen::Matrix3d make_euler_rate_matrix(EulerConvention convention, const Eigen::
     const Eigen::Matrix3d R_12 =
         make_rotation_from_euler(convention, Eigen::Vector3d(angles[0], angles[1], 0.0));
     Eigen::Matrix3d E;
-    E.col(0) = axis_of(convention, 0);
-    E.col(1) = R_1 * axis_of(convention, 1);
-    E.col(2) = R_12 * axis_of(convention, 2);
+    E.col(0) = make_euler_axis(convention, 0);
+    E.col(1) = R_1 * make_euler_axis(convention, 1);
+    E.col(2) = R_12 * make_euler_axis(convention, 2);
     return E;
 }
 

@@ -19,13 +19,12 @@ namespace robomech {
 // 6 x n Jacobian of link `frame` (1..n) at a point P moving with it (P in frame 0, m): columns
 // of joints after `frame` are zero. Same layout as SimbodyTwin::calc_frame_jacobian: rows 0-2
 // rad/s and rows 3-5 m/s per unit joint rate. Throws std::out_of_range for a frame outside 1..n.
-// Tests: tests/velocity/jacobian_test.cpp.
+// The one Jacobian loop of the library. Tests: tests/velocity/jacobian_test.cpp.
 Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
                                        const Eigen::Vector3d& P_0);
 // The Jacobian of the tool at the TCP (frame 0).
 Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws);
-// The same from the joint values alone (rad or m, size n): frames and screws on structured
-// matrices in this thread's workspace, the columns [ω; ω × P + v] of each L0i = (ω, v).
+// The same from the joint values alone (rad or m): the chain's poses and screws first.
 Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q);
 
 // J̇ of link `frame` at the point P moving with it, for the joint rates in `velocities`

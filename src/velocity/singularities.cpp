@@ -16,10 +16,10 @@ constexpr double kAxesMeetTolerance = 1e-9;  // m
 
 WristDecoupling compute_wrist_decoupling(const ChainScrews& screws) {
     WristDecoupling decoupling;
-    if (screws.L_in_0.size() != 7) return decoupling;
+    if (screws.L_0.size() != 7) return decoupling;
     ScrewAxis axes[3];
     for (int k = 0; k < 3; ++k) {
-        axes[k] = to_screw_axis(screws.L_in_0[4 + k]);
+        axes[k] = to_screw_axis(screws.L_0[4 + k]);
         if (screws.types[4 + k] != JointType::Revolute) return decoupling;
     }
     // The point nearest to the three axes, in least squares: Σ (I - u uᵀ)(W - P) = 0.
@@ -42,7 +42,7 @@ WristDecoupling compute_wrist_decoupling(const ChainScrews& screws) {
     decoupling.spherical_wrist = true;
     decoupling.wrist_centre_0 = W;
     for (int k = 0; k < 3; ++k) {
-        decoupling.C.col(k) = make_point_velocity(screws.L_in_0[1 + k], W);
+        decoupling.C.col(k) = screws.L_0[1 + k].apply(W);
         decoupling.B.col(k) = axes[k].direction;
     }
     decoupling.arm_factor = decoupling.C.determinant();
@@ -60,8 +60,8 @@ std::vector<double> compute_determinant_sweep(const Robot& robot, const Eigen::V
     for (const double value : values) {
         q_swept[joint - 1] = value;
         const ChainPoses poses = compute_forward_kinematics(robot, q_swept);
-        const JacobianProperties properties = compute_jacobian_properties(
-            compute_tool_jacobian(poses, compute_screw_matrices(robot, poses)));
+        const JacobianProperties properties =
+            compute_jacobian_properties(compute_tool_jacobian(poses, compute_screws(robot, poses)));
         measures.push_back(properties.determinant ? *properties.determinant
                                                   : properties.manipulability);
     }

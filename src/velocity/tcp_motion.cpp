@@ -4,21 +4,20 @@
 namespace robomech {
 
 TcpVelocity make_tcp_velocity(const ChainPoses& poses, const ChainVelocities& velocities) {
-    const Eigen::Matrix4d& W_0_t = velocities.W_0.back();
+    const MotionMatrix& W_0_t = velocities.W_0.back();
     TcpVelocity tcp;
-    tcp.P_0 = poses.M_0_t.topRightCorner<3, 1>();
-    tcp.P_dot_0 = make_point_velocity(W_0_t, tcp.P_0);
-    tcp.omega_0 = make_angular_velocity(W_0_t);
+    tcp.P_0 = poses.M_0_t.p;
+    tcp.P_dot_0 = W_0_t.apply(tcp.P_0);
+    tcp.omega_0 = W_0_t.omega;
     return tcp;
 }
 
-TcpAcceleration make_tcp_acceleration(const ChainPoses& poses, const ChainVelocities& velocities,
+TcpAcceleration make_tcp_acceleration(const ChainPoses& poses,
                                       const ChainAccelerations& accelerations) {
-    const Eigen::Matrix4d& W_0_t = velocities.W_0.back();
-    const Eigen::Matrix4d& H_0_t = accelerations.H_0.back();
+    const AccelerationMatrix& H_0_t = accelerations.H_0.back();
     TcpAcceleration tcp;
-    tcp.P_ddot_0 = make_point_acceleration(H_0_t, poses.M_0_t.topRightCorner<3, 1>());
-    tcp.omega_dot_0 = make_angular_acceleration(H_0_t, W_0_t);
+    tcp.P_ddot_0 = H_0_t.apply(poses.M_0_t.p);
+    tcp.omega_dot_0 = make_angular_acceleration(H_0_t);
     return tcp;
 }
 

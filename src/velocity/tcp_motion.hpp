@@ -27,7 +27,7 @@ struct TcpAcceleration {
 
 // Tests: tests/velocity/tcp_motion_test.cpp.
 TcpVelocity make_tcp_velocity(const ChainPoses& poses, const ChainVelocities& velocities);
-TcpAcceleration make_tcp_acceleration(const ChainPoses& poses, const ChainVelocities& velocities,
+TcpAcceleration make_tcp_acceleration(const ChainPoses& poses,
                                       const ChainAccelerations& accelerations);
 
 // The tool twist (ω, Ṗ) and its rate (ω̇, P̈) as 6-vectors, rows ordered like the Jacobian's

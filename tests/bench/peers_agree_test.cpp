@@ -8,9 +8,9 @@
 #include "bench/engine.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
 #include "model/dh.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 using namespace robomech::bench;
@@ -42,13 +42,14 @@ void check_engine_against_robomech(const char* peer) {
                     state.qd.transpose(), state.qdd.transpose());
             const EngineResults ours = reference->evaluate(state);
             const EngineResults theirs = engine->evaluate(state);
-            CHECK(relative_difference(theirs.M_0_t, ours.M_0_t, true) <= test::kKinematicsTol);
+            CHECK(relative_difference(theirs.M_0_t, ours.M_0_t, true) <= robomech::kKinematicsTol);
             CHECK(relative_difference(theirs.tool_jacobian, ours.tool_jacobian, true) <=
-                  test::kKinematicsTol);
-            CHECK(relative_difference(theirs.M, ours.M, false) <= test::kDynamicsTol);
-            CHECK(relative_difference(theirs.phi, ours.phi, false) <= test::kDynamicsTol);
-            CHECK(relative_difference(theirs.qdd, ours.qdd, false) <= test::kDynamicsTol);
-            CHECK(theirs.kinetic_energy == Approx(ours.kinetic_energy).epsilon(test::kDynamicsTol));
+                  robomech::kKinematicsTol);
+            CHECK(relative_difference(theirs.M, ours.M, false) <= robomech::kDynamicsTol);
+            CHECK(relative_difference(theirs.phi, ours.phi, false) <= robomech::kDynamicsTol);
+            CHECK(relative_difference(theirs.qdd, ours.qdd, false) <= robomech::kDynamicsTol);
+            CHECK(theirs.kinetic_energy ==
+                  Approx(ours.kinetic_energy).epsilon(robomech::kDynamicsTol));
         }
     }
 }

@@ -8,28 +8,32 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/matrix_operators.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/screw.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
+using robomech::kDynamicsTol;
 
 namespace {
 Eigen::VectorXd gravity_actions(const Robot& robot, const Eigen::VectorXd& q) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const std::vector<Eigen::Matrix4d> H_at_rest(robot.dof() + 1, Eigen::Matrix4d::Zero());
-    return compute_inverse_dynamics(robot, compute_screw_matrices(robot, poses),
-                                    compute_pseudo_inertias_in_0(robot, poses), H_at_rest,
+    ChainAccelerations at_rest;
+    at_rest.H_0.assign(robot.dof() + 1, AccelerationMatrix());
+    at_rest.H_im1_i_in_0 = at_rest.H_0;
+    return compute_inverse_dynamics(robot, compute_screws(robot, poses),
+                                    compute_pseudo_inertias_in_0(robot, poses), at_rest,
                                     Eigen::VectorXd::Zero(robot.dof()))
         .phi;
 }
 
 double potential_energy(const Robot& robot, const Eigen::VectorXd& q) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const std::vector<Eigen::Matrix4d> W_at_rest(robot.dof() + 1, Eigen::Matrix4d::Zero());
-    return compute_energy(robot, W_at_rest, compute_pseudo_inertias_in_0(robot, poses)).potential_total;
+    ChainVelocities at_rest;
+    at_rest.W_0.assign(robot.dof() + 1, MotionMatrix());
+    at_rest.W_im1_i_in_0 = at_rest.W_0;
+    return compute_energy(robot, at_rest, compute_pseudo_inertias_in_0(robot, poses)).potential_total;
 }
 }  // namespace
 
@@ -60,7 +64,7 @@ TEST_CASE("Gravity actions at rest against Simbody, and against dU/dq", "[dynami
                 up[i] += h;
                 down[i] -= h;
                 const double dU = (potential_energy(robot, up) - potential_energy(robot, down)) / (2 * h);
-                CHECK(std::abs(dU - phi[i]) <= test::kFiniteDifferenceTol * scale);
+                CHECK(std::abs(dU - phi[i]) <= robomech::kFiniteDifferenceTol * scale);
             }
         }
     }
@@ -74,7 +78,8 @@ TEST_CASE("Action matrices: weight gives force m g and moment c × m g", "[dynam
     body.inertia_about_com = random.inertia_about_com(body.mass);
     const Eigen::Vector3d g(0.5, -1.0, -9.7);
     const Eigen::Matrix4d weight =
-        skew(make_gravity_acceleration_matrix(g) * to_pseudo_inertia(body));
-    const Eigen::Matrix4d expected = make_action_matrix(body.mass * g, Eigen::Vector3d::Zero(), body.com_in_link);
+        skew(make_gravity_acceleration_matrix(g).to_matrix() * to_pseudo_inertia(body).to_matrix());
+    const Eigen::Matrix4d expected =
+        make_action_matrix(body.mass * g, Eigen::Vector3d::Zero(), body.com_in_link).to_matrix();
     CHECK((weight - expected).cwiseAbs().maxCoeff() < 1e-14);
 }

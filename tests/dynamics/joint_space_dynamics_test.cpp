@@ -7,20 +7,20 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
+using robomech::kDynamicsTol;
 
 namespace {
 double kinetic_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainVelocities velocities = compute_velocities(compute_screw_matrices(robot, poses), qd);
-    return compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses)).kinetic_total;
+    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
+    return compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses)).kinetic_total;
 }
 }  // namespace
 
@@ -104,14 +104,15 @@ TEST_CASE("Power balance: Σ φ q̇ = d(E + U)/dt along a motion", "[dynamics][e
             const auto total_energy = [&](double t) {
                 const Eigen::VectorXd q_t = q + qd * t + 0.5 * qdd * t * t, qd_t = qd + qdd * t;
                 const ChainPoses poses = compute_forward_kinematics(robot, q_t);
-                const auto velocities = compute_velocities(compute_screw_matrices(robot, poses), qd_t);
-                const ChainEnergy e = compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses));
+                const auto velocities = compute_velocities(compute_screws(robot, poses), qd_t);
+                const ChainEnergy e = compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
                 return e.kinetic_total + e.potential_total;
             };
             const double power = compute_joint_actions(robot, q, qd, qdd).dot(qd);
             const double dE = (total_energy(h) - total_energy(-h)) / (2 * h);
             CAPTURE(robot.name, q, qd, qdd, power, dE);
-            CHECK(std::abs(power - dE) <= test::kFiniteDifferenceTol * std::max(1.0, std::abs(power)));
+            CHECK(std::abs(power - dE) <=
+                  robomech::kFiniteDifferenceTol * std::max(1.0, std::abs(power)));
         }
     }
 }

@@ -8,21 +8,22 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/screw.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
+using robomech::kDynamicsTol;
 
 namespace {
-constexpr double kMassMatrixTol = 1e-10;  // issue 6: M against Simbody's calcM, relative
 
 Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& q, bool armature = false) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    return compute_mass_matrix(robot, compute_screw_matrices(robot, poses),
-                               compute_pseudo_inertias_in_0(robot, poses), armature);
+    return compute_mass_matrix(robot, compute_screws(robot, poses),
+                               compute_composite_pseudo_inertias(
+                                   compute_pseudo_inertias_in_0(robot, poses)),
+                               armature);
 }
 
 }  // namespace

@@ -3,11 +3,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
-using robomech::test::kInertiaRoundTripTol;
+using robomech::kInertiaRoundTripTol;
 
 TEST_CASE("Pseudo-inertia of a point mass is m (p, 1)(p, 1)ᵀ", "[pseudo_inertia]") {
     LinkInertia point;
@@ -15,7 +15,7 @@ TEST_CASE("Pseudo-inertia of a point mass is m (p, 1)(p, 1)ᵀ", "[pseudo_inerti
     point.com_in_link = Eigen::Vector3d(0.1, -0.2, 0.3);
     Eigen::Vector4d p;
     p << point.com_in_link, 1.0;
-    CHECK((to_pseudo_inertia(point) - 2.0 * p * p.transpose()).cwiseAbs().maxCoeff() < 1e-16);
+    CHECK((to_pseudo_inertia(point).to_matrix() - 2.0 * p * p.transpose()).cwiseAbs().maxCoeff() < 1e-16);
 }
 
 TEST_CASE("Pseudo-inertia of a box centred at the origin, worked by hand", "[pseudo_inertia]") {
@@ -25,7 +25,7 @@ TEST_CASE("Pseudo-inertia of a box centred at the origin, worked by hand", "[pse
     box.mass = m;
     box.inertia_about_com.diagonal() << m * (y * y + z * z) / 12, m * (x * x + z * z) / 12,
         m * (x * x + y * y) / 12;
-    const Eigen::Matrix4d J = to_pseudo_inertia(box);
+    const Eigen::Matrix4d J = to_pseudo_inertia(box).to_matrix();
     CHECK(J(0, 0) == Approx(m * x * x / 12).epsilon(1e-15));
     CHECK(J(1, 1) == Approx(m * y * y / 12).epsilon(1e-15));
     CHECK(J(2, 2) == Approx(m * z * z / 12).epsilon(1e-15));
@@ -41,7 +41,7 @@ TEST_CASE("The course's relations hold: Ixx = Jyy + Jzz, Ixy = -Jxy (about the o
         link.mass = random.uniform(0.1, 30);
         link.com_in_link = random.uniform_vector(3, -1, 1);
         link.inertia_about_com = random.inertia_about_com(link.mass);
-        const Eigen::Matrix4d J = to_pseudo_inertia(link);
+        const Eigen::Matrix4d J = to_pseudo_inertia(link).to_matrix();
         const Eigen::Vector3d& c = link.com_in_link;
         // The tensor about the frame origin, by the parallel-axis theorem.
         const Eigen::Matrix3d I_origin =
@@ -78,5 +78,5 @@ TEST_CASE("Mass properties <-> pseudo-inertia round-trip", "[pseudo_inertia]") {
 }
 
 TEST_CASE("A pseudo-inertia without mass is refused", "[pseudo_inertia]") {
-    CHECK_THROWS_AS(from_pseudo_inertia(Eigen::Matrix4d::Zero()), std::invalid_argument);
+    CHECK_THROWS_AS(from_pseudo_inertia(PseudoInertiaMatrix()), std::invalid_argument);
 }

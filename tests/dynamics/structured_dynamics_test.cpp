@@ -11,16 +11,18 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "model/dh.hpp"
 #include "math/matrix_operators.hpp"
+#include "math/tolerances.hpp"
+#include "model/dh.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
+using robomech::kDynamicsTol;
+using namespace robomech::test::dense;
 
 namespace {
 
@@ -42,9 +44,10 @@ DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q, const
     std::vector<Eigen::Matrix4d> L(n + 1), J(n + 1), W(n + 1, Eigen::Matrix4d::Zero()),
         H(n + 1, Eigen::Matrix4d::Zero());
     for (int i = 1; i <= n; ++i) {
-        L[i] = to_frame(poses.M_0[joint_axis_frame(robot.convention, i)],
-                        make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type));
-        J[i] = poses.M_0[i] * to_pseudo_inertia(make_link_inertia(robot, i)) * poses.M_0[i].transpose();
+        L[i] = to_frame(poses.M_0[joint_axis_frame(robot.convention, i)].to_matrix(),
+                        make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type).to_matrix());
+        J[i] = poses.M_0[i].to_matrix() * to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
+               poses.M_0[i].to_matrix().transpose();
         const Eigen::Matrix4d W_rel = L[i] * qd[i - 1];
         H[i] = H[i - 1] + L[i] * qdd[i - 1] + W_rel * W_rel + 2.0 * W[i - 1] * W_rel;
         W[i] = W[i - 1] + W_rel;
@@ -57,7 +60,7 @@ DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q, const
             for (int k = std::max(i, j); k <= n; ++k) J_hat += J[k];
             dense.M(i - 1, j - 1) = (L[i] * J_hat * L[j].transpose()).trace();
         }
-    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
     dense.phi.resize(n);
     Eigen::Matrix4d Phi_star = Eigen::Matrix4d::Zero();
     for (int i = n; i >= 1; --i) {
@@ -84,8 +87,9 @@ TEST_CASE("M, φ, q̈ and the kinetic energy from the joint state equal the dens
         CHECK(M == M.transpose());
         CHECK(relative(M, dense.M) <= kDynamicsTol);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
-        CHECK(relative(compute_mass_matrix(robot, compute_screw_matrices(robot, poses),
-                                           compute_pseudo_inertias_in_0(robot, poses)),
+        CHECK(relative(compute_mass_matrix(robot, compute_screws(robot, poses),
+                                           compute_composite_pseudo_inertias(
+                                               compute_pseudo_inertias_in_0(robot, poses))),
                        dense.M) <= kDynamicsTol);
         const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd);
         CHECK(relative(phi, dense.phi) <= kDynamicsTol);
@@ -93,14 +97,14 @@ TEST_CASE("M, φ, q̈ and the kinetic energy from the joint state equal the dens
         CHECK(compute_kinetic_energy(robot, q, qd) == Approx(dense.kinetic).epsilon(kDynamicsTol));
         CHECK(compute_kinetic_energy(robot, q, qd) ==
               Approx(0.5 * qd.dot(M * qd)).epsilon(kDynamicsTol));
-        const ChainScrews screws = compute_screw_matrices(robot, poses);
-        const ChainEnergy energy = compute_energy(robot, compute_velocities(screws, qd).W_0,
+        const ChainScrews screws = compute_screws(robot, poses);
+        const ChainEnergy energy = compute_energy(robot, compute_velocities(screws, qd),
                                                   compute_pseudo_inertias_in_0(robot, poses));
         CHECK(energy.kinetic_total == Approx(dense.kinetic).epsilon(kDynamicsTol));
     }
 }
 
-TEST_CASE("The armature and an external action enter the joint-state dynamics as in the 4x4 route",
+TEST_CASE("The armature and an external action enter the joint actions as the course adds them",
           "[dynamics][structured]") {
     test::RandomStates random(932);
     const Robot robot = load_default_robot();
@@ -113,12 +117,20 @@ TEST_CASE("The armature and an external action enter the joint-state dynamics as
                                                        Eigen::Vector3d(0.5, 1, -1),
                                                        Eigen::Vector3d(0.2, 1.1, 1.3));
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainAccelerations accelerations =
         compute_accelerations(screws, compute_velocities(screws, qd), qdd);
     const JointActions route = compute_inverse_dynamics(
-        robot, screws, compute_pseudo_inertias_in_0(robot, poses), accelerations.H_0, qdd, options);
+        robot, screws, compute_pseudo_inertias_in_0(robot, poses), accelerations, qdd, options);
     CHECK(relative(compute_joint_actions(robot, q, qd, qdd, options), route.phi) <= kDynamicsTol);
+    // The armature and the external action, added densely to the links-only actions.
+    const Eigen::VectorXd links_only = compute_joint_actions(robot, q, qd, qdd);
+    const Eigen::Matrix4d Phi_tilde = options.external_on_last_link.to_matrix();
+    for (int i = 1; i <= robot.dof(); ++i) {
+        const double expected = links_only[i - 1] + robot.joints[i - 1].armature * qdd[i - 1] -
+                                pseudo_scalar_product(Phi_tilde, screws.L_0[i].to_matrix());
+        CHECK(route.phi[i - 1] == Approx(expected).epsilon(kDynamicsTol).margin(kDynamicsTol));
+    }
     const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd, options);
     CHECK(relative(compute_forward_dynamics(robot, q, qd, phi, options), qdd) <= kDynamicsTol);
     const Eigen::MatrixXd with_armature = compute_mass_matrix(robot, q, true);

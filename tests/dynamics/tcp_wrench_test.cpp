@@ -7,13 +7,13 @@
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/jacobian.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
+using robomech::kDynamicsTol;
 
 TEST_CASE("A wrench at the TCP: against Simbody, and as -J_t transpose in the joints",
           "[dynamics][inverse][simbody][wrench]") {
@@ -30,7 +30,7 @@ TEST_CASE("A wrench at the TCP: against Simbody, and as -J_t transpose in the jo
             const Eigen::Vector3d F = random.uniform_vector(3, -50, 50);
             const Eigen::Vector3d C = random.uniform_vector(3, -10, 10);
             InverseDynamicsOptions options;
-            options.external_on_last_link = make_tcp_action_matrix(robot, q, F, C);
+            options.external_on_last_link = make_tcp_action_matrix(compute_forward_kinematics(robot, q), F, C);
             const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd, options);
             const Eigen::VectorXd phi_simbody = twin.calc_inverse_dynamics(q, qd, qdd, F, C);
             CAPTURE(robot.name, q, F, C, phi, phi_simbody);
@@ -59,7 +59,7 @@ TEST_CASE("A wrench through the TCP's own point: a pure push along a prismatic a
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.2), zero = Eigen::VectorXd::Zero(1);
     InverseDynamicsOptions options;
     options.external_on_last_link =
-        make_tcp_action_matrix(robot, q, Eigen::Vector3d(0, 0, -40.0), Eigen::Vector3d::Zero());
+        make_tcp_action_matrix(compute_forward_kinematics(robot, q), Eigen::Vector3d(0, 0, -40.0), Eigen::Vector3d::Zero());
     CHECK(compute_joint_actions(robot, q, zero, zero, options)[0] ==
           Approx(3.0 * 9.81 + 40.0).epsilon(1e-14));
 }

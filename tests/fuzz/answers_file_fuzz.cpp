@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "report/answers_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

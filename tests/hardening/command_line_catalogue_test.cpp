@@ -71,10 +71,10 @@ TEST_CASE("command line: a joint value that is not a number", "[hardening][comma
                              "then three Euler angles in degrees)"});
     expect_refused_argument(3, {"--tiny", "small"}, {"--tiny: 'small' is not a finite number"});
     expect_refused_argument(7, {"--payload", "half"},
-                            {"Could not convert: --payload = half",
+                            {"--payload: 'half' is not a finite number",
                              "--payload takes a number: Payload ratio p in [0, 1]"});
     expect_refused_argument(7, {"--step-ratio", "1/100"},
-                            {"Could not convert: --step-ratio = 1/100", "--step-ratio takes a number: "});
+                            {"--step-ratio: '1/100' is not a finite number", "--step-ratio takes a number: "});
 }
 
 TEST_CASE("command line: NaN or infinity as a value", "[hardening][command_line]") {
@@ -97,12 +97,12 @@ TEST_CASE("command line: NaN or infinity as a value", "[hardening][command_line]
                             {"--matrix value 12: 'nan' is not a finite number"});
     expect_refused_argument(3, {"--damping", "inf"}, {"--damping: 'inf' is not a finite number"});
     expect_refused_argument(6, {"--payload", "nan"},
-                            {"--payload: the payload ratio must lie in [0, 1], got nan"});
+                            {"--payload: 'nan' is not a finite number", "--payload takes a number: "});
     expect_refused_argument(7, {"--payload", "nan"},
-                            {"--payload: the payload ratio must lie in [0, 1], got nan"});
+                            {"--payload: 'nan' is not a finite number", "--payload takes a number: "});
     expect_refused_argument(7, {"--step-ratio", "nan"},
-                            {"--step-ratio: must lie in [0.0001, 1], got nan"});
-    expect_refused_argument(7, {"--step-ratio", "inf"}, {"--step-ratio: must lie in [0.0001, 1]"});
+                            {"--step-ratio: 'nan' is not a finite number"});
+    expect_refused_argument(7, {"--step-ratio", "inf"}, {"--step-ratio: 'inf' is not a finite number"});
 }
 
 TEST_CASE("command line: a joint value outside its range", "[hardening][command_line]") {
@@ -174,9 +174,9 @@ TEST_CASE("command line: --frames 0, negative or too many", "[hardening][command
         const std::string takes = "--frames takes a whole number: ";
         const std::string allowed = "(" + std::to_string(f.fewest) + " to " + std::to_string(f.most) + ")";
         expect_refused_argument(f.lesson, {"--frames", "ten"},
-                                {"Could not convert: --frames = ten", takes, allowed});
+                                {"--frames: 'ten' is not a whole number", takes, allowed});
         expect_refused_argument(f.lesson, {"--frames", "2.5"},
-                                {"Could not convert: --frames = 2.5", takes, allowed});
+                                {"--frames: '2.5' is not a whole number", takes, allowed});
     }
 }
 
@@ -190,7 +190,7 @@ TEST_CASE("command line: a payload outside [0, 1]", "[hardening][command_line]")
     }
 }
 
-TEST_CASE("command line: a wrench of the wrong length, a density that is not positive",
+TEST_CASE("command line: a wrench of the wrong length, a density that is not one",
           "[hardening][command_line]") {
     expect_refused_argument(6, {"--tcp-force", "1", "2"},
                             {"--tcp-force: expected 3 values (x y z in frame 0), got 2"});
@@ -199,7 +199,7 @@ TEST_CASE("command line: a wrench of the wrong length, a density that is not pos
     for (const int number : {6, 7}) {
         CAPTURE(number);
         expect_refused_argument(number, {"--mass-from-meshes", "0"},
-                                {"--mass-from-meshes: '0' must be a positive number"});
+                                {"--mass-from-meshes: expected a density in [1, 1e5] kg/m³, got 0"});
         expect_refused_argument(number, {"--mass-from-meshes", "dense"},
                                 {"--mass-from-meshes: 'dense' is not a finite number"});
     }

@@ -117,12 +117,17 @@ RunOutcome run_limited(const std::string& program, const std::vector<std::string
         if (done == pid) break;
         const double seconds = elapsed();
         const bool kill_now =
-            (limits.kill_after_seconds > 0 && seconds >= limits.kill_after_seconds) ||
-            (!limits.kill_when_file_exists.empty() &&
-             std::filesystem::exists(limits.kill_when_file_exists));
-        if (seconds >= limits.timeout_seconds || kill_now) {
+            !outcome.killed &&
+            ((limits.kill_after_seconds > 0 && seconds >= limits.kill_after_seconds) ||
+             (!limits.kill_when_file_exists.empty() &&
+              std::filesystem::exists(limits.kill_when_file_exists)));
+        if (kill_now && limits.kill_signal != SIGKILL) {
+            // An interruption the program may handle: it is then watched until it ends.
+            outcome.killed = true;
+            ::kill(pid, limits.kill_signal);
+        } else if (seconds >= limits.timeout_seconds || kill_now) {
             outcome.timed_out = !kill_now;
-            outcome.killed = kill_now;
+            outcome.killed = outcome.killed || kill_now;
             ::kill(pid, SIGKILL);
             ::waitpid(pid, &status, 0);
             break;

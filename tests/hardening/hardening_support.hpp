@@ -25,6 +25,7 @@ struct RunLimits {
     double timeout_seconds = 60.0;  // SIGKILL after this: the run counts as a hang
     double kill_after_seconds = 0;  // > 0: SIGKILL after this (a run killed part-way)
     std::string kill_when_file_exists;  // not empty: SIGKILL once this file exists
+    int kill_signal = 9;            // what "kill" sends (SIGKILL; SIGINT or SIGTERM to interrupt)
     long max_file_bytes = -1;       // >= 0: RLIMIT_FSIZE, so writing more fails (EFBIG)
     std::string working_folder;     // empty: the test's own
     std::vector<std::string> environment;  // "NAME=value" set for the run, over the test's own

@@ -12,7 +12,7 @@
 
 #include "hardening_support.hpp"
 #include "io/atomic_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech::test {
 namespace {
@@ -64,11 +64,11 @@ TEST_CASE("a lesson killed part-way leaves the previous outputs intact",
     if (fs::exists(started)) ::kill(std::stoi(read_file(started)), SIGKILL);  // the stand-in
     REQUIRE(killed.killed);
     CHECK(killed.exit_code == 128 + SIGKILL);
-    // A killed process cannot clean up: the temporary it was writing may stay (hidden, named
-    // *.tmp*), but every output file is exactly as before.
+    // A killed process cannot clean up: its staging folder (hidden, .robomech-PID-N.staging,
+    // removed by the next run) stays, but every output file is exactly as before.
     auto after = snapshot(folder.path());
     for (auto it = after.begin(); it != after.end();)
-        it = it->first.find(".tmp") != std::string::npos ? after.erase(it) : std::next(it);
+        it = it->first.find(".staging") != std::string::npos ? after.erase(it) : std::next(it);
     CHECK(after == before);
 }
 
@@ -125,6 +125,46 @@ TEST_CASE("write_file_atomically replaces a file whole or not at all", "[hardeni
     CHECK(snapshot(folder.path()).size() == 1);
     CHECK_NOTHROW(check_output_folder(folder.file("new/sub"), "--output"));
     CHECK_FALSE(fs::exists(folder.file("new")));  // checking creates nothing
+}
+
+}  // namespace robomech::test
+
+namespace robomech::test {
+
+TEST_CASE("a lesson interrupted by SIGINT or SIGTERM says so and leaves no temporary",
+          "[hardening][atomic]") {
+    for (const int signal_number : {SIGINT, SIGTERM}) {
+        CAPTURE(signal_number);
+        const ScratchFolder folder("interrupted");
+        const std::vector<std::string> arguments = {"--json", folder.file("lesson07.json"),
+                                                    "--output", folder.file("figures"),
+                                                    "--frames", "500", "--fps", "5",
+                                                    "--frame-size", "64x48"};
+        // Interrupted while gnuplot draws its first figure (a stand-in that hangs): the lesson
+        // has a temporary script and images named at that moment.
+        const ScratchFolder tools("fake-gnuplot");
+        const std::string started = tools.file("started");
+        const std::string gnuplot = tools.write(
+            "gnuplot", "#!/bin/sh\necho $$ > " + started + ".part && mv " + started + ".part " +
+                           started + "\nexec sleep 600\n");
+        fs::permissions(gnuplot, fs::perms::owner_all);
+        RunLimits limits;
+        limits.environment = {"PATH=" + tools.path() + ":/usr/bin:/bin"};
+        limits.kill_when_file_exists = started;
+        limits.kill_signal = signal_number;
+        limits.timeout_seconds = 30;
+        const RunOutcome interrupted = run_limited(lesson(7).path, arguments, limits);
+        if (fs::exists(started)) ::kill(std::stoi(read_file(started)), SIGKILL);  // the stand-in
+        CAPTURE(interrupted.err);
+        CHECK(interrupted.killed);
+        CHECK_FALSE(interrupted.timed_out);
+        CHECK(interrupted.exit_code == 128 + signal_number);
+        CHECK_THAT(interrupted.err,
+                   Catch::Matchers::Contains(std::string("lesson07_forward_dynamics: stopped by ") +
+                                             (signal_number == SIGINT ? "SIGINT" : "SIGTERM")));
+        CHECK_FALSE(has_temporary(snapshot(folder.path())));
+        CHECK_FALSE(fs::exists(folder.file("lesson07.json")));
+    }
 }
 
 }  // namespace robomech::test

@@ -51,7 +51,7 @@ std::string field_at(int line, const std::string& field) {
 TEST_CASE("robot file: a file that is not YAML", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineRange, "    range: [-180, 180"),
                          {"@:", ": not valid YAML: end of sequence flow not found", "(column "});
-    expect_refused_robot(std::string("\x01\xff\xfe\x00 binary", 12), {"@:", "not valid YAML"});
+    expect_refused_robot(std::string("\x01\xff\xfe\x00 binary", 12), {"@:1: the file is not valid UTF-8 text (byte 0xff at column 2)"});
     // yaml-cpp 0.7 alone loops forever on this one (found by tests/fuzz).
     expect_refused_robot("[a],\n", {"@:1: not valid YAML: a ',' outside a list [ ] or a map { } "
                                      "(column 4)"});
@@ -110,7 +110,7 @@ TEST_CASE("robot file: each required field missing", "[hardening][robot_file]") 
 TEST_CASE("robot file: values of the wrong type", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineMass, "      mass: heavy"),
                          {field_at(kLineMass, "joints[0].link.mass") +
-                          ": expected a number > 0, got \"heavy\""});
+                          ": expected a mass in [0.001, 1e5] kg, got \"heavy\""});
     expect_refused_robot(replace_line(kLineCom, "      com: 0.25"),
                          {field_at(kLineCom, "joints[0].link.com") +
                           ": expected a list of 3 numbers, got 0.25"});
@@ -118,7 +118,7 @@ TEST_CASE("robot file: values of the wrong type", "[hardening][robot_file]") {
                          {field_at(kLineName, "name") + ": expected a text (a name), got a map"});
     expect_refused_robot(replace_line(kLineRange, "    range: [low, 180]"),
                          {field_at(kLineRange, "joints[0].range[0]") +
-                          ": expected a number, got \"low\""});
+                          ": expected an angle in [-3600, 3600]°, got \"low\""});
 }
 
 TEST_CASE("robot file: an unknown joint type", "[hardening][robot_file]") {
@@ -160,24 +160,24 @@ TEST_CASE("robot file: vectors of the wrong length", "[hardening][robot_file]") 
 TEST_CASE("robot file: NaN or infinity anywhere", "[hardening][robot_file]") {
     const std::string refused = "(NaN and infinity are not allowed)";
     expect_refused_robot(replace_line(kLineA, "    a: .nan"),
-                         {field_at(kLineA, "joints[0].a") + ": expected a number, got .nan " + refused});
+                         {field_at(kLineA, "joints[0].a") + ": expected a length in [-1000, 1000] m, got .nan " + refused});
     expect_refused_robot(replace_line(kLineGravity, "gravity: [0, 0, .inf]"),
-                         {field_at(kLineGravity, "gravity[2]") + ": expected a number, got .inf"});
+                         {field_at(kLineGravity, "gravity[2]") + ": expected an acceleration in [-1000, 1000] m/s², got .inf"});
     expect_refused_robot(replace_line(kLineInertia, "      inertia: {xx: 0.001, yy: -.inf, zz: 1}"),
                          {field_at(kLineInertia, "joints[0].link.inertia.yy") +
-                          ": expected a number, got -.inf " + refused});
+                          ": expected an inertia in [-1e7, 1e7] kg m², got -.inf " + refused});
     expect_refused_robot(replace_line(kLineAMax, "    a_max: 1e400"),
                          {field_at(kLineAMax, "joints[0].a_max") +
-                          ": expected a number > 0, got 1e400 " + refused});
+                          ": expected an acceleration in [0.0573, 5.73e6]°/s², got 1e400 " + refused});
 }
 
 TEST_CASE("robot file: a mass <= 0", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineMass, "      mass: -3"),
                          {field_at(kLineMass, "joints[0].link.mass") +
-                          ": expected a number > 0, got -3"});
+                          ": expected a mass in [0.001, 1e5] kg, got -3"});
     expect_refused_robot(replace_line(kLineMass, "      mass: 0"),
                          {field_at(kLineMass, "joints[0].link.mass") +
-                          ": expected a number > 0, got 0"});
+                          ": expected a mass in [0.001, 1e5] kg, got 0"});
 }
 
 TEST_CASE("robot file: an inertia that is not positive definite", "[hardening][robot_file]") {
@@ -203,9 +203,9 @@ TEST_CASE("robot file: a range with min > max", "[hardening][robot_file]") {
 
 TEST_CASE("robot file: v_max or a_max <= 0", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineVMax, "    v_max: -90"),
-                         {field_at(kLineVMax, "joints[0].v_max") + ": expected a number > 0, got -90"});
+                         {field_at(kLineVMax, "joints[0].v_max") + ": expected a speed in [0.0573, 5.73e4]°/s, got -90"});
     expect_refused_robot(replace_line(kLineAMax, "    a_max: 0"),
-                         {field_at(kLineAMax, "joints[0].a_max") + ": expected a number > 0, got 0"});
+                         {field_at(kLineAMax, "joints[0].a_max") + ": expected an acceleration in [0.0573, 5.73e6]°/s², got 0"});
 }
 
 TEST_CASE("robot file: a mesh path that does not exist", "[hardening][robot_file]") {

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The hardening tests (issue 10): the bad-input catalogue run through the real lesson programs,
+# The hardening tests: the bad-input catalogue run through the real lesson programs,
 # outputs that are never half-written, byte-identical outputs across runs. docs/bad-input.md lists
 # each case with the test that checks it. Included from tests/CMakeLists.txt.
 robomech_add_test_area(hardening robomech_simulation robomech_lesson nlohmann_json::nlohmann_json)

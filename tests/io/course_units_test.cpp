@@ -6,13 +6,14 @@
 #include <catch2/catch.hpp>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 }
 
 TEST_CASE("Typed numbers: the whole text, finite", "[io][course_units]") {
@@ -26,11 +27,11 @@ TEST_CASE("Typed numbers: the whole text, finite", "[io][course_units]") {
 }
 
 TEST_CASE("Typed vectors: exactly three finite components", "[io][course_units]") {
-    CHECK(parse_vector3({"1", "-2", "3.5"}, "--tcp-force") == Eigen::Vector3d(1, -2, 3.5));
-    CHECK_THROWS_WITH(parse_vector3({"1", "2"}, "--tcp-force"),
+    CHECK(parse_vector3({"1", "-2", "3.5"}, "--tcp-force", physical::kForce) == Eigen::Vector3d(1, -2, 3.5));
+    CHECK_THROWS_WITH(parse_vector3({"1", "2"}, "--tcp-force", physical::kForce),
                       Contains("--tcp-force") && Contains("expected 3 values") && Contains("got 2"));
-    CHECK_THROWS_WITH(parse_vector3({"1", "2", "3", "4"}, "--tcp-moment"), Contains("got 4"));
-    CHECK_THROWS_WITH(parse_vector3({"1", "nan", "3"}, "--tcp-moment"),
+    CHECK_THROWS_WITH(parse_vector3({"1", "2", "3", "4"}, "--tcp-moment", physical::kForce), Contains("got 4"));
+    CHECK_THROWS_WITH(parse_vector3({"1", "nan", "3"}, "--tcp-moment", physical::kForce),
                       Contains("--tcp-moment value 2"));
 }
 

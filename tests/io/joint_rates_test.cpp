@@ -6,13 +6,13 @@
 #include <catch2/catch.hpp>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string message_of(const Robot& robot, const std::vector<std::string>& values, JointRate rate) {
     try {

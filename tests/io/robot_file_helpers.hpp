@@ -5,7 +5,7 @@
 #pragma once
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 
 #include <catch2/catch.hpp>
 #include <unistd.h>

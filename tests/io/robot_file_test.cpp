@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Robot files that load: the course robot (file and embedded copy) against every number of the
-// reference sheet (shared/reference-robot.md), both DH conventions, 1 and 50 joints, defaults
-// of the optional fields and the placement convention of meshes and tool.
+// course's reference sheet, both DH conventions, 1 and 50 joints, defaults of the optional fields
+// and the placement convention of meshes and tool.
 #include "io/robot_file.hpp"
 #include "model/robot.hpp"
 #include "robot_file_helpers.hpp"
@@ -15,6 +15,7 @@
 #include <iterator>
 #include <string>
 #include <vector>
+#include "math/units.hpp"
 
 namespace robomech::test {
 namespace {
@@ -22,7 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-constexpr double kPi = 3.14159265358979323846;
 // Degrees become radians with one rounded multiply and divide: a value in rad may differ from
 // the test's own conversion by an ulp or two, relative.
 constexpr double kAngleConversionTol = 1e-15;
@@ -82,7 +82,7 @@ Eigen::Matrix3d tensor(const SheetLink& link) {
     return I;
 }
 
-// Every number of shared/reference-robot.md, converted to SI.
+// Every number of the course's reference sheet, converted to SI.
 void check_course_robot(const Robot& robot) {
     CHECK(robot.name == "cylindrical");
     CHECK(robot.convention == DhConvention::Standard);
@@ -100,7 +100,7 @@ void check_course_robot(const Robot& robot) {
         CHECK(near_angle(joint.dh.theta, deg(sheet.theta)));
         CHECK(joint.dh.d == sheet.d);
         CHECK(joint.dh.a == sheet.a);
-        CHECK(near_angle(joint.dh.alpha, deg(sheet.alpha)));
+        CHECK(near_angle(joint.dh.alpha(), deg(sheet.alpha)));
         CHECK(near_angle(joint.limits.q_min, to_si(sheet.q_min)));
         CHECK(near_angle(joint.limits.q_max, to_si(sheet.q_max)));
         CHECK(near_angle(joint.limits.v_max, to_si(sheet.v_max)));
@@ -120,7 +120,7 @@ void check_course_robot(const Robot& robot) {
     }
 
     // Values the brief singles out, written out in SI.
-    CHECK(robot.joints[1].dh.alpha == kPi / 2);
+    CHECK(robot.joints[1].dh.alpha() == kPi / 2);
     CHECK(robot.joints[0].limits.q_min == -kPi);
     CHECK(robot.joints[0].limits.q_max == kPi);
     CHECK(robot.joints[0].limits.v_max == kPi / 2);
@@ -128,7 +128,7 @@ void check_course_robot(const Robot& robot) {
 
     Eigen::Matrix4d Tz = Eigen::Matrix4d::Identity();
     Tz(2, 3) = 0.10;
-    CHECK(robot.M_n_t == Tz);
+    CHECK(robot.M_n_t.to_matrix() == Tz);
 
     CHECK(robot.payload.full_load.mass == 2.0);
     CHECK(robot.payload.full_load.com_in_link == Eigen::Vector3d(0, 0, 0.10));
@@ -157,7 +157,7 @@ void check_same_robot(const Robot& a, const Robot& b) {
         CHECK(a.joints[k].dh.theta == b.joints[k].dh.theta);
         CHECK(a.joints[k].dh.d == b.joints[k].dh.d);
         CHECK(a.joints[k].dh.a == b.joints[k].dh.a);
-        CHECK(a.joints[k].dh.alpha == b.joints[k].dh.alpha);
+        CHECK(a.joints[k].dh.alpha() == b.joints[k].dh.alpha());
         CHECK(a.joints[k].limits.q_min == b.joints[k].limits.q_min);
         CHECK(a.joints[k].limits.q_max == b.joints[k].limits.q_max);
         CHECK(a.joints[k].limits.v_max == b.joints[k].limits.v_max);
@@ -174,7 +174,7 @@ void check_same_robot(const Robot& a, const Robot& b) {
             CHECK(a.links[k].visuals[v].colour == b.links[k].visuals[v].colour);
         }
     }
-    CHECK(a.M_n_t == b.M_n_t);
+    CHECK(a.M_n_t.to_matrix() == b.M_n_t.to_matrix());
     CHECK(a.payload.full_load.mass == b.payload.full_load.mass);
     CHECK(a.payload.ratio == b.payload.ratio);
     CHECK(a.gravity_in_0 == b.gravity_in_0);
@@ -187,7 +187,7 @@ Eigen::Matrix4d make_dh_test(const Robot& robot, int k, double q) {
     const double theta = row.type == JointType::Revolute ? row.theta + q : row.theta;
     const double d = row.type == JointType::Prismatic ? row.d + q : row.d;
     const Eigen::Affine3d Rz(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-    const Eigen::Affine3d Rx(Eigen::AngleAxisd(row.alpha, Eigen::Vector3d::UnitX()));
+    const Eigen::Affine3d Rx(Eigen::AngleAxisd(row.alpha(), Eigen::Vector3d::UnitX()));
     const Eigen::Affine3d Tz(Eigen::Translation3d(0, 0, d));
     const Eigen::Affine3d Tx(Eigen::Translation3d(row.a, 0, 0));
     const Eigen::Affine3d M =
@@ -232,8 +232,8 @@ TEST_CASE("the planar 3R arm loads in both conventions and describes the same ar
     CHECK(standard.joints[2].dh.a == 0.3);
     CHECK(modified.joints[1].dh.a == 0.5);  // a_(i-1): the row of joint 2 holds link 1's length
     CHECK(modified.joints[2].dh.a == 0.4);
-    CHECK(modified.M_n_t(0, 3) == 0.3);
-    CHECK(standard.M_n_t == Eigen::Matrix4d::Identity());
+    CHECK(modified.M_n_t.p(0) == 0.3);
+    CHECK(standard.M_n_t.to_matrix() == Eigen::Matrix4d::Identity());
     for (int k = 0; k < 3; ++k) {
         // One file is in degrees, the other in radians: the SI limits are the same.
         CHECK(standard.joints[k].limits.q_min == modified.joints[k].limits.q_min);
@@ -259,8 +259,8 @@ TEST_CASE("the planar 3R arm loads in both conventions and describes the same ar
                 (M_0_i_modified * modified.links[k].inertia.com_in_link.homogeneous()).head<3>();
             CHECK((com_standard - com_modified).cwiseAbs().maxCoeff() <= 1e-15);
         }
-        const Eigen::Matrix4d M_0_t_standard = M_0_i_standard * standard.M_n_t;
-        const Eigen::Matrix4d M_0_t_modified = M_0_i_modified * modified.M_n_t;
+        const Eigen::Matrix4d M_0_t_standard = M_0_i_standard * standard.M_n_t.to_matrix();
+        const Eigen::Matrix4d M_0_t_modified = M_0_i_modified * modified.M_n_t.to_matrix();
         CHECK((M_0_t_standard - M_0_t_modified).cwiseAbs().maxCoeff() <= 1e-15);
     }
 }
@@ -290,7 +290,7 @@ TEST_CASE("optional fields take their documented defaults", "[io][robot_file]") 
     CHECK(robot.links[0].name == "link 1");
     CHECK(robot.joints[0].limits.d_max == robot.joints[0].limits.a_max);
     CHECK(robot.joints[0].armature == 0.0);
-    CHECK(robot.M_n_t == Eigen::Matrix4d::Identity());
+    CHECK(robot.M_n_t.to_matrix() == Eigen::Matrix4d::Identity());
     CHECK(robot.payload.full_load.mass == 0.0);
     CHECK(robot.payload.ratio == 1.0);
     CHECK(robot.base_visuals.empty());
@@ -310,7 +310,7 @@ TEST_CASE("radians, prismatic units, d_max and armature are read as written", "[
     CHECK(robot.convention == DhConvention::Modified);
     CHECK(joint.dh.type == JointType::Prismatic);
     CHECK(joint.dh.theta == 1.5);
-    CHECK(joint.dh.alpha == -0.5);
+    CHECK(joint.dh.alpha() == -0.5);
     CHECK(joint.dh.d == 0.2);
     CHECK(joint.limits.q_min == -0.3);  // prismatic: m, never converted
     CHECK(joint.limits.q_max == 0.4);
@@ -330,7 +330,7 @@ TEST_CASE("a prismatic joint in a degree file keeps its lengths, converts its an
         "inertia: {xx: 1, yy: 1, zz: 1}}}\n";
     const Robot robot = load_robot(folder.write("p.yaml", text));
     CHECK(robot.joints[0].dh.theta == kPi / 2);
-    CHECK(robot.joints[0].dh.alpha == kPi / 2);
+    CHECK(robot.joints[0].dh.alpha() == kPi / 2);
     CHECK(robot.joints[0].limits.q_max == 1.0);
     CHECK(robot.joints[0].limits.v_max == 0.5);
 }
@@ -388,9 +388,9 @@ TEST_CASE(
     CHECK((x_in_link - Eigen::Vector3d::UnitY()).cwiseAbs().maxCoeff() <= 1e-15);
 
     // pitch -90°: Ry(-90°) turns the tool's z axis onto the last frame's -x axis.
-    const Eigen::Vector3d z_tool = robot.M_n_t.topLeftCorner<3, 3>() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d z_tool = robot.M_n_t.R * Eigen::Vector3d::UnitZ();
     CHECK((z_tool + Eigen::Vector3d::UnitX()).cwiseAbs().maxCoeff() <= 1e-15);
-    CHECK(robot.M_n_t(2, 3) == 0.1);
+    CHECK(robot.M_n_t.p(2) == 0.1);
 
     // A point-mass payload (zero inertia) at half load.
     CHECK(robot.payload.full_load.mass == 1.0);

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "support/run_program.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"

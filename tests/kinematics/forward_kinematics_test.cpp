@@ -6,16 +6,16 @@
 
 #include "io/robot_file.hpp"
 #include "math/homogeneous.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
-using robomech::test::kKinematicsTol;
-using robomech::test::kRigidityTol;
+using robomech::kKinematicsTol;
+using robomech::kRigidityTol;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
 
@@ -40,9 +40,9 @@ double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const Eige
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
-        largest = std::max(largest, max_abs(poses.M_0[i] - twin.calc_body_pose(q, i)));
+        largest = std::max(largest, max_abs(poses.M_0[i].to_matrix() - twin.calc_body_pose(q, i)));
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
-    largest = std::max(largest, max_abs(poses.M_0_t - twin.calc_motion(q, zero, zero).X_GT));
+    largest = std::max(largest, max_abs(poses.M_0_t.to_matrix() - twin.calc_motion(q, zero, zero).X_GT));
     return largest;
 }
 }  // namespace
@@ -56,8 +56,8 @@ TEST_CASE("Planar 2R worked by hand: the tip at (l1 c1 + l2 c12, l1 s1 + l2 s12)
         const Eigen::Vector3d tip(0.5 * std::cos(q[0]) + 0.3 * std::cos(q[0] + q[1]),
                                   0.5 * std::sin(q[0]) + 0.3 * std::sin(q[0] + q[1]), 0.0);
         CAPTURE(q);
-        CHECK(max_abs(poses.M_0[2].topRightCorner<3, 1>() - tip) < kKinematicsTol);
-        CHECK(std::abs(std::atan2(poses.M_0[2](1, 0), poses.M_0[2](0, 0)) -
+        CHECK(max_abs(poses.M_0[2].p - tip) < kKinematicsTol);
+        CHECK(std::abs(std::atan2(poses.M_0[2].to_matrix()(1, 0), poses.M_0[2].to_matrix()(0, 0)) -
                        std::remainder(q[0] + q[1], 2 * kPi)) < kKinematicsTol);
     }
 }
@@ -68,10 +68,10 @@ TEST_CASE("Course robot at Qin: the wrist centre at (C1 d3, S1 d3, d2)", "[fk][c
     q << -kPi / 2, 0.10, 0.40, kPi / 3, 50 * kPi / 180, 20 * kPi / 180;
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const Eigen::Vector3d wrist(0.0, -0.90, 0.90);  // C1 = 0, S1 = -1, d3 = 0.9, d2 = 0.9
-    for (int i = 3; i <= 6; ++i) CHECK(max_abs(poses.M_0[i].topRightCorner<3, 1>() - wrist) < kKinematicsTol);
+    for (int i = 3; i <= 6; ++i) CHECK(max_abs(poses.M_0[i].p - wrist) < kKinematicsTol);
     // The TCP lies 0.10 m along Z6 from the wrist centre.
-    CHECK(max_abs(poses.M_0_t.topRightCorner<3, 1>() -
-                  (wrist + 0.10 * poses.M_0[6].block<3, 1>(0, 2))) < kKinematicsTol);
+    CHECK(max_abs(poses.M_0_t.p -
+                  (wrist + 0.10 * poses.M_0[6].to_matrix().block<3, 1>(0, 2))) < kKinematicsTol);
 }
 
 TEST_CASE("Frames are the running product and stay rigid", "[fk]") {
@@ -83,16 +83,16 @@ TEST_CASE("Frames are the running product and stay rigid", "[fk]") {
             const ChainPoses poses = compute_forward_kinematics(robot, q);
             CAPTURE(n, q);
             REQUIRE(poses.M_0.size() == static_cast<std::size_t>(n + 1));
-            CHECK(poses.M_0[0] == Eigen::Matrix4d::Identity());
+            CHECK(poses.M_0[0].to_matrix() == Eigen::Matrix4d::Identity());
             Eigen::Matrix4d product = Eigen::Matrix4d::Identity();
             for (int i = 1; i <= n; ++i) {
-                product = product * poses.M_prev[i];
-                CHECK(max_abs(poses.M_0[i] - product) < kKinematicsTol);
-                CHECK(measure_rigidity_error(poses.M_0[i]) < kRigidityTol);
+                product = product * poses.M_im1_i[i].to_matrix();
+                CHECK(max_abs(poses.M_0[i].to_matrix() - product) < kKinematicsTol);
+                CHECK(measure_rigidity_error(poses.M_0[i].to_matrix()) < kRigidityTol);
             }
-            CHECK(max_abs(poses.M_0_t - product * robot.M_n_t) < kKinematicsTol);
+            CHECK(max_abs(poses.M_0_t.to_matrix() - product * robot.M_n_t.to_matrix()) < kKinematicsTol);
             const int i = 1 + static_cast<int>(random.uniform(0, n - 0.001));
-            CHECK(max_abs(compute_relative_pose(poses, i - 1, i) - poses.M_prev[i]) < kKinematicsTol);
+            CHECK(max_abs(compute_relative_pose(poses, i - 1, i).to_matrix() - poses.M_im1_i[i].to_matrix()) < kKinematicsTol);
         }
     }
 }
@@ -149,7 +149,7 @@ TEST_CASE("The planar 3R arm typed in standard and in Craig's modified DH is the
     for (int k = 0; k < 200; ++k) {
         const Eigen::VectorXd q = random.configuration(standard);
         CAPTURE(q);
-        CHECK(max_abs(compute_forward_kinematics(standard, q).M_0_t -
-                      compute_forward_kinematics(modified, q).M_0_t) < kKinematicsTol);
+        CHECK(max_abs(compute_forward_kinematics(standard, q).M_0_t.to_matrix() -
+                      compute_forward_kinematics(modified, q).M_0_t.to_matrix()) < kKinematicsTol);
     }
 }

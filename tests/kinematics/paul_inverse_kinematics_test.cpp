@@ -8,17 +8,19 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kIkPoseTol = 1e-10;        // issue 3: every solution reproduces the pose
+// Looser than the published kPoseTol on purpose: within 1e-6 rad of the wrist singularity the
+// wrist angles are read from entries of the order of that distance, so their rounding error is
+// amplified in the pose they rebuild.
 constexpr double kNearSingularPoseTol = 1e-8;
 
 // The largest joint difference, revolute joints compared modulo 2π.
@@ -44,19 +46,19 @@ Robot random_family_member(test::RandomStates& random) {
     const double sign2 = random.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     robot.joints[0].dh.d = random.uniform(0.0, 0.5);
     robot.joints[0].dh.theta = random.uniform(-kPi, kPi);
-    robot.joints[0].dh.alpha = random.uniform(0, 1) < 0.5 ? 0.0 : kPi;
+    robot.joints[0].dh.set_alpha(random.uniform(0, 1) < 0.5 ? 0.0 : kPi);
     robot.joints[1].dh.theta = random.uniform(-kPi, kPi);
-    robot.joints[1].dh.alpha = sign2 * kPi / 2;
+    robot.joints[1].dh.set_alpha(sign2 * kPi / 2);
     robot.joints[1].dh.d = random.uniform(0.2, 1.0);
     robot.joints[2].dh.theta = random.uniform(-kPi, kPi);
-    robot.joints[2].dh.alpha = random.uniform(-kPi, kPi);
+    robot.joints[2].dh.set_alpha(random.uniform(-kPi, kPi));
     robot.joints[2].dh.d = random.uniform(0.2, 0.8);
     for (int i = 3; i < 6; ++i) robot.joints[i].dh.theta = random.uniform(-kPi, kPi);
-    robot.joints[3].dh.alpha = (random.uniform(0, 1) < 0.5 ? 1 : -1) * kPi / 2;
-    robot.joints[4].dh.alpha = (random.uniform(0, 1) < 0.5 ? 1 : -1) * kPi / 2;
-    robot.joints[5].dh.alpha = random.uniform(-kPi, kPi);
+    robot.joints[3].dh.set_alpha((random.uniform(0, 1) < 0.5 ? 1 : -1) * kPi / 2);
+    robot.joints[4].dh.set_alpha((random.uniform(0, 1) < 0.5 ? 1 : -1) * kPi / 2);
+    robot.joints[5].dh.set_alpha(random.uniform(-kPi, kPi));
     robot.joints[5].dh.d = random.uniform(-0.1, 0.2);
-    robot.M_n_t = make_homogeneous(random.rotation(), random.uniform_vector(3, -0.2, 0.2));
+    robot.M_n_t = RigidTransform::from_matrix(make_homogeneous(random.rotation(), random.uniform_vector(3, -0.2, 0.2)));
     robot.joints[0].limits.q_min = -kPi;
     robot.joints[0].limits.q_max = kPi;
     return robot;
@@ -70,11 +72,11 @@ TEST_CASE("Paul IK: 2000 configurations of the course robot come back among four
     test::RandomStates random(101);
     for (int k = 0; k < 2000; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
         const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, random.configuration(robot));
         CAPTURE(k, q);
         REQUIRE(result.solutions.size() == 4);
-        for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kIkPoseTol);
+        for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kPoseTol);
         CHECK(closest_solution(robot, result, q) < 1e-9);
         CHECK_FALSE(result.wrist_singular);
         // The +r arm branch is the admissible one for this robot (q3 >= 0 needs d3 > 0).
@@ -89,7 +91,7 @@ TEST_CASE("Paul IK: the four solutions differ as the two arm and wrist branches 
     for (int k = 0; k < 200; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
         const PaulIkResult result = solve_paul_inverse_kinematics(
-            robot, compute_forward_kinematics(robot, q).M_0_t, q);
+            robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
         const auto& s = result.solutions;
         CAPTURE(q);
         // Same arm, same q1..q3; the other arm turns the base by 180° and mirrors the radius.
@@ -110,9 +112,9 @@ TEST_CASE("Paul IK: other members of the family (offsets, twists, d1, d6, tool)"
         for (int k = 0; k < 20; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const PaulIkResult result = solve_paul_inverse_kinematics(
-                robot, compute_forward_kinematics(robot, q).M_0_t, random.configuration(robot));
+                robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), random.configuration(robot));
             CAPTURE(member, k, q);
-            for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kIkPoseTol);
+            for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kPoseTol);
             CHECK(closest_solution(robot, result, q) < 1e-8);
         }
     }
@@ -125,7 +127,7 @@ TEST_CASE("Paul IK: near the wrist singularity the pose is still reproduced", "[
         Eigen::VectorXd q = random.configuration(robot);
         q[4] = (k % 2 ? 1 : -1) * kPi / 2 + random.uniform(-1e-6, 1e-6);
         const PaulIkResult result = solve_paul_inverse_kinematics(
-            robot, compute_forward_kinematics(robot, q).M_0_t, q);
+            robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
         CAPTURE(k, q);
         for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kNearSingularPoseTol);
     }
@@ -140,12 +142,12 @@ TEST_CASE("Paul IK: at the wrist singularity q4 is kept and the family is flagge
         q[4] = k % 2 ? kPi / 2 : -kPi / 2;
         Eigen::VectorXd current = random.configuration(robot);
         const PaulIkResult result = solve_paul_inverse_kinematics(
-            robot, compute_forward_kinematics(robot, q).M_0_t, current);
+            robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), current);
         CAPTURE(k, q, current);
         CHECK(result.wrist_singular);
         for (const auto& solution : result.solutions) {
             CHECK(solution.singular);
-            CHECK(solution.pose_error <= kIkPoseTol);
+            CHECK(solution.pose_error <= kPoseTol);
         }
         CHECK(std::abs(std::remainder(result.solutions[0].q[3] - current[3], 2 * kPi)) < 1e-12);
         CHECK(std::abs(std::remainder(result.solutions[2].q[3] - current[3], 2 * kPi)) < 1e-12);
@@ -159,11 +161,11 @@ TEST_CASE("Paul IK: a wrist centre on the base axis is flagged, q1 kept", "[ik][
     Eigen::VectorXd current = q;
     current[0] = -1.1;
     const PaulIkResult result =
-        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t, current);
+        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), current);
     CHECK(result.on_base_axis);
     CHECK(std::abs(result.solutions[0].q[0] - current[0]) < 1e-12);
     for (const auto& solution : result.solutions) {
-        CHECK(solution.pose_error <= kIkPoseTol);
+        CHECK(solution.pose_error <= kPoseTol);
         CHECK_FALSE(solution.admissible);
     }
 }
@@ -173,7 +175,7 @@ TEST_CASE("Paul IK: an unreachable goal names the joint and the shortfall", "[ik
     Eigen::VectorXd q(6);
     q << 0.3, 1.35, 0.4, 0.2, 0.4, 0.6;  // 0.35 m above the carriage's reach
     const PaulIkResult result =
-        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t, q);
+        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
     for (const auto& solution : result.solutions) {
         CHECK_FALSE(solution.admissible);
         REQUIRE_FALSE(solution.violations.empty());
@@ -187,7 +189,7 @@ TEST_CASE("Paul IK: an unreachable goal names the joint and the shortfall", "[ik
 
 TEST_CASE("Paul IK: a goal that is not a rigid transform is refused", "[ik][paul]") {
     const Robot robot = load_default_robot();
-    Eigen::Matrix4d goal = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.2)).M_0_t;
+    Eigen::Matrix4d goal = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.2)).M_0_t.to_matrix();
     goal(0, 0) *= 1.01;
     CHECK_THROWS_AS(solve_paul_inverse_kinematics(robot, goal, Eigen::VectorXd::Zero(6)), InputError);
     CHECK_THROWS_WITH(solve_paul_inverse_kinematics(robot, goal, Eigen::VectorXd::Zero(6)),
@@ -215,10 +217,11 @@ TEST_CASE("Paul IK: the solutions put the Simbody twin's tool on the goal", "[ik
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
     for (int k = 0; k < 100; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
         for (const auto& solution : solve_paul_inverse_kinematics(robot, goal, q).solutions) {
             CAPTURE(k, solution.q);
-            CHECK((twin.calc_motion(solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff() <= kIkPoseTol);
+            CHECK((twin.calc_motion(solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff() <=
+                  kPoseTol);
         }
     }
 }
@@ -244,8 +247,8 @@ TEST_CASE("Angles are wrapped into the range by 2π where that helps", "[ik]") {
     Eigen::VectorXd q(6);
     q << 1.5 * kPi, 0.5, 0.5, -1.25 * kPi, 0.1, 3 * kPi;
     const Eigen::VectorXd wrapped = wrap_into_ranges(robot, q);
-    CHECK(wrapped[0] == Approx(-0.5 * kPi));
-    CHECK(wrapped[3] == Approx(0.75 * kPi));
+    CHECK(wrapped[0] == Approx(-0.5 * kPi).margin(kKinematicsTol));
+    CHECK(wrapped[3] == Approx(0.75 * kPi).margin(kKinematicsTol));
     CHECK(std::abs(std::abs(wrapped[5]) - kPi) < 1e-12);
     CHECK(wrapped[1] == 0.5);
 }

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 // The notes' Part 5 formulas on many random states of the course robot: every formula printed
 // right agrees with the library to round-off, every printed slip differs at every state.
-#include <catch2/catch.hpp>
+#include "lesson/course_notes_part5.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "io/robot_file.hpp"
-#include "lesson/course_notes_part5.hpp"
 #include "lesson/course_notes_report.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 
@@ -38,7 +38,7 @@ TEST_CASE("Course notes Part 5 (dynamics): right formulas agree, slips differ", 
                 std::max(largest_relative, gap / std::max(1.0, correct.cwiseAbs().maxCoeff()));
         }
         if (f.slip.empty())
-            CHECK(largest_relative < test::kDynamicsTol);
+            CHECK(largest_relative < robomech::kDynamicsTol);
         else
             CHECK(smallest > 1e-6);
     }

@@ -8,8 +8,9 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 
@@ -24,12 +25,12 @@ TEST_CASE("Course notes Part 1: right formulas agree, slips differ", "[course_no
         for (int k = 0; k < 200; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const ChainPoses poses = compute_forward_kinematics(robot, q);
-            const Eigen::Matrix4d correct = compute_relative_pose(poses, frame.from, frame.to);
+            const Eigen::Matrix4d correct = compute_relative_pose(poses, frame.from, frame.to).to_matrix();
             largest = std::max(largest, (frame.printed(q) - correct).cwiseAbs().maxCoeff());
         }
         CAPTURE(frame.name, frame.slip, largest);
         if (frame.slip.empty())
-            CHECK(largest < test::kKinematicsTol);
+            CHECK(largest < robomech::kKinematicsTol);
         else
             CHECK(largest > 0.1);
     }
@@ -57,7 +58,8 @@ TEST_CASE("The printed M0i are the products of the printed M(i-1,i)", "[course_n
         for (int i = 4; i <= 6; ++i) {
             chain = chain * frames[i - 1].printed(q);
             CAPTURE(i, q);
-            CHECK((chain - frames[4 + i].printed(q)).cwiseAbs().maxCoeff() < test::kKinematicsTol);
+            CHECK((chain - frames[4 + i].printed(q)).cwiseAbs().maxCoeff() <
+                  robomech::kKinematicsTol);
         }
     }
 }
@@ -91,14 +93,14 @@ TEST_CASE("Course notes Part 2: the hand table's right parts agree, its slips di
     for (int k = 0; k < 200; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
-        const auto columns = course_notes_part2_solutions(robot, poses.M_0[6]);
+        const auto columns = course_notes_part2_solutions(robot, poses.M_0[6].to_matrix());
         REQUIRE(columns.size() == 4);
         CAPTURE(q);
         // NS3 repeats NS1 and NS4 repeats NS2, as printed.
         CHECK((columns[0] - columns[2]).norm() == 0.0);
         CHECK((columns[1] - columns[3]).norm() == 0.0);
         // q1, q2 and q3 of the positive-radius column are right.
-        CHECK(std::abs(std::remainder(columns[0][0] - q[0], 2 * 3.14159265358979323846)) < 1e-9);
+        CHECK(std::abs(std::remainder(columns[0][0] - q[0], 2 * kPi)) < 1e-9);
         CHECK(std::abs(columns[0][1] - q[1]) < 1e-12);
         CHECK(std::abs(columns[0][2] - q[2]) < 1e-12);
         // The negative-radius column keeps q1: its arm points away from the wrist centre.

@@ -7,16 +7,16 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
 const std::string kLesson = LESSON01_DH_FRAMES_EXE;
-constexpr double kPi = 3.14159265358979323846;
 
 nlohmann::json read_json(const std::string& path) {
     std::ifstream in(path);
@@ -52,7 +52,7 @@ TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses
     CHECK(json.at("euler").at("XYZ").size() == 3);
     CHECK(json.at("euler").at("ZXZ").size() == 3);
     CHECK(json.at("euler").at("ZYZ").size() == 3);
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= robomech::kKinematicsTol);
     REQUIRE(json.at("figures").size() == 1);
     CHECK(std::filesystem::file_size(json.at("figures").at(0).get<std::string>()) > 10000);
 
@@ -62,8 +62,8 @@ TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses
     for (int i = 0; i < 6; ++i) q[i] = json.at("q").at(i).get<double>();
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     for (int i = 1; i <= 6; ++i)
-        CHECK((to_matrix(json.at("M0i").at(i - 1)) - poses.M_0[i]).cwiseAbs().maxCoeff() < 1e-15);
-    CHECK((to_matrix(json.at("M0t")) - poses.M_0_t).cwiseAbs().maxCoeff() < 1e-15);
+        CHECK((to_matrix(json.at("M0i").at(i - 1)) - poses.M_0[i].to_matrix()).cwiseAbs().maxCoeff() < 1e-15);
+    CHECK((to_matrix(json.at("M0t")) - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff() < 1e-15);
     std::filesystem::remove_all(folder);
 }
 
@@ -82,7 +82,7 @@ TEST_CASE("Lesson 1 at random --q inside the ranges stays within 1e-12 of Simbod
         INFO(result.err);
         REQUIRE(result.exit_code == 0);
         const nlohmann::json json = read_json(folder + "/out.json");
-        CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+        CHECK(json.at("simbody_max_abs_diff").get<double>() <= robomech::kKinematicsTol);
         CHECK(json.at("q").at(0).get<double>() == Approx(q[0]).margin(1e-6));
     }
     std::filesystem::remove_all(folder);
@@ -145,6 +145,6 @@ joints:
     CHECK(result.out.find("Course notes") == std::string::npos);
     const nlohmann::json json = read_json(folder + "/out.json");
     CHECK(json.at("M0i").size() == 3);
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= test::kKinematicsTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= robomech::kKinematicsTol);
     std::filesystem::remove_all(folder);
 }

@@ -9,16 +9,17 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/euler_angles.hpp"
+#include "math/tolerances.hpp"
 #include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
 const std::string kLesson = LESSON02_INVERSE_KINEMATICS_EXE;
-constexpr double kPi = 3.14159265358979323846;
 
 std::string fmt_double(double value) {
     char text[64];
@@ -64,7 +65,7 @@ TEST_CASE("Lesson 2 on the worked example: four solutions, checked on Simbody", 
     const int nearest = json.at("nearest").get<int>();
     REQUIRE(nearest >= 0);
     CHECK(json.at("solutions").at(nearest).at("admissible").get<bool>());
-    CHECK(json.at("goal").at(0).at(3).get<double>() == Approx(0.12));
+    CHECK(json.at("goal").at(0).at(3).get<double>() == Approx(0.12).epsilon(kRoundingTol));
 }
 
 TEST_CASE("Lesson 2 draws the four solutions side by side, each its own, inadmissible ones grey",
@@ -113,7 +114,7 @@ TEST_CASE("Lesson 2 finds the configuration a random goal came from", "[lesson02
     test::RandomStates random(111);
     for (int k = 0; k < 3; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
         const EulerAngles zyz = to_euler_angles(EulerConvention::ZYZ, goal.topLeftCorner<3, 3>());
         std::vector<std::string> arguments = {"--euler", "ZYZ", "--pose"};
         for (int i = 0; i < 3; ++i) arguments.push_back(fmt_double(goal(i, 3)));
@@ -171,7 +172,7 @@ TEST_CASE("Lesson 2 falls back to numerical IK for a robot outside the family", 
     const Robot robot = load_robot(ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml");
     Eigen::VectorXd q(3);
     q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
-    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
     std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
                                           "--matrix"};
     for (int r = 0; r < 4; ++r)
@@ -191,7 +192,7 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     const Robot robot = load_robot(ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml");
     Eigen::VectorXd q(3);
     q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
-    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
     const std::string folder = test::make_temporary_folder("lesson02-numerical-picture");
     std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
                                           "--output", folder + "/figures", "--json",

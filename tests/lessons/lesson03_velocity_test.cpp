@@ -11,21 +11,22 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "math/tolerances.hpp"
 #include "render/picture_checks.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
+using namespace robomech::test::dense;
 using Catch::Matchers::Contains;
 
 namespace {
 const std::string kLesson = LESSON03_VELOCITY_EXE;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kSimbodyTol = 1e-11;  // the issue's acceptance: simbody_max_abs_diff <= 1e-11
 
 nlohmann::json read_json(const std::string& path) {
     std::ifstream in(path);
@@ -94,7 +95,7 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
     for (const char* key : {"q", "qd", "L0i", "W0i", "tcp_velocity", "tcp_angular_velocity",
                             "jacobian", "det_jacobian", "simbody_max_abs_diff"})
         CHECK(json.contains(key));
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
     CHECK(json.at("all_passed").get<bool>());
     REQUIRE(json.at("L0i").size() == 6);
     REQUIRE(json.at("W0i").size() == 6);
@@ -111,19 +112,19 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
     const Eigen::VectorXd q = to_vector(json.at("q")), qd = to_vector(json.at("qd"));
     CHECK(qd[0] == Approx(30 * kPi / 180).epsilon(1e-15));
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
     for (int i = 1; i <= 6; ++i) {
-        CHECK((to_matrix(json.at("L0i").at(i - 1)) - screws.L_in_0[i]).cwiseAbs().maxCoeff() <
+        CHECK((to_matrix(json.at("L0i").at(i - 1)) - screws.L_0[i].to_matrix()).cwiseAbs().maxCoeff() <
               1e-15);
-        CHECK((to_matrix(json.at("W0i").at(i - 1)) - velocities.W_0[i]).cwiseAbs().maxCoeff() <
+        CHECK((to_matrix(json.at("W0i").at(i - 1)) - velocities.W_0[i].to_matrix()).cwiseAbs().maxCoeff() <
               1e-15);
     }
     CHECK((to_matrix(json.at("jacobian")) - compute_tool_jacobian(poses, screws))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
     CHECK((to_vector(json.at("tcp_velocity")) -
-           make_point_velocity(velocities.W_0[6], poses.M_0_t.col(3).head<3>()))
+           make_point_velocity(velocities.W_0[6].to_matrix(), poses.M_0_t.to_matrix().col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
 
@@ -165,7 +166,7 @@ TEST_CASE("Lesson 3 at q5 = 90° reports the singularity and prints finite joint
     const Eigen::VectorXd qd = to_vector(inverse.at("qd"));
     CHECK(qd.allFinite());
     CHECK(qd.norm() < 10.0);
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
     std::filesystem::remove_all(folder);
 }
 
@@ -184,7 +185,7 @@ TEST_CASE("Lesson 3 at random --q and --qd stays within 1e-11 of Simbody", "[les
         INFO(result.err);
         REQUIRE(result.exit_code == 0);
         const nlohmann::json json = read_json(folder + "/out.json");
-        CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+        CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
         CHECK(json.at("qd").at(5).get<double>() == Approx(qd[5]).margin(1e-6));
     }
     std::filesystem::remove_all(folder);
@@ -237,7 +238,7 @@ TEST_CASE("Lesson 3 on the planar 3R arm: a 6 x 3 Jacobian, no determinant, the 
     CHECK(json.at("jacobian").size() == 6);
     CHECK(json.at("jacobian").at(0).size() == 3);
     CHECK(json.at("L0i").size() == 3);
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
     std::filesystem::remove_all(folder);
 }
 
@@ -258,14 +259,14 @@ TEST_CASE("Course notes Part 3 (velocity): right formulas agree, slips differ", 
             s.q = random.configuration(robot);
             s.qd = random.velocities(robot);
             s.poses = compute_forward_kinematics(robot, s.q);
-            s.screws = compute_screw_matrices(robot, s.poses);
+            s.screws = compute_screws(robot, s.poses);
             s.velocities = compute_velocities(s.screws, s.qd);
             const double gap = (f.printed_value(s) - f.correct_value(s)).cwiseAbs().maxCoeff();
             smallest = std::min(smallest, gap);
             largest = std::max(largest, gap);
         }
         if (f.slip.empty())
-            CHECK(largest < test::kKinematicsTol);
+            CHECK(largest < robomech::kKinematicsTol);
         else
             CHECK(smallest > 1e-6);
     }

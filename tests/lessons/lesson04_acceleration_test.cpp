@@ -10,21 +10,22 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "math/tolerances.hpp"
 #include "render/picture_checks.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
+using namespace robomech::test::dense;
 using Catch::Matchers::Contains;
 
 namespace {
 const std::string kLesson = LESSON04_ACCELERATION_EXE;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kSimbodyTol = 1e-11;  // the issue's acceptance: simbody_max_abs_diff <= 1e-11
 
 nlohmann::json read_json(const std::string& path) {
     std::ifstream in(path);
@@ -73,8 +74,8 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
     for (const char* key : {"q", "qd", "qdd", "H0i", "tcp_acceleration", "tcp_angular_acceleration",
                             "simbody_max_abs_diff"})
         CHECK(json.contains(key));
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
-    CHECK(json.at("routes_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
+    CHECK(json.at("routes_max_abs_diff").get<double>() <= kMotionTol);
     CHECK(json.at("all_passed").get<bool>());
     REQUIRE(json.at("H0i").size() == 6);
     CHECK(json.at("tcp_acceleration").size() == 3);
@@ -85,14 +86,14 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
     const Eigen::VectorXd qdd = to_vector(json.at("qdd"));
     CHECK(qdd[0] == Approx(60 * kPi / 180).epsilon(1e-15));
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, qdd);
     for (int i = 1; i <= 6; ++i)
-        CHECK((to_matrix(json.at("H0i").at(i - 1)) - accelerations.H_0[i]).cwiseAbs().maxCoeff() <
+        CHECK((to_matrix(json.at("H0i").at(i - 1)) - accelerations.H_0[i].to_matrix()).cwiseAbs().maxCoeff() <
               1e-15);
     CHECK((to_vector(json.at("tcp_acceleration")) -
-           make_point_acceleration(accelerations.H_0[6], poses.M_0_t.col(3).head<3>()))
+           make_point_acceleration(accelerations.H_0[6].to_matrix(), poses.M_0_t.to_matrix().col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
 
@@ -121,7 +122,7 @@ TEST_CASE("Lesson 4 at q5 = 90°: damped inverse acceleration, finite, flagged",
     const nlohmann::json json = read_json(folder + "/out.json");
     CHECK(json.at("inverse_acceleration").at("singular").get<bool>());
     CHECK(to_vector(json.at("inverse_acceleration").at("qdd")).allFinite());
-    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+    CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
     std::filesystem::remove_all(folder);
 }
 
@@ -143,7 +144,7 @@ TEST_CASE("Lesson 4 at random --q, --qd and --qdd stays within 1e-11 of Simbody"
         INFO(result.err);
         REQUIRE(result.exit_code == 0);
         const nlohmann::json json = read_json(folder + "/out.json");
-        CHECK(json.at("simbody_max_abs_diff").get<double>() <= kSimbodyTol);
+        CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
     }
     std::filesystem::remove_all(folder);
 }
@@ -187,7 +188,7 @@ TEST_CASE("Course notes Part 3 (acceleration): right formulas agree, slips diffe
             s.qd = random.velocities(robot);
             s.qdd = random.accelerations(robot);
             s.poses = compute_forward_kinematics(robot, s.q);
-            s.screws = compute_screw_matrices(robot, s.poses);
+            s.screws = compute_screws(robot, s.poses);
             s.velocities = compute_velocities(s.screws, s.qd);
             s.accelerations = compute_accelerations(s.screws, s.velocities, s.qdd);
             const double gap = (f.printed_value(s) - f.correct_value(s)).cwiseAbs().maxCoeff();

@@ -15,10 +15,10 @@
 #include <set>
 
 #include "io/robot_file.hpp"
+#include "lesson/course_notes_part4.hpp"
+#include "math/tolerances.hpp"
 #include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
-#include "support/tolerances.hpp"
-#include "trajectory/course_notes_part4.hpp"
 #include "trajectory/synchronise.hpp"
 
 using namespace robomech;
@@ -28,7 +28,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kLesson = LESSON05_TRAJECTORY_EXE;
-constexpr double kSettingTol = 1e-6;  // issue 5: the joint that sets T reaches a limit
 
 struct ScratchFolder {
     explicit ScratchFolder(const std::string& stem) : path(test::make_temporary_folder(stem)) {}
@@ -107,15 +106,16 @@ TEST_CASE("Lesson 5 on the worked example with every profile: the acceptance", "
         const std::vector<double> acceleration = values(json.at("max_acceleration_ratio"));
         for (int i = 0; i < 6; ++i) {
             CAPTURE(i);
-            CHECK(velocity[i] <= 1.0 + test::kTrajectoryLimitTol);
-            CHECK(acceleration[i] <= 1.0 + test::kTrajectoryLimitTol);
+            CHECK(velocity[i] <= 1.0 + robomech::kTrajectoryLimitTol);
+            CHECK(acceleration[i] <= 1.0 + robomech::kTrajectoryLimitTol);
         }
         const int setting = json.at("setting_joint").get<int>() - 1;
         REQUIRE(setting >= 0);
         CHECK(std::min(std::abs(velocity[setting] - 1.0), std::abs(acceleration[setting] - 1.0)) <=
-              kSettingTol);
-        CHECK(json.at("T").get<double>() == Approx(values(json.at("T_joint"))[setting]));
-        CHECK(json.at("simbody_tcp_max_abs_diff").get<double>() <= test::kKinematicsTol);
+              kTrajectorySettingTol);
+        CHECK(json.at("T").get<double>() ==
+              Approx(values(json.at("T_joint"))[setting]).epsilon(kTrajectoryExactTol));
+        CHECK(json.at("simbody_tcp_max_abs_diff").get<double>() <= robomech::kKinematicsTol);
 
         // The plan the lesson reports is the library's for the same two configurations.
         const std::vector<double> q0 = values(json.at("q_initial")),
@@ -170,9 +170,10 @@ TEST_CASE("Lesson 5: the trapezoid's three cases and the course notes' slips", "
     const std::vector<double> T = {1.7, 2.0 * std::sqrt(0.1), 1.0};  // by hand, v = 0.5, a = d = 1
     for (std::size_t c = 0; c < 3; ++c) {
         CHECK(cases.at(c).at("case") == names[c]);
-        CHECK(cases.at(c).at("S_lim").get<double>() == Approx(0.25));
-        CHECK(cases.at(c).at("T").get<double>() == Approx(T[c]).epsilon(test::kTrajectoryExactTol));
-        CHECK(cases.at(c).at("A_r").get<double>() == Approx(1.0));
+        CHECK(cases.at(c).at("S_lim").get<double>() == Approx(0.25).epsilon(kTrajectoryExactTol));
+        CHECK(cases.at(c).at("T").get<double>() ==
+              Approx(T[c]).epsilon(robomech::kTrajectoryExactTol));
+        CHECK(cases.at(c).at("A_r").get<double>() == Approx(1.0).epsilon(kTrajectoryExactTol));
     }
     CHECK(cases.at(1).at("t_c").get<double>() == 0.0);
 
@@ -209,9 +210,9 @@ TEST_CASE("Lesson 5 with --cartesian: refused from Qin, followed from half-way",
     const nlohmann::json& half = line.at("from_half_way");
     REQUIRE_FALSE(half.at("refused").get<bool>());
     for (const double ratio : values(half.at("max_velocity_ratio")))
-        CHECK(ratio <= 1.0 + test::kTrajectoryLimitTol);
+        CHECK(ratio <= 1.0 + robomech::kTrajectoryLimitTol);
     for (const double ratio : values(half.at("max_acceleration_ratio")))
-        CHECK(ratio <= 1.0 + test::kTrajectoryLimitTol);
+        CHECK(ratio <= 1.0 + robomech::kTrajectoryLimitTol);
     CHECK(half.at("simbody_pose_max_abs_diff").get<double>() <= 1e-10);
     CHECK(half.at("simbody_velocity_max_abs_diff").get<double>() <= 1e-10);
     const std::vector<double> end = values(half.at("q_final")),

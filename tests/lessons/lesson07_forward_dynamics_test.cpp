@@ -138,10 +138,10 @@ TEST_CASE("Lesson 7 renders the animation at --fps and --frame-size, and joins i
 TEST_CASE("Lesson 7 refuses a bad --fps or --frame-size with exit code 2, naming the range",
           "[lesson07][errors][animation]") {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-        {{"--fps", "0"}, "--fps: expected a frame rate in (0, 120] frames per second, got '0'"},
-        {{"--fps", "-5"}, "--fps: expected a frame rate in (0, 120]"},
-        {{"--fps", "abc"}, "--fps: expected a frame rate in (0, 120]"},
-        {{"--fps", "nan"}, "--fps: expected a frame rate in (0, 120]"},
+        {{"--fps", "0"}, "--fps: expected a frame rate in [1, 120] frames per second, got '0'"},
+        {{"--fps", "-5"}, "--fps: expected a frame rate in [1, 120]"},
+        {{"--fps", "abc"}, "--fps: expected a frame rate in [1, 120]"},
+        {{"--fps", "nan"}, "--fps: expected a frame rate in [1, 120]"},
         {{"--fps", "500"}, "got '500'"},
         {{"--frame-size", "640"}, "--frame-size: expected WIDTHxHEIGHT in pixels, each a whole "
                                   "number from 16 to 3840"},

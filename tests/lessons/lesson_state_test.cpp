@@ -7,13 +7,14 @@
 
 #include "io/robot_file.hpp"
 #include "lesson/course_notes.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 }
 
 TEST_CASE("Lesson state: defaults where nothing is given", "[lesson_state]") {

@@ -5,15 +5,15 @@
 #include <cmath>
 
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
-using robomech::test::kEulerRoundTripTol;
+using robomech::kEulerRoundTripTol;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double gap(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
     return (A - B).cwiseAbs().maxCoeff();

@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "math/homogeneous.hpp"
 
-#include <catch2/catch.hpp>
 #include <Eigen/LU>
+#include <catch2/catch.hpp>
 #include <cmath>
 
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
-using robomech::test::kKinematicsTol;
-using robomech::test::kRigidityTol;
+using robomech::kKinematicsTol;
+using robomech::kRigidityTol;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
 }  // namespace
@@ -63,5 +63,5 @@ TEST_CASE("The rigidity measure catches a non-rigid matrix", "[homogeneous]") {
     CHECK(measure_rigidity_error(M) > 1e-4);
     Eigen::Matrix4d mirrored = Eigen::Matrix4d::Identity();
     mirrored(2, 2) = -1.0;
-    CHECK(measure_rigidity_error(mirrored) == Approx(2.0));
+    CHECK(measure_rigidity_error(mirrored) == Approx(2.0).epsilon(kRigidityTol));
 }

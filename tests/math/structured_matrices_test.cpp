@@ -3,6 +3,7 @@
 // its 4x4 view must equal the dense 4x4 product on random inputs, to 1e-14 of the magnitude.
 #include <catch2/catch.hpp>
 
+#include "support/dense_oracles.hpp"
 #include "math/action_matrix.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
@@ -12,6 +13,7 @@
 #include "support/random_states.hpp"
 
 using namespace robomech;
+using namespace robomech::test::dense;
 
 namespace {
 

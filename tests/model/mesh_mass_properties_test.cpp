@@ -4,19 +4,19 @@
 // the meshes refused.
 #include "model/mesh_mass_properties.hpp"
 
-#include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <cmath>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;

@@ -9,16 +9,17 @@
 #include <fstream>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "render/animation_timing.hpp"
 #include "support/run_program.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 constexpr int kBackgroundTolerance = 12;  // 0-255 per channel, as in robot_renderer_test.cpp
 
 const RobotRenderer& course_renderer() {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 
@@ -44,7 +44,8 @@ TEST_CASE("Frame times: k / fps up to the duration, and a last frame at the dura
         CHECK(last_gap > 1e-6);
         CHECK(last_gap <= 1.0 / fps * (1 + 1e-12));
         // The count follows from the two: ceil(T fps) intervals.
-        CHECK(static_cast<double>(times.size()) == Approx(std::ceil(duration * fps - 1e-6 * fps) + 1));
+        CHECK(static_cast<double>(times.size()) ==
+              Approx(std::ceil(duration * fps - 1e-6 * fps) + 1).epsilon(kRoundingTol));
     }
 }
 
@@ -75,7 +76,7 @@ TEST_CASE("The motion between samples: a cubic exactly, a smooth motion to O(h^4
         const double time = random.uniform(0.0, 2.0);
         CAPTURE(time);
         CHECK((interpolate_motion(t, Q, Qd, time) - q_at(time)).cwiseAbs().maxCoeff() <=
-              test::kKinematicsTol);
+              robomech::kKinematicsTol);
     }
     // At a sample it is the sample; outside the motion, the end samples.
     CHECK(interpolate_motion(t, Q, Qd, 0.35) == Q.col(2));

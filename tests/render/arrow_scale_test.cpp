@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
 
 using namespace robomech;
@@ -14,10 +15,12 @@ using namespace robomech;
 TEST_CASE("Arrow scales are 1, 2 or 5 times a power of ten, the arrow 40-100% of the target",
           "[arrow_scale]") {
     // By hand: 0.735 m/s with a 0.5 m target wants 0.68 m per m/s: 0.5 is the round scale.
-    CHECK(choose_arrow_scale(0.735, 0.5) == Approx(0.5));
-    CHECK(choose_arrow_scale(2.0, 0.5) == Approx(0.2));   // exactly 0.25 wanted -> 0.2
-    CHECK(choose_arrow_scale(1.0, 0.5) == Approx(0.5));   // a round wanted scale is kept
-    CHECK(choose_arrow_scale(40.0, 0.6) == Approx(0.01));
+    CHECK(choose_arrow_scale(0.735, 0.5) == Approx(0.5).epsilon(kRoundingTol));
+    CHECK(choose_arrow_scale(2.0, 0.5) ==
+          Approx(0.2).epsilon(kRoundingTol));  // exactly 0.25 wanted -> 0.2
+    CHECK(choose_arrow_scale(1.0, 0.5) ==
+          Approx(0.5).epsilon(kRoundingTol));  // a round wanted scale is kept
+    CHECK(choose_arrow_scale(40.0, 0.6) == Approx(0.01).epsilon(kRoundingTol));
     CHECK(choose_arrow_scale(0.0, 0.5) == 0.0);
     CHECK(choose_arrow_scale(-1.0, 0.5) == 0.0);
 

@@ -6,10 +6,12 @@
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
-#include <vector>
 #include <cmath>
+#include <vector>
 
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 
@@ -57,8 +59,8 @@ TEST_CASE("view(az, el) directions as in MATLAB", "[camera]") {
     const Eigen::Vector3d d = make_view_direction(140, 25);
     CHECK(d.x() > 0);
     CHECK(d.y() > 0);
-    CHECK(d.z() == Approx(std::sin(25 * 3.14159265358979323846 / 180)));
-    CHECK(d.norm() == Approx(1.0));
+    CHECK(d.z() == Approx(std::sin(25 * kPi / 180)).epsilon(kRoundingTol));
+    CHECK(d.norm() == Approx(1.0).epsilon(kRoundingTol));
 }
 
 TEST_CASE("The target lands at the image centre, z0 points up on the screen", "[camera]") {
@@ -67,12 +69,13 @@ TEST_CASE("The target lands at the image centre, z0 points up on the screen", "[
     camera.distance = 4.0;
     const CameraView view = make_camera_view(camera, Bounds(), Bounds(), 640, 480);
     const Eigen::Vector2d centre = view.project_to_pixel(camera.target_in_0);
-    CHECK(centre.x() == Approx(320.0));
-    CHECK(centre.y() == Approx(240.0));
+    CHECK(centre.x() == Approx(320.0).epsilon(kRoundingTol));
+    CHECK(centre.y() == Approx(240.0).epsilon(kRoundingTol));
     // A point above the target is higher on the screen (smaller v).
     CHECK(view.project_to_pixel(camera.target_in_0 + Eigen::Vector3d(0, 0, 0.5)).y() < 240.0);
-    CHECK(view.compute_depth(camera.target_in_0) == Approx(4.0));
-    CHECK((view.compute_eye_in_0() - camera.target_in_0).norm() == Approx(4.0));
+    CHECK(view.compute_depth(camera.target_in_0) == Approx(4.0).epsilon(kRoundingTol));
+    CHECK((view.compute_eye_in_0() - camera.target_in_0).norm() ==
+          Approx(4.0).epsilon(kRoundingTol));
     // view(0, 0) looks from -y0: +x0 is to the right.
     camera.azimuth_deg = 0;
     camera.elevation_deg = 0;
@@ -165,8 +168,8 @@ TEST_CASE("The pixel matrix is the GL projection and view followed by the viewpo
     const Eigen::Vector4d clip = view.projection * view.view * p.homogeneous();
     const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
     const Eigen::Vector2d uv = view.project_to_pixel(p);
-    CHECK(uv.x() == Approx((ndc.x() + 1) * 100));
-    CHECK(uv.y() == Approx((1 - ndc.y()) * 50));
+    CHECK(uv.x() == Approx((ndc.x() + 1) * 100).epsilon(kRoundingTol));
+    CHECK(uv.y() == Approx((1 - ndc.y()) * 50).epsilon(kRoundingTol));
     CHECK(std::isinf(view.project_to_pixel(view.compute_eye_in_0() +
                                            (view.compute_eye_in_0() - camera.target_in_0))
                          .x()));

@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
+#include "math/tolerances.hpp"
+
 using namespace robomech;
 using namespace robomech::render;
 
@@ -65,7 +67,8 @@ TEST_CASE("Shaded meshes: a welded cube keeps its edges, a sphere is smooth", "[
         const Eigen::Vector3f face = (cube.positions[k + 1] - cube.positions[k])
                                          .cross(cube.positions[k + 2] - cube.positions[k])
                                          .normalized();
-        for (int c = 0; c < 3; ++c) CHECK(cube.normals[k + c].dot(face) == Approx(1.0f));
+        for (int c = 0; c < 3; ++c)
+            CHECK(cube.normals[k + c].dot(face) == Approx(1.0f).epsilon(kFloatRoundingTol));
     }
     const ShadedMesh sphere = make_shaded_mesh(SimTK::PolygonalMesh::createSphereMesh(1.0, 2));
     double worst = 1.0;
@@ -133,17 +136,18 @@ TEST_CASE("Frames, arrows, lines and labels", "[tessellator]") {
         at(SimTK::Transform()));
     REQUIRE(list.lines.size() == 1);
     CHECK(list.lines.front().width_px == 3.0f);
-    CHECK(list.fit_bounds.lo.y() == Approx(-2.0));
+    CHECK(list.fit_bounds.lo.y() == Approx(-2.0).epsilon(kRoundingTol));
     Placement floor = at(SimTK::Transform());
     floor.fit = false;
     tessellator.add(SimTK::DecorativeBrick(SimTK::Vec3(10, 10, 0.01)), floor);
-    CHECK(list.fit_bounds.lo.y() == Approx(-2.0));  // the floor does not count for the fit
-    CHECK(list.other_bounds.lo.x() == Approx(-10.0));
+    CHECK(list.fit_bounds.lo.y() ==
+          Approx(-2.0).epsilon(kRoundingTol));  // the floor does not count for the fit
+    CHECK(list.other_bounds.lo.x() == Approx(-10.0).epsilon(kRoundingTol));
 
     tessellator.add(SimTK::DecorativeText("z3").setScale(2),
                     at(SimTK::Transform(SimTK::Vec3(0, 0, 4))));
     REQUIRE(list.texts.size() == 1);
     CHECK(list.texts.front().text == "z3");
-    CHECK(list.texts.front().height_px == Approx(36.0));
+    CHECK(list.texts.front().height_px == Approx(36.0).epsilon(kRoundingTol));
     CHECK(list.texts.front().anchor_in_0.isApprox(Eigen::Vector3d(0, 0, 4)));
 }

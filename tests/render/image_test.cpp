@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;

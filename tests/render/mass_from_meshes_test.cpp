@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;

@@ -8,7 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -101,7 +102,7 @@ TEST_CASE("A file holding several meshes is merged into one", "[mesh]") {
     CHECK(mesh.triangles.size() == 2);
     const auto [lo, hi] = compute_bounding_box(mesh);
     CHECK(lo.z() == Approx(0.0).margin(1e-12));
-    CHECK(hi.z() == Approx(2.0));
+    CHECK(hi.z() == Approx(2.0).epsilon(kRoundingTol));
     std::filesystem::remove_all(folder);
 }
 

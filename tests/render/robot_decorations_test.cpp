@@ -8,9 +8,9 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
 #include "simbody/twin_internals.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 using bridge::TwinAccess;
@@ -117,12 +117,12 @@ TEST_CASE("Links without meshes become sticks along the DH path O(i-1) -> P -> O
             }
         }
         for (int i = 1; i <= 3; ++i) {
-            const Eigen::Vector3d o = poses.M_0[i].topRightCorner<3, 1>();
+            const Eigen::Vector3d o = poses.M_0[i].p;
             double nearest = 1e9;
             for (const Eigen::Vector3d& e : ends) nearest = std::min(nearest, (e - o).norm());
             CAPTURE(i, static_cast<int>(convention));
             // A frame that coincides with the previous one needs no stick end of its own.
-            const double step = (poses.M_0[i] - poses.M_0[i - 1]).topRightCorner<3, 1>().norm();
+            const double step = (poses.M_0[i].to_matrix() - poses.M_0[i - 1].to_matrix()).topRightCorner<3, 1>().norm();
             if (step > 1e-9) CHECK(nearest < 1e-9);
         }
     }

@@ -10,19 +10,20 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "render/decoration_tessellator.hpp"
 #include "render/offscreen_gl.hpp"
 #include "support/random_states.hpp"
 #include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 constexpr int kBackgroundTolerance = 12;  // 0-255 per channel: what counts as "not background"
 
 Eigen::VectorXd make_qin() {
@@ -129,7 +130,7 @@ TEST_CASE("Our FK's points, projected by the renderer's camera, land on the robo
         const RenderedImage picture = course_renderer().render(scene, options);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
         const Eigen::Vector2d tcp =
-            picture.camera.project_to_pixel(poses.M_0_t.topRightCorner<3, 1>());
+            picture.camera.project_to_pixel(poses.M_0_t.p);
         CAPTURE(tcp.transpose());
         REQUIRE(tcp.x() >= 0);
         REQUIRE(tcp.y() >= 0);
@@ -139,7 +140,7 @@ TEST_CASE("Our FK's points, projected by the renderer's camera, land on the robo
         CHECK(robot_near(picture.image, tcp, 1));
         // The wrist centre (origin of frame 6) is inside the solid wrist: on the robot exactly.
         CHECK_FALSE(is_background(
-            picture.image, picture.camera.project_to_pixel(poses.M_0[6].topRightCorner<3, 1>())));
+            picture.image, picture.camera.project_to_pixel(poses.M_0[6].p)));
         // Halfway up the column (link 1), and a point 0.5 m above its top is not on the robot.
         CHECK_FALSE(is_background(picture.image,
                                   picture.camera.project_to_pixel(Eigen::Vector3d(0, 0, 1.6))));

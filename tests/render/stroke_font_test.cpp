@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "math/tolerances.hpp"
+
 using namespace robomech;
 
 TEST_CASE("Every glyph stays in its 4 x 6 cell (descenders to -2)", "[font]") {
@@ -36,10 +38,12 @@ TEST_CASE("Characters advance by 5 units, the degree sign and unknown ones are d
     double max_x = 0.0;
     for (const StrokeLine& line : two)
         for (const Eigen::Vector2d& p : line) max_x = std::max(max_x, p.x());
-    CHECK(max_x == Approx(kStrokeAdvance + 3.0));  // the second "1" foot ends at x = 3
-    CHECK(compute_text_width("z3") == Approx(2 * kStrokeAdvance - 1));
+    CHECK(max_x ==
+          Approx(kStrokeAdvance + 3.0).epsilon(kRoundingTol));  // the second "1" foot ends at x = 3
+    CHECK(compute_text_width("z3") == Approx(2 * kStrokeAdvance - 1).epsilon(kRoundingTol));
     CHECK(compute_text_width("") == 0.0);
-    CHECK(compute_text_width("90\u00B0") == Approx(3 * kStrokeAdvance - 1));  // one glyph for °
+    CHECK(compute_text_width("90\u00B0") ==
+          Approx(3 * kStrokeAdvance - 1).epsilon(kRoundingTol));  // one glyph for °
     CHECK(!make_text_strokes("\u00B0").empty());
     CHECK(!make_text_strokes("#").empty());  // a box
 }

@@ -3,15 +3,17 @@
 // wrong, with the relative error. The "student" answers come from references independent of the
 // library's routes: the Simbody twin (poses, inverse dynamics), the configuration a goal was made
 // from (inverse kinematics), the course's trapezoid formulas worked by hand (times).
-#include <catch2/catch.hpp>
+#include "report/answer_checker.hpp"
+
 #include <fmt/format.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "io/course_units.hpp"
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
-#include "report/answer_checker.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "report/answers_file.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
@@ -61,15 +63,17 @@ std::string input_error(const Robot& robot, const std::string& text) {
 
 TEST_CASE("answer checker: the relative error of hand cases") {
     CHECK(measure_relative_error({1.0, 2.0}, {1.0, 2.0}, {0, 0}, {false}) == 0.0);
-    CHECK(measure_relative_error({1.0, 2.1}, {1.0, 2.0}, {0, 0}, {false}) == Approx(0.05));
+    CHECK(measure_relative_error({1.0, 2.1}, {1.0, 2.0}, {0, 0}, {false}) ==
+          Approx(0.05).epsilon(kRoundingTol));
     // Two unit groups: each relative to its own largest value, the worse one counts.
     CHECK(measure_relative_error({100.0, 0.11}, {100.0, 0.10}, {0, 1}, {false, false}) ==
-          Approx(0.1));
+          Approx(0.1).epsilon(kRoundingTol));
     // Degrees wrap: 359° is -1°.
     CHECK(measure_relative_error({359.0, 0.5}, {-1.0, 0.5}, {0, 1}, {true, false}) ==
           Approx(0.0).margin(1e-12));
     // A correct value of zero: the absolute error.
-    CHECK(measure_relative_error({0.002}, {0.0}, {0}, {false}) == Approx(0.002));
+    CHECK(measure_relative_error({0.002}, {0.0}, {0}, {false}) ==
+          Approx(0.002).epsilon(kRoundingTol));
     // NaN is never right.
     CHECK(measure_relative_error({std::nan("")}, {1.0}, {0}, {false}) > 1.0);
 }

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "report/answers_file.hpp"
 #include "support/run_program.hpp"
 
@@ -193,7 +193,7 @@ TEST_CASE("answers file: unknown keys, missing fields and bad numbers are named"
     CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacement: .nan\n    T: 1\n"),
                Contains("field 'answers[0].displacement'") && Contains("NaN"));
     CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacement: 1\n    T: -2\n"),
-               Contains("field 'answers[0].T': expected a number >= 0"));
+               Contains("field 'answers[0].T': expected a time in [0, 1e6] s"));
     CHECK_THAT(parse_error("answers:\n  - kind: joint_actions\n    q: [0]\n    qd: [0]\n    qdd: [0]\n    gravity: maybe\n    phi: [0]\n"),
                Contains("field 'answers[0].gravity': expected true or false"));
     CHECK_THAT(parse_error("tolerance: 0\nanswers: []\n"), Contains("field 'tolerance'"));

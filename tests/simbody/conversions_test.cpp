@@ -6,14 +6,14 @@
 #include <catch2/catch.hpp>
 #include <stdexcept>
 
+#include "math/tolerances.hpp"
 #include "simbody/dh_by_hand.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 using namespace robomech::bridge;
-using robomech::test::kInertiaRoundTripTol;
-using robomech::test::kKinematicsTol;
+using robomech::kInertiaRoundTripTol;
+using robomech::kKinematicsTol;
 using robomech::test::RandomStates;
 
 namespace {

@@ -35,7 +35,7 @@ inline Eigen::Matrix4d dh_by_hand(const DhRow& row, DhConvention convention, dou
     const Eigen::Matrix4d Rz = rotation_about(Eigen::Vector3d::UnitZ(), theta);
     const Eigen::Matrix4d Tz = translation_by(d * Eigen::Vector3d::UnitZ());
     const Eigen::Matrix4d Tx = translation_by(row.a * Eigen::Vector3d::UnitX());
-    const Eigen::Matrix4d Rx = rotation_about(Eigen::Vector3d::UnitX(), row.alpha);
+    const Eigen::Matrix4d Rx = rotation_about(Eigen::Vector3d::UnitX(), row.alpha());
     return convention == DhConvention::Standard ? Eigen::Matrix4d(Rz * Tz * Tx * Rx)
                                                 : Eigen::Matrix4d(Rx * Tx * Rz * Tz);
 }

@@ -7,15 +7,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "math/tolerances.hpp"
 #include "simbody/conversions.hpp"
 #include "simbody/dh_by_hand.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
 using namespace robomech::bridge;
+using robomech::kKinematicsTol;
 using robomech::test::dh_by_hand;
-using robomech::test::kKinematicsTol;
 using robomech::test::RandomStates;
 using robomech::test::rotation_about;
 using robomech::test::translation_by;
@@ -46,11 +46,11 @@ TEST_CASE("X_PF X_FM(q) X_BM⁻¹ is the DH transform, random rows", "[simbody][
                 row.theta = random.uniform(-pi, pi);
                 row.d = random.uniform(-1.0, 1.0);
                 row.a = random.uniform(-1.0, 1.0);
-                row.alpha = random.uniform(-pi, pi);
+                row.set_alpha(random.uniform(-pi, pi));
                 const double q = type == JointType::Revolute ? random.uniform(-pi, pi)
                                                              : random.uniform(-1.0, 1.0);
                 CAPTURE(seed, name(convention), type == JointType::Revolute, k, row.theta, row.d,
-                        row.a, row.alpha, q);
+                        row.a, row.alpha(), q);
                 const MobilizerFrames frames = make_mobilizer_frames(row, convention);
                 CHECK(frames.type == type);
                 const Eigen::Matrix4d M = from_simtk(frames.X_PF) * X_FM_by_hand(type, q) *

@@ -9,14 +9,14 @@
 #include <cmath>
 #include <functional>
 
+#include "math/tolerances.hpp"
 #include "simbody/dh_by_hand.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
-using robomech::test::kDynamicsTol;
-using robomech::test::kKinematicsTol;
+using robomech::kDynamicsTol;
+using robomech::kKinematicsTol;
 using robomech::test::RandomStates;
 using robomech::test::to_text;
 
@@ -25,7 +25,7 @@ namespace {
 // Central differences with step h have an error of order h² f''' + ε/h; at h = 1e-5 on these
 // chains that is about 1e-9, so 1e-6 is loose but still fails on any wrong term. Used ONLY for
 // finite differences.
-using robomech::test::kFiniteDifferenceTol;
+using robomech::kFiniteDifferenceTol;
 constexpr double kStep = 1e-5;
 constexpr int kStatesPerChain = 4;
 
@@ -137,7 +137,7 @@ TEST_CASE("Jacobians give the velocities of calc_motion and calc_station_velocit
                     twin.calc_frame_jacobian(q, body, Eigen::Vector3d::Zero()) * qd;
                 CHECK(max_abs(V_origin.tail(3) - motion.bodies[body].v_GB) < kKinematicsTol);
             }
-            const Eigen::Vector3d p_BT = robot.M_n_t.topRightCorner<3, 1>();
+            const Eigen::Vector3d p_BT = robot.M_n_t.p;
             const Eigen::MatrixXd J_tool = twin.calc_tool_jacobian(q);
             CHECK(max_abs(J_tool - twin.calc_frame_jacobian(q, c.n, p_BT)) == 0.0);
             CHECK(max_abs((J_tool * qd).tail(3) - motion.v_GT) < kKinematicsTol);

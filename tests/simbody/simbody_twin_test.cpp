@@ -7,14 +7,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "math/tolerances.hpp"
 #include "simbody/dh_by_hand.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 
 using namespace robomech;
+using robomech::kDynamicsTol;
+using robomech::kKinematicsTol;
 using robomech::test::dh_chain_by_hand;
-using robomech::test::kDynamicsTol;
-using robomech::test::kKinematicsTol;
 using robomech::test::RandomStates;
 using robomech::test::rotation_about;
 using robomech::test::to_text;
@@ -54,7 +54,7 @@ Robot pendulum() {
     robot.links.push_back(make_link(kMass, Eigen::Vector3d(kRadius, 0, 0),
                                     Eigen::Vector3d(0.01, 0.02, kIzz).asDiagonal()));
     robot.gravity_in_0 = Eigen::Vector3d(0, -kG, 0);
-    robot.M_n_t = translation_by(Eigen::Vector3d(kToolLength, 0, 0));
+    robot.M_n_t = RigidTransform::from_matrix(translation_by(Eigen::Vector3d(kToolLength, 0, 0)));
     robot.payload.ratio = 0.0;
     return robot;
 }
@@ -131,7 +131,7 @@ TEST_CASE("Prismatic joint by hand: M = m, force = m (q̈ - g·axis)", "[simbody
     joint.dh.theta = 0.6;  // turns the link about the axis; the axis stays z0
     joint.dh.d = 0.2;
     joint.dh.a = 0.3;
-    joint.dh.alpha = -0.9;
+    joint.dh.set_alpha(-0.9);
     robot.joints.push_back(joint);
     const double m = 4.0;
     const Eigen::Vector3d com(0.1, -0.2, 0.05);
@@ -235,7 +235,7 @@ TEST_CASE("The twin's bodies are the product of the DH rows", "[simbody][twin]")
                     CHECK(max_abs(twin.calc_body_pose(q, i) - poses[i]) < kKinematicsTol);
                     CHECK(max_abs(motion.bodies[i].X_GB - poses[i]) < kKinematicsTol);
                 }
-                CHECK(max_abs(motion.X_GT - poses[n] * robot.M_n_t) < kKinematicsTol);
+                CHECK(max_abs(motion.X_GT - poses[n] * robot.M_n_t.to_matrix()) < kKinematicsTol);
             }
         }
     }
@@ -280,7 +280,7 @@ TEST_CASE("The twin checks its arguments", "[simbody][twin]") {
     broken.links[1].inertia.mass = -1.0;
     CHECK_THROWS_AS(SimbodyTwin(broken), std::invalid_argument);
     broken = robot;
-    broken.M_n_t(0, 0) = 2.0;  // a tool frame that is not rigid
+    broken.M_n_t.R(0, 0) = 2.0;  // a tool frame that is not rigid
     CHECK_THROWS_AS(SimbodyTwin(broken), std::invalid_argument);
 }
 

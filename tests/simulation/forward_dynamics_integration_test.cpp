@@ -11,7 +11,7 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "support/random_states.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
@@ -22,8 +22,8 @@ using Catch::Matchers::Contains;
 namespace {
 double total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const auto velocities = compute_velocities(compute_screw_matrices(robot, poses), qd);
-    const ChainEnergy e = compute_energy(robot, velocities.W_0, compute_pseudo_inertias_in_0(robot, poses));
+    const auto velocities = compute_velocities(compute_screws(robot, poses), qd);
+    const ChainEnergy e = compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
     return e.kinetic_total + e.potential_total;
 }
 
@@ -134,7 +134,7 @@ TEST_CASE("Solver names and bad options", "[simulation][errors]") {
     options.frames = 1;
     CHECK_THROWS_WITH(integrate_forward_dynamics(robot, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6),
                                                  no_actions(6), 1.0, options),
-                      Contains("--frames"));
+                      Contains("at least 2 frames"));
 }
 
 TEST_CASE("Computed torque pulls a perturbed start back onto the plan", "[simulation][feedback]") {
@@ -212,5 +212,5 @@ TEST_CASE("The evaluation budget bounds a run whose step is far too small", "[si
     options.step_ratio = kMinStepRatio / 2;
     CHECK_THROWS_WITH(integrate_forward_dynamics(robot, Eigen::VectorXd::Constant(1, 0.5),
                                                  Eigen::VectorXd::Zero(1), no_actions(1), 1.0, options),
-                      Contains("--step-ratio: must lie in [1e-4, 1]"));
+                      Contains("the step ratio (max step / time span) must lie in [1e-4, 1]"));
 }

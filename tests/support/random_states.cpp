@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <string>
+#include "math/units.hpp"
 
 namespace robomech::test {
 
@@ -64,7 +65,7 @@ Robot RandomStates::chain(int n, DhConvention convention) {
     robot.name = "random chain of " + std::to_string(n);
     robot.source = "<random>";
     robot.convention = convention;
-    constexpr double pi = 3.14159265358979323846;
+    constexpr double pi = kPi;
     for (int i = 0; i < n; ++i) {
         Joint joint;
         joint.name = "joint " + std::to_string(i + 1);
@@ -72,7 +73,7 @@ Robot RandomStates::chain(int n, DhConvention convention) {
         joint.dh.theta = uniform(-pi, pi);
         joint.dh.d = uniform(-0.5, 0.5);
         joint.dh.a = uniform(-0.5, 0.5);
-        joint.dh.alpha = uniform(-pi, pi);
+        joint.dh.set_alpha(uniform(-pi, pi));
         if (joint.dh.type == JointType::Revolute) {
             joint.limits = {-pi, pi, 2.0, 4.0, 4.0};
             joint.armature = uniform(0.0, 0.5);
@@ -89,9 +90,9 @@ Robot RandomStates::chain(int n, DhConvention convention) {
         link.inertia.inertia_about_com = inertia_about_com(link.inertia.mass);
         robot.links.push_back(link);
     }
-    robot.M_n_t.setIdentity();
-    robot.M_n_t.topLeftCorner<3, 3>() = rotation();
-    robot.M_n_t.topRightCorner<3, 1>() = uniform_vector(3, -0.2, 0.2);
+    robot.M_n_t = RigidTransform();
+    robot.M_n_t.R = rotation();
+    robot.M_n_t.p = uniform_vector(3, -0.2, 0.2);
     robot.payload.full_load.mass = uniform(0.1, 3.0);
     robot.payload.full_load.com_in_link = uniform_vector(3, -0.2, 0.2);
     robot.payload.full_load.inertia_about_com = inertia_about_com(robot.payload.full_load.mass);

@@ -15,23 +15,20 @@
 #include "kinematics/ik_solution.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
-#include "support/tolerances.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/tcp_motion.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-// Inverse kinematics reproduces a pose to this (issue 3, lesson 2's kPoseTolerance): the TCP is on
-// the line and the tool on the slerp to it at every sample.
-constexpr double kLinePoseTol = 1e-10;
 // Central differences over a line's samples, relative to the peak (the step is the sample spacing,
 // T/4000, not the published 1e-5·T: see the test).
 constexpr double kLineDifferenceTol = 1e-5;
@@ -43,7 +40,7 @@ Eigen::VectorXd course_q(double q1, double q2, double q3, double q4, double q5, 
 }
 
 Eigen::Matrix4d tool_pose(const Robot& robot, const Eigen::VectorXd& q) {
-    return compute_forward_kinematics(robot, q).M_0_t;
+    return compute_forward_kinematics(robot, q).M_0_t.to_matrix();
 }
 
 Eigen::Vector3d origin(const Eigen::Matrix4d& M) { return M.topRightCorner<3, 1>(); }
@@ -87,11 +84,11 @@ TEST_CASE("Cartesian line by hand: a vertical line moves the carriage alone", "[
         CHECK(line.ik_method == "closed form (Paul)");
         CHECK(line.setting_joint == 1);
         CHECK(line.setting_limit == "a_max");
-        CHECK(line.T == Approx(std::sqrt(c * 0.2 / 1.0)).epsilon(test::kTrajectoryExactTol));
+        CHECK(line.T == Approx(std::sqrt(c * 0.2 / 1.0)).epsilon(robomech::kTrajectoryExactTol));
         const Eigen::MatrixXd& Q = line.joints.Q;
         Eigen::MatrixXd expected = kStart.replicate(1, Q.cols());
         expected.row(1) = (kStart[1] + 0.2 * line.s.array()).matrix();
-        CHECK((Q - expected).cwiseAbs().maxCoeff() <= test::kKinematicsTol);
+        CHECK((Q - expected).cwiseAbs().maxCoeff() <= robomech::kKinematicsTol);
     }
 }
 
@@ -114,10 +111,10 @@ TEST_CASE("Cartesian line: the TCP stays on the line and the tool on the slerp, 
         CHECK(frames.t[N - 1] == line.T);
         CHECK(line.s[0] == 0.0);
         CHECK(line.s[N - 1] == 1.0);
-        CHECK((tool_pose(robot, frames.Q.col(N - 1)) - B).cwiseAbs().maxCoeff() <= kLinePoseTol);
+        CHECK((tool_pose(robot, frames.Q.col(N - 1)) - B).cwiseAbs().maxCoeff() <= kPoseTol);
         CHECK((frames.Q.col(N - 1) - kGoal).cwiseAbs().maxCoeff() <= 1e-9);  // the same branch
         CHECK(frames.Qd.col(0).cwiseAbs().maxCoeff() == 0.0);
-        CHECK(frames.Qd.col(N - 1).cwiseAbs().maxCoeff() <= test::kKinematicsTol);
+        CHECK(frames.Qd.col(N - 1).cwiseAbs().maxCoeff() <= robomech::kKinematicsTol);
         double off_line = 0.0, off_slerp = 0.0, off_position = 0.0, law_gap = 0.0;
         for (int k = 0; k < N; ++k) {
             const Eigen::Matrix4d M = tool_pose(robot, frames.Q.col(k));
@@ -134,9 +131,9 @@ TEST_CASE("Cartesian line: the TCP stays on the line and the tool on the slerp, 
                 law_gap, std::abs(line.s[k] - evaluate_profile(line.law, frames.t[k] / line.T).q));
         }
         CHECK(law_gap <= 1e-14);  // t/T rounds τ by an ulp or two, s' ≤ 2.2
-        CHECK(off_line <= kLinePoseTol);
-        CHECK(off_position <= kLinePoseTol);
-        CHECK(off_slerp <= kLinePoseTol);
+        CHECK(off_line <= kPoseTol);
+        CHECK(off_position <= kPoseTol);
+        CHECK(off_slerp <= kPoseTol);
     }
 }
 
@@ -155,12 +152,12 @@ TEST_CASE("Cartesian line: the joint rates give the line's velocity and accelera
         double velocity_gap = 0.0, acceleration_gap = 0.0, scale_v = 0.0, scale_a = 0.0;
         for (int k = 0; k < f.t.size(); ++k) {
             const ChainPoses poses = compute_forward_kinematics(robot, f.Q.col(k));
-            const ChainScrews screws = compute_screw_matrices(robot, poses);
+            const ChainScrews screws = compute_screws(robot, poses);
             const ChainVelocities velocities = compute_velocities(screws, f.Qd.col(k));
             const ChainAccelerations accelerations =
                 compute_accelerations(screws, velocities, f.Qdd.col(k));
             const TcpVelocity v = make_tcp_velocity(poses, velocities);
-            const TcpAcceleration a = make_tcp_acceleration(poses, velocities, accelerations);
+            const TcpAcceleration a = make_tcp_acceleration(poses, accelerations);
             velocity_gap =
                 std::max({velocity_gap, (v.P_dot_0 - line.path.dP_ds * line.s_dot[k]).norm(),
                           (v.omega_0 - line.path.omega_ds * line.s_dot[k]).norm()});
@@ -171,8 +168,8 @@ TEST_CASE("Cartesian line: the joint rates give the line's velocity and accelera
             scale_a = std::max(scale_a, std::abs(line.s_ddot[k]));
         }
         const double size = std::max(line.path.length, line.path.angle);
-        CHECK(velocity_gap <= test::kKinematicsTol * size * scale_v);
-        CHECK(acceleration_gap <= test::kKinematicsTol * size * scale_a * 10);
+        CHECK(velocity_gap <= robomech::kKinematicsTol * size * scale_v);
+        CHECK(acceleration_gap <= robomech::kKinematicsTol * size * scale_a * 10);
     }
 }
 
@@ -216,11 +213,11 @@ TEST_CASE("Cartesian line: every joint within its limits, the setting joint on o
         REQUIRE_FALSE(line.refused());
         const int set = line.setting_joint;
         REQUIRE(set >= 0);
-        CHECK(line.velocity_ratio.maxCoeff() <= 1.0 + test::kTrajectoryLimitTol);
-        CHECK(line.acceleration_ratio.maxCoeff() <= 1.0 + test::kTrajectoryLimitTol);
+        CHECK(line.velocity_ratio.maxCoeff() <= 1.0 + robomech::kTrajectoryLimitTol);
+        CHECK(line.acceleration_ratio.maxCoeff() <= 1.0 + robomech::kTrajectoryLimitTol);
         const double reached =
             line.setting_limit == "v_max" ? line.velocity_ratio[set] : line.acceleration_ratio[set];
-        CHECK(reached == Approx(1.0).epsilon(test::kTrajectoryExactTol));
+        CHECK(reached == Approx(1.0).epsilon(robomech::kTrajectoryExactTol));
         // The ratios are what the frames show, limit by limit.
         const SampledTrajectory& f = line.joints;
         for (int i = 0; i < 6; ++i) {
@@ -287,9 +284,9 @@ TEST_CASE("Cartesian line refused at the wrist singularity", "[cartesian_line][r
     const Robot robot = load_default_robot();
     const Eigen::VectorXd q_singular = course_q(17.0, 0.5, 0.4, 40.0, 90.0, 11.0);
     const ChainPoses poses = compute_forward_kinematics(robot, q_singular);
-    const Eigen::Vector3d w = origin(poses.M_0[5]);
+    const Eigen::Vector3d w = origin(poses.M_0[5].to_matrix());
     const Eigen::Vector3d across = Eigen::Vector3d(-w.y(), w.x(), 0.0).normalized();
-    Eigen::Matrix4d A = poses.M_0_t, B = poses.M_0_t;
+    Eigen::Matrix4d A = poses.M_0_t.to_matrix(), B = poses.M_0_t.to_matrix();
     A.topRightCorner<3, 1>() -= 0.3 * across;
     B.topRightCorner<3, 1>() += 0.3 * across;
     const PaulIkResult ik = solve_paul_inverse_kinematics(robot, A, q_singular);
@@ -391,10 +388,10 @@ TEST_CASE("Cartesian line with numerical inverse kinematics (a planar 3R arm)",
                                  .cwiseAbs()
                                  .maxCoeff());
     }
-    CHECK(off_position <= kLinePoseTol);
-    CHECK(off_slerp <= kLinePoseTol);
-    CHECK(line.velocity_ratio.maxCoeff() <= 1.0 + test::kTrajectoryLimitTol);
-    CHECK(line.acceleration_ratio.maxCoeff() <= 1.0 + test::kTrajectoryLimitTol);
+    CHECK(off_position <= kPoseTol);
+    CHECK(off_slerp <= kPoseTol);
+    CHECK(line.velocity_ratio.maxCoeff() <= 1.0 + robomech::kTrajectoryLimitTol);
+    CHECK(line.acceleration_ratio.maxCoeff() <= 1.0 + robomech::kTrajectoryLimitTol);
     SECTION("from the stretched arm, a singular start") {
         const CartesianLine stretched =
             plan_cartesian_line(robot, ProfileKind::Quintic, Eigen::VectorXd::Zero(3), B);
@@ -411,14 +408,14 @@ TEST_CASE("Cartesian line: the pose itself, a rest, and bad input", "[cartesian_
     const LinePath path = make_line_path(A, B);
     CHECK(make_line_pose(path, 0.0) == A);
     CHECK(make_line_pose(path, 1.0) == B);
-    CHECK(path.length == Approx((origin(B) - origin(A)).norm()));
+    CHECK(path.length == Approx((origin(B) - origin(A)).norm()).margin(kKinematicsTol));
     CHECK_THROWS_AS(make_line_pose(path, 1.5), InputError);
     CHECK_THROWS_AS(make_line_pose(path, std::nan("")), InputError);
 
     SECTION("a half turn: the slerp's way round") {
         const Eigen::Matrix4d turned = A * make_Rz(kPi);
         const LinePath half = make_line_path(A, turned);
-        CHECK(half.angle == Approx(kPi));
+        CHECK(half.angle == Approx(kPi).margin(kKinematicsTol));
         const Eigen::Quaterniond q_A(Eigen::Matrix3d(A.topLeftCorner<3, 3>()));
         const Eigen::Quaterniond q_T(Eigen::Matrix3d(turned.topLeftCorner<3, 3>()));
         for (const double s : {0.25, 0.5, 0.75}) {

@@ -10,20 +10,20 @@
 #include <string>
 #include <vector>
 
-#include "model/input_error.hpp"
-#include "support/tolerances.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "trajectory_checks.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
-using test::kFiniteDifferenceTol;
-using test::kTrajectoryExactTol;
-using test::kTrajectoryLimitTol;
+using robomech::kFiniteDifferenceTol;
+using robomech::kTrajectoryExactTol;
+using robomech::kTrajectoryLimitTol;
 
 namespace {
 
 constexpr int kRandomMotions = 2000;
-constexpr double kPi = 3.14159265358979323846;
 
 double relative_gap(double a, double b) {
     return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300});
@@ -232,7 +232,7 @@ TEST_CASE("The velocity integrates to the displacement", "[profile]") {
             const double integral = test::integrate_velocity(p);
             CAPTURE(profile_kind_name(kind), k, m.displacement, p.duration, integral);
             CHECK(std::abs(integral - m.displacement) <=
-                  test::kTrajectoryQuadratureTol * std::abs(m.displacement));
+                  robomech::kTrajectoryQuadratureTol * std::abs(m.displacement));
         }
     }
 }

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "trajectory_checks.hpp"
 
 using namespace robomech;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <functional>
 
-#include "support/tolerances.hpp"
+#include "math/tolerances.hpp"
 #include "trajectory/profile.hpp"
 
 using namespace robomech;
@@ -79,7 +79,7 @@ TEST_CASE("Each shape's derivatives are the differences of the one above", "[sha
                               std::abs((hi.dds - lo.dds) / (2 * h) - at.ddds) / 10.0});
         }
         CAPTURE(profile_kind_name(kind), worst);
-        CHECK(worst < test::kFiniteDifferenceTol);
+        CHECK(worst < robomech::kFiniteDifferenceTol);
     }
 }
 

@@ -10,13 +10,14 @@
 #include <string>
 
 #include "io/robot_file.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory_checks.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
-using test::kTrajectoryLimitTol;
+using robomech::kTrajectoryLimitTol;
 
 TEST_CASE("Synchronised joints all end at T within their limits", "[synchronise]") {
     test::RandomStates random(521);
@@ -95,7 +96,7 @@ TEST_CASE("A plan where no joint moves has T = 0 and no setting joint", "[synchr
 TEST_CASE("The worked example synchronises with every profile on the course robot",
           "[synchronise]") {
     const Robot robot = load_default_robot();
-    constexpr double deg = 3.14159265358979323846 / 180.0;
+    constexpr double deg = kPi / 180.0;
     Eigen::VectorXd q0(6), q1(6);
     q0 << -90 * deg, 0.10, 0.40, 60 * deg, 50 * deg, 20 * deg;  // the worked example's Qin
     q1 << 0.5, 0.6, 0.2, -0.4, 1.0, 2.0;                        // a goal inside every range

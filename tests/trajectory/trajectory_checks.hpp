@@ -1,21 +1,20 @@
 // SPDX-License-Identifier: MIT
-// What the trajectory tests share: their named tolerances (proposed for support/tolerances.hpp
-// and the README's table), random joint limits and displacements drawn from the seeded
-// RandomStates, central differences and Gauss-Legendre quadrature of a profile.
+// What the trajectory tests share (their tolerances are the published ones, math/tolerances.hpp):
+// random joint limits and displacements drawn from the seeded RandomStates, central differences
+// and Gauss-Legendre quadrature of a profile.
 #pragma once
-
-#include "support/tolerances.hpp"
 
 #include <array>
 #include <cmath>
 
+#include "math/tolerances.hpp"
 #include "model/robot.hpp"
 #include "support/random_states.hpp"
 #include "trajectory/profile.hpp"
 
 namespace robomech::test {
 
-// kTrajectoryLimitTol, kTrajectoryExactTol, kTrajectoryQuadratureTol: support/tolerances.hpp
+// kTrajectoryLimitTol, kTrajectoryExactTol, kTrajectoryQuadratureTol: math/tolerances.hpp.
 // Central differences on a profile use the step kTrajectoryDifferenceStep·T and are compared
 // with the published kFiniteDifferenceTol relative to the derivative's peak.
 constexpr double kTrajectoryDifferenceStep = 1e-5;

@@ -11,8 +11,8 @@
 #include "trajectory_checks.hpp"
 
 using namespace robomech;
-using test::kTrajectoryExactTol;
-using test::kTrajectoryLimitTol;
+using robomech::kTrajectoryExactTol;
+using robomech::kTrajectoryLimitTol;
 
 namespace {
 

@@ -6,14 +6,17 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/motion_fixtures.hpp"
 
 using namespace robomech;
-using robomech::test::kFiniteDifferenceTol;
-using robomech::test::kMotionTol;
+using robomech::kFiniteDifferenceTol;
+using robomech::kMotionTol;
+using namespace robomech::test::dense;
 using robomech::test::max_abs;
+using namespace robomech::test::dense;
 
 namespace {
 
@@ -25,10 +28,10 @@ double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test
     double largest = 0.0;
     for (int i = 1; i <= robot.dof(); ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
-        const Eigen::Matrix4d& H = m.accelerations.H_0[i];
+        const Eigen::Matrix4d& H = m.accelerations.H_0[i].to_matrix();
         largest = std::max({largest,
-                            max_abs(make_angular_acceleration(H, m.velocities.W_0[i]) - body.b_GB),
-                            max_abs(make_origin_acceleration(H, m.poses.M_0[i]) - body.a_GB),
+                            max_abs(make_angular_acceleration(H, m.velocities.W_0[i].to_matrix()) - body.b_GB),
+                            max_abs(make_origin_acceleration(H, m.poses.M_0[i].to_matrix()) - body.a_GB),
                             max_abs(H - test::twin_acceleration_matrix(body))});
     }
     return largest;
@@ -39,7 +42,7 @@ double compare_with_differences(const Robot& robot, const test::MotionState& s) 
     const test::DifferencedMotion fd = test::difference_motion(robot, s);
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
-        largest = std::max(largest, max_abs(m.accelerations.H_0[i] - fd.H_0[i]));
+        largest = std::max(largest, max_abs(m.accelerations.H_0[i].to_matrix() - fd.H_0[i]));
     return largest;
 }
 
@@ -51,9 +54,9 @@ double compare_routes(const Robot& robot, const test::MotionState& s) {
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
         largest =
-            std::max({largest, max_abs(m.accelerations.H_0[i] - course.accelerations.H_0[i]),
-                      max_abs(m.accelerations.H_rel_in_0[i] - course.accelerations.H_rel_in_0[i]),
-                      max_abs(m.velocities.W_0[i] - course.velocities.W_0[i])});
+            std::max({largest, max_abs(m.accelerations.H_0[i].to_matrix() - course.accelerations.H_0[i].to_matrix()),
+                      max_abs(m.accelerations.H_im1_i_in_0[i].to_matrix() - course.accelerations.H_im1_i_in_0[i].to_matrix()),
+                      max_abs(m.velocities.W_0[i].to_matrix() - course.velocities.W_0[i].to_matrix())});
     return largest;
 }
 
@@ -71,9 +74,9 @@ TEST_CASE("One revolute joint by hand: tangential a q̈ and centripetal -a q̇²
         const Eigen::Vector3d expected(0.5 * (-sn * qdd - c * qd * qd),
                                        0.5 * (c * qdd - sn * qd * qd), 0);
         CAPTURE(s.q, s.qd, s.qdd);
-        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[1], m.poses.M_0[1]) - expected) <
+        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[1].to_matrix(), m.poses.M_0[1].to_matrix()) - expected) <
               1e-15);
-        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[1], m.velocities.W_0[1]) -
+        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[1].to_matrix(), m.velocities.W_0[1].to_matrix()) -
                       Eigen::Vector3d(0, 0, qdd)) < 1e-15);
     }
 }
@@ -84,7 +87,7 @@ TEST_CASE("One prismatic joint by hand: H has q̈ z in its last column, nothing 
                               Eigen::VectorXd::Constant(1, -0.7)};
     Eigen::Matrix4d expected = Eigen::Matrix4d::Zero();
     expected(2, 3) = -0.7;
-    CHECK(max_abs(test::compute_chain_motion(robot, s).accelerations.H_0[1] - expected) == 0.0);
+    CHECK(max_abs(test::compute_chain_motion(robot, s).accelerations.H_0[1].to_matrix() - expected) == 0.0);
 }
 
 TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[acceleration]") {
@@ -102,9 +105,9 @@ TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[accelerat
             -l1 * (c1 * w1 * w1 + s1 * a1) - l2 * (c12 * w12 * w12 + s12 * a12),
             l1 * (-s1 * w1 * w1 + c1 * a1) + l2 * (-s12 * w12 * w12 + c12 * a12), 0.0);
         CAPTURE(s.q, s.qd, s.qdd);
-        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[2], m.poses.M_0[2]) - tip) <
+        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[2].to_matrix(), m.poses.M_0[2].to_matrix()) - tip) <
               1e-14);
-        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[2], m.velocities.W_0[2]) -
+        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[2].to_matrix(), m.velocities.W_0[2].to_matrix()) -
                       Eigen::Vector3d(0, 0, a12)) < 1e-15);
     }
 }
@@ -116,8 +119,8 @@ TEST_CASE("make_acceleration_matrix and the readers undo each other", "[accelera
                               w = random.uniform_vector(3, -2, 2);
         const Eigen::Vector3d a = random.uniform_vector(3, -1, 1),
                               P = random.uniform_vector(3, -1, 1);
-        const Eigen::Matrix4d H = make_acceleration_matrix(alpha, w, a, P);
-        const Eigen::Matrix4d W = make_velocity_matrix(w, Eigen::Vector3d::Zero(), P);
+        const Eigen::Matrix4d H = make_acceleration_matrix(alpha, w, a, P).to_matrix();
+        const Eigen::Matrix4d W = make_velocity_matrix(w, Eigen::Vector3d::Zero(), P).to_matrix();
         CHECK(max_abs(make_angular_acceleration(H, W) - alpha) < 1e-14);
         CHECK(max_abs(make_point_acceleration(H, P) - a) < 1e-14);
     }
@@ -201,7 +204,7 @@ TEST_CASE("The acceleration recursions refuse joint vectors of the wrong size", 
     const Robot robot = test::planar_2r(1, 1);
     const Eigen::VectorXd zero2 = Eigen::VectorXd::Zero(2), zero3 = Eigen::VectorXd::Zero(3);
     const ChainPoses poses = compute_forward_kinematics(robot, zero2);
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, zero2);
     CHECK_THROWS_AS(compute_accelerations(screws, velocities, zero3), std::invalid_argument);
     CHECK_THROWS_AS(compute_motion_by_dh_derivatives(robot, poses, zero2, zero3, zero2),

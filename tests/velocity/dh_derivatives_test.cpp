@@ -4,14 +4,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "math/tolerances.hpp"
 #include "model/dh.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/motion_fixtures.hpp"
 #include "velocity/screw.hpp"
 
 using namespace robomech;
-using robomech::test::kFiniteDifferenceTol;
+using robomech::kFiniteDifferenceTol;
 using robomech::test::max_abs;
 
 TEST_CASE("Derivatives of Rz(θ) Tz(d) by hand, and a prismatic joint's", "[dh_derivatives]") {
@@ -48,7 +48,7 @@ TEST_CASE("∂M/∂q and ∂²M/∂q² against differences of the closed form, b
             const DhRow& row = robot.joints[0].dh;
             const double q = random.configuration(robot)[0];
             const auto M = [&](double t) -> Eigen::MatrixXd {
-                return make_dh_transform(convention, row, q + t);
+                return make_dh_transform(convention, row, q + t).to_matrix();
             };
             CAPTURE(convention == DhConvention::Standard, to_string(row.type), q);
             CHECK(max_abs(make_dh_transform_derivative(convention, row, q) -
@@ -66,8 +66,8 @@ TEST_CASE("∂M(i-1,i)/∂q = L M (standard) and M L (modified) with L of the jo
         const Robot robot = random.chain(1, convention);
         const DhRow& row = robot.joints[0].dh;
         const double q = random.configuration(robot)[0];
-        const Eigen::Matrix4d M = make_dh_transform(convention, row, q);
-        const Eigen::Matrix4d L = make_screw_matrix_in_own_frame(row.type);
+        const Eigen::Matrix4d M = make_dh_transform(convention, row, q).to_matrix();
+        const Eigen::Matrix4d L = make_screw_matrix_in_own_frame(row.type).to_matrix();
         const Eigen::Matrix4d expected = convention == DhConvention::Standard ? L * M : M * L;
         CAPTURE(convention == DhConvention::Standard, to_string(row.type), q);
         CHECK(max_abs(make_dh_transform_derivative(convention, row, q) - expected) < 1e-15);

@@ -6,20 +6,20 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/motion_fixtures.hpp"
 #include "velocity/tcp_motion.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
-using robomech::test::kInverseRoundTripTol;
-using robomech::test::kMotionTol;
+using robomech::kInverseRoundTripTol;
+using robomech::kMotionTol;
 using robomech::test::max_abs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct Forward {
     Eigen::MatrixXd J, J_dot;
@@ -32,7 +32,7 @@ Forward forward_at(const Robot& robot, const test::MotionState& s) {
     return {compute_tool_jacobian(m.poses, m.screws),
             compute_tool_jacobian_derivative(m.poses, m.screws, m.velocities),
             to_twist(make_tcp_velocity(m.poses, m.velocities)),
-            to_twist_rate(make_tcp_acceleration(m.poses, m.velocities, m.accelerations))};
+            to_twist_rate(make_tcp_acceleration(m.poses, m.accelerations))};
 }
 
 // Away from singularities: a well-conditioned J, far above tiny.

@@ -7,20 +7,20 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/motion_fixtures.hpp"
 #include "velocity/tcp_motion.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
-using robomech::test::kFiniteDifferenceTol;
-using robomech::test::kKinematicsTol;
-using robomech::test::kMotionTol;
+using robomech::kFiniteDifferenceTol;
+using robomech::kKinematicsTol;
+using robomech::kMotionTol;
 using robomech::test::max_abs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // The chain's motion with the tool Jacobian and its derivative.
 struct Kinematics : test::ChainMotion {
@@ -44,7 +44,7 @@ void check_against_twin(const Robot& robot, const SimbodyTwin& twin, test::Rando
     REQUIRE(max_abs(k.J - twin.calc_tool_jacobian(s.q)) <= kKinematicsTol);
     const int body = 1 + static_cast<int>(random.uniform(0, n - 1e-9));
     const Eigen::Vector3d p_BS = random.uniform_vector(3, -0.3, 0.3);
-    const Eigen::Vector3d P_0 = (k.poses.M_0[body] * p_BS.homogeneous()).head<3>();
+    const Eigen::Vector3d P_0 = (k.poses.M_0[body].to_matrix() * p_BS.homogeneous()).head<3>();
     CAPTURE(body, p_BS);
     REQUIRE(max_abs(compute_frame_jacobian(k.screws, body, P_0) -
                     twin.calc_frame_jacobian(s.q, body, p_BS)) <= kKinematicsTol);
@@ -75,7 +75,7 @@ TEST_CASE("Planar 2R Jacobian by hand: columns (z, z × (P - O_i))", "[jacobian]
     Eigen::VectorXd q(2);
     q << 0.4, 1.2;
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screw_matrices(robot, poses));
+    const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
     const double s1 = std::sin(0.4), c1 = std::cos(0.4), s12 = std::sin(1.6), c12 = std::cos(1.6);
     Eigen::MatrixXd expected(6, 2);
     // clang-format off
@@ -92,7 +92,7 @@ TEST_CASE("Planar 2R Jacobian by hand: columns (z, z × (P - O_i))", "[jacobian]
 TEST_CASE("One prismatic joint: J = (0, 0, 0, 0, 0, 1), manipulability 1", "[jacobian]") {
     const Robot robot = test::one_joint(JointType::Prismatic, 0.3);
     const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(1, 0.2));
-    const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screw_matrices(robot, poses));
+    const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
     Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(6, 1);
     expected(5, 0) = 1;
     CHECK(J == expected);
@@ -139,7 +139,7 @@ TEST_CASE("The Jacobian against differences of the forward kinematics", "[jacobi
         const Eigen::VectorXd q = random.configuration(course);
         const ChainPoses poses = compute_forward_kinematics(course, q);
         CAPTURE(q);
-        REQUIRE(max_abs(compute_tool_jacobian(poses, compute_screw_matrices(course, poses)) -
+        REQUIRE(max_abs(compute_tool_jacobian(poses, compute_screws(course, poses)) -
                         test::difference_tool_jacobian(course, q)) <= kFiniteDifferenceTol);
     }
     for (int n = 1; n <= 12; ++n)
@@ -149,7 +149,7 @@ TEST_CASE("The Jacobian against differences of the forward kinematics", "[jacobi
                 const Eigen::VectorXd q = random.configuration(robot);
                 const ChainPoses poses = compute_forward_kinematics(robot, q);
                 CAPTURE(n, convention == DhConvention::Standard, q);
-                REQUIRE(max_abs(compute_tool_jacobian(poses, compute_screw_matrices(robot, poses)) -
+                REQUIRE(max_abs(compute_tool_jacobian(poses, compute_screws(robot, poses)) -
                                 test::difference_tool_jacobian(robot, q)) <= kFiniteDifferenceTol);
             }
         }
@@ -187,7 +187,7 @@ TEST_CASE("J̇ q̇ is the twist rate at q̈ = 0 from the acceleration matrices",
             s.qdd.setZero();
             const Kinematics m = kinematics_at(robot, s);
             const Eigen::Matrix<double, 6, 1> rate =
-                to_twist_rate(make_tcp_acceleration(m.poses, m.velocities, m.accelerations));
+                to_twist_rate(make_tcp_acceleration(m.poses, m.accelerations));
             CAPTURE(n, s.q, s.qd);
             CHECK(max_abs(m.J_dot * s.qd - rate) <= kMotionTol);
         }
@@ -202,7 +202,7 @@ TEST_CASE("Determinant, singular values, condition number and manipulability agr
         const Eigen::VectorXd q = random.configuration(robot);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
         const Eigen::MatrixXd J =
-            compute_tool_jacobian(poses, compute_screw_matrices(robot, poses));
+            compute_tool_jacobian(poses, compute_screws(robot, poses));
         const JacobianProperties p = compute_jacobian_properties(J);
         CAPTURE(n, q);
         REQUIRE(p.singular_values.size() == std::min(6, n));
@@ -210,13 +210,14 @@ TEST_CASE("Determinant, singular values, condition number and manipulability agr
             n >= 6 ? (J * J.transpose()).determinant() : (J.transpose() * J).determinant();
         CHECK(p.manipulability * p.manipulability == Approx(gram).epsilon(1e-9).margin(1e-14));
         CHECK(p.condition_number ==
-              Approx(p.singular_values[0] / p.singular_values[p.singular_values.size() - 1]));
+              Approx(p.singular_values[0] / p.singular_values[p.singular_values.size() - 1])
+                  .epsilon(kRoundingTol));
         CHECK(p.determinant.has_value() == (n == 6));
         if (n == 6) CHECK(std::abs(*p.determinant) == Approx(p.manipulability).epsilon(1e-10));
         // The weakest joint motion moves the tool by σr along the weakest twist.
         const double sigma_r = p.singular_values[p.singular_values.size() - 1];
         CHECK(max_abs(J * p.weakest_joint_motion - sigma_r * p.weakest_twist) < 1e-12);
-        CHECK(p.weakest_joint_motion.norm() == Approx(1.0));
+        CHECK(p.weakest_joint_motion.norm() == Approx(1.0).margin(kKinematicsTol));
     }
 }
 
@@ -228,7 +229,7 @@ TEST_CASE("A Jacobian with a zero column has an infinite condition number",
     CHECK(*p.determinant == 0.0);
     CHECK(std::isinf(p.condition_number));
     CHECK(p.manipulability == 0.0);
-    CHECK(std::abs(p.weakest_joint_motion[3]) == Approx(1.0));
+    CHECK(std::abs(p.weakest_joint_motion[3]) == Approx(1.0).margin(kKinematicsTol));
 }
 
 TEST_CASE("The Euler rate matrix E: ω of R(φ(t), θ(t), ψ(t)) by differences is E times the rates",
@@ -259,15 +260,15 @@ TEST_CASE("The analytic Jacobian gives the rates of the tool's Euler angles", "[
         const test::MotionState s = test::draw_state(random, robot);
         const ChainPoses poses = compute_forward_kinematics(robot, s.q);
         const Eigen::MatrixXd J =
-            compute_tool_jacobian(poses, compute_screw_matrices(robot, poses));
-        const Eigen::Matrix3d R_0_t = poses.M_0_t.topLeftCorner<3, 3>();
+            compute_tool_jacobian(poses, compute_screws(robot, poses));
+        const Eigen::Matrix3d R_0_t = poses.M_0_t.R;
         for (const EulerConvention convention : kEulerConventions) {
             const AnalyticJacobian analytic = compute_analytic_jacobian(J, R_0_t, convention);
             if (std::abs(analytic.E_determinant) < 0.05) continue;  // rates ill-conditioned there
             // The angles along q + q̇ t, unwrapped against the angles at t = 0.
             const auto angles = [&](double t) -> Eigen::MatrixXd {
                 const Eigen::Matrix3d R =
-                    compute_forward_kinematics(robot, s.q + s.qd * t).M_0_t.topLeftCorner<3, 3>();
+                    compute_forward_kinematics(robot, s.q + s.qd * t).M_0_t.R;
                 Eigen::Vector3d a = to_euler_angles(convention, R).branch_1;
                 for (int j = 0; j < 3; ++j)
                     a[j] = analytic.angles[j] + std::remainder(a[j] - analytic.angles[j], 2 * kPi);
@@ -309,7 +310,7 @@ TEST_CASE("At the Euler singularity the analytic Jacobian is flagged and stays f
 TEST_CASE("A frame outside 1..n is refused", "[jacobian]") {
     const Robot robot = test::planar_2r(1, 1);
     const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Zero(2));
-    const ChainScrews screws = compute_screw_matrices(robot, poses);
+    const ChainScrews screws = compute_screws(robot, poses);
     CHECK_THROWS_AS(compute_frame_jacobian(screws, 0, Eigen::Vector3d::Zero()), std::out_of_range);
     CHECK_THROWS_AS(compute_frame_jacobian(screws, 3, Eigen::Vector3d::Zero()), std::out_of_range);
 }

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
+#include "support/dense_oracles.hpp"
 #include "velocity/motion_fixtures.hpp"
 
 #include "math/homogeneous.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
+#include "math/units.hpp"
 
 namespace robomech::test {
+
+using namespace dense;
 
 Eigen::MatrixXd differentiate(const std::function<Eigen::MatrixXd(double)>& f, double h) {
     return (f(-2 * h) - 8 * f(-h) + 8 * f(h) - f(2 * h)) / (12 * h);
@@ -23,7 +27,7 @@ Eigen::VectorXd joint_path(const MotionState& s, double t) {
 ChainMotion compute_chain_motion(const Robot& robot, const MotionState& s) {
     ChainMotion m;
     m.poses = compute_forward_kinematics(robot, s.q);
-    m.screws = compute_screw_matrices(robot, m.poses);
+    m.screws = compute_screws(robot, m.poses);
     m.velocities = compute_velocities(m.screws, s.qd);
     m.accelerations = compute_accelerations(m.screws, m.velocities, s.qdd);
     return m;
@@ -34,9 +38,9 @@ DifferencedMotion difference_motion(const Robot& robot, const MotionState& s) {
     DifferencedMotion motion;
     for (int i = 0; i <= robot.dof(); ++i) {
         const auto M_0_i = [&](double t) -> Eigen::MatrixXd {
-            return compute_forward_kinematics(robot, joint_path(s, t)).M_0[i];
+            return compute_forward_kinematics(robot, joint_path(s, t)).M_0[i].to_matrix();
         };
-        const Eigen::Matrix4d M_i_0 = invert_homogeneous(now.M_0[i]);
+        const Eigen::Matrix4d M_i_0 = now.M_0[i].inverse().to_matrix();
         motion.W_0.push_back(differentiate(M_0_i) * M_i_0);
         motion.H_0.push_back(differentiate_twice(M_0_i) * M_i_0);
     }
@@ -44,14 +48,14 @@ DifferencedMotion difference_motion(const Robot& robot, const MotionState& s) {
 }
 
 Eigen::MatrixXd difference_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q) {
-    const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, q).M_0_t;
+    const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
     const Eigen::Matrix4d M_t_0 = invert_homogeneous(M_0_t);
     Eigen::MatrixXd J(6, robot.dof());
     for (int i = 0; i < robot.dof(); ++i) {
         const auto M = [&](double t) -> Eigen::MatrixXd {
             Eigen::VectorXd q_t = q;
             q_t[i] += t;
-            return compute_forward_kinematics(robot, q_t).M_0_t;
+            return compute_forward_kinematics(robot, q_t).M_0_t.to_matrix();
         };
         const Eigen::Matrix4d W = differentiate(M) * M_t_0;  // ∂M0t/∂qi · M0t⁻¹
         J.col(i) << make_angular_velocity(W), make_point_velocity(W, M_0_t.topRightCorner<3, 1>());
@@ -60,16 +64,16 @@ Eigen::MatrixXd difference_tool_jacobian(const Robot& robot, const Eigen::Vector
 }
 
 Eigen::Matrix4d twin_velocity_matrix(const TwinBodyMotion& body) {
-    return make_velocity_matrix(body.w_GB, body.v_GB, body.X_GB.topRightCorner<3, 1>());
+    return make_velocity_matrix(body.w_GB, body.v_GB, body.X_GB.topRightCorner<3, 1>()).to_matrix();
 }
 
 Eigen::Matrix4d twin_acceleration_matrix(const TwinBodyMotion& body) {
     return make_acceleration_matrix(body.b_GB, body.w_GB, body.a_GB,
-                                    body.X_GB.topRightCorner<3, 1>());
+                                    body.X_GB.topRightCorner<3, 1>())
+        .to_matrix();
 }
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Link plain_link() {
     Link link;

@@ -9,12 +9,12 @@
 #include "support/random_states.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/motion_fixtures.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 using robomech::test::max_abs;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct AtQ {
     ChainPoses poses;
@@ -25,7 +25,7 @@ struct AtQ {
 AtQ at(const Robot& robot, const Eigen::VectorXd& q) {
     AtQ a;
     a.poses = compute_forward_kinematics(robot, q);
-    a.screws = compute_screw_matrices(robot, a.poses);
+    a.screws = compute_screws(robot, a.poses);
     a.det_J = *compute_jacobian_properties(compute_tool_jacobian(a.poses, a.screws)).determinant;
     return a;
 }
@@ -55,7 +55,7 @@ TEST_CASE("Course robot: det J = -d3 cos q5, arm factor d3, wrist factor cos q5"
         const double d3 = joint_d(robot.joints[2].dh, q[2]);
         CAPTURE(q);
         REQUIRE(w.spherical_wrist);
-        CHECK(max_abs(w.wrist_centre_0 - a.poses.M_0[4].topRightCorner<3, 1>()) < 1e-12);
+        CHECK(max_abs(w.wrist_centre_0 - a.poses.M_0[4].p) < 1e-12);
         CHECK(w.arm_factor == Approx(d3).epsilon(1e-12));
         CHECK(w.wrist_factor == Approx(std::cos(q[4])).margin(1e-12));
         CHECK(a.det_J == Approx(-d3 * std::cos(q[4])).margin(1e-12));
@@ -83,7 +83,7 @@ TEST_CASE("No spherical wrist: a general 6-joint chain, or n ≠ 6", "[singulari
     CHECK_FALSE(compute_wrist_decoupling(at(general, q).screws).spherical_wrist);
     const Robot two = test::planar_2r(1, 1);
     const ChainPoses poses = compute_forward_kinematics(two, Eigen::VectorXd::Zero(2));
-    CHECK_FALSE(compute_wrist_decoupling(compute_screw_matrices(two, poses)).spherical_wrist);
+    CHECK_FALSE(compute_wrist_decoupling(compute_screws(two, poses)).spherical_wrist);
 }
 
 TEST_CASE("Course robot sweeps: det J follows q3 and q5 only", "[singularities][course]") {

@@ -5,13 +5,13 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/motion_fixtures.hpp"
 
 using namespace robomech;
-using robomech::test::kKinematicsTol;
-using robomech::test::kMotionTol;
+using robomech::kKinematicsTol;
+using robomech::kMotionTol;
 using robomech::test::max_abs;
 
 namespace {
@@ -24,7 +24,7 @@ struct Tcp {
 Tcp tcp_at(const Robot& robot, const test::MotionState& s) {
     const test::ChainMotion m = test::compute_chain_motion(robot, s);
     return {make_tcp_velocity(m.poses, m.velocities),
-            make_tcp_acceleration(m.poses, m.velocities, m.accelerations)};
+            make_tcp_acceleration(m.poses, m.accelerations)};
 }
 
 double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test::MotionState& s) {
@@ -44,7 +44,7 @@ TEST_CASE("Planar 2R with a tool 0.1 m along x2: the TCP's velocity and accelera
           "[tcp]") {
     const double l1 = 0.5, l2 = 0.3, tool = 0.1;
     Robot robot = test::planar_2r(l1, l2);
-    robot.M_n_t(0, 3) = tool;
+    robot.M_n_t.p(0) = tool;
     test::RandomStates random(441);
     for (int k = 0; k < 50; ++k) {
         const test::MotionState s = test::draw_state(random, robot);
@@ -114,6 +114,6 @@ TEST_CASE("At rest the TCP has no velocity, and with q̈ = 0 only the velocity t
     CHECK(max_abs(to_twist(tcp.velocity)) == 0.0);
     CHECK(max_abs(to_twist_rate(tcp.acceleration)) == 0.0);
     CHECK(max_abs(tcp.velocity.P_0 -
-                  compute_forward_kinematics(robot, rest.q).M_0_t.col(3).head<3>()) <
+                  compute_forward_kinematics(robot, rest.q).M_0_t.to_matrix().col(3).head<3>()) <
           kKinematicsTol);
 }

@@ -6,36 +6,39 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
-#include "support/tolerances.hpp"
 #include "velocity/motion_fixtures.hpp"
 
 using namespace robomech;
-using robomech::test::kFiniteDifferenceTol;
-using robomech::test::kMotionTol;
+using robomech::kFiniteDifferenceTol;
+using robomech::kMotionTol;
+using namespace robomech::test::dense;
 using robomech::test::max_abs;
+using namespace robomech::test::dense;
 
 namespace {
 
 ChainVelocities velocities_at(const Robot& robot, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    return compute_velocities(compute_screw_matrices(robot, poses), qd);
+    return compute_velocities(compute_screws(robot, poses), qd);
 }
 
 // The largest difference between our W0i (and the ω, v_Oi read from it) and the twin's.
 double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test::MotionState& s) {
     const ChainPoses poses = compute_forward_kinematics(robot, s.q);
     const ChainVelocities velocities =
-        compute_velocities(compute_screw_matrices(robot, poses), s.qd);
+        compute_velocities(compute_screws(robot, poses), s.qd);
     const TwinMotion motion = twin.calc_motion(s.q, s.qd, s.qdd);
     double largest = 0.0;
     for (int i = 1; i <= robot.dof(); ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
         largest =
-            std::max({largest, max_abs(make_angular_velocity(velocities.W_0[i]) - body.w_GB),
-                      max_abs(make_origin_velocity(velocities.W_0[i], poses.M_0[i]) - body.v_GB),
-                      max_abs(velocities.W_0[i] - test::twin_velocity_matrix(body))});
+            std::max({largest, max_abs(make_angular_velocity(velocities.W_0[i].to_matrix()) - body.w_GB),
+                      max_abs(make_origin_velocity(velocities.W_0[i].to_matrix(), poses.M_0[i].to_matrix()) - body.v_GB),
+                      max_abs(velocities.W_0[i].to_matrix() - test::twin_velocity_matrix(body))});
     }
     return largest;
 }
@@ -45,7 +48,7 @@ double compare_with_differences(const Robot& robot, const test::MotionState& s) 
     const test::DifferencedMotion fd = test::difference_motion(robot, s);
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
-        largest = std::max(largest, max_abs(velocities.W_0[i] - fd.W_0[i]));
+        largest = std::max(largest, max_abs(velocities.W_0[i].to_matrix() - fd.W_0[i]));
     return largest;
 }
 
@@ -58,15 +61,15 @@ TEST_CASE("One revolute joint by hand: ω = q̇ z, the link's origin moves with 
     for (int k = 0; k < 20; ++k) {
         const double q = random.uniform(-3, 3), qd = random.uniform(-2, 2);
         const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(1, q));
-        const ChainVelocities v = compute_velocities(compute_screw_matrices(robot, poses),
+        const ChainVelocities v = compute_velocities(compute_screws(robot, poses),
                                                      Eigen::VectorXd::Constant(1, qd));
         CAPTURE(q, qd);
-        CHECK(max_abs(make_angular_velocity(v.W_0[1]) - Eigen::Vector3d(0, 0, qd)) < 1e-15);
-        CHECK(max_abs(make_origin_velocity(v.W_0[1], poses.M_0[1]) -
+        CHECK(max_abs(make_angular_velocity(v.W_0[1].to_matrix()) - Eigen::Vector3d(0, 0, qd)) < 1e-15);
+        CHECK(max_abs(make_origin_velocity(v.W_0[1].to_matrix(), poses.M_0[1].to_matrix()) -
                       qd * 0.5 * Eigen::Vector3d(-std::sin(q), std::cos(q), 0)) < 1e-15);
         // The axis passes through the origin of frame 0: the body point there stands still.
-        CHECK(max_abs(v.W_0[1].topRightCorner<3, 1>()) == 0.0);
-        CHECK(v.W_0[0] == Eigen::Matrix4d::Zero());
+        CHECK(max_abs(v.W_0[1].v) == 0.0);
+        CHECK(v.W_0[0].to_matrix() == Eigen::Matrix4d::Zero());
     }
 }
 
@@ -76,8 +79,8 @@ TEST_CASE("One prismatic joint by hand: W has q̇ z in its last column, nothing 
         velocities_at(robot, Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Constant(1, -0.4));
     Eigen::Matrix4d expected = Eigen::Matrix4d::Zero();
     expected(2, 3) = -0.4;
-    CHECK(v.W_0[1] == expected);
-    CHECK(v.W_rel_in_0[1] == expected);
+    CHECK(v.W_0[1].to_matrix() == expected);
+    CHECK(v.W_im1_i_in_0[1].to_matrix() == expected);
 }
 
 TEST_CASE("Planar 2R by hand: the tip moves with the textbook's Jacobian", "[velocity]") {
@@ -87,16 +90,16 @@ TEST_CASE("Planar 2R by hand: the tip moves with the textbook's Jacobian", "[vel
     for (int k = 0; k < 50; ++k) {
         const test::MotionState s = test::draw_state(random, robot);
         const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-        const ChainVelocities v = compute_velocities(compute_screw_matrices(robot, poses), s.qd);
+        const ChainVelocities v = compute_velocities(compute_screws(robot, poses), s.qd);
         const double s1 = std::sin(s.q[0]), c1 = std::cos(s.q[0]);
         const double s12 = std::sin(s.q[0] + s.q[1]), c12 = std::cos(s.q[0] + s.q[1]);
         const double w12 = s.qd[0] + s.qd[1];
         const Eigen::Vector3d tip_velocity(-l1 * s1 * s.qd[0] - l2 * s12 * w12,
                                            l1 * c1 * s.qd[0] + l2 * c12 * w12, 0.0);
         CAPTURE(s.q, s.qd);
-        CHECK(max_abs(make_origin_velocity(v.W_0[2], poses.M_0[2]) - tip_velocity) < 1e-15);
-        CHECK(max_abs(make_angular_velocity(v.W_0[2]) - Eigen::Vector3d(0, 0, w12)) < 1e-15);
-        CHECK(max_abs(v.W_0[2] - v.W_0[1] - v.W_rel_in_0[2]) < 1e-15);
+        CHECK(max_abs(make_origin_velocity(v.W_0[2].to_matrix(), poses.M_0[2].to_matrix()) - tip_velocity) < 1e-15);
+        CHECK(max_abs(make_angular_velocity(v.W_0[2].to_matrix()) - Eigen::Vector3d(0, 0, w12)) < 1e-15);
+        CHECK(max_abs(v.W_0[2].to_matrix() - v.W_0[1].to_matrix() - v.W_im1_i_in_0[2].to_matrix()) < 1e-15);
     }
 }
 
@@ -106,7 +109,7 @@ TEST_CASE("make_velocity_matrix and the readers undo each other", "[velocity]") 
         const Eigen::Vector3d w = random.uniform_vector(3, -2, 2),
                               v = random.uniform_vector(3, -1, 1);
         const Eigen::Vector3d P = random.uniform_vector(3, -1, 1);
-        const Eigen::Matrix4d W = make_velocity_matrix(w, v, P);
+        const Eigen::Matrix4d W = make_velocity_matrix(w, v, P).to_matrix();
         CHECK(max_abs(make_angular_velocity(W) - w) == 0.0);
         CHECK(max_abs(make_point_velocity(W, P) - v) < 1e-15);
         CHECK(max_abs(W.row(3)) == 0.0);
@@ -171,6 +174,6 @@ TEST_CASE("compute_velocities refuses a q̇ of the wrong size", "[velocity]") {
     const Robot robot = test::planar_2r(1, 1);
     const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Zero(2));
     CHECK_THROWS_AS(
-        compute_velocities(compute_screw_matrices(robot, poses), Eigen::VectorXd::Zero(3)),
+        compute_velocities(compute_screws(robot, poses), Eigen::VectorXd::Zero(3)),
         std::invalid_argument);
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -7,21 +7,22 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/homogeneous.hpp"
-#include "model/input_error.hpp"
+#include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "support/random_states.hpp"
+#include "math/units.hpp"
 
 using namespace robomech;
 
 namespace {
-constexpr double kPoseTol = 1e-10;  // issue 3: converge to a pose error below 1e-10
 
 // Random revolute-only chains of 6 joints, so every goal drawn from FK is reachable.
 Robot random_six_joint_chain(test::RandomStates& random) {
     Robot robot = random.chain(6);
     for (auto& joint : robot.joints) {
         joint.dh.type = JointType::Revolute;
-        joint.limits.q_min = -3.14159265358979323846;
-        joint.limits.q_max = 3.14159265358979323846;
+        joint.limits.q_min = -kPi;
+        joint.limits.q_max = kPi;
     }
     return robot;
 }
@@ -34,7 +35,7 @@ TEST_CASE("Numerical IK converges on the course robot and agrees with one of Pau
     int converged = 0, attempts = 0;
     for (int k = 0; k < 200; ++k, ++attempts) {
         const Eigen::VectorXd q = random.configuration(robot);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
         // Start near the answer, as a motion does from its previous sample.
         const Eigen::VectorXd start = q + random.uniform_vector(6, -0.2, 0.2);
         const NumericalIkResult result = solve_numerical_inverse_kinematics(robot, goal, start);
@@ -46,7 +47,7 @@ TEST_CASE("Numerical IK converges on the course robot and agrees with one of Pau
         double best = 1e9;
         for (const auto& s : closed.solutions) {
             Eigen::VectorXd gap = s.q - result.solution.q;
-            for (int i : {0, 3, 4, 5}) gap[i] = std::remainder(gap[i], 2 * 3.14159265358979323846);
+            for (int i : {0, 3, 4, 5}) gap[i] = std::remainder(gap[i], 2 * kPi);
             best = std::min(best, gap.cwiseAbs().maxCoeff());
         }
         CHECK(best < 1e-6);
@@ -62,7 +63,7 @@ TEST_CASE("Numerical IK converges on random 6-joint chains from random starts or
         const Robot robot = random_six_joint_chain(random);
         for (int k = 0; k < 10; ++k, ++attempts) {
             const Eigen::VectorXd q = random.configuration(robot);
-            const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t;
+            const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
             const NumericalIkResult result =
                 solve_numerical_inverse_kinematics(robot, goal, random.configuration(robot));
             CAPTURE(chain, k, result.reason, result.solution.pose_error);
@@ -83,7 +84,7 @@ TEST_CASE("Without restarts a descent may stall, and says so", "[ik][numerical]"
     int stalled = 0;
     for (int k = 0; k < 50; ++k) {
         const Robot robot = random_six_joint_chain(random);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, random.configuration(robot)).M_0_t;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, random.configuration(robot)).M_0_t.to_matrix();
         const NumericalIkResult result =
             solve_numerical_inverse_kinematics(robot, goal, random.configuration(robot), single);
         CHECK(result.restarts_used == 0);

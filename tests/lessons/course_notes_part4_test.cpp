@@ -3,7 +3,7 @@
 // the lesson shows, each formula marked right agrees with it everywhere in its domain, and the
 // right value (worked by hand in course_notes_part4.cpp) is the library's, so the notes, the
 // transcription and the library are checked against each other.
-#include "trajectory/course_notes_part4.hpp"
+#include "lesson/course_notes_part4.hpp"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -12,10 +12,10 @@
 #include "trajectory/asymmetric.hpp"
 #include "trajectory/polynomial.hpp"
 #include "trajectory/profile.hpp"
-#include "trajectory_checks.hpp"
+#include "trajectory/trajectory_checks.hpp"
 
 using namespace robomech;
-using test::kTrajectoryExactTol;
+using robomech::kTrajectoryExactTol;
 
 namespace {
 

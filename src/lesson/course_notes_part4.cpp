@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "trajectory/course_notes_part4.hpp"
+#include "lesson/course_notes_part4.hpp"
 
 #include <cmath>
 

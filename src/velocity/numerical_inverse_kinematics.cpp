@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "kinematics/numerical_inverse_kinematics.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -47,9 +47,9 @@ NumericalIkResult descend(const Robot& robot, const Eigen::Matrix4d& M_0_t_goal,
     NumericalIkResult result;
     Eigen::VectorXd q = options.respect_ranges ? clamp_into_ranges(robot, q_start) : q_start;
     ChainPoses poses = compute_forward_kinematics(robot, q);
-    double error = max_abs_difference(poses.M_0_t, M_0_t_goal);
+    double error = max_abs_difference(poses.M_0_t.to_matrix(), M_0_t_goal);
     // Steps are accepted on the 6-vector's norm, which the least-squares step minimises.
-    double residual = make_pose_error(poses.M_0_t, M_0_t_goal).norm();
+    double residual = make_pose_error(poses.M_0_t.to_matrix(), M_0_t_goal).norm();
     double damping = options.initial_damping;
     int stalled = 0;
     result.reason = "iteration cap reached";
@@ -59,18 +59,18 @@ NumericalIkResult descend(const Robot& robot, const Eigen::Matrix4d& M_0_t_goal,
             result.reason = "converged";
             break;
         }
-        const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screw_matrices(robot, poses));
-        const Eigen::Matrix<double, 6, 1> e = make_pose_error(poses.M_0_t, M_0_t_goal);
+        const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
+        const Eigen::Matrix<double, 6, 1> e = make_pose_error(poses.M_0_t.to_matrix(), M_0_t_goal);
         const Eigen::MatrixXd JJt = J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6);
         Eigen::VectorXd candidate = q + J.transpose() * JJt.partialPivLu().solve(e);
         if (options.respect_ranges) candidate = clamp_into_ranges(robot, candidate);
         const ChainPoses candidate_poses = compute_forward_kinematics(robot, candidate);
-        const double candidate_residual = make_pose_error(candidate_poses.M_0_t, M_0_t_goal).norm();
+        const double candidate_residual = make_pose_error(candidate_poses.M_0_t.to_matrix(), M_0_t_goal).norm();
         if (candidate_residual < residual) {
             q = candidate;
             poses = candidate_poses;
             residual = candidate_residual;
-            error = max_abs_difference(poses.M_0_t, M_0_t_goal);
+            error = max_abs_difference(poses.M_0_t.to_matrix(), M_0_t_goal);
             damping = std::max(damping * 0.3, 1e-9);
             stalled = 0;
         } else {
