@@ -97,12 +97,12 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     const Eigen::VectorXd q =
         q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
 
-    print_chapter("Lesson 1 — Denavit-Hartenberg frames and forward kinematics",
+    Chapter chapter("Lesson 1 — Denavit-Hartenberg frames and forward kinematics",
                   fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
                               to_string(robot.convention), robot.source));
 
     // Step 1: the rules that place the frames.
-    print_step(1, "The Denavit-Hartenberg rules");
+    chapter.step("The Denavit-Hartenberg rules");
     if (robot.convention == DhConvention::Standard)
         print_paragraph(
             "Frame i is fixed to link i. Its Z_i axis lies along the axis of joint i+1; its X_i "
@@ -120,13 +120,13 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
             "along Z_i, and M(i-1,i) = Rx(α(i-1)) Tx(a(i-1)) Rz(θi) Tz(di).");
 
     // Step 2: the robot's table.
-    print_step(2, "The DH table of the robot");
+    chapter.step("The DH table of the robot");
     print_dh_table(robot);
     std::cout << "Tool frame t in frame " << n << ":\n";
     print_matrix(fmt::format("M{}t", n), robot.M_n_t.to_matrix());
 
     // Step 3: one matrix per joint.
-    print_step(3, "The joint matrices M(i-1,i)(qi)");
+    chapter.step("The joint matrices M(i-1,i)(qi)");
     std::cout << "Configuration: " << format_joint_values(robot, q) << "\n\n";
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     for (int i = 1; i <= n; ++i) {
@@ -140,14 +140,14 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     }
 
     // Step 4: the chain.
-    print_step(4, "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)");
+    chapter.step("Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)");
     for (int i = 1; i <= n; ++i) {
         print_matrix(fmt::format("M0{}", i), poses.M_0[i].to_matrix());
         std::cout << '\n';
     }
 
     // Step 5: the tool.
-    print_step(5, "The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles");
+    chapter.step("The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles");
     print_matrix("M0t", poses.M_0_t.to_matrix());
     const Eigen::Vector3d p_tcp = poses.M_0_t.p;
     std::cout << fmt::format("\nTCP position in frame 0: ({:.4f}, {:.4f}, {:.4f}) m\n", p_tcp[0],
@@ -159,7 +159,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
 
     // Step 6: where the course notes print something else.
     if (is_course_robot(robot)) {
-        print_step(6, "The course notes' printed matrices at this configuration");
+        chapter.step("The course notes' printed matrices at this configuration");
         int slips = 0;
         for (const PrintedFrame& frame : course_notes_part1_frames(robot)) {
             const Eigen::Matrix4d correct =
@@ -175,7 +175,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     }
 
     // Step 7: the same frames from Simbody.
-    print_step(is_course_robot(robot) ? 7 : 6, "Cross-check against the Simbody twin");
+    chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "The Simbody twin builds the robot from the same file with one Pin (revolute) or "
         "Slider (prismatic) mobilizer per joint; the motion comes from Simbody's mobilizers. "

@@ -122,9 +122,9 @@ void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
 }
 
 // A robot outside the closed form's family: damped least squares from the current configuration.
-int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
+int run_numerical(Chapter& chapter, LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
                   const Eigen::VectorXd& q_current, const std::string& mismatch) {
-    print_step(1, "Paul's closed form does not apply: numerical inverse kinematics");
+    chapter.step("Paul's closed form does not apply: numerical inverse kinematics");
     print_paragraph("Paul's method is written for the course robot's family (R-P-P with a "
                     "spherical wrist); for this robot " + mismatch +
                     ". The goal is solved numerically instead: damped least squares on the tool "
@@ -136,7 +136,7 @@ int run_numerical(LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goa
                              result.converged ? "Converged" : "Did NOT converge", result.iterations,
                              result.restarts_used, result.solution.pose_error);
     std::cout << "q = " << format_joint_values(robot, result.solution.q) << '\n';
-    print_step(2, "Cross-check on the Simbody twin");
+    chapter.step("Cross-check on the Simbody twin");
     const SimbodyTwin twin(robot);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
     const double simbody_error =
@@ -192,12 +192,12 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
     const Eigen::VectorXd q_current =
         q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
 
-    print_chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
+    Chapter chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
                   fmt::format("Robot '{}' ({} joints), from {}", robot.name, n, robot.source));
-    if (!mismatch.empty()) return run_numerical(cli, robot, goal, q_current, mismatch);
+    if (!mismatch.empty()) return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
 
     // Step 1: the goal.
-    print_step(1, "The goal pose of the tool, M0t");
+    chapter.step("The goal pose of the tool, M0t");
     print_matrix("M0t", goal);
     const EulerAngles goal_euler = to_euler_angles(EulerConvention::XYZ, goal.topLeftCorner<3, 3>());
     std::cout << fmt::format("Euler XYZ of the goal: ({:.4f}°, {:.4f}°, {:.4f}°)\n",
@@ -212,7 +212,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
     const PaulSteps& steps = result.steps;
 
     // Step 2: remove the tool.
-    print_step(2, "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
+    chapter.step("Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
     print_matrix("M6t", robot.M_n_t.to_matrix());
     print_matrix("M06", steps.M_0_n);
     std::cout << fmt::format(
@@ -224,7 +224,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
         std::cout << "The wrist centre lies on Z0: q1 is free and keeps its current value.\n";
 
     // Step 3: the arm.
-    print_step(3, "q1, q2, q3 from the wrist centre");
+    chapter.step("q1, q2, q3 from the wrist centre");
     const double h = robot.joints[1].dh.d, w = robot.joints[2].dh.d;
     print_paragraph(fmt::format(
         "Joint 2 lifts the carriage along Z0 from h = {:.2f} m and joint 3 slides the arm "
@@ -239,7 +239,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                                  arm.radius_sign > 0 ? "" : "-", steps.radius, w, arm.q_arm[2]);
 
     // Step 4: the wrist.
-    print_step(4, "q4, q5, q6 from R36 = R03⁻¹ R06");
+    chapter.step("q4, q5, q6 from R36 = R03⁻¹ R06");
     print_paragraph(
         "With q1, q2, q3 known, R03 is known, and what the wrist must still turn is "
         "R36 = R03⁻¹ R06 = R03ᵀ R06. For this wrist R36 = Rz(θ4) Ry(-θ5) Rz(-θ6) Rx(180° + α6): "
@@ -255,7 +255,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                      "defined; q4 keeps its current value and q6 takes the rest.\n";
 
     // Step 5: the four solutions.
-    print_step(5, "The four solutions");
+    chapter.step("The four solutions");
     const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
     print_solution_table(robot, result.solutions, nearest);
     if (nearest >= 0)
@@ -265,12 +265,12 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                                  nearest + 1);
 
     if (course) {
-        print_step(6, "The course notes' hand table");
+        chapter.step("The course notes' hand table");
         print_course_table_slips(robot, result);
     }
 
     // Step 7: the cross-check.
-    print_step(course ? 7 : 6, "Cross-check: each solution on the Simbody twin");
+    chapter.step("Cross-check: each solution on the Simbody twin");
     const SimbodyTwin twin(robot);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
     CrossCheckTable checks;

@@ -288,18 +288,18 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const InverseKinematicsOptions& options = state.inverse;
     const bool course = is_course_robot(robot);
 
-    print_chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
+    Chapter chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
                   fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
                               to_string(robot.convention), robot.source));
 
     // Step 1: where the robot is and how fast its joints move.
-    print_step(1, "The state: joint values q and joint velocities q̇");
+    chapter.step("The state: joint values q and joint velocities q̇");
     std::cout << "q  = " << format_joint_values(robot, q) << '\n'
               << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n';
     if (!state.qd_given) std::cout << "(q̇ is the lesson's default; --qd gives your own.)\n";
 
     // Step 2: a joint's screw matrix in its own frame.
-    print_step(2, "The screw matrix of a joint in its own frame, L(i)");
+    chapter.step("The screw matrix of a joint in its own frame, L(i)");
     print_paragraph(
         "A joint moves its link relative to the previous one along a screw axis: a revolute "
         "joint turns it about the axis, a prismatic joint slides it along. With the axis on z "
@@ -314,7 +314,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
 
     // Step 3: every screw in the base frame.
     const VelocityKinematics now = compute_all(robot, q, qd);
-    print_step(3, robot.convention == DhConvention::Standard
+    chapter.step(robot.convention == DhConvention::Standard
                       ? "Every screw in the base frame: L0i = M0,i-1 · L(i) · M(i-1,0)"
                       : "Every screw in the base frame: L0i = M0i · L(i) · M(i,0)");
     if (robot.convention == DhConvention::Standard)
@@ -337,7 +337,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     }
 
     // Step 4: the velocity matrices.
-    print_step(4, "Velocity matrices: W(i-1,i) = L0i · q̇i and W0i = W0,i-1 + W(i-1,i)");
+    chapter.step("Velocity matrices: W(i-1,i) = L0i · q̇i and W0i = W0,i-1 + W(i-1,i)");
     print_paragraph(
         "All in frame 0, so they simply add up along the chain. W0i = [[ω]×  v; 0 0]: ω is the "
         "angular velocity of link i and v the velocity of the point of link i passing through "
@@ -352,7 +352,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     print_table({"link", "ω (rad/s, frame 0)", "velocity of O_i (m/s, frame 0)"}, link_rows);
 
     // Step 5: the tool centre point.
-    print_step(5, "The tool centre point: P = M0t · (0, 0, 0, 1), Ṗ = W0t · P");
+    chapter.step("The tool centre point: P = M0t · (0, 0, 0, 1), Ṗ = W0t · P");
     print_paragraph(fmt::format(
         "The tool is rigid with link {}, so W0t = W0{}. Its angular velocity is read from W0t's "
         "upper-left block.",
@@ -362,7 +362,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
               << "ω (rad/s)    = " << show(now.tcp.omega_0) << '\n';
 
     // Step 6: the Jacobian.
-    print_step(6, "The Jacobian J: one column per joint, (ω, Ṗ) = J · q̇");
+    chapter.step("The Jacobian J: one column per joint, (ω, Ṗ) = J · q̇");
     print_paragraph(
         "Column i is L0i applied at the TCP: its angular part axial(L0i) (the joint axis for a "
         "revolute joint, zero for a prismatic one) over its linear part L0i · P. Rows 1-3 are "
@@ -383,7 +383,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const nlohmann::json analytic_json = print_analytic_jacobians(now, qd);
 
     // Step 7: inverse velocity.
-    print_step(7, "Inverse velocity: q̇ = J⁻¹ · (ω, Ṗ)");
+    chapter.step("Inverse velocity: q̇ = J⁻¹ · (ω, Ṗ)");
     const Eigen::VectorXd twist = to_twist(now.tcp);
     const InverseSolution inverse = compute_inverse_velocity(now.J, twist, options);
     print_paragraph(fmt::format(
@@ -408,7 +408,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
             "same twist, so they need not be the q̇ we started from.");
 
     // Step 8: the singular configurations.
-    print_step(8, "The singular configurations of the robot: where det J = 0");
+    chapter.step("The singular configurations of the robot: where det J = 0");
     print_paragraph(
         fmt::format("Sweep one joint over its range with the others at q, and watch {}:",
                     n == 6 ? "det J" : "the manipulability (det J exists only for n = 6)"));
@@ -434,16 +434,15 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     }
 
     // Step 9: the course notes.
-    int next_step = 9;
     nlohmann::json notes_json = nlohmann::json::array();
     if (course) {
-        print_step(next_step++, "The course notes' Part 3 formulas at this state");
+        chapter.step("The course notes' Part 3 formulas at this state");
         notes_json = print_course_notes(
             robot, {q, qd, Eigen::VectorXd::Zero(n), now.poses, now.screws, now.velocities, {}});
     }
 
     // Step 10: Simbody.
-    print_step(next_step, "Cross-check against the Simbody twin");
+    chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "The twin's body velocities V_GB = (ω, velocity of the body origin), its tool station "
         "velocity and its frame Jacobian come from Simbody's mobilizers, with no screw matrix.");

@@ -76,12 +76,12 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const InverseKinematicsOptions& options = state.inverse;
     const bool course = is_course_robot(robot);
 
-    print_chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
+    Chapter chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
                   fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
                               to_string(robot.convention), robot.source));
 
     // Step 1: the state.
-    print_step(1, "The state: q, q̇ and q̈");
+    chapter.step("The state: q, q̇ and q̈");
     std::cout << "q  = " << format_joint_values(robot, q) << '\n'
               << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n'
               << "q̈  = " << format_joint_rates(robot, qdd, JointRate::Acceleration) << '\n';
@@ -92,15 +92,14 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
-    print_step(2, "From lesson 3: the screw matrices L0i and the velocity matrices W0i");
+    chapter.step("From lesson 3: the screw matrices L0i and the velocity matrices W0i");
     print_paragraph(
         fmt::format("L0i = M0,i-1 · L(i) · M(i-1,0) and W0i = W0,i-1 + L0i q̇i, all in frame 0 "
                     "(lesson03_velocity prints every one). The hand's, for reference:"));
     print_matrix(fmt::format("W0{}", n), velocities.W_0[n]);
 
     // Step 3: route 1.
-    print_step(
-        3, "Acceleration matrices from the screws: H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)");
+    chapter.step("Acceleration matrices from the screws: H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)");
     print_paragraph(
         "H(i-1,i) = L0i q̈i + (L0i q̇i)² is joint i's own acceleration of link i relative to link "
         "i-1 (the square is the centripetal part). Added in frame 0 it needs the Coriolis term "
@@ -112,8 +111,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     }
 
     // Step 4: route 2, the course's.
-    print_step(4,
-               "The course's route: H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i)");
+    chapter.step("The course's route: H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i)");
     print_paragraph(
         "Differentiate each DH matrix by its joint value, entry by entry: Ṁ(i-1,i) = (∂M/∂q) q̇ and "
         "M̈(i-1,i) = (∂²M/∂q²) q̇² + (∂M/∂q) q̈. Carried into frame 0 on both sides — on the right "
@@ -137,7 +135,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
                 route_rows);
 
     // Step 5: what H says about each link.
-    print_step(5, "Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
+    chapter.step("Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
     print_paragraph(
         "H0i = [[α]× + [ω]×²  a; 0 0], so H - W² = Ẇ leaves [α]× in its upper-left block. Like "
         "W's, H's last column belongs to the point of link i at the origin of frame 0; the origin "
@@ -151,7 +149,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     print_table({"link", "α (rad/s², frame 0)", "acceleration of O_i (m/s², frame 0)"}, link_rows);
 
     // Step 6: the TCP.
-    print_step(6, "The tool centre point: P̈ = H0t · P, and (ω̇, P̈) = J q̈ + J̇ q̇");
+    chapter.step("The tool centre point: P̈ = H0t · P, and (ω̇, P̈) = J q̈ + J̇ q̇");
     const TcpVelocity tcp_velocity = make_tcp_velocity(poses, velocities);
     const TcpAcceleration tcp = make_tcp_acceleration(poses, accelerations);
     const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
@@ -170,7 +168,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
               << "J q̈ + J̇ q̇ = " << show(J * qdd + J_dot_qd) << " = (ω̇, P̈) above\n";
 
     // Step 7: inverse acceleration.
-    print_step(7, "Inverse acceleration: q̈ = J⁻¹ · ((ω̇, P̈) - J̇ q̇)");
+    chapter.step("Inverse acceleration: q̈ = J⁻¹ · ((ω̇, P̈) - J̇ q̇)");
     const InverseSolution inverse = compute_inverse_acceleration(J, J_dot_qd, twist_rate, options);
     print_paragraph(fmt::format(
         "Given the tool's (ω̇, P̈) and the current q̇, remove the part J̇ q̇ that the motion gives "
@@ -192,16 +190,15 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
             "the smallest that gives nearly the same (ω̇, P̈), not the q̈ given.");
 
     // Step 8: the course notes.
-    int next_step = 8;
     nlohmann::json notes_json = nlohmann::json::array();
     if (course) {
-        print_step(next_step++, "The course notes' Part 3 acceleration formulas at this state");
+        chapter.step("The course notes' Part 3 acceleration formulas at this state");
         notes_json =
             print_course_notes(robot, {q, qd, qdd, poses, screws, velocities, accelerations});
     }
 
     // Step 9: Simbody.
-    print_step(next_step, "Cross-check against the Simbody twin");
+    chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "Simbody's calcBodyAccelerationFromUDot gives each body's spatial acceleration A_GB = (α, "
         "acceleration of the body origin) for the same q, q̇, q̈, from its mobilizers alone.");

@@ -534,28 +534,28 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
     Outputs outputs{cli};
     CrossCheckTable checks;
 
-    print_chapter(
+    Chapter chapter(
         "Lesson 5 — Trajectory planning: the trapezoid's three cases, polynomial laws, "
         "synchronisation",
         fmt::format("Robot '{}' ({} joints), {} profile, {} frames", robot.name, n,
                     profile_kind_name(kind), frames));
 
     // Step 1: one joint, the trapezoid's three cases.
-    print_step(1, "One joint, the trapezoidal velocity profile's three cases");
+    chapter.step("One joint, the trapezoidal velocity profile's three cases");
     const nlohmann::json trapezoid_json = run_trapezoid_cases(robot, frames, outputs, checks);
 
     // Step 2: where the motion goes.
-    print_step(2, "The worked example: from Qin to the goal");
+    chapter.step("The worked example: from Qin to the goal");
     std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
               << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
               << ")\n";
 
     // Step 3: each joint on its own.
-    print_step(3, fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
+    chapter.step(fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
     print_minimum_times(robot, kind, motion);
 
     // Step 4: synchronised.
-    print_step(4, "All joints synchronised to T: the reached V_r, A_r and the peak ratios");
+    chapter.step("All joints synchronised to T: the reached V_r, A_r and the peak ratios");
     const SampledTrajectory samples = sample_trajectory(plan, frames);
     std::vector<JointLimits> limits;
     for (const Joint& joint : robot.joints) limits.push_back(joint.limits);
@@ -563,7 +563,7 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
     print_synchronised(robot, kind, plan, sampled);
 
     // Step 5: sampled, and written for MATLAB / Octave.
-    print_step(5, "Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
+    chapter.step("Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
     const std::string folder = cli.output_folder();
     const std::string mat_path = folder + "/Trajectory.mat", csv_path = folder + "/Trajectory.csv";
     write_trajectory_mat(mat_path, samples, "--output (Trajectory.mat)");
@@ -594,7 +594,7 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
     }
 
     // Step 6: the same motion with every law.
-    print_step(6, "The same motion with every law");
+    chapter.step("The same motion with every law");
     std::vector<std::vector<std::string>> laws;
     nlohmann::json laws_json = nlohmann::json::array();
     for (const ProfileKind other : all_profile_kinds()) {
@@ -615,15 +615,14 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
         "zero jerk at both ends) with a longer T.");
 
     // Step 7: the course notes.
-    print_step(7, "The course notes, Part 4: the printed formulas");
+    chapter.step("The course notes, Part 4: the printed formulas");
     const nlohmann::json notes_json = print_course_notes_slips();
 
     // Step 8 (optional): the tool on a straight line.
     const SimbodyTwin twin(robot);
     nlohmann::json cartesian_json;
-    int step = 8;
     if (cartesian) {
-        print_step(step++, "Beyond the course: the tool on a straight line");
+        chapter.step("Beyond the course: the tool on a straight line");
         const Eigen::Matrix4d line_goal = goal ? *goal
                                           : q_final
                                               ? compute_forward_kinematics(robot, *q_final).M_0_t.to_matrix()
@@ -633,7 +632,7 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
     }
 
     // Step 9: the Simbody twin driven along the motion.
-    print_step(step, "Cross-checks: the Simbody twin driven along the motion, and the limits");
+    chapter.step("Cross-checks: the Simbody twin driven along the motion, and the limits");
     print_paragraph(
         "At every frame the twin is set to (q, q̇) and asked for its tool frame X_GT and "
         "the velocity of the tool point v_GT; ours are M0t by forward kinematics and "

@@ -134,7 +134,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
                             goal ? "--pose" : q_final ? "--q-final" : "--q");
     const double T = motion.plan.T;
 
-    print_chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
+    Chapter chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
                   fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
                               robot.name, n, payload, motors ? "included" : "left out"));
     const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
@@ -146,14 +146,14 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
                                  wrench.moment.x(), wrench.moment.y(), wrench.moment.z(), n);
 
     // Step 1: the motion.
-    print_step(1, "The motion");
+    chapter.step("The motion");
     std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
               << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
               << "), " << profile_kind_name(kind) << " profile, all joints synchronised: T = "
               << fmt::format("{:.4f} s", T) << ", sampled on " << frames << " frames.\n";
 
     // Step 2: the pseudo-inertias.
-    print_step(2, "Pseudo-inertia matrices J(i) in each link's frame");
+    chapter.step("Pseudo-inertia matrices J(i) in each link's frame");
     print_paragraph("J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
                     "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
                     "the inertia tensor about the same origin. The notes name the two the other way "
@@ -166,7 +166,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     const PlannedState middle = evaluate_plan(motion.plan, 0.5 * T);
     const Instant at_start = compute_instant(robot, start, motors, wrench);
     const Instant at_middle = compute_instant(robot, middle, motors, wrench);
-    print_step(3, fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * T));
+    chapter.step(fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * T));
     std::cout << "q = " << format_joint_values(robot, middle.q) << '\n';
     for (int i = n; i >= 1; --i) print_matrix(fmt::format("Φ*{}", i), at_middle.actions.Phi_star_0[i]);
     std::vector<std::vector<std::string>> rows;
@@ -209,7 +209,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     print_matrix("M(q) at t = 0", at_start.M);
 
     // Step 4: along the whole motion, with Simbody alongside.
-    print_step(4, "Along the motion: actions, energy, power balance, and Simbody");
+    chapter.step("Along the motion: actions, energy, power balance, and Simbody");
     const SimbodyTwin twin(robot);
     Eigen::RowVectorXd t = Eigen::RowVectorXd::LinSpaced(frames, 0.0, T);
     Eigen::MatrixXd phi(n, frames), phi_motors(n, frames), equivalent(n, frames);
@@ -291,7 +291,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     // Step 5: the notes' own formulas, evaluated at the instant of step 3.
     nlohmann::json notes_json = nlohmann::json::array();
     if (is_course_robot(robot)) {
-        print_step(5, "The course notes' Part 5 formulas at t = T/2, as printed");
+        chapter.step("The course notes' Part 5 formulas at t = T/2, as printed");
         if (wrench.given())
             std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
                          "example, and compared with the library's values for Φ̃ = 0.)\n";
@@ -303,7 +303,7 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     // Step 6: the figures.
     nlohmann::json figures = nlohmann::json::array();
     if (cli.figures_enabled()) {
-        print_step(6, "Figures");
+        chapter.step("Figures");
         const std::string folder = cli.output_folder();
         const std::vector<double> time(t.data(), t.data() + t.size());
         std::vector<FigureFiles> written;

@@ -107,7 +107,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, T);
     const PlannedMotion planned = [&plan](double t) { return evaluate_plan(plan, t); };
 
-    print_chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
+    Chapter chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
                   fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames",
                               robot.name, n, to_string(options.solver),
                               options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
@@ -115,7 +115,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
 
     // Step 1: the equation of motion at the start.
-    print_step(1, "The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
+    chapter.step("The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
     print_paragraph("m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
                     "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
                     "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
@@ -127,7 +127,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                              motion.q_final_origin, T);
 
     // Step 2: open loop.
-    print_step(2, "The planned actions, open loop, integrated from Qin");
+    chapter.step("The planned actions, open loop, integrated from Qin");
     const IntegratedMotion open_loop = integrate_forward_dynamics(
         robot, motion.q_initial, Eigen::VectorXd::Zero(n), make_open_loop_actions(robot, planned, dynamics), T,
         options, dynamics);
@@ -145,7 +145,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                    kOpenLoopTrackingTol);
     Eigen::VectorXd feedback_error;
     if (feedback) {
-        print_step(3, "The same motion with a computed-torque loop");
+        chapter.step("The same motion with a computed-torque loop");
         print_paragraph(fmt::format(
             "φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)) with Kp = {0:g}² and Kd = 2·{0:g}: the "
             "robot's own dynamics cancel and the error obeys ë + Kd ė + Kp e = 0.",
@@ -162,7 +162,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     }
 
     // Step 4: free motion keeps its energy.
-    print_step(feedback ? 4 : 3, "Free motion without gravity or actions keeps its energy");
+    chapter.step("Free motion without gravity or actions keeps its energy");
     Robot weightless = robot;
     weightless.gravity_in_0.setZero();
     const Eigen::VectorXd qd_free = evaluate_plan(plan, 0.5 * T).qd;
@@ -188,7 +188,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                      "drift are shown above but not held to the adaptive solvers' tolerances.)\n";
 
     // Step 5: Simbody integrates the same run.
-    print_step(feedback ? 5 : 4, "Simbody's own integrator on the twin");
+    chapter.step("Simbody's own integrator on the twin");
     print_paragraph("The twin has no rotor model, so both runs leave the armature out here: the "
                     "same open-loop actions drive the twin through a Force::Custom element, "
                     "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
@@ -210,7 +210,7 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     // The figures: planned against integrated, and the tracking error.
     nlohmann::json figures = nlohmann::json::array(), animation_json;
     if (cli.figures_enabled()) {
-        print_step(feedback ? 6 : 5, "Figures and the animation");
+        chapter.step("Figures and the animation");
         const std::string folder = cli.output_folder();
         // At most ~1000 points per curve: enough for the eye, small files.
         const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);

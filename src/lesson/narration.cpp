@@ -41,13 +41,13 @@ std::string format_entry(double value, int precision) {
 
 }  // namespace
 
-void print_chapter(const std::string& title, const std::string& subtitle) {
+Chapter::Chapter(const std::string& title, const std::string& subtitle) {
     const std::string rule(kWidth, '=');
     std::cout << rule << '\n' << title << '\n' << subtitle << '\n' << rule << "\n\n";
 }
 
-void print_step(int step, const std::string& title) {
-    const std::string heading = fmt::format("Step {}: {}", step, title);
+void Chapter::step(const std::string& title) {
+    const std::string heading = fmt::format("Step {}: {}", ++steps_printed_, title);
     std::cout << '\n' << heading << '\n' << std::string(display_width(heading), '-') << '\n';
 }
 

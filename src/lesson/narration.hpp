@@ -10,8 +10,20 @@
 
 namespace robomech {
 
-void print_chapter(const std::string& title, const std::string& subtitle);
-void print_step(int step, const std::string& title);
+// The chapter a lesson narrates: its banner when it is made, then its steps, numbered in the
+// order they are printed, so a step that only some robots get (the course notes' formulas)
+// never leaves a gap or a typed-in number behind it.
+class Chapter {
+public:
+    Chapter(const std::string& title, const std::string& subtitle);
+
+    // "Step N: title", N one more than the step before it.
+    void step(const std::string& title);
+    int steps_printed() const { return steps_printed_; }
+
+private:
+    int steps_printed_ = 0;
+};
 // Wrapped at 96 columns; a blank line in the text starts a new paragraph.
 void print_paragraph(const std::string& text);
 // "name = " followed by the matrix, aligned, `precision` decimals.
