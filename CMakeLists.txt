@@ -111,6 +111,7 @@ find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
@@ -144,12 +145,18 @@ target_compile_options(robomech_render PRIVATE -UNDEBUG)
 # ---- figures: CSV data and gnuplot line plots (PNG and SVG). ----------------------------------
 robomech_add_layer(figures USES ${ROBOMECH_CORE_LAYERS} io LINK PRIVATE fmt::fmt)
 
+# ---- symbolic: the chain's matrices as expressions in q1..qn (GiNaC), as the notes derive them
+# by hand, and their printing as the notes, LaTeX or GiNaC's plain syntax. ----------------------
+robomech_add_layer(symbolic USES ${ROBOMECH_CORE_LAYERS}
+  LINK PUBLIC PkgConfig::GINAC PRIVATE fmt::fmt)
+
 # ---- what lessons share: command line, narration, cross-check tables, the course notes. -------
-robomech_add_layer(lesson USES ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures
+robomech_add_layer(lesson USES ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures symbolic
   LINK PUBLIC fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # The programs on top see every layer: the report (and its answers checker) below the benchmark.
-set(ROBOMECH_ALL_LAYERS ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures lesson)
+set(ROBOMECH_ALL_LAYERS ${ROBOMECH_CORE_LAYERS} io simulation simbody render figures symbolic
+  lesson)
 robomech_make_layer_view(report ${ROBOMECH_ALL_LAYERS} report)
 robomech_make_layer_view(bench ${ROBOMECH_ALL_LAYERS} report bench)
 

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// Symbolic forms back to numbers: substitute the named quantities' definitions, then the joint
+// values, and evaluate in floating point. What the tests use to hold every symbolic result to
+// the numeric library, and what a reader of a lesson's JSON would do with its strings.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <Eigen/Core>
+
+#include "symbolic/symbolic_chain.hpp"
+
+namespace robomech::symbolic {
+
+// e with every named quantity replaced by its definition: an expression in q1..qn alone.
+GiNaC::ex expand_definitions(const GiNaC::ex& e, const ChainSymbols& symbols);
+
+// The value of e at joint values q (rad or m, size n). Throws std::invalid_argument when q has
+// the wrong size or e does not evaluate to a real number there (a symbol left undefined).
+double evaluate(const GiNaC::ex& e, const ChainSymbols& symbols, const Eigen::VectorXd& q);
+Eigen::MatrixXd evaluate(const GiNaC::matrix& m, const ChainSymbols& symbols,
+                         const Eigen::VectorXd& q);
+
+}  // namespace robomech::symbolic

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+#include "symbolic/notes_text.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+#include <tuple>
+
+namespace robomech::symbolic {
+namespace {
+
+// How a written expression looks: the notes' text ("0.1*C1*S5") or LaTeX ("0.1 C_{1} S_{5}").
+struct Spelling {
+    bool latex = false;
+};
+
+// The decimal of an exact rational with a power-of-ten denominator (4/5 -> "0.8", as the robot
+// file wrote it); GiNaC's own spelling otherwise.
+std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
+    if (n.is_rational() && !n.is_integer())
+        for (int places = 1; places <= 12; ++places)
+            if ((GiNaC::numeric(10).power(places) / n.denom()).is_integer())
+                return fmt::format("{:.{}f}", n.to_double(), places);
+    std::ostringstream text;
+    if (spelling.latex)
+        GiNaC::ex(n).print(GiNaC::print_latex(text));
+    else
+        text << n;
+    return text.str();
+}
+
+// Where a factor stands in a product: the notes write the trigonometric abbreviations in joint
+// order (C1 before S1 before C4), then the lengths by name.
+std::tuple<int, int, std::string> factor_rank(const GiNaC::ex& factor) {
+    const GiNaC::ex base = GiNaC::is_a<GiNaC::power>(factor) ? factor.op(0) : factor;
+    if (!GiNaC::is_a<GiNaC::symbol>(base)) return {2, 0, ""};
+    const std::string name = GiNaC::ex_to<GiNaC::symbol>(base).get_name();
+    const bool abbreviation = name.size() > 1 && (name[0] == 'C' || name[0] == 'S') &&
+                              std::all_of(name.begin() + 1, name.end(), ::isdigit);
+    if (abbreviation) return {0, std::stoi(name.substr(1)) * 2 + (name[0] == 'S'), name};
+    return {1, 0, name};
+}
+
+std::string write(const GiNaC::ex& e, const Spelling& spelling);
+
+std::string write_bracketed(const GiNaC::ex& e, const Spelling& spelling) {
+    const bool compound = GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) ||
+                          (GiNaC::is_a<GiNaC::numeric>(e) && e.info(GiNaC::info_flags::negative));
+    const std::string text = write(e, spelling);
+    if (!compound) return text;
+    return spelling.latex ? "\\left(" + text + "\\right)" : "(" + text + ")";
+}
+
+std::string write_product(const GiNaC::ex& product, const Spelling& spelling) {
+    GiNaC::numeric coefficient = 1;
+    std::vector<GiNaC::ex> factors;
+    for (const GiNaC::ex& factor : product) {
+        if (GiNaC::is_a<GiNaC::numeric>(factor))
+            coefficient *= GiNaC::ex_to<GiNaC::numeric>(factor);
+        else
+            factors.push_back(factor);
+    }
+    std::stable_sort(factors.begin(), factors.end(), [](const GiNaC::ex& a, const GiNaC::ex& b) {
+        return factor_rank(a) < factor_rank(b);
+    });
+    std::string text;
+    if (coefficient == -1)
+        text = "-";
+    else if (coefficient != 1)
+        text = write_number(coefficient, spelling) + (spelling.latex ? " " : "*");
+    for (std::size_t k = 0; k < factors.size(); ++k)
+        text += (k ? (spelling.latex ? " " : "*") : "") +
+                (GiNaC::is_a<GiNaC::add>(factors[k]) ? write_bracketed(factors[k], spelling)
+                                                     : write(factors[k], spelling));
+    return text;
+}
+
+// A sum's terms in the order of their first factors; the constant term last, as the notes
+// end a length with its offset ("C1*w + 0.1").
+std::string write_sum(const GiNaC::ex& sum, const Spelling& spelling) {
+    std::vector<std::pair<std::string, std::string>> terms;  // (order key, text)
+    for (const GiNaC::ex& term : sum) {
+        const std::string text = write(term, spelling);
+        // The key skips the sign and a leading coefficient: 0.1*C1*S5 sorts among the C1 terms.
+        std::string key = GiNaC::is_a<GiNaC::numeric>(term) ? "~" : "";
+        const std::size_t start = text.find_first_not_of("-0123456789.*/ ");
+        key += start == std::string::npos ? text : text.substr(start);
+        terms.emplace_back(key, text);
+    }
+    std::stable_sort(terms.begin(), terms.end());
+    std::string text;
+    for (const auto& [key, term] : terms)
+        text += text.empty() ? term : (term[0] == '-' ? " - " + term.substr(1) : " + " + term);
+    return text;
+}
+
+std::string write(const GiNaC::ex& e, const Spelling& spelling) {
+    if (GiNaC::is_a<GiNaC::numeric>(e)) return write_number(GiNaC::ex_to<GiNaC::numeric>(e), spelling);
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+        std::ostringstream text;
+        if (spelling.latex)
+            e.print(GiNaC::print_latex(text));
+        else
+            text << e;
+        return text.str();
+    }
+    if (GiNaC::is_a<GiNaC::add>(e)) return write_sum(e, spelling);
+    if (GiNaC::is_a<GiNaC::mul>(e)) return write_product(e, spelling);
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+        const std::string exponent = write(e.op(1), spelling);
+        return write_bracketed(e.op(0), spelling) +
+               (spelling.latex ? "^{" + exponent + "}" : "^" + exponent);
+    }
+    std::ostringstream text;  // a function the notes have no abbreviation for: GiNaC's spelling
+    if (spelling.latex)
+        e.print(GiNaC::print_latex(text));
+    else
+        text << e;
+    return text.str();
+}
+
+// cos(qi) -> Ci and sin(qi) -> Si, as symbols with their LaTeX names.
+GiNaC::exmap make_abbreviations(const ChainSymbols& symbols) {
+    GiNaC::exmap abbreviations;
+    for (std::size_t i = 0; i < symbols.q.size(); ++i) {
+        const std::string index = std::to_string(i + 1);
+        abbreviations[GiNaC::cos(symbols.q[i])] = GiNaC::symbol("C" + index, "C_{" + index + "}");
+        abbreviations[GiNaC::sin(symbols.q[i])] = GiNaC::symbol("S" + index, "S_{" + index + "}");
+    }
+    return abbreviations;
+}
+
+}  // namespace
+
+std::string to_notes_text(const GiNaC::ex& e, const ChainSymbols& symbols) {
+    return write(e.subs(make_abbreviations(symbols)), Spelling{false});
+}
+
+std::string to_latex(const GiNaC::ex& e, const ChainSymbols& symbols) {
+    return write(e.subs(make_abbreviations(symbols)), Spelling{true});
+}
+
+std::string to_plain(const GiNaC::ex& e, const ChainSymbols& symbols) {
+    std::ostringstream text;
+    text << e.subs(symbols.definitions);
+    return text.str();
+}
+
+GiNaC::ex parse_plain(const std::string& text, const ChainSymbols& symbols) {
+    GiNaC::symtab table;
+    for (const GiNaC::symbol& q : symbols.q) table[q.get_name()] = q;
+    GiNaC::parser reader(table, true);  // strict: a name outside q1..qn is an error
+    return reader(text);
+}
+
+std::vector<std::vector<std::string>> write_entries(
+    const GiNaC::matrix& m, const ChainSymbols& symbols,
+    std::string (*write_entry)(const GiNaC::ex&, const ChainSymbols&)) {
+    std::vector<std::vector<std::string>> entries(m.rows());
+    for (unsigned r = 0; r < m.rows(); ++r)
+        for (unsigned c = 0; c < m.cols(); ++c)
+            entries[r].push_back(write_entry(m(r, c), symbols));
+    return entries;
+}
+
+}  // namespace robomech::symbolic

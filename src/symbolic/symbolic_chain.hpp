@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+// The chain's matrices as the course notes derive them by hand: M(i-1,i), M0i and M0t as
+// expressions in the joint variables q1..qn (GiNaC), from the same DH rows as the numeric
+// library (model/dh.hpp holds the closed form both follow). A revolute joint's cosine and sine
+// are written cos(qi), sin(qi) and printed as the notes' Ci, Si (symbolic/notes_text.hpp); a DH
+// offset that is a multiple of 90° is folded in exactly (cos(q4 + 270°) = S4), any other offset
+// keeps its cosine and sine as numbers. A prismatic joint's length di = qi + d is either written
+// out or named (the notes' h and w); every named quantity has its definition in `symbols`, so an
+// expression can always be evaluated back to numbers (symbolic/evaluate.hpp).
+// Tests: tests/symbolic/symbolic_chain_test.cpp (every entry equals the numeric chain at 1000
+// random configurations of several robots, to kKinematicsTol).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include "model/robot.hpp"
+
+namespace robomech::symbolic {
+
+// How a robot's lengths appear in its symbolic forms.
+struct SymbolStyle {
+    // One entry per joint (or empty): the name of a prismatic joint's length di = qi + d (the
+    // notes call joint 2's h and joint 3's w); an empty name writes qi + d out.
+    std::vector<std::string> prismatic_length_names;
+    // true: the constant lengths a_i and d_i of the DH table appear as named symbols (a2, d1, ...)
+    // defined in `ChainSymbols::definitions`; false: as the robot file's numbers.
+    bool named_constants = false;
+};
+
+// The symbols a chain's expressions are written in.
+struct ChainSymbols {
+    std::vector<GiNaC::symbol> q;  // q1..qn, rad or m
+    // Each named quantity with its value in the q (h == q2 + 4/5, a2 == 1/2). Substituting
+    // these turns any expression of the chain into one of the q alone.
+    GiNaC::exmap definitions;
+    // The named quantities in the order they were made, for a key in the narration.
+    std::vector<GiNaC::symbol> named;
+};
+
+// Indices as in ChainPoses (kinematics/forward_kinematics.hpp): M_im1_i[i] = M(i-1,i) and
+// M_0[i] = M0i for i = 1..n; index 0 holds the identity.
+struct SymbolicChainPoses {
+    ChainSymbols symbols;
+    std::vector<GiNaC::matrix> M_im1_i;
+    std::vector<GiNaC::matrix> M_0;
+    GiNaC::matrix M_n_t;  // the tool frame in frame n (numbers)
+    GiNaC::matrix M_0_t;
+};
+
+// M(i-1,i), M0i = M0,i-1 M(i-1,i) and M0t = M0n Mnt, each entry simplified
+// (symbolic/trig_simplify.hpp). The robot's size is not limited here; the printed forms are
+// (symbolic/notes_text.hpp, kMaxPrintedJoints).
+SymbolicChainPoses compute_symbolic_forward_kinematics(const Robot& robot,
+                                                       const SymbolStyle& style = {});
+
+// A number of the robot file as an exact rational when it is a decimal of at most nine places
+// (0.8 -> 4/5), else as the floating-point number it is.
+GiNaC::ex make_exact_number(double x);
+
+}  // namespace robomech::symbolic

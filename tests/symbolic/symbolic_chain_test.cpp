@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+// The symbolic chain against the numeric one: every entry of M(i-1,i), M0i and M0t, evaluated at
+// random configurations, equals compute_forward_kinematics to kKinematicsTol; the plain strings
+// a lesson's JSON carries read back to the same matrices; the notes' spelling reads as the notes.
+#include "symbolic/symbolic_chain.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "io/robot_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "math/tolerances.hpp"
+#include "math/units.hpp"
+#include "support/random_states.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/trig_simplify.hpp"
+
+using namespace robomech;
+using namespace robomech::symbolic;
+
+namespace {
+
+// The configurations per robot: the "at least 1000" for the course robot, fewer for
+// each random chain (they are many).
+constexpr int kCourseRobotConfigurations = 1000;
+constexpr int kRandomChainConfigurations = 40;
+
+// The notes' names of the course robot's prismatic lengths: d2 = q2 + 0.80 m is h, d3 = q3 +
+// 0.50 m is w.
+SymbolStyle course_style() { return {{"", "h", "w", "", "", ""}, false}; }
+
+double largest_gap(const SymbolicChainPoses& symbolic, const ChainPoses& numeric,
+                   const Eigen::VectorXd& q) {
+    double gap = 0.0;
+    for (std::size_t i = 1; i < numeric.M_0.size(); ++i) {
+        gap = std::max(gap, (evaluate(symbolic.M_im1_i[i], symbolic.symbols, q) -
+                             numeric.M_im1_i[i].to_matrix())
+                                .cwiseAbs()
+                                .maxCoeff());
+        gap = std::max(gap, (evaluate(symbolic.M_0[i], symbolic.symbols, q) -
+                             numeric.M_0[i].to_matrix())
+                                .cwiseAbs()
+                                .maxCoeff());
+    }
+    return std::max(gap, (evaluate(symbolic.M_0_t, symbolic.symbols, q) -
+                          numeric.M_0_t.to_matrix())
+                             .cwiseAbs()
+                             .maxCoeff());
+}
+
+}  // namespace
+
+TEST_CASE("the course robot's symbolic chain equals the numeric one at 1000 configurations") {
+    const Robot robot = load_default_robot();
+    const SymbolicChainPoses symbolic = compute_symbolic_forward_kinematics(robot, course_style());
+    test::RandomStates random;
+    for (int k = 0; k < kCourseRobotConfigurations; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        CAPTURE(k, q.transpose());
+        REQUIRE(largest_gap(symbolic, compute_forward_kinematics(robot, q), q) <=
+                kKinematicsTol);
+    }
+}
+
+TEST_CASE("random chains in both conventions, with named or numeric constants") {
+    test::RandomStates random(20261219);
+    for (const DhConvention convention : {DhConvention::Standard, DhConvention::Modified}) {
+        for (int n = 1; n <= 6; ++n) {
+            const Robot robot = random.chain(n, convention);
+            for (const bool named : {false, true}) {
+                const SymbolicChainPoses symbolic =
+                    compute_symbolic_forward_kinematics(robot, {{}, named});
+                for (int k = 0; k < kRandomChainConfigurations; ++k) {
+                    const Eigen::VectorXd q = random.configuration(robot);
+                    CAPTURE(n, named, k, q.transpose());
+                    REQUIRE(largest_gap(symbolic, compute_forward_kinematics(robot, q), q) <=
+                            kKinematicsTol);
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("the course robot's M(i-1,i) read as the notes write them, offsets folded in") {
+    const Robot robot = load_default_robot();
+    const SymbolicChainPoses symbolic = compute_symbolic_forward_kinematics(robot, course_style());
+    const auto entry = [&](int i, int r, int c) {
+        return to_notes_text(symbolic.M_im1_i[i](r, c), symbolic.symbols);
+    };
+    // Joint 2 slides by h along z0' with θ = 90°, α = 90°: M12 = [0 0 1 0; 1 0 0 0; 0 1 0 h].
+    CHECK(entry(2, 0, 2) == "1");
+    CHECK(entry(2, 2, 3) == "h");
+    // Joint 3's length is w, joint 1 turns by C1, S1.
+    CHECK(entry(3, 2, 3) == "w");
+    CHECK(entry(1, 0, 0) == "C1");
+    CHECK(entry(1, 1, 0) == "S1");
+    // The tool's offset is printed as the robot file's decimal.
+    const std::string tool_z = to_notes_text(symbolic.M_n_t(2, 3), symbolic.symbols);
+    CHECK(tool_z.find('/') == std::string::npos);
+}
+
+TEST_CASE("a plain string reads back to the same M0t, and a stray name is refused") {
+    const Robot robot = load_default_robot();
+    const SymbolicChainPoses symbolic = compute_symbolic_forward_kinematics(robot, course_style());
+    test::RandomStates random(7);
+    const Eigen::VectorXd q = random.configuration(robot);
+    const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
+    const auto plain = write_entries(symbolic.M_0_t, symbolic.symbols, to_plain);
+    for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) {
+            CAPTURE(r, c, plain[r][c]);
+            const GiNaC::ex read = parse_plain(plain[r][c], symbolic.symbols);
+            CHECK(std::abs(evaluate(read, symbolic.symbols, q) - M_0_t(r, c)) <= kKinematicsTol);
+        }
+    }
+    CHECK_THROWS(parse_plain("cos(q1)*h", symbolic.symbols));
+}
+
+TEST_CASE("simplify_trig uses C² + S² = 1 in the direction that shortens") {
+    const GiNaC::symbol q("q");
+    const std::vector<GiNaC::symbol> angles{q};
+    CHECK((simplify_trig(GiNaC::pow(GiNaC::cos(q), 2) + GiNaC::pow(GiNaC::sin(q), 2), angles) -
+           1)
+              .is_zero());
+    const GiNaC::symbol w("w");
+    const GiNaC::ex e = w * GiNaC::pow(GiNaC::cos(q), 2) + w * GiNaC::pow(GiNaC::sin(q), 2) + 3;
+    CHECK((simplify_trig(e, angles) - (w + 3)).is_zero());
+    // Nothing to shorten: left as it is (expanded).
+    const GiNaC::ex odd = GiNaC::cos(q) * GiNaC::sin(q);
+    CHECK((simplify_trig(odd, angles) - odd).is_zero());
+}
+
+TEST_CASE("make_exact_number keeps the robot file's decimals exact") {
+    CHECK((make_exact_number(0.8) - GiNaC::numeric(4, 5)).is_zero());
+    CHECK((make_exact_number(-0.15) - GiNaC::numeric(-3, 20)).is_zero());
+    CHECK((make_exact_number(2.0) - 2).is_zero());
+    // An irrational stays the floating-point number it is.
+    const GiNaC::ex root = make_exact_number(std::sqrt(2.0));
+    REQUIRE(GiNaC::is_a<GiNaC::numeric>(root));
+    CHECK(!GiNaC::ex_to<GiNaC::numeric>(root).is_rational());
+}
