@@ -104,14 +104,14 @@ GiNaC::matrix make_number_matrix(const Eigen::Matrix4d& M) {
     return m;
 }
 
+}  // namespace
+
 std::vector<GiNaC::symbol> revolute_variables(const Robot& robot, const ChainSymbols& symbols) {
     std::vector<GiNaC::symbol> angles;
     for (int i = 0; i < robot.dof(); ++i)
         if (robot.joints[i].dh.type == JointType::Revolute) angles.push_back(symbols.q[i]);
     return angles;
 }
-
-}  // namespace
 
 GiNaC::ex make_exact_number(double x) {
     if (!std::isfinite(x)) return GiNaC::numeric(x);

@@ -56,6 +56,9 @@ struct SymbolicChainPoses {
 SymbolicChainPoses compute_symbolic_forward_kinematics(const Robot& robot,
                                                        const SymbolStyle& style = {});
 
+// The joint variables of the revolute joints: those whose cos and sin the forms hold.
+std::vector<GiNaC::symbol> revolute_variables(const Robot& robot, const ChainSymbols& symbols);
+
 // A number of the robot file as an exact rational when it is a decimal of at most nine places
 // (0.8 -> 4/5), else as the floating-point number it is.
 GiNaC::ex make_exact_number(double x);

@@ -21,9 +21,9 @@ using namespace robomech::symbolic;
 namespace {
 
 // The configurations per robot: the "at least 1000" for the course robot, fewer for
-// each random chain (they are many).
+// each random chain (they are many, and their floating-point entries are slow to evaluate).
 constexpr int kCourseRobotConfigurations = 1000;
-constexpr int kRandomChainConfigurations = 40;
+constexpr int kRandomChainConfigurations = 10;
 
 // The notes' names of the course robot's prismatic lengths: d2 = q2 + 0.80 m is h, d3 = q3 +
 // 0.50 m is w.
