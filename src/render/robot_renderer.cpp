@@ -380,26 +380,24 @@ Camera RobotRenderer::fit_camera(const std::vector<Scene>& scenes,
     return fit_camera_to_scenes(all, scenes, options);
 }
 
-RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& options) const {
-    check_options(options);
-    std::optional<SceneDetail> detail;
-    DrawList list = impl_->tessellate(scene, options, detail);
-    if (list.fit_bounds.empty()) {  // nothing to fit: a 2 m cube on the floor
-        list.fit_bounds.add(Eigen::Vector3d(-1, -1, 0));
-        list.fit_bounds.add(Eigen::Vector3d(1, 1, 2));
+namespace {
+
+// The floor grid under `floor_under` (or, when that is empty, under everything fitted); it takes
+// no part in the camera's fit.
+void add_floor_grid(DecorationTessellator& tessellator, const Bounds& floor_under) {
+    for (const SimTK::DecorativeGeometry& g : render::make_floor_grid(floor_under)) {
+        Placement p = placed(g.getTransform());
+        p.fit = false;
+        tessellator.add(g, p);
     }
-    DecorationTessellator tessellator(list);
-    if (scene.floor_grid)
-        for (const SimTK::DecorativeGeometry& g : render::make_floor_grid(
-                 scene.floor_under.empty() ? list.fit_bounds : scene.floor_under)) {
-            Placement p = placed(g.getTransform());
-            p.fit = false;
-            tessellator.add(g, p);
-        }
-    // The title, line by line at the top left: the first line larger.
-    const double px = options.height / kReferenceRows;
+}
+
+// The title, line by line at the top left: the first line larger. Returns the pixel row of its
+// last line's baseline (0 without a title).
+double add_title(DecorationTessellator& tessellator, DrawList& list, const std::string& title,
+                 double px) {
     double title_bottom = 0.0;  // pixels
-    const std::vector<std::string> title_lines = split_title(scene.title);
+    const std::vector<std::string> title_lines = split_title(title);
     for (std::size_t line = 0; line < title_lines.size(); ++line) {
         title_bottom += title_line_advance(static_cast<int>(line)) * px;
         Placement p = placed(SimTK::Transform(SimTK::Vec3(24 * px, title_bottom, 0)));
@@ -410,6 +408,78 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
                         p);
         list.texts.back().centred = false;
     }
+    return title_bottom;
+}
+
+// The inset's view: the main view's point of view, closer, clipped in front of the region.
+CameraView make_detail_view(const Camera& main_camera, const SceneDetail& detail,
+                            const DrawList& list, int w, int h) {
+    Camera camera = main_camera;
+    camera.target_in_0 = detail.centre_in_0;
+    const double half_fov = 0.5 * camera.field_of_view_deg * kPi / 180;
+    camera.distance = 1.05 * detail.radius / std::sin(std::min(half_fov, half_fov * w / h));
+    Bounds region;
+    region.add(detail.centre_in_0 - Eigen::Vector3d::Constant(detail.radius));
+    region.add(detail.centre_in_0 + Eigen::Vector3d::Constant(detail.radius));
+    Bounds all = list.fit_bounds;
+    all.add(list.other_bounds);
+    CameraView inset = make_camera_view(camera, region, all, w, h);
+    inset.set_clipping_planes(
+        std::max(camera.distance - 1.5 * detail.radius, 1e-3 * inset.far_plane),
+        inset.far_plane);
+    return inset;
+}
+
+// Pastes `small` into `image` with its top-left corner at (x0, y0), inside a dark border.
+void paste_with_border(const Image& small, int x0, int y0, int border, Image& image) {
+    const int w = small.width, h = small.height;
+    for (int r = -border; r < h + border; ++r)
+        for (int c = -border; c < w + border; ++c) {
+            const int X = x0 + c, Y = y0 + r;
+            if (X < 0 || Y < 0 || X >= image.width || Y >= image.height) continue;
+            const bool edge = r < 0 || c < 0 || r >= h || c >= w;
+            image.set_pixel(X, Y, edge ? std::array<std::uint8_t, 3>{90, 90, 96} : small.pixel(c, r));
+        }
+}
+
+// The detail inset, drawn and pasted at the top right of `out`, below the title.
+void draw_detail_inset(render::OffscreenGl& gl, DrawList& list, const SceneDetail& detail,
+                       const RenderOptions& options, render::OffscreenGl::Settings settings,
+                       double px, double title_bottom, RenderedImage& out) {
+    const int w = std::max(16, static_cast<int>(std::lround(kDetailFraction * options.width)));
+    const int h = std::max(16, static_cast<int>(std::lround(kDetailFraction * options.height)));
+    const CameraView inset = make_detail_view(out.camera.camera, detail, list, w, h);
+    DecorationTessellator caption_tessellator(list);
+    Placement p = placed(SimTK::Transform(SimTK::Vec3(10 * px, (10 + 15) * px, 0)));
+    p.text_view = render::TextView::DetailOnly;
+    caption_tessellator.add(
+        SimTK::DecorativeText(detail.caption).setIsScreenText(true).setScale(0.85), p);
+    list.texts.back().centred = false;
+    settings.detail_view = true;
+    const Image small = gl.draw(list, inset, settings);
+    const int border = std::max(1, static_cast<int>(std::lround(2 * px)));
+    const int x0 = options.width - w - static_cast<int>(std::lround(12 * px));
+    const int y0 = static_cast<int>(std::lround(title_bottom + 16 * px));
+    paste_with_border(small, x0, y0, border, out.image);
+    out.detail_camera = inset;
+    out.detail_corner_px = Eigen::Vector2i(x0, y0);
+}
+
+}  // namespace
+
+RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& options) const {
+    check_options(options);
+    std::optional<SceneDetail> detail;
+    DrawList list = impl_->tessellate(scene, options, detail);
+    if (list.fit_bounds.empty()) {  // nothing to fit: a 2 m cube on the floor
+        list.fit_bounds.add(Eigen::Vector3d(-1, -1, 0));
+        list.fit_bounds.add(Eigen::Vector3d(1, 1, 2));
+    }
+    DecorationTessellator tessellator(list);
+    if (scene.floor_grid)
+        add_floor_grid(tessellator, scene.floor_under.empty() ? list.fit_bounds : scene.floor_under);
+    const double px = options.height / kReferenceRows;
+    const double title_bottom = add_title(tessellator, list, scene.title, px);
 
     RenderedImage out;
     Camera camera = options.camera;  // a fitted camera leaves the title's band free
@@ -426,47 +496,7 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
     settings.background = options.background;
     settings.label_scale = px;
     out.image = impl_->gl.draw(list, out.camera, settings);
-
-    if (detail) {
-        // The inset: the same view point, closer, clipped in front of the region.
-        const int w = std::max(16, static_cast<int>(std::lround(kDetailFraction * options.width)));
-        const int h = std::max(16, static_cast<int>(std::lround(kDetailFraction * options.height)));
-        Camera camera = out.camera.camera;
-        camera.target_in_0 = detail->centre_in_0;
-        const double half_fov = 0.5 * camera.field_of_view_deg * kPi / 180;
-        camera.distance = 1.05 * detail->radius / std::sin(std::min(half_fov, half_fov * w / h));
-        Bounds region;
-        region.add(detail->centre_in_0 - Eigen::Vector3d::Constant(detail->radius));
-        region.add(detail->centre_in_0 + Eigen::Vector3d::Constant(detail->radius));
-        Bounds all = list.fit_bounds;
-        all.add(list.other_bounds);
-        CameraView inset = make_camera_view(camera, region, all, w, h);
-        inset.set_clipping_planes(
-            std::max(camera.distance - 1.5 * detail->radius, 1e-3 * inset.far_plane),
-            inset.far_plane);
-        DecorationTessellator caption_tessellator(list);
-        Placement p = placed(SimTK::Transform(SimTK::Vec3(10 * px, (10 + 15) * px, 0)));
-        p.text_view = render::TextView::DetailOnly;
-        caption_tessellator.add(
-            SimTK::DecorativeText(detail->caption).setIsScreenText(true).setScale(0.85), p);
-        list.texts.back().centred = false;
-        settings.detail_view = true;
-        const Image small = impl_->gl.draw(list, inset, settings);
-        // Pasted at the top right, inside a dark border.
-        const int border = std::max(1, static_cast<int>(std::lround(2 * px)));
-        const int x0 = options.width - w - static_cast<int>(std::lround(12 * px));
-        const int y0 = static_cast<int>(std::lround(title_bottom + 16 * px));
-        for (int r = -border; r < h + border; ++r)
-            for (int c = -border; c < w + border; ++c) {
-                const int X = x0 + c, Y = y0 + r;
-                if (X < 0 || Y < 0 || X >= options.width || Y >= options.height) continue;
-                const bool edge = r < 0 || c < 0 || r >= h || c >= w;
-                out.image.set_pixel(
-                    X, Y, edge ? std::array<std::uint8_t, 3>{90, 90, 96} : small.pixel(c, r));
-            }
-        out.detail_camera = inset;
-        out.detail_corner_px = Eigen::Vector2i(x0, y0);
-    }
+    if (detail) draw_detail_inset(impl_->gl, list, *detail, options, settings, px, title_bottom, out);
     return out;
 }
 

@@ -125,6 +125,66 @@ std::string running_executable_folder() {
     return error ? fs::current_path().string() : self.parent_path().string();
 }
 
+namespace {
+
+// The child's side of the fork: the program in a process group of its own, standard input from
+// /dev/null, standard output and error into the pipes.
+[[noreturn]] void exec_in_own_group(const std::string& path, std::vector<char*>& argv,
+                                    const int out_pipe[2], const int err_pipe[2]) {
+    // A process group of its own, so that a timeout stops the lesson and everything it
+    // started (gnuplot, ffmpeg), which may hold the pipes open after the lesson is gone.
+    ::setpgid(0, 0);
+    // A report killed outright (SIGKILL) takes its lesson with it: nothing goes on writing
+    // into the staging folder that the next run removes.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    const int in = ::open("/dev/null", O_RDONLY);
+    ::dup2(in, 0);
+    ::dup2(out_pipe[1], 1);
+    ::dup2(err_pipe[1], 2);
+    for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], in}) ::close(fd);
+    ::execv(path.c_str(), argv.data());
+    ::_exit(127);
+}
+
+struct CollectedOutput {
+    std::string out, err;
+    bool killed = false;  // by the timeout
+};
+
+// Reads both pipes while the program (group `pid`) runs, so a long narration never blocks it,
+// and kills the group once `timeout_seconds` have passed. Closes both descriptors.
+CollectedOutput collect_output(pid_t pid, int out_fd, int err_fd, double timeout_seconds) {
+    ::fcntl(out_fd, F_SETFL, O_NONBLOCK);
+    ::fcntl(err_fd, F_SETFL, O_NONBLOCK);
+    CollectedOutput collected;
+    bool out_open = true, err_open = true;
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(timeout_seconds);
+    // After the kill, the pipes are read for at most this long: a process that left the group
+    // (setsid) may hold them open for ever, and the report must go on.
+    constexpr auto kDrainAfterKill = std::chrono::seconds(2);
+    while (out_open || err_open) {
+        if (collected.killed && std::chrono::steady_clock::now() > deadline + kDrainAfterKill) break;
+        pollfd fds[2] = {{out_fd, POLLIN, 0}, {err_fd, POLLIN, 0}};
+        const int ready = ::poll(fds, 2, 100);
+        if (ready < 0 && errno != EINTR) break;
+        if (out_open && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)))
+            out_open = drain(out_fd, &collected.out);
+        if (err_open && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)))
+            err_open = drain(err_fd, &collected.err);
+        if (!collected.killed && std::chrono::steady_clock::now() > deadline) {
+            ::kill(-pid, SIGKILL);
+            ::kill(pid, SIGKILL);
+            collected.killed = true;
+        }
+    }
+    ::close(out_fd);
+    ::close(err_fd);
+    return collected;
+}
+
+}  // namespace
+
 int run_program(const std::string& path, const std::vector<std::string>& arguments,
                 const std::string& stdout_path, std::string* error_output,
                 double timeout_seconds, bool* timed_out) {
@@ -146,65 +206,24 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
         for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) ::close(fd);
         return 127;
     }
-    if (pid == 0) {
-        // A process group of its own, so that a timeout stops the lesson and everything it
-        // started (gnuplot, ffmpeg), which may hold the pipes open after the lesson is gone.
-        ::setpgid(0, 0);
-        // A report killed outright (SIGKILL) takes its lesson with it: nothing goes on writing
-        // into the staging folder that the next run removes.
-        ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-        const int in = ::open("/dev/null", O_RDONLY);
-        ::dup2(in, 0);
-        ::dup2(out_pipe[1], 1);
-        ::dup2(err_pipe[1], 2);
-        for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1], in}) ::close(fd);
-        ::execv(path.c_str(), argv.data());
-        ::_exit(127);
-    }
+    if (pid == 0) exec_in_own_group(path, argv, out_pipe, err_pipe);
     ::setpgid(pid, pid);  // also here: whichever of the two runs first makes the group
     running_group = pid;
     ::close(out_pipe[1]);
     ::close(err_pipe[1]);
-    ::fcntl(out_pipe[0], F_SETFL, O_NONBLOCK);
-    ::fcntl(err_pipe[0], F_SETFL, O_NONBLOCK);
-
-    // Both pipes are read while the program runs, so a long narration never blocks it.
-    std::string out_text, err_text;
-    bool out_open = true, err_open = true, killed = false;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(timeout_seconds);
-    // After the kill, the pipes are read for at most this long: a process that left the group
-    // (setsid) may hold them open for ever, and the report must go on.
-    constexpr auto kDrainAfterKill = std::chrono::seconds(2);
-    while (out_open || err_open) {
-        if (killed && std::chrono::steady_clock::now() > deadline + kDrainAfterKill) break;
-        pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
-        const int ready = ::poll(fds, 2, 100);
-        if (ready < 0 && errno != EINTR) break;
-        if (out_open && (fds[0].revents & (POLLIN | POLLHUP | POLLERR)))
-            out_open = drain(out_pipe[0], &out_text);
-        if (err_open && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)))
-            err_open = drain(err_pipe[0], &err_text);
-        if (!killed && std::chrono::steady_clock::now() > deadline) {
-            ::kill(-pid, SIGKILL);
-            ::kill(pid, SIGKILL);
-            killed = true;
-        }
-    }
-    ::close(out_pipe[0]);
-    ::close(err_pipe[0]);
+    CollectedOutput collected = collect_output(pid, out_pipe[0], err_pipe[0], timeout_seconds);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     running_group = 0;
-    if (killed) {
-        err_text += fmt::format("\nrobomech_report: timed out after {:g} s (--timeout); the "
-                                "lesson and every program it started were stopped\n",
-                                timeout_seconds);
+    if (collected.killed) {
+        collected.err += fmt::format("\nrobomech_report: timed out after {:g} s (--timeout); the "
+                                     "lesson and every program it started were stopped\n",
+                                     timeout_seconds);
         if (timed_out) *timed_out = true;
     }
-    if (error_output) *error_output = err_text;
-    if (!stdout_path.empty()) write_file_atomically(stdout_path, out_text, "lesson narration");
+    if (error_output) *error_output = collected.err;
+    if (!stdout_path.empty()) write_file_atomically(stdout_path, collected.out, "lesson narration");
     if (WIFEXITED(status)) return WEXITSTATUS(status);
     return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 127;
 }

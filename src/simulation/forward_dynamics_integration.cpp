@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "simulation/forward_dynamics_integration.hpp"
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <sstream>
@@ -75,11 +76,10 @@ bool is_adaptive(OdeSolver solver) {
            solver == OdeSolver::Fehlberg78;
 }
 
-IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q0,
-                                            const Eigen::VectorXd& qd0, const ActionLaw& actions,
-                                            double t_end, const IntegrationOptions& options,
-                                            const InverseDynamicsOptions& dynamics) {
-    const int n = robot.dof();
+namespace {
+
+void check_integration_input(int n, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
+                             double t_end, const IntegrationOptions& options) {
     if (q0.size() != n || qd0.size() != n)
         throw std::invalid_argument("integrate_forward_dynamics: q0, qd0 sized for another robot");
     if (!(t_end > 0.0) || !std::isfinite(t_end))
@@ -90,6 +90,77 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
     if (options.frames < 2) throw InputError("integration: at least 2 frames are needed");
     if (options.max_evaluations <= 0)
         throw std::invalid_argument("integrate_forward_dynamics: max_evaluations must be > 0");
+}
+
+// x = (q, q̇), the integrator's state.
+State make_integrator_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    const Eigen::Index n = q.size();
+    State x(static_cast<std::size_t>(2 * n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x[static_cast<std::size_t>(i)] = q[i];
+        x[static_cast<std::size_t>(n + i)] = qd[i];
+    }
+    return x;
+}
+
+// Integrates dx/dt = right_hand_side(x, t) from times.front() with `options.solver`, calling
+// `observer` at every one of `times`; returns the solver's step count.
+template <typename RightHandSide, typename Observer>
+long integrate_with_solver(const IntegrationOptions& options, double t_end, RightHandSide right_hand_side,
+                           State& x, const std::vector<double>& times, Observer observer) {
+    const double step = options.step_ratio * t_end;
+    const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
+    // A fixed-step solver also steps onto every frame's time.
+    const double fixed_step = std::min(step, t_end / (options.frames - 1));
+    // Odeint's own guard counts steps between two samples; the evaluation budget bounds the run.
+    odeint::max_step_checker checker(
+        static_cast<int>(std::min<long>(options.max_evaluations, 2'000'000'000)));
+    switch (options.solver) {
+        case OdeSolver::DormandPrince45:
+            return static_cast<long>(odeint::integrate_times(
+                odeint::make_dense_output(abs_tol, rel_tol, step, odeint::runge_kutta_dopri5<State>()),
+                right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+        case OdeSolver::CashKarp54:
+            return static_cast<long>(odeint::integrate_times(
+                odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_cash_karp54<State>()),
+                right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+        case OdeSolver::Fehlberg78:
+            return static_cast<long>(odeint::integrate_times(
+                odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_fehlberg78<State>()),
+                right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
+        case OdeSolver::AdamsBashforthMoulton: {
+            odeint::adams_bashforth_moulton<5, State> stepper;
+            return static_cast<long>(odeint::integrate_times(stepper, right_hand_side, x, times.begin(),
+                                                             times.end(), fixed_step, observer, checker));
+        }
+        case OdeSolver::RungeKutta4:
+            return static_cast<long>(odeint::integrate_times(odeint::runge_kutta4<State>(), right_hand_side,
+                                                             x, times.begin(), times.end(), fixed_step,
+                                                             observer, checker));
+        case OdeSolver::Euler:
+            return static_cast<long>(odeint::integrate_times(odeint::euler<State>(), right_hand_side, x,
+                                                             times.begin(), times.end(), fixed_step,
+                                                             observer, checker));
+    }
+    return 0;
+}
+
+// A run that stopped early keeps only the frames it recorded.
+void keep_recorded_frames(IntegratedMotion& motion, int recorded) {
+    const Eigen::Index n = motion.Q.rows();
+    motion.t.conservativeResize(recorded);
+    motion.Q.conservativeResize(n, recorded);
+    motion.Qd.conservativeResize(n, recorded);
+}
+
+}  // namespace
+
+IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q0,
+                                            const Eigen::VectorXd& qd0, const ActionLaw& actions,
+                                            double t_end, const IntegrationOptions& options,
+                                            const InverseDynamicsOptions& dynamics) {
+    const int n = robot.dof();
+    check_integration_input(n, q0, qd0, t_end, options);
 
     IntegratedMotion motion;
     motion.t = Eigen::VectorXd::LinSpaced(options.frames, 0.0, t_end);
@@ -137,52 +208,10 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         if (options.on_progress) options.on_progress(t / t_end);
     };
 
-    State x(2 * n);
-    for (int i = 0; i < n; ++i) {
-        x[i] = q0[i];
-        x[n + i] = qd0[i];
-    }
+    State x = make_integrator_state(q0, qd0);
     const std::vector<double> times(motion.t.data(), motion.t.data() + motion.t.size());
-    const double step = options.step_ratio * t_end;
-    const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
-    // Odeint's own guard counts steps between two samples; the budget above bounds the whole run.
-    odeint::max_step_checker checker(
-        static_cast<int>(std::min<long>(options.max_evaluations, 2'000'000'000)));
     try {
-        switch (options.solver) {
-            case OdeSolver::DormandPrince45:
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    odeint::make_dense_output(abs_tol, rel_tol, step, odeint::runge_kutta_dopri5<State>()),
-                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
-                break;
-            case OdeSolver::CashKarp54:
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_cash_karp54<State>()),
-                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
-                break;
-            case OdeSolver::Fehlberg78:
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_fehlberg78<State>()),
-                    right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
-                break;
-            case OdeSolver::AdamsBashforthMoulton: {
-                odeint::adams_bashforth_moulton<5, State> stepper;
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    stepper, right_hand_side, x, times.begin(), times.end(),
-                    std::min(step, t_end / (options.frames - 1)), observer, checker));
-                break;
-            }
-            case OdeSolver::RungeKutta4:
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    odeint::runge_kutta4<State>(), right_hand_side, x, times.begin(), times.end(),
-                    std::min(step, t_end / (options.frames - 1)), observer, checker));
-                break;
-            case OdeSolver::Euler:
-                motion.steps = static_cast<long>(odeint::integrate_times(
-                    odeint::euler<State>(), right_hand_side, x, times.begin(), times.end(),
-                    std::min(step, t_end / (options.frames - 1)), observer, checker));
-                break;
-        }
+        motion.steps = integrate_with_solver(options, t_end, right_hand_side, x, times, observer);
         motion.completed = recorded == options.frames;
         if (!motion.completed) {
             motion.failure = "the integrator stopped before the end, " +
@@ -202,11 +231,7 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         // e.g. a mass matrix that stopped being positive definite
         motion.failure = std::string(e.what()) + ", " + describe_where(last_t, last_q, last_qd);
     }
-    if (!motion.completed && recorded < options.frames) {
-        motion.t.conservativeResize(recorded);
-        motion.Q.conservativeResize(n, recorded);
-        motion.Qd.conservativeResize(n, recorded);
-    }
+    if (!motion.completed && recorded < options.frames) keep_recorded_frames(motion, recorded);
     if (motion.steps == 0) motion.steps = evaluations;
     return motion;
 }

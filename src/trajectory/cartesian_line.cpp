@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
@@ -296,10 +297,12 @@ const char* line_refusal_name(LineRefusal refusal) {
     return "";
 }
 
-CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
-                                  const Eigen::VectorXd& q_initial,
-                                  const Eigen::Matrix4d& M_0_t_goal,
-                                  const CartesianLineOptions& options) {
+namespace {
+
+// Throws InputError for what plan_cartesian_line cannot start from (see its declaration).
+void check_cartesian_line_input(const Robot& robot, const Eigen::VectorXd& q_initial,
+                                const Eigen::Matrix4d& M_0_t_goal,
+                                const CartesianLineOptions& options) {
     const int n = robot.dof();
     if (q_initial.size() != n)
         throw InputError("Cartesian line: q_initial has " + std::to_string(q_initial.size()) +
@@ -318,24 +321,39 @@ CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
     if (!(options.revolute_jump > 0.0) || !(options.prismatic_jump > 0.0) ||
         !std::isfinite(options.revolute_jump) || !std::isfinite(options.prismatic_jump))
         throw InputError("Cartesian line: the jump thresholds must be finite numbers > 0");
+}
 
+// The unit law σ sampled at N instants τ = t/T ∈ [0, 1]: s(τ), s'(τ) and s''(τ).
+struct UnitLawSamples {
+    Eigen::RowVectorXd tau, s, s_tau, s_tautau;
+};
+
+UnitLawSamples sample_unit_law(const Profile& law, int N) {
+    UnitLawSamples samples{Eigen::RowVectorXd(N), Eigen::RowVectorXd(N), Eigen::RowVectorXd(N),
+                           Eigen::RowVectorXd(N)};
+    for (int k = 0; k < N; ++k) {
+        samples.tau[k] = k == N - 1 ? 1.0 : static_cast<double>(k) / (N - 1);
+        const ProfileState state = evaluate_profile(law, samples.tau[k]);
+        samples.s[k] = std::clamp(state.q, 0.0, 1.0);
+        samples.s_tau[k] = state.qd;
+        samples.s_tautau[k] = state.qdd;
+    }
+    return samples;
+}
+
+// The line standing still at q_initial for every sample: what a rest returns, and where the
+// samples are filled in from.
+CartesianLine make_resting_line(const Robot& robot, ProfileKind kind,
+                                const Eigen::VectorXd& q_initial, const Eigen::Matrix4d& M_0_t_goal,
+                                const UnitLawSamples& law_samples, bool closed_form) {
+    const int n = robot.dof();
+    const int N = static_cast<int>(law_samples.s.size());
     CartesianLine line;
     line.kind = kind;
     line.path = make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t.to_matrix(), M_0_t_goal);
     line.law = make_unit_law(kind);
-    const bool closed_form = describe_paul_family_mismatch(robot).empty();
     line.ik_method = closed_form ? "closed form (Paul)" : "numerical (damped least squares)";
-
-    const int N = options.samples;
-    Eigen::RowVectorXd tau(N), s(N), s_tau(N), s_tautau(N);
-    for (int k = 0; k < N; ++k) {
-        tau[k] = k == N - 1 ? 1.0 : static_cast<double>(k) / (N - 1);
-        const ProfileState law = evaluate_profile(line.law, tau[k]);
-        s[k] = std::clamp(law.q, 0.0, 1.0);
-        s_tau[k] = law.qd;
-        s_tautau[k] = law.qdd;
-    }
-    line.s = s;
+    line.s = law_samples.s;
     line.s_dot = Eigen::RowVectorXd::Zero(N);
     line.s_ddot = Eigen::RowVectorXd::Zero(N);
     SampledTrajectory& joints = line.joints;
@@ -345,60 +363,85 @@ CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
     joints.t = Eigen::RowVectorXd::Zero(N);
     line.velocity_ratio = Eigen::VectorXd::Zero(n);
     line.acceleration_ratio = Eigen::VectorXd::Zero(n);
-    if (line.path.length == 0.0 && line.path.angle == 0.0) return line;  // a rest, T = 0
+    return line;
+}
 
+// Marks the line refused at sample k for `reason` and drops its samples.
+void refuse_line_at(CartesianLine& line, const UnitLawSamples& law_samples, int k,
+                    LineRefusal refusal, const std::string& reason) {
+    const int N = static_cast<int>(law_samples.s.size());
+    const double tau = law_samples.tau[k], s = law_samples.s[k];
+    line.refusal = refusal;
+    line.refused_sample = k;
+    line.refused_tau = tau;
+    line.refused_s = s;
+    line.message = "sample " + std::to_string(k) + " of 0.." + std::to_string(N - 1) +
+                   format(" (t = %.4f·T, s = %.4f, %.4f m along the line): ", tau, s,
+                          s * line.path.length) +
+                   reason;
+    line.joints = SampledTrajectory{};
+    line.s.resize(0);
+    line.s_dot.resize(0);
+    line.s_ddot.resize(0);
+}
+
+// The joints' q'(s) and q''(s) at every sample (n × N each).
+struct PathDerivatives {
+    Eigen::MatrixXd Q_s, Q_ss;
+};
+
+// Solves the inverse kinematics along the line, sample after sample from the previous one, into
+// line.joints.Q, and the path derivatives there. Refuses the line (and returns nothing) at the
+// first sample that cannot be followed: no solution, a singularity crossed, a joint jump.
+std::optional<PathDerivatives> follow_line(const Robot& robot, const UnitLawSamples& law_samples,
+                                           bool closed_form, const CartesianLineOptions& options,
+                                           CartesianLine& line) {
+    const int n = robot.dof();
+    const int N = static_cast<int>(law_samples.s.size());
+    const Eigen::RowVectorXd& s = law_samples.s;
     Eigen::Matrix<double, 6, 1> x_s;
     x_s << line.path.omega_ds, line.path.dP_ds;
+    Eigen::MatrixXd& Q = line.joints.Q;
+    PathDerivatives derivatives{Eigen::MatrixXd(n, N), Eigen::MatrixXd(n, N)};
+    Eigen::MatrixXd& Q_s = derivatives.Q_s;
     const auto refuse = [&](int k, LineRefusal refusal, const std::string& reason) {
-        line.refusal = refusal;
-        line.refused_sample = k;
-        line.refused_tau = tau[k];
-        line.refused_s = s[k];
-        line.message = "sample " + std::to_string(k) + " of 0.." + std::to_string(N - 1) +
-                       format(" (t = %.4f·T, s = %.4f, %.4f m along the line): ", tau[k], s[k],
-                              s[k] * line.path.length) +
-                       reason;
-        line.joints = SampledTrajectory{};
-        line.s.resize(0);
-        line.s_dot.resize(0);
-        line.s_ddot.resize(0);
-        return line;
+        refuse_line_at(line, law_samples, k, refusal, reason);
+        return std::optional<PathDerivatives>();
     };
-
-    Eigen::MatrixXd Q_s(n, N), Q_ss(n, N);
     SampleRates previous;
     for (int k = 0; k < N; ++k) {
         if (k > 0) {
             const Eigen::Matrix4d M = make_line_pose(line.path, s[k]);
-            const SampleIk ik = closed_form ? solve_closed_form(robot, M, joints.Q.col(k - 1))
-                                            : solve_numerically(robot, M, joints.Q.col(k - 1));
+            const SampleIk ik = closed_form ? solve_closed_form(robot, M, Q.col(k - 1))
+                                            : solve_numerically(robot, M, Q.col(k - 1));
             if (ik.refusal != LineRefusal::None) return refuse(k, ik.refusal, ik.reason);
-            joints.Q.col(k) = ik.q;
+            Q.col(k) = ik.q;
         }
-        const SampleRates rates = compute_rates(robot, joints.Q.col(k), x_s, options.jacobian);
+        const SampleRates rates = compute_rates(robot, Q.col(k), x_s, options.jacobian);
         if (rates.refusal != LineRefusal::None) return refuse(k, rates.refusal, rates.reason);
         Q_s.col(k) = rates.q_s;
-        Q_ss.col(k) = rates.q_ss;
+        derivatives.Q_ss.col(k) = rates.q_ss;
         if (k > 0) {
             std::string reason;
             const LineRefusal crossing = check_crossing(previous, rates, closed_form, reason);
             if (crossing != LineRefusal::None) return refuse(k, crossing, reason);
-            const LineRefusal jump =
-                check_step(robot, joints.Q.col(k - 1), joints.Q.col(k), Q_s.col(k - 1), Q_s.col(k),
-                           s[k] - s[k - 1], options, reason);
+            const LineRefusal jump = check_step(robot, Q.col(k - 1), Q.col(k), Q_s.col(k - 1),
+                                                Q_s.col(k), s[k] - s[k - 1], options, reason);
             if (jump != LineRefusal::None) return refuse(k, jump, reason);
         }
         previous = rates;
     }
+    return derivatives;
+}
 
-    // T from the bounds of every joint at every sample (in units of s, at T = 1).
-    const Eigen::MatrixXd V = Q_s.array().rowwise() * s_tau.array();  // q̇·T
-    const Eigen::MatrixXd A = Q_ss.array().rowwise() * s_tau.array().square() +
-                              Q_s.array().rowwise() * s_tautau.array();  // q̈·T²
+// T as the largest of the joints' bounds at every sample (see plan_cartesian_line), with the
+// joint and the limit that set it. V = q̇·T and A = q̈·T² (n × N).
+void find_execution_time(const Robot& robot, const Eigen::MatrixXd& V, const Eigen::MatrixXd& A,
+                         CartesianLine& line) {
     double T = 0.0;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < robot.dof(); ++i) {
         const JointLimits& limits = robot.joints[i].limits;
-        for (int k = 0; k < N; ++k) {
+        for (Eigen::Index k = 0; k < V.cols(); ++k) {
             const AccelerationLimit a_limit = acceleration_limit(limits, V(i, k), A(i, k));
             const double T_v = std::abs(V(i, k)) / limits.v_max;
             const double T_a = std::sqrt(std::abs(A(i, k)) / a_limit.value);
@@ -415,17 +458,15 @@ CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
         }
     }
     line.T = T;
-    joints.execution_time = T;
-    if (T == 0.0) return line;
-    joints.t = tau * T;
-    joints.t[N - 1] = T;
-    joints.Qd = V / T;
-    joints.Qdd = A / (T * T);
-    line.s_dot = s_tau / T;
-    line.s_ddot = s_tautau / (T * T);
-    for (int i = 0; i < n; ++i) {
+    line.joints.execution_time = T;
+}
+
+// Per joint, the peaks of |q̇|/v_max and of q̈ over its acceleration or deceleration limit.
+void measure_peak_ratios(const Robot& robot, CartesianLine& line) {
+    const SampledTrajectory& joints = line.joints;
+    for (int i = 0; i < robot.dof(); ++i) {
         const JointLimits& limits = robot.joints[i].limits;
-        for (int k = 0; k < N; ++k) {
+        for (Eigen::Index k = 0; k < joints.Qd.cols(); ++k) {
             const double qd = joints.Qd(i, k), qdd = joints.Qdd(i, k);
             line.velocity_ratio[i] = std::max(line.velocity_ratio[i], std::abs(qd) / limits.v_max);
             line.acceleration_ratio[i] =
@@ -433,6 +474,40 @@ CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
                          std::abs(qdd) / acceleration_limit(limits, qd, qdd).value);
         }
     }
+}
+
+}  // namespace
+
+CartesianLine plan_cartesian_line(const Robot& robot, ProfileKind kind,
+                                  const Eigen::VectorXd& q_initial,
+                                  const Eigen::Matrix4d& M_0_t_goal,
+                                  const CartesianLineOptions& options) {
+    check_cartesian_line_input(robot, q_initial, M_0_t_goal, options);
+    const bool closed_form = describe_paul_family_mismatch(robot).empty();
+    const UnitLawSamples law = sample_unit_law(make_unit_law(kind), options.samples);
+    CartesianLine line = make_resting_line(robot, kind, q_initial, M_0_t_goal, law, closed_form);
+    if (line.path.length == 0.0 && line.path.angle == 0.0) return line;  // a rest, T = 0
+
+    const std::optional<PathDerivatives> derivatives =
+        follow_line(robot, law, closed_form, options, line);
+    if (!derivatives) return line;  // refused
+
+    // The joints' rates in units of s, at T = 1.
+    const Eigen::MatrixXd V = derivatives->Q_s.array().rowwise() * law.s_tau.array();  // q̇·T
+    const Eigen::MatrixXd A = derivatives->Q_ss.array().rowwise() * law.s_tau.array().square() +
+                              derivatives->Q_s.array().rowwise() * law.s_tautau.array();  // q̈·T²
+    find_execution_time(robot, V, A, line);
+    const double T = line.T;
+    if (T == 0.0) return line;
+    SampledTrajectory& joints = line.joints;
+    const Eigen::Index N = law.tau.size();
+    joints.t = law.tau * T;
+    joints.t[N - 1] = T;
+    joints.Qd = V / T;
+    joints.Qdd = A / (T * T);
+    line.s_dot = law.s_tau / T;
+    line.s_ddot = law.s_tautau / (T * T);
+    measure_peak_ratios(robot, line);
     return line;
 }
 
