@@ -225,10 +225,19 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
         M_0_i.push_back(to_json_rows(poses.M_0[i].to_matrix()));
         M_prev.push_back(to_json_rows(poses.M_im1_i[i]));
     }
+    nlohmann::json dh_table = nlohmann::json::array();  // the robot's DH rows, SI, as in its file
+    for (const Joint& joint : robot.joints)
+        dh_table.push_back({{"joint", joint.name}, {"type", to_string(joint.dh.type)},
+                            {"theta", joint.dh.theta}, {"d", joint.dh.d}, {"a", joint.dh.a},
+                            {"alpha", joint.dh.alpha()}, {"q_min", joint.limits.q_min},
+                            {"q_max", joint.limits.q_max}});
     cli.write_json({{"lesson", "lesson01_dh_frames"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
                     {"q", to_json_array(q)},
+                    {"dh_convention", to_string(robot.convention)},
+                    {"dh_table", dh_table},
+                    {"Mnt", to_json_rows(robot.M_n_t)},
                     {"M_prev_i", M_prev},
                     {"M0i", M_0_i},
                     {"M0t", to_json_rows(poses.M_0_t.to_matrix())},

@@ -133,44 +133,49 @@ std::string joint_rows_table(const Robot& robot, const std::vector<JointRow>& jo
 
 // ---- lesson 1 -----------------------------------------------------------------------------
 
-std::string dh_angle(const Robot& robot, int i, double constant) {
-    const std::string value = html::number(constant * kDegreesPerRadian, 6) + "°";
-    if (!is_revolute(robot, i)) return value;
+// θi or di of a DH row: the constant, or "qi ± constant" when it is the joint's variable.
+std::string dh_variable_or_constant(bool is_variable, int i, double constant_in_units,
+                                    const std::string& unit_suffix) {
+    const std::string value = html::number(constant_in_units, 6) + unit_suffix;
+    if (!is_variable) return value;
     const std::string q = joint_label("q", i);
-    if (constant == 0.0) return q;
-    return q + (constant < 0 ? " − " + html::number(-constant * kDegreesPerRadian, 6) + "°"
-                             : " + " + value);
+    if (constant_in_units == 0.0) return q;
+    return q + (constant_in_units < 0 ? " − " + html::number(-constant_in_units, 6) + unit_suffix
+                                      : " + " + value);
 }
 
-std::string dh_length(const Robot& robot, int i, double constant) {
-    const std::string value = html::number(constant, 6) + " m";
-    if (is_revolute(robot, i)) return value;
-    const std::string q = joint_label("q", i);
-    if (constant == 0.0) return q;
-    return q + (constant < 0 ? " − " + html::number(-constant, 6) + " m" : " + " + value);
+// The lesson's DH convention ("standard" or "modified"); the report's robot's when the lesson
+// does not say.
+bool uses_standard_dh(const SectionContext& context, const json& j) {
+    const std::string convention = read_text(member(j, "dh_convention"));
+    if (convention.empty()) return context.robot.convention == DhConvention::Standard;
+    return convention == "standard";
 }
 
 std::string lesson01_body(const SectionContext& context, const json& j) {
-    const Robot& robot = context.robot;
-    const int n = robot.dof();
+    const bool standard = uses_standard_dh(context, j);
+    const json* M_0_i = member(j, "M0i");
+    const std::size_t n = M_0_i && M_0_i->is_array() ? M_0_i->size() : 0;
     std::string out;
     out += html::formulas(
-        robot.convention == DhConvention::Standard
+        standard
             ? std::vector<std::string>{"M(i−1,i) = Rz(θi) · Tz(di) · Tx(ai) · Rx(αi)   (standard DH, distal)",
                                        "θi = qi + θi,0 (revolute joint),   di = qi + di,0 (prismatic joint)",
                                        "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"}
             : std::vector<std::string>{"M(i−1,i) = Rx(αi−1) · Tx(ai−1) · Rz(θi) · Tz(di)   (modified DH, proximal)",
                                        "θi = qi + θi,0 (revolute joint),   di = qi + di,0 (prismatic joint)",
                                        "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"});
-    out += subheading("The DH table");
-    out += make_dh_table(robot);
-    out += html::matrix(n < 10 ? fmt::format("M{}t", n) : "Mnt", robot.M_n_t.to_matrix());
+    if (const std::string table = make_dh_table(j); !table.empty()) {
+        out += subheading("The DH table");
+        out += table;
+    }
+    if (const auto M = read_matrix(member(j, "Mnt")))
+        out += html::matrix(n > 0 && n < 10 ? fmt::format("M{}t", n) : "Mnt", *M);
     const auto q = read_vector(member(j, "q"));
     out += subheading("Forward kinematics at q");
-    out += joint_rows_table(robot, {{"q", q, ""}});
+    out += joint_rows_table(context.robot, {{"q", q, ""}});
     std::string matrices;
-    const json* M_0_i = member(j, "M0i");
-    if (M_0_i && M_0_i->is_array() && !M_0_i->empty()) {
+    if (n > 0) {
         if (const auto M = read_matrix(&M_0_i->back()))
             matrices += html::matrix(n < 10 ? fmt::format("M0{}", n) : "M0n", *M);
     }
@@ -345,8 +350,80 @@ std::string lesson04_body(const SectionContext& context, const json& j) {
 
 // ---- lesson 5 -----------------------------------------------------------------------------
 
+// Every joint's own minimum time T_i, its trapezoid case, and the peaks it reaches at T.
+std::string lesson05_joint_table(const Robot& robot, const json& j) {
+    const auto q_initial = read_vector(member(j, "q_initial"));
+    const auto q_final = read_vector(member(j, "q_final"));
+    if (!q_initial || !q_final || q_initial->size() != robot.dof() || q_final->size() != robot.dof())
+        return "";
+    const auto T_joint = read_vector(member(j, "T_joint"));
+    const auto V_r = read_vector(member(j, "V_r"));
+    const auto A_r = read_vector(member(j, "A_r"));
+    const auto D_r = read_vector(member(j, "D_r"));
+    const auto v_ratio = read_vector(member(j, "max_velocity_ratio"));
+    const auto a_ratio = read_vector(member(j, "max_acceleration_ratio"));
+    const json* cases = member(j, "case");
+    const auto at = [](const std::optional<Eigen::VectorXd>& v, int i) -> std::optional<double> {
+        if (!v || i >= v->size()) return std::nullopt;
+        return (*v)[i];
+    };
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i) {
+        const auto cell = [&](const std::optional<double>& value, const std::string& per) {
+            return value ? joint_value(robot, i, *value, per, 5) : std::string("—");
+        };
+        rows.push_back({joint_label("q", i), joint_value(robot, i, (*q_initial)[i]),
+                        joint_value(robot, i, (*q_final)[i]),
+                        joint_value(robot, i, (*q_final)[i] - (*q_initial)[i]),
+                        at(T_joint, i) ? html::number(*at(T_joint, i), 5) + " s" : "—",
+                        cases && cases->is_array() && static_cast<std::size_t>(i) < cases->size()
+                            ? html::escape(read_text(&(*cases)[static_cast<std::size_t>(i)]))
+                            : "—",
+                        cell(at(V_r, i), "/s"), cell(at(A_r, i), "/s²"), cell(at(D_r, i), "/s²"),
+                        at(v_ratio, i) ? html::number(*at(v_ratio, i), 4) : "—",
+                        at(a_ratio, i) ? html::number(*at(a_ratio, i), 4) : "—"});
+    }
+    return subheading("Every joint: its own minimum time T_i and the reached peaks at T") +
+           html::table({"joint", "Qin", "Qfin", "DQ", "T_i", "set by", "V_r", "A_r", "D_r",
+                        "V_r / v_max", "max(A_r/a, D_r/d)"},
+                       rows, "numbers");
+}
+
+// The same motion timed by every law the lesson knows.
+std::string lesson05_profiles_table(const json& j) {
+    const json* laws = member(j, "all_profiles");
+    if (!laws || !laws->is_array()) return "";
+    std::vector<std::vector<std::string>> rows;
+    for (const json& law : *laws) {
+        const auto t = read_number(member(law, "T"));
+        const json* joint = member(law, "setting_joint");
+        rows.push_back({html::escape(read_text(member(law, "profile"))),
+                        t ? html::number(*t, 5) + " s" : "—",
+                        joint && joint->is_number_integer() ? std::to_string(joint->get<int>()) : "—"});
+    }
+    return subheading("The same motion with every law") +
+           html::table({"profile", "T", "set by joint"}, rows, "numbers");
+}
+
+// The trapezoid's three cases, each on one joint (SI).
+std::string lesson05_trapezoid_cases_table(const json& j) {
+    const json* cases_demo = member(j, "trapezoid_cases");
+    if (!cases_demo || !cases_demo->is_array()) return "";
+    std::vector<std::vector<std::string>> rows;
+    for (const json& c : *cases_demo) {
+        std::vector<std::string> row = {html::escape(read_text(member(c, "case")))};
+        for (const char* key : {"S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}) {
+            const auto value = read_number(member(c, key));
+            row.push_back(value ? html::number(*value, 5) : "—");
+        }
+        rows.push_back(row);
+    }
+    return subheading("The trapezoid's three cases on one joint (SI)") +
+           html::table({"case", "S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"},
+                       rows, "numbers");
+}
+
 std::string lesson05_body(const SectionContext& context, const json& j) {
-    const Robot& robot = context.robot;
     std::string out;
     out += html::formulas({"S = |DQ|,   S_lim = v_max²/2 · (1/a + 1/d)",
                            "case 1, S > S_lim:  T = S/v_max + v_max/2 · (1/a + 1/d)",
@@ -364,67 +441,9 @@ std::string lesson05_body(const SectionContext& context, const json& j) {
     const std::string origin = read_text(member(j, "q_final_origin"));
     if (!origin.empty()) facts.push_back({"goal configuration", html::escape(origin)});
     out += key_values(facts);
-    const auto q_initial = read_vector(member(j, "q_initial"));
-    const auto q_final = read_vector(member(j, "q_final"));
-    const auto T_joint = read_vector(member(j, "T_joint"));
-    const auto V_r = read_vector(member(j, "V_r"));
-    const auto A_r = read_vector(member(j, "A_r"));
-    const auto D_r = read_vector(member(j, "D_r"));
-    const auto v_ratio = read_vector(member(j, "max_velocity_ratio"));
-    const auto a_ratio = read_vector(member(j, "max_acceleration_ratio"));
-    const json* cases = member(j, "case");
-    const auto at = [](const std::optional<Eigen::VectorXd>& v, int i) -> std::optional<double> {
-        if (!v || i >= v->size()) return std::nullopt;
-        return (*v)[i];
-    };
-    if (q_initial && q_final && q_initial->size() == robot.dof() && q_final->size() == robot.dof()) {
-        out += subheading("Every joint: its own minimum time T_i and the reached peaks at T");
-        std::vector<std::vector<std::string>> rows;
-        for (int i = 0; i < robot.dof(); ++i) {
-            const auto cell = [&](const std::optional<double>& value, const std::string& per) {
-                return value ? joint_value(robot, i, *value, per, 5) : std::string("—");
-            };
-            rows.push_back({joint_label("q", i), joint_value(robot, i, (*q_initial)[i]),
-                            joint_value(robot, i, (*q_final)[i]),
-                            joint_value(robot, i, (*q_final)[i] - (*q_initial)[i]),
-                            at(T_joint, i) ? html::number(*at(T_joint, i), 5) + " s" : "—",
-                            cases && cases->is_array() && static_cast<std::size_t>(i) < cases->size()
-                                ? html::escape(read_text(&(*cases)[static_cast<std::size_t>(i)]))
-                                : "—",
-                            cell(at(V_r, i), "/s"), cell(at(A_r, i), "/s²"), cell(at(D_r, i), "/s²"),
-                            at(v_ratio, i) ? html::number(*at(v_ratio, i), 4) : "—",
-                            at(a_ratio, i) ? html::number(*at(a_ratio, i), 4) : "—"});
-        }
-        out += html::table({"joint", "Qin", "Qfin", "DQ", "T_i", "set by", "V_r", "A_r", "D_r",
-                            "V_r / v_max", "max(A_r/a, D_r/d)"},
-                           rows, "numbers");
-    }
-    if (const json* laws = member(j, "all_profiles"); laws && laws->is_array()) {
-        std::vector<std::vector<std::string>> rows;
-        for (const json& law : *laws) {
-            const auto t = read_number(member(law, "T"));
-            const json* joint = member(law, "setting_joint");
-            rows.push_back({html::escape(read_text(member(law, "profile"))),
-                            t ? html::number(*t, 5) + " s" : "—",
-                            joint && joint->is_number_integer() ? std::to_string(joint->get<int>()) : "—"});
-        }
-        out += subheading("The same motion with every law");
-        out += html::table({"profile", "T", "set by joint"}, rows, "numbers");
-    }
-    if (const json* cases_demo = member(j, "trapezoid_cases"); cases_demo && cases_demo->is_array()) {
-        std::vector<std::vector<std::string>> rows;
-        for (const json& c : *cases_demo) {
-            std::vector<std::string> row = {html::escape(read_text(member(c, "case")))};
-            for (const char* key : {"S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}) {
-                const auto value = read_number(member(c, key));
-                row.push_back(value ? html::number(*value, 5) : "—");
-            }
-            rows.push_back(row);
-        }
-        out += subheading("The trapezoid's three cases on one joint (SI)");
-        out += html::table({"case", "S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"},
-                           rows, "numbers");
-    }
+    out += lesson05_joint_table(context.robot, j);
+    out += lesson05_profiles_table(j);
+    out += lesson05_trapezoid_cases_table(j);
     return out;
 }
 
@@ -506,19 +525,29 @@ std::string lesson07_body(const SectionContext& context, const json& j) {
 
 }  // namespace
 
-std::string make_dh_table(const Robot& robot) {
-    const bool standard = robot.convention == DhConvention::Standard;
+std::string make_dh_table(const json& lesson01_json) {
+    const json* dh_table = member(lesson01_json, "dh_table");
+    if (!dh_table || !dh_table->is_array() || dh_table->empty()) return "";
+    const bool standard = read_text(member(lesson01_json, "dh_convention")) != "modified";
     std::vector<std::vector<std::string>> rows;
-    for (int i = 0; i < robot.dof(); ++i) {
-        const Joint& joint = robot.joints[static_cast<std::size_t>(i)];
-        const JointType type = joint.dh.type;
-        rows.push_back({std::to_string(i + 1), html::escape(joint.name),
-                        type == JointType::Revolute ? "revolute" : "prismatic",
-                        dh_angle(robot, i, joint.dh.theta), dh_length(robot, i, joint.dh.d),
-                        html::number(joint.dh.a, 6) + " m",
-                        html::number(joint.dh.alpha() * kDegreesPerRadian, 6) + "°",
-                        "[" + html::number(to_course_units(type, joint.limits.q_min), 6) + ", " +
-                            html::number(to_course_units(type, joint.limits.q_max), 6) + "] " +
+    for (std::size_t k = 0; k < dh_table->size(); ++k) {
+        const json& row = (*dh_table)[k];
+        const std::string type_name = read_text(member(row, "type"));
+        const bool revolute = type_name == "revolute";
+        const JointType type = revolute ? JointType::Revolute : JointType::Prismatic;
+        const auto theta = read_number(member(row, "theta")), d = read_number(member(row, "d"));
+        const auto a = read_number(member(row, "a")), alpha = read_number(member(row, "alpha"));
+        const auto q_min = read_number(member(row, "q_min")), q_max = read_number(member(row, "q_max"));
+        if ((!revolute && type_name != "prismatic") || !theta || !d || !a || !alpha || !q_min || !q_max)
+            return "";  // a table the report cannot read is left out, not half shown
+        const int i = static_cast<int>(k);
+        rows.push_back({std::to_string(i + 1), html::escape(read_text(member(row, "joint"))),
+                        html::escape(type_name),
+                        dh_variable_or_constant(revolute, i, *theta * kDegreesPerRadian, "°"),
+                        dh_variable_or_constant(!revolute, i, *d, " m"),
+                        html::number(*a, 6) + " m", html::number(*alpha * kDegreesPerRadian, 6) + "°",
+                        "[" + html::number(to_course_units(type, *q_min), 6) + ", " +
+                            html::number(to_course_units(type, *q_max), 6) + "] " +
                             course_unit(type)});
     }
     return html::table({"i", "joint", "type", "θi", "di", standard ? "ai" : "ai−1",

@@ -24,7 +24,8 @@ struct SectionContext {
 std::string make_lesson_body(const SectionContext& context, const std::string& lesson_name,
                              const nlohmann::json& lesson_json);
 
-// The DH table of the robot (as lesson 1 prints it), HTML. Needs no lesson output.
-std::string make_dh_table(const Robot& robot);
+// The DH table of the robot lesson 1 ran on (as it prints it), HTML, from its JSON's
+// "dh_convention" and "dh_table" (SI); empty when the JSON holds no readable table.
+std::string make_dh_table(const nlohmann::json& lesson01_json);
 
 }  // namespace robomech

@@ -15,6 +15,10 @@ if(TARGET robomech_report)
     ROBOMECH_REPORT_EXE="$<TARGET_FILE:robomech_report>"
     ROBOMECH_CHROMIUM="${ROBOMECH_CHROMIUM}")
   add_dependencies(test_report robomech_report)
+  # Lesson 1 on its own, for the DH table the report renders from its JSON.
+  target_compile_definitions(test_report PRIVATE
+    ROBOMECH_LESSON01_EXE="$<TARGET_FILE:lesson01_dh_frames>")
+  add_dependencies(test_report lesson01_dh_frames)
   catch_discover_tests(test_report TEST_PREFIX "report/" EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
