@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 
@@ -49,7 +50,6 @@
 namespace {
 
 using namespace robomech;
-
 
 // A number with `precision` decimals; a -0.0000 of round-off is shown as 0.
 std::string show_number(double x, int precision = 4) {
@@ -105,12 +105,45 @@ void print_properties(const JacobianProperties& p, int n) {
                              p.manipulability);
 }
 
-// Step 8 on the course robot: why det J = -d3 cos q5, and what happens at q5 = 90°.
-nlohmann::json explain_course_singularities(const Robot& robot, const Eigen::VectorXd& q,
-                                            const VelocityKinematics& now,
-                                            const InverseKinematicsOptions& options) {
-    const WristDecoupling w = compute_wrist_decoupling(now.screws);
-    const double d3 = joint_d(robot.joints[2].dh, q[2]);
+// "d3 = q3 + 0.50 m" or "θ5 = q5 + 90°": the variable of joint i's DH row, from its constant part.
+std::string show_joint_variable(const Robot& robot, int i) {
+    const DhRow& row = robot.joints[i - 1].dh;
+    const bool prismatic = row.type == JointType::Prismatic;
+    const double offset = prismatic ? row.d : to_degrees(row.theta);
+    return fmt::format("{}{} = q{} {} {}", prismatic ? "d" : "θ", i, i, offset < 0 ? "-" : "+",
+                       prismatic ? fmt::format("{:.2f} m", std::abs(offset))
+                                 : fmt::format("{:g}°", std::abs(offset)));
+}
+
+// An angle in whole degrees when it is one up to round-off ("90", "0", never "-0").
+std::string show_degrees(double radians) {
+    return fmt::format("{:g}", std::round(to_degrees(radians) * 1e9) / 1e9 + 0.0);
+}
+
+// "±90°" for two values of opposite sign, "10° or -170°" otherwise.
+std::string show_angle_pair(const std::array<double, 2>& values) {
+    if (show_degrees(values[0]) == show_degrees(-values[1]))
+        return "±" + show_degrees(std::abs(values[0])) + "°";
+    return show_degrees(values[0]) + "° or " + show_degrees(values[1]) + "°";
+}
+
+// "q1, q2, q4 or q6": the joints whose sweep leaves the measure unchanged, the joints that make
+// a singularity (`singular_joints[k]` for joint k + 1) left out: at one the sweep is flat too.
+std::string list_joints_not_depended_on(const std::vector<DeterminantRange>& ranges,
+                                        const std::vector<bool>& singular_joints) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < ranges.size(); ++k)
+        if (!ranges[k].depends_on_joint && !singular_joints[k])
+            names.push_back(fmt::format("q{}", k + 1));
+    std::string text;
+    for (std::size_t k = 0; k < names.size(); ++k)
+        text += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + names[k];
+    return text;
+}
+
+// Step 8 on the course robot, first part: why det J = -d3 cos q5.
+void print_determinant_factors(const Robot& robot, const Eigen::VectorXd& q,
+                               const VelocityKinematics& now, const WristDecoupling& w) {
     print_paragraph(fmt::format(
         "The three wrist axes meet in the wrist centre W = {} m, so the Jacobian taken at W is "
         "[A B; C 0]: the wrist joints turn the hand about W without moving it. Moving the "
@@ -120,30 +153,65 @@ nlohmann::json explain_course_singularities(const Robot& robot, const Eigen::Vec
     print_table(
         {"factor", "what it is", "value here", "for this robot"},
         {{"arm, det C", "velocities of W from joints 1, 2, 3", fmt::format("{:.6f}", w.arm_factor),
-          fmt::format("d3 = q3 + 0.50 m = {:.6f} m", d3)},
+          fmt::format("{} = {:.6f} m", show_joint_variable(robot, 3),
+                      joint_d(robot.joints[2].dh, q[2]))},
          {"wrist, det B", "u4 · (u5 × u6), the wrist axes", fmt::format("{:.6f}", w.wrist_factor),
           fmt::format("sin θ5 = cos q5 = {:.6f}",
                       std::sin(joint_theta(robot.joints[4].dh, q[4])))}});
     std::cout << fmt::format("-det C · det B = {:.6f}, det J = {:.6f}: det J = -d3 · cos q5.\n\n",
                              -w.arm_factor * w.wrist_factor, *now.properties.determinant);
-    print_paragraph(
-        "Wrist singularity, q5 = ±90°: θ5 = q5 + 90° is 180° or 0°, the axis of joint 6 (Z5) lines "
-        "up with the axis of joint 4 (Z3), and both pass through W. Joints 4 and 6 then turn the "
-        "hand about the same line — turning one forward and the other back moves nothing — and no "
-        "joint can turn the hand about the axis perpendicular to Z3 and Z4. It lies inside the "
-        "range of q5, so the robot can reach it.\n\n"
-        "Shoulder singularity, d3 = 0: with the radial arm pulled back to q3 = -0.50 m the wrist "
-        "centre sits on the axis of joint 1, and turning the column no longer moves it. q3 "
-        "ranges over [0, 0.9] m, so d3 ≥ 0.50 m and this one cannot be reached.\n\n"
-        "No other: det J does not depend on q1, q2, q4 or q6 (the sweep above).");
+}
 
-    // The same twist asked for at q5 = 90°, everything else as now.
-    Eigen::VectorXd q_singular = q;
-    q_singular[4] = kPi / 2;
+// Step 8 on the course robot, second part: the wrist and shoulder singularities, found on the
+// robot (its DH rows and limits), and whether it can reach them.
+void print_where_singular(const Robot& robot, const Eigen::VectorXd& q,
+                          const WristSingularity& wrist, const ShoulderSingularity& shoulder,
+                          const std::vector<DeterminantRange>& ranges) {
+    const DhRow& row5 = robot.joints[4].dh;
+    const JointLimits& limits3 = robot.joints[2].limits;
+    const double q3 = shoulder.q_singular[2];
+    const bool below = q3 < limits3.q_min;
+    const std::string d3_bound =
+        fmt::format("d3 {} {:.2f} m", below ? "≥" : "≤",
+                    joint_d(robot.joints[2].dh, below ? limits3.q_min : limits3.q_max));
+    std::vector<bool> singular_joints(robot.dof(), false);
+    singular_joints[wrist.joint - 1] = true;
+    for (int k = 0; k < robot.dof(); ++k)
+        if (std::abs(shoulder.q_singular[k] - q[k]) > kPoseTol) singular_joints[k] = true;
+    print_paragraph(fmt::format(
+        "Wrist singularity, q5 = {}: {} is {}° or {}°, the axis of joint 6 (Z{}) lines "
+        "up with the axis of joint 4 (Z{}), and both pass through W. Joints 4 and 6 then turn the "
+        "hand about the same line — turning one forward and the other back moves nothing — and no "
+        "joint can turn the hand about the axis perpendicular to Z{} and Z{}. {}\n\n"
+        "Shoulder singularity, d3 = 0: with the radial arm pulled back to q3 = {:.2f} m the wrist "
+        "centre sits on the axis of joint 1, and turning the column no longer moves it. q3 "
+        "ranges over [{:g}, {:g}] m, {}.\n\n"
+        "No other: det J does not depend on {} (the sweep above).",
+        show_angle_pair(wrist.values), show_joint_variable(robot, 5),
+        show_degrees(joint_theta(row5, wrist.values[0])),
+        show_degrees(joint_theta(row5, wrist.values[1])),
+        joint_axis_frame(robot.convention, 6), joint_axis_frame(robot.convention, 4),
+        joint_axis_frame(robot.convention, 4), joint_axis_frame(robot.convention, 5),
+        wrist.within_limits[0] || wrist.within_limits[1]
+            ? "It lies inside the range of q5, so the robot can reach it."
+            : "It lies outside the range of q5, so the robot cannot reach it.",
+        q3, limits3.q_min, limits3.q_max,
+        shoulder.within_limits ? "which holds it: the robot can reach this one"
+                               : "so " + d3_bound + " and this one cannot be reached",
+        list_joints_not_depended_on(ranges, singular_joints)));
+}
+
+// Step 8 on the course robot, last part: the lesson's tool twist asked for at the wrist
+// singularity, everything else as now.
+nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
+                                                 const Eigen::VectorXd& q_singular,
+                                                 const VelocityKinematics& now,
+                                                 const InverseKinematicsOptions& options) {
     const VelocityKinematics at = compute_all(robot, q_singular, Eigen::VectorXd::Zero(6));
     const Eigen::VectorXd twist = to_twist(now.tcp);
     const InverseSolution damped = compute_inverse_velocity(at.J, twist, options);
-    std::cout << "\nAt q5 = 90° (" << format_joint_values(robot, q_singular) << "):\n"
+    std::cout << "\nAt q5 = " << show_degrees(q_singular[4]) << "° ("
+              << format_joint_values(robot, q_singular) << "):\n"
               << fmt::format("det J = {:.3e} < tiny = {:g}: {}.\n", *at.properties.determinant,
                              options.tiny, damped.singular() ? "SINGULAR" : "not singular");
     print_paragraph(
@@ -167,42 +235,75 @@ nlohmann::json explain_course_singularities(const Robot& robot, const Eigen::Vec
         "lost turn about Z3 × Z4 through W comes with a velocity of the TCP):");
     std::cout << "  " << show(at.properties.weakest_twist.head<3>()) << "; "
               << show(at.properties.weakest_twist.tail<3>()) << '\n';
+    return {{"q", to_json_array(q_singular)},
+            {"det_jacobian", *at.properties.determinant},
+            {"method", to_string(damped.method)},
+            {"damping", damped.damping},
+            {"qd", to_json_array(damped.x)},
+            {"residual", damped.residual},
+            {"null_motion", to_json_array(null)}};
+}
+
+// Step 8 on the course robot: det J's two factors, where each vanishes, what happens there.
+nlohmann::json explain_course_singularities(const Robot& robot, const LessonState& state,
+                                            const VelocityKinematics& now,
+                                            const std::vector<DeterminantRange>& ranges) {
+    const WristDecoupling w = compute_wrist_decoupling(now.screws);
+    const WristSingularity wrist = find_wrist_singularity(robot, state.q);
+    const ShoulderSingularity shoulder = find_shoulder_singularity(robot, state.q);
+    print_determinant_factors(robot, state.q, now, w);
+    print_where_singular(robot, state.q, wrist, shoulder, ranges);
+    const nlohmann::json at_singular =
+        print_damped_at_wrist_singularity(robot, wrist.q_singular, now, state.inverse);
     return {{"det_jacobian", *now.properties.determinant},
             {"arm_factor", w.arm_factor},
             {"wrist_factor", w.wrist_factor},
             {"wrist_centre", to_json_array(w.wrist_centre_0)},
-            {"at_q5_90",
-             {{"q", to_json_array(q_singular)},
-              {"det_jacobian", *at.properties.determinant},
-              {"method", to_string(damped.method)},
-              {"damping", damped.damping},
-              {"qd", to_json_array(damped.x)},
-              {"residual", damped.residual},
-              {"null_motion", to_json_array(null)}}},
-            {"reachable", {{"wrist q5 = ±90°", true}, {"shoulder d3 = 0 (q3 = -0.5 m)", false}}}};
+            {"at_q5_90", at_singular},
+            {"reachable",
+             {{"wrist q5 = " + show_angle_pair(wrist.values),
+               wrist.within_limits[0] || wrist.within_limits[1]},
+              {fmt::format("shoulder d3 = 0 (q3 = {:g} m)", shoulder.q_singular[2]),
+               shoulder.within_limits}}}};
+}
+
+// Step 8 on another robot: the two factors when it has a spherical wrist.
+nlohmann::json explain_spherical_wrist(const VelocityKinematics& now) {
+    const WristDecoupling w = compute_wrist_decoupling(now.screws);
+    if (!w.spherical_wrist) {
+        print_paragraph(
+            "The joints whose sweep changes the measure are the ones a singularity "
+            "of this robot depends on.");
+        return nullptr;
+    }
+    print_paragraph(fmt::format(
+        "The last three axes meet at W = {} m (a spherical wrist): det J = -det C · det "
+        "B = -({:.6f}) · ({:.6f}), the arm factor (joints 1-3 moving W) times the wrist "
+        "factor (the wrist axes' triple product). Either being zero is a singularity.",
+        show(w.wrist_centre_0), w.arm_factor, w.wrist_factor));
+    return {{"arm_factor", w.arm_factor}, {"wrist_factor", w.wrist_factor}};
 }
 
 // Step 8: which joints det J depends on, for any robot.
-void print_sweeps(const Robot& robot, const Eigen::VectorXd& q, bool square) {
+std::vector<DeterminantRange> print_sweeps(const Robot& robot, const Eigen::VectorXd& q,
+                                           bool square) {
+    std::vector<DeterminantRange> ranges;
     std::vector<std::vector<std::string>> rows;
     for (int joint = 1; joint <= robot.dof(); ++joint) {
         const JointLimits& limits = robot.joints[joint - 1].limits;
-        std::vector<double> values;
-        for (int k = 0; k <= 24; ++k)
-            values.push_back(limits.q_min + k * (limits.q_max - limits.q_min) / 24.0);
-        const std::vector<double> measures = compute_determinant_sweep(robot, q, joint, values);
-        const auto [lo, hi] = std::minmax_element(measures.begin(), measures.end());
-        const bool changes = *hi - *lo > 1e-9 * std::max(1.0, std::abs(*hi));
+        ranges.push_back(compute_determinant_range(robot, q, joint, 24));
         const JointType type = robot.joints[joint - 1].dh.type;
         rows.push_back({fmt::format("q{}", joint),
                         fmt::format("[{:g}, {:g}]{}", to_course_units(type, limits.q_min),
                                     to_course_units(type, limits.q_max), course_unit(type)),
-                        fmt::format("{:.4f}", *lo), fmt::format("{:.4f}", *hi),
-                        changes ? "yes" : "no"});
+                        fmt::format("{:.4f}", ranges.back().smallest),
+                        fmt::format("{:.4f}", ranges.back().largest),
+                        ranges.back().depends_on_joint ? "yes" : "no"});
     }
     print_table({"joint swept", "over", square ? "min det J" : "min manipulability",
                  square ? "max det J" : "max manipulability", "depends on it"},
                 rows);
+    return ranges;
 }
 
 // Step 6, the analytic Jacobians of the three Euler conventions and the angle rates they give.
@@ -280,25 +381,16 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
     return checked;
 }
 
-int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
-    const int n = robot.dof();
-    const LessonState state = parse_lesson_state(robot, texts);
-    const Eigen::VectorXd& q = state.q;
-    const Eigen::VectorXd& qd = state.qd;
-    const InverseKinematicsOptions& options = state.inverse;
-    const bool course = is_course_robot(robot);
-
-    Chapter chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
-                  fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
-                              to_string(robot.convention), robot.source));
-
-    // Step 1: where the robot is and how fast its joints move.
+// Step 1: where the robot is and how fast its joints move.
+void step_state(Chapter& chapter, const Robot& robot, const LessonState& state) {
     chapter.step("The state: joint values q and joint velocities q̇");
-    std::cout << "q  = " << format_joint_values(robot, q) << '\n'
-              << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n';
+    std::cout << "q  = " << format_joint_values(robot, state.q) << '\n'
+              << "q̇  = " << format_joint_rates(robot, state.qd, JointRate::Velocity) << '\n';
     if (!state.qd_given) std::cout << "(q̇ is the lesson's default; --qd gives your own.)\n";
+}
 
-    // Step 2: a joint's screw matrix in its own frame.
+// Step 2: a joint's screw matrix in its own frame.
+void step_screw_in_own_frame(Chapter& chapter) {
     chapter.step("The screw matrix of a joint in its own frame, L(i)");
     print_paragraph(
         "A joint moves its link relative to the previous one along a screw axis: a revolute "
@@ -311,13 +403,15 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
         "\nThe upper-left block is [z]×, the cross-product matrix of the axis z = (0, 0, 1) "
         "(angular velocity per unit q̇); the last column is the velocity of the point at the "
         "origin per unit q̇.");
+}
 
-    // Step 3: every screw in the base frame.
-    const VelocityKinematics now = compute_all(robot, q, qd);
-    chapter.step(robot.convention == DhConvention::Standard
-                      ? "Every screw in the base frame: L0i = M0,i-1 · L(i) · M(i-1,0)"
-                      : "Every screw in the base frame: L0i = M0i · L(i) · M(i,0)");
-    if (robot.convention == DhConvention::Standard)
+// Step 3: every screw in the base frame.
+void step_screws_in_base_frame(Chapter& chapter, const Robot& robot,
+                               const VelocityKinematics& now) {
+    const bool standard = robot.convention == DhConvention::Standard;
+    chapter.step(standard ? "Every screw in the base frame: L0i = M0,i-1 · L(i) · M(i-1,0)"
+                          : "Every screw in the base frame: L0i = M0i · L(i) · M(i,0)");
+    if (standard)
         print_paragraph(
             "In the standard convention joint i turns about (or slides along) Z(i-1), "
             "the z axis of frame i-1; M(i-1,0) = M0,i-1⁻¹ is the course's M_rec.");
@@ -325,7 +419,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
         print_paragraph(
             "In the modified convention joint i turns about (or slides along) Z(i), "
             "the z axis of its own frame, so frame i carries L(i) into frame 0.");
-    for (int i = 1; i <= n; ++i) {
+    for (int i = 1; i <= robot.dof(); ++i) {
         const ScrewAxis axis = to_screw_axis(now.screws.L_0[i]);
         std::cout << fmt::format("Joint {} ({}): axis direction {}", i, to_string(axis.type),
                                  show(axis.direction));
@@ -335,8 +429,10 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
         print_matrix(fmt::format("L0{}", i), now.screws.L_0[i]);
         std::cout << '\n';
     }
+}
 
-    // Step 4: the velocity matrices.
+// Step 4: the velocity matrices add up along the chain.
+void step_velocity_matrices(Chapter& chapter, int n, const VelocityKinematics& now) {
     chapter.step("Velocity matrices: W(i-1,i) = L0i · q̇i and W0i = W0,i-1 + W(i-1,i)");
     print_paragraph(
         "All in frame 0, so they simply add up along the chain. W0i = [[ω]×  v; 0 0]: ω is the "
@@ -350,8 +446,10 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
                              show(now.velocities.W_0[i].apply(now.poses.M_0[i].p))});
     }
     print_table({"link", "ω (rad/s, frame 0)", "velocity of O_i (m/s, frame 0)"}, link_rows);
+}
 
-    // Step 5: the tool centre point.
+// Step 5: the tool centre point.
+void step_tool_centre_point(Chapter& chapter, int n, const VelocityKinematics& now) {
     chapter.step("The tool centre point: P = M0t · (0, 0, 0, 1), Ṗ = W0t · P");
     print_paragraph(fmt::format(
         "The tool is rigid with link {}, so W0t = W0{}. Its angular velocity is read from W0t's "
@@ -360,8 +458,11 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     std::cout << "P (m)        = " << show(now.tcp.P_0) << '\n'
               << "Ṗ (m/s)      = " << show(now.tcp.P_dot_0) << '\n'
               << "ω (rad/s)    = " << show(now.tcp.omega_0) << '\n';
+}
 
-    // Step 6: the Jacobian.
+// Step 6: the Jacobian, its properties and the analytic Jacobians; returns the latter's JSON.
+nlohmann::json step_jacobian(Chapter& chapter, int n, const VelocityKinematics& now,
+                             const Eigen::VectorXd& qd) {
     chapter.step("The Jacobian J: one column per joint, (ω, Ṗ) = J · q̇");
     print_paragraph(
         "Column i is L0i applied at the TCP: its angular part axial(L0i) (the joint axis for a "
@@ -380,12 +481,16 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
         "\nAnalytic Jacobians J_A: rows 1-3 the rates of the tool's Euler angles, "
         "(φ̇, θ̇, ψ̇) = E(φ, θ, ψ)⁻¹ ω with ω = E (φ̇, θ̇, ψ̇) (jacobian.hpp), rows 4-6 "
         "as in J.");
-    const nlohmann::json analytic_json = print_analytic_jacobians(now, qd);
+    return print_analytic_jacobians(now, qd);
+}
 
-    // Step 7: inverse velocity.
+// Step 7: the joint velocities back from the tool twist.
+InverseSolution step_inverse_velocity(Chapter& chapter, const Robot& robot,
+                                      const LessonState& state, const VelocityKinematics& now) {
+    const int n = robot.dof();
+    const InverseKinematicsOptions& options = state.inverse;
     chapter.step("Inverse velocity: q̇ = J⁻¹ · (ω, Ṗ)");
-    const Eigen::VectorXd twist = to_twist(now.tcp);
-    const InverseSolution inverse = compute_inverse_velocity(now.J, twist, options);
+    const InverseSolution inverse = compute_inverse_velocity(now.J, to_twist(now.tcp), options);
     print_paragraph(fmt::format(
         "Given the tool twist (ω, Ṗ) of step 5, which joint velocities give it? With |det J| ≥ "
         "tiny = {:g} (--tiny) we solve J q̇ = (ω, Ṗ) exactly; below it J⁻¹ is ill-defined and "
@@ -401,114 +506,152 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
             "least squares returns the smallest joint velocities that give nearly the same twist.");
     std::cout << "q̇ = " << format_joint_rates(robot, inverse.x, JointRate::Velocity) << '\n'
               << fmt::format("round trip: max |q̇ - q̇ given| = {:.3e}, |J q̇ - (ω, Ṗ)| = {:.3e}\n",
-                             max_abs(inverse.x - qd), inverse.residual);
+                             max_abs(inverse.x - state.qd), inverse.residual);
     if (n > 6)
         print_paragraph(
             "The robot is redundant: J⁺ gives the smallest joint velocities with the "
             "same twist, so they need not be the q̇ we started from.");
+    return inverse;
+}
 
-    // Step 8: the singular configurations.
+// Step 8: the singular configurations; returns their JSON.
+nlohmann::json step_singular_configurations(Chapter& chapter, const Robot& robot,
+                                            const LessonState& state,
+                                            const VelocityKinematics& now) {
+    const int n = robot.dof();
     chapter.step("The singular configurations of the robot: where det J = 0");
     print_paragraph(
         fmt::format("Sweep one joint over its range with the others at q, and watch {}:",
                     n == 6 ? "det J" : "the manipulability (det J exists only for n = 6)"));
-    print_sweeps(robot, q, n == 6);
+    const std::vector<DeterminantRange> ranges = print_sweeps(robot, state.q, n == 6);
     std::cout << '\n';
-    nlohmann::json singular_json;
-    if (course) {
-        singular_json = explain_course_singularities(robot, q, now, options);
-    } else {
-        const WristDecoupling w = compute_wrist_decoupling(now.screws);
-        if (w.spherical_wrist) {
-            print_paragraph(fmt::format(
-                "The last three axes meet at W = {} m (a spherical wrist): det J = -det C · det "
-                "B = -({:.6f}) · ({:.6f}), the arm factor (joints 1-3 moving W) times the wrist "
-                "factor (the wrist axes' triple product). Either being zero is a singularity.",
-                show(w.wrist_centre_0), w.arm_factor, w.wrist_factor));
-            singular_json = {{"arm_factor", w.arm_factor}, {"wrist_factor", w.wrist_factor}};
-        } else {
-            print_paragraph(
-                "The joints whose sweep changes the measure are the ones a singularity "
-                "of this robot depends on.");
-        }
-    }
+    if (is_course_robot(robot)) return explain_course_singularities(robot, state, now, ranges);
+    return explain_spherical_wrist(now);
+}
 
-    // Step 9: the course notes.
-    nlohmann::json notes_json = nlohmann::json::array();
-    if (course) {
-        chapter.step("The course notes' Part 3 formulas at this state");
-        notes_json = print_course_notes(
-            robot, {q, qd, Eigen::VectorXd::Zero(n), now.poses, now.screws, now.velocities, {}});
-    }
+// Step 9 (the course robot only): the notes' Part 3 velocity formulas at this state.
+nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const LessonState& state,
+                                 const VelocityKinematics& now) {
+    if (!is_course_robot(robot)) return nlohmann::json::array();
+    chapter.step("The course notes' Part 3 formulas at this state");
+    return print_course_notes(robot, {state.q, state.qd, Eigen::VectorXd::Zero(robot.dof()),
+                                      now.poses, now.screws, now.velocities, {}});
+}
 
-    // Step 10: Simbody.
+// Step 10: Simbody.
+CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
+                                    const LessonState& state, const VelocityKinematics& now,
+                                    const InverseSolution& inverse) {
     chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "The twin's body velocities V_GB = (ω, velocity of the body origin), its tool station "
         "velocity and its frame Jacobian come from Simbody's mobilizers, with no screw matrix.");
-    const CheckedAgainstTwin checked = cross_check(robot, q, qd, now, inverse);
-    const CrossCheckTable& checks = checked.checks;
-    checks.print("");
+    const CheckedAgainstTwin checked = cross_check(robot, state.q, state.qd, now, inverse);
+    checked.checks.print("");
+    return checked;
+}
 
-    // The picture: the TCP's velocity as two arrows.
-    nlohmann::json figures = nlohmann::json::array(), arrow_scales;
-    if (cli.figures_enabled()) {
-        const std::string picture = cli.output_folder() + "/tcp_velocity.png";
-        const std::vector<double> scales = write_tcp_arrows_picture(
-            robot, q,
-            {{"v", "the TCP's linear velocity", now.tcp.P_dot_0, "m/s", {0.0, 0.6, 0.6}, "teal"},
-             {"ω", "its angular velocity", now.tcp.omega_0, "rad/s", {0.75, 0.1, 0.65}, "magenta"}},
-            "Lesson 3: the TCP's velocity, arrows from the TCP", picture);
-        std::cout << fmt::format(
-            "\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)\n",
-            picture, scales[0], scales[1]);
-        figures.push_back(picture);
-        arrow_scales = {{"v_m_per_m_per_s", scales[0]}, {"omega_m_per_rad_per_s", scales[1]}};
-    }
+// The picture: the TCP's velocity as two arrows; its file and the arrows' scales for the JSON.
+struct DrawnPicture {
+    nlohmann::json figures = nlohmann::json::array();
+    nlohmann::json arrow_scales;
+};
 
+DrawnPicture draw_tcp_velocity(LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
+                               const VelocityKinematics& now) {
+    DrawnPicture drawn;
+    if (!cli.figures_enabled()) return drawn;
+    const std::string picture = cli.output_folder() + "/tcp_velocity.png";
+    const std::vector<double> scales = write_tcp_arrows_picture(
+        robot, q,
+        {{"v", "the TCP's linear velocity", now.tcp.P_dot_0, "m/s", {0.0, 0.6, 0.6}, "teal"},
+         {"ω", "its angular velocity", now.tcp.omega_0, "rad/s", {0.75, 0.1, 0.65}, "magenta"}},
+        "Lesson 3: the TCP's velocity, arrows from the TCP", picture);
+    std::cout << fmt::format(
+        "\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)\n", picture,
+        scales[0], scales[1]);
+    drawn.figures.push_back(picture);
+    drawn.arrow_scales = {{"v_m_per_m_per_s", scales[0]}, {"omega_m_per_rad_per_s", scales[1]}};
+    return drawn;
+}
+
+// What the steps computed, for the lesson's JSON.
+struct LessonResults {
+    nlohmann::json analytic, singularities, course_notes;
+    InverseSolution inverse;
+    CheckedAgainstTwin checked;
+    DrawnPicture picture;
+};
+
+nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
+                                const VelocityKinematics& now, const LessonResults& results) {
     nlohmann::json L_json = nlohmann::json::array(), W_json = nlohmann::json::array();
-    for (int i = 1; i <= n; ++i) {
+    for (int i = 1; i <= robot.dof(); ++i) {
         L_json.push_back(to_json_rows(now.screws.L_0[i]));
         W_json.push_back(to_json_rows(now.velocities.W_0[i]));
     }
-    nlohmann::json properties_json = {
+    const nlohmann::json properties_json = {
         {"singular_values", to_json_array(now.properties.singular_values)},
         {"condition_number", std::isfinite(now.properties.condition_number)
                                  ? nlohmann::json(now.properties.condition_number)
                                  : nlohmann::json(nullptr)},
         {"manipulability", now.properties.manipulability}};
-    cli.write_json(
-        {{"lesson", "lesson03_velocity"},
-         {"robot", robot.name},
-         {"units", "SI: rad, m, s"},
-         {"q", to_json_array(q)},
-         {"qd", to_json_array(qd)},
-         {"L0i", L_json},
-         {"W0i", W_json},
-         {"tcp_position", to_json_array(now.tcp.P_0)},
-         {"tcp_velocity", to_json_array(now.tcp.P_dot_0)},
-         {"tcp_angular_velocity", to_json_array(now.tcp.omega_0)},
-         {"jacobian", to_json_rows(now.J)},
-         {"det_jacobian", now.properties.determinant ? nlohmann::json(*now.properties.determinant)
-                                                     : nlohmann::json(nullptr)},
-         {"jacobian_properties", properties_json},
-         {"analytic_jacobian", analytic_json},
-         {"inverse_velocity",
-          {{"method", to_string(inverse.method)},
-           {"singular", inverse.singular()},
-           {"measure", inverse.measure},
-           {"tiny", options.tiny},
-           {"damping", inverse.damping},
-           {"qd", to_json_array(inverse.x)},
-           {"residual", inverse.residual}}},
-         {"singularities", singular_json},
-         {"course_notes", notes_json},
-         {"simbody_max_abs_diff", checked.simbody_max},
-         {"figures", figures},
-         {"arrow_scales", arrow_scales},
-         {"cross_checks", checks.to_json()},
-         {"all_passed", checks.all_passed()}});
-    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+    const InverseSolution& inverse = results.inverse;
+    return {{"lesson", "lesson03_velocity"},
+            {"robot", robot.name},
+            {"units", "SI: rad, m, s"},
+            {"q", to_json_array(state.q)},
+            {"qd", to_json_array(state.qd)},
+            {"L0i", L_json},
+            {"W0i", W_json},
+            {"tcp_position", to_json_array(now.tcp.P_0)},
+            {"tcp_velocity", to_json_array(now.tcp.P_dot_0)},
+            {"tcp_angular_velocity", to_json_array(now.tcp.omega_0)},
+            {"jacobian", to_json_rows(now.J)},
+            {"det_jacobian", now.properties.determinant
+                                 ? nlohmann::json(*now.properties.determinant)
+                                 : nlohmann::json(nullptr)},
+            {"jacobian_properties", properties_json},
+            {"analytic_jacobian", results.analytic},
+            {"inverse_velocity",
+             {{"method", to_string(inverse.method)},
+              {"singular", inverse.singular()},
+              {"measure", inverse.measure},
+              {"tiny", state.inverse.tiny},
+              {"damping", inverse.damping},
+              {"qd", to_json_array(inverse.x)},
+              {"residual", inverse.residual}}},
+            {"singularities", results.singularities},
+            {"course_notes", results.course_notes},
+            {"simbody_max_abs_diff", results.checked.simbody_max},
+            {"figures", results.picture.figures},
+            {"arrow_scales", results.picture.arrow_scales},
+            {"cross_checks", results.checked.checks.to_json()},
+            {"all_passed", results.checked.checks.all_passed()}};
+}
+
+// The chapter's outline: one call per printed step.
+int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
+    const int n = robot.dof();
+    const LessonState state = parse_lesson_state(robot, texts);
+    Chapter chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
+                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name,
+                                n, to_string(robot.convention), robot.source));
+    step_state(chapter, robot, state);
+    step_screw_in_own_frame(chapter);
+    const VelocityKinematics now = compute_all(robot, state.q, state.qd);
+    step_screws_in_base_frame(chapter, robot, now);
+    step_velocity_matrices(chapter, n, now);
+    step_tool_centre_point(chapter, n, now);
+    LessonResults results;
+    results.analytic = step_jacobian(chapter, n, now, state.qd);
+    results.inverse = step_inverse_velocity(chapter, robot, state, now);
+    results.singularities = step_singular_configurations(chapter, robot, state, now);
+    results.course_notes = step_course_notes(chapter, robot, state, now);
+    results.checked = step_cross_check(chapter, robot, state, now, results.inverse);
+    results.picture = draw_tcp_velocity(cli, robot, state.q, now);
+    cli.write_json(make_lesson_json(robot, state, now, results));
+    return results.checked.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
 }  // namespace

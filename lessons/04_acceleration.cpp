@@ -67,228 +67,324 @@ nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
     return print_part3_formulas(course_notes_part3_acceleration(robot), state);
 }
 
-int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
-    const int n = robot.dof();
-    const LessonState state = parse_lesson_state(robot, texts);
-    const Eigen::VectorXd& q = state.q;
-    const Eigen::VectorXd& qd = state.qd;
-    const Eigen::VectorXd& qdd = state.qdd;
-    const InverseKinematicsOptions& options = state.inverse;
-    const bool course = is_course_robot(robot);
+// Everything the steps show at one state: lesson 3's screws and velocities, the acceleration
+// matrices (route 1), the TCP's motion and the Jacobian with its derivative.
+struct AccelerationKinematics {
+    ChainPoses poses;
+    ChainScrews screws;
+    ChainVelocities velocities;
+    ChainAccelerations accelerations;
+    TcpVelocity tcp_velocity;
+    TcpAcceleration tcp;
+    Eigen::MatrixXd J, J_dot;
+    Eigen::VectorXd J_dot_qd, twist_rate;
+};
 
-    Chapter chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
-                  fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
-                              to_string(robot.convention), robot.source));
+AccelerationKinematics compute_all(const Robot& robot, const LessonState& state) {
+    AccelerationKinematics k;
+    k.poses = compute_forward_kinematics(robot, state.q);
+    k.screws = compute_screws(robot, k.poses);
+    k.velocities = compute_velocities(k.screws, state.qd);
+    k.accelerations = compute_accelerations(k.screws, k.velocities, state.qdd);
+    k.tcp_velocity = make_tcp_velocity(k.poses, k.velocities);
+    k.tcp = make_tcp_acceleration(k.poses, k.accelerations);
+    k.J = compute_tool_jacobian(k.poses, k.screws);
+    k.J_dot = compute_tool_jacobian_derivative(k.poses, k.screws, k.velocities);
+    k.J_dot_qd = k.J_dot * state.qd;
+    k.twist_rate = to_twist_rate(k.tcp);
+    return k;
+}
 
-    // Step 1: the state.
+// Step 1: the state.
+void step_state(Chapter& chapter, const Robot& robot, const LessonState& state) {
     chapter.step("The state: q, q̇ and q̈");
-    std::cout << "q  = " << format_joint_values(robot, q) << '\n'
-              << "q̇  = " << format_joint_rates(robot, qd, JointRate::Velocity) << '\n'
-              << "q̈  = " << format_joint_rates(robot, qdd, JointRate::Acceleration) << '\n';
+    std::cout << "q  = " << format_joint_values(robot, state.q) << '\n'
+              << "q̇  = " << format_joint_rates(robot, state.qd, JointRate::Velocity) << '\n'
+              << "q̈  = " << format_joint_rates(robot, state.qdd, JointRate::Acceleration) << '\n';
     if (!state.qd_given || !state.qdd_given)
         std::cout << "(Defaults of the lesson where --qd / --qdd were not given.)\n";
+}
 
-    // Step 2: what lesson 3 gave.
-    const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainScrews screws = compute_screws(robot, poses);
-    const ChainVelocities velocities = compute_velocities(screws, qd);
+// Step 2: what lesson 3 gave.
+void step_from_lesson_3(Chapter& chapter, int n, const AccelerationKinematics& now) {
     chapter.step("From lesson 3: the screw matrices L0i and the velocity matrices W0i");
     print_paragraph(
         fmt::format("L0i = M0,i-1 · L(i) · M(i-1,0) and W0i = W0,i-1 + L0i q̇i, all in frame 0 "
                     "(lesson03_velocity prints every one). The hand's, for reference:"));
-    print_matrix(fmt::format("W0{}", n), velocities.W_0[n]);
+    print_matrix(fmt::format("W0{}", n), now.velocities.W_0[n]);
+}
 
-    // Step 3: route 1.
-    chapter.step("Acceleration matrices from the screws: H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)");
+// Step 3: route 1, the acceleration matrices from the screws.
+void step_acceleration_matrices(Chapter& chapter, int n, const AccelerationKinematics& now) {
+    chapter.step(
+        "Acceleration matrices from the screws: H0i = H0,i-1 + H(i-1,i) + 2 W0,i-1 W(i-1,i)");
     print_paragraph(
         "H(i-1,i) = L0i q̈i + (L0i q̇i)² is joint i's own acceleration of link i relative to link "
         "i-1 (the square is the centripetal part). Added in frame 0 it needs the Coriolis term "
         "2 W0,i-1 W(i-1,i): link i-1 is itself moving while joint i moves link i on it.");
-    const ChainAccelerations accelerations = compute_accelerations(screws, velocities, qdd);
     for (int i = 1; i <= n; ++i) {
-        print_matrix(fmt::format("H0{}", i), accelerations.H_0[i]);
+        print_matrix(fmt::format("H0{}", i), now.accelerations.H_0[i]);
         std::cout << '\n';
     }
+}
 
-    // Step 4: route 2, the course's.
-    chapter.step("The course's route: H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i)");
+// Route 2's matrices and how far they are from route 1's.
+struct CourseRoute {
+    DhDerivativeRoute route;
+    double gap = 0.0;  // the largest difference of W0i and H0i between the routes
+};
+
+// Step 4: route 2, the course's, by the derivatives of each DH matrix.
+CourseRoute step_course_route(Chapter& chapter, const Robot& robot, const LessonState& state,
+                              const AccelerationKinematics& now) {
+    chapter.step(
+        "The course's route: H0i = H0,i-1 + M0,i-1 · M̈(i-1,i) · M(i,0) + 2 W0,i-1 W(i-1,i)");
     print_paragraph(
         "Differentiate each DH matrix by its joint value, entry by entry: Ṁ(i-1,i) = (∂M/∂q) q̇ and "
         "M̈(i-1,i) = (∂²M/∂q²) q̇² + (∂M/∂q) q̈. Carried into frame 0 on both sides — on the right "
         "by M(i,0) = M0i⁻¹, as the notes print it — they give W(i-1,i) = M0,i-1 Ṁ(i-1,i) M(i,0) "
         "and the same H0i as step 3, without any screw matrix.");
-    const DhDerivativeRoute route = compute_motion_by_dh_derivatives(robot, poses, q, qd, qdd);
+    CourseRoute course{
+        compute_motion_by_dh_derivatives(robot, now.poses, state.q, state.qd, state.qdd), 0.0};
+    const DhDerivativeRoute& route = course.route;
     std::vector<std::vector<std::string>> route_rows;
-    double route_gap = 0.0;
-    for (int i = 1; i <= n; ++i) {
+    for (int i = 1; i <= robot.dof(); ++i) {
         print_matrix(fmt::format("Ṁ{}{}", i - 1, i), route.M_dot_im1_i[i]);
         std::cout << '\n';
         print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_im1_i[i]);
         std::cout << '\n';
-        const double gap_W = max_abs(route.velocities.W_0[i].to_matrix() - velocities.W_0[i].to_matrix());
-        const double gap_H = max_abs(route.accelerations.H_0[i].to_matrix() - accelerations.H_0[i].to_matrix());
-        route_gap = std::max({route_gap, gap_W, gap_H});
+        const double gap_W = max_abs(route.velocities.W_0[i].to_matrix() -
+                                     now.velocities.W_0[i].to_matrix());
+        const double gap_H = max_abs(route.accelerations.H_0[i].to_matrix() -
+                                     now.accelerations.H_0[i].to_matrix());
+        course.gap = std::max({course.gap, gap_W, gap_H});
         route_rows.push_back(
             {std::to_string(i), fmt::format("{:.3e}", gap_W), fmt::format("{:.3e}", gap_H)});
     }
     print_table({"frame i", "max |W0i(route 2) - W0i|", "max |H0i(route 2) - H0i(route 1)|"},
                 route_rows);
+    return course;
+}
 
-    // Step 5: what H says about each link.
-    chapter.step("Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
+// Step 5: what H says about each link.
+void step_link_accelerations(Chapter& chapter, int n, const AccelerationKinematics& now) {
+    chapter.step(
+        "Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
     print_paragraph(
         "H0i = [[α]× + [ω]×²  a; 0 0], so H - W² = Ẇ leaves [α]× in its upper-left block. Like "
         "W's, H's last column belongs to the point of link i at the origin of frame 0; the origin "
         "O_i of frame i accelerates with H0i · O_i.");
     std::vector<std::vector<std::string>> link_rows;
     for (int i = 1; i <= n; ++i)
-        link_rows.push_back(
-            {std::to_string(i),
-             show(make_angular_acceleration(accelerations.H_0[i])),
-             show(accelerations.H_0[i].apply(poses.M_0[i].p))});
+        link_rows.push_back({std::to_string(i),
+                             show(make_angular_acceleration(now.accelerations.H_0[i])),
+                             show(now.accelerations.H_0[i].apply(now.poses.M_0[i].p))});
     print_table({"link", "α (rad/s², frame 0)", "acceleration of O_i (m/s², frame 0)"}, link_rows);
+}
 
-    // Step 6: the TCP.
+// Step 6: the TCP, from H and from the Jacobian.
+void step_tool_centre_point(Chapter& chapter, const LessonState& state,
+                            const AccelerationKinematics& now) {
     chapter.step("The tool centre point: P̈ = H0t · P, and (ω̇, P̈) = J q̈ + J̇ q̇");
-    const TcpVelocity tcp_velocity = make_tcp_velocity(poses, velocities);
-    const TcpAcceleration tcp = make_tcp_acceleration(poses, accelerations);
-    const Eigen::MatrixXd J = compute_tool_jacobian(poses, screws);
-    const Eigen::MatrixXd J_dot = compute_tool_jacobian_derivative(poses, screws, velocities);
-    const Eigen::VectorXd J_dot_qd = J_dot * qd;
-    const Eigen::VectorXd twist_rate = to_twist_rate(tcp);
-    std::cout << "P (m)          = " << show(tcp_velocity.P_0) << '\n'
-              << "P̈ (m/s²)       = " << show(tcp.P_ddot_0) << '\n'
-              << "ω̇ (rad/s²)     = " << show(tcp.omega_dot_0) << "\n\n";
+    std::cout << "P (m)          = " << show(now.tcp_velocity.P_0) << '\n'
+              << "P̈ (m/s²)       = " << show(now.tcp.P_ddot_0) << '\n'
+              << "ω̇ (rad/s²)     = " << show(now.tcp.omega_dot_0) << "\n\n";
     print_paragraph(
         "The same from the Jacobian: J̇ has columns [axial(L̇0i); L̇0i P + L0i Ṗ] with L̇0i = W0,i-1 "
         "L0i - L0i W0,i-1 (the axis of joint i moves with link i-1), and J̇ q̇ is what the TCP "
         "accelerates by with q̈ = 0 — the centripetal and Coriolis parts.");
-    print_matrix("J̇", J_dot);
-    std::cout << "\nJ̇ q̇ = " << show(J_dot_qd) << '\n'
-              << "J q̈ + J̇ q̇ = " << show(J * qdd + J_dot_qd) << " = (ω̇, P̈) above\n";
+    print_matrix("J̇", now.J_dot);
+    std::cout << "\nJ̇ q̇ = " << show(now.J_dot_qd) << '\n'
+              << "J q̈ + J̇ q̇ = " << show(now.J * state.qdd + now.J_dot_qd)
+              << " = (ω̇, P̈) above\n";
+}
 
-    // Step 7: inverse acceleration.
+// Step 7: the joint accelerations back from the tool's.
+InverseSolution step_inverse_acceleration(Chapter& chapter, const Robot& robot,
+                                          const LessonState& state,
+                                          const AccelerationKinematics& now) {
+    const InverseKinematicsOptions& options = state.inverse;
     chapter.step("Inverse acceleration: q̈ = J⁻¹ · ((ω̇, P̈) - J̇ q̇)");
-    const InverseSolution inverse = compute_inverse_acceleration(J, J_dot_qd, twist_rate, options);
+    const InverseSolution inverse =
+        compute_inverse_acceleration(now.J, now.J_dot_qd, now.twist_rate, options);
     print_paragraph(fmt::format(
         "Given the tool's (ω̇, P̈) and the current q̇, remove the part J̇ q̇ that the motion gives "
         "by itself and invert J as in lesson 3: exactly while |det J| ≥ tiny = {:g}, damped "
         "least squares below (λ up to {:g}), the pseudo-inverse when n ≠ 6.",
         options.tiny, options.max_damping));
-    std::cout << fmt::format("{} = {:.6g} → method: {}{}\n", n == 6 ? "|det J|" : "manipulability",
-                             inverse.measure, to_string(inverse.method),
+    std::cout << fmt::format("{} = {:.6g} → method: {}{}\n",
+                             robot.dof() == 6 ? "|det J|" : "manipulability", inverse.measure,
+                             to_string(inverse.method),
                              inverse.singular() ? fmt::format(" (λ = {:.3g}) — SINGULAR "
                                                               "configuration",
                                                               inverse.damping)
                                                 : "")
               << "q̈ = " << format_joint_rates(robot, inverse.x, JointRate::Acceleration) << '\n'
               << fmt::format("round trip: max |q̈ - q̈ given| = {:.3e}, residual = {:.3e}\n",
-                             max_abs(inverse.x - qdd), inverse.residual);
+                             max_abs(inverse.x - state.qdd), inverse.residual);
     if (inverse.singular())
         print_paragraph(
             "At a singularity J has a null space (lesson 3, step 8): the damped q̈ is "
             "the smallest that gives nearly the same (ω̇, P̈), not the q̈ given.");
+    return inverse;
+}
 
-    // Step 8: the course notes.
-    nlohmann::json notes_json = nlohmann::json::array();
-    if (course) {
-        chapter.step("The course notes' Part 3 acceleration formulas at this state");
-        notes_json =
-            print_course_notes(robot, {q, qd, qdd, poses, screws, velocities, accelerations});
-    }
+// Step 8 (the course robot only): the notes' Part 3 acceleration formulas at this state.
+nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const LessonState& state,
+                                 const AccelerationKinematics& now) {
+    if (!is_course_robot(robot)) return nlohmann::json::array();
+    chapter.step("The course notes' Part 3 acceleration formulas at this state");
+    return print_course_notes(robot, {state.q, state.qd, state.qdd, now.poses, now.screws,
+                                      now.velocities, now.accelerations});
+}
 
-    // Step 9: Simbody.
+struct CheckedAgainstTwin {
+    CrossCheckTable checks;
+    double simbody_max = 0.0;  // the largest difference from Simbody alone
+};
+
+// Step 9: Simbody's body and tool accelerations, the two routes, and the identities.
+CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
+                                    const LessonState& state, const AccelerationKinematics& now,
+                                    double route_gap, const InverseSolution& inverse) {
+    const int n = robot.dof();
     chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "Simbody's calcBodyAccelerationFromUDot gives each body's spatial acceleration A_GB = (α, "
         "acceleration of the body origin) for the same q, q̇, q̈, from its mobilizers alone.");
-    const SimbodyTwin twin(robot);
-    const TwinMotion motion = twin.calc_motion(q, qd, qdd);
-    CrossCheckTable checks;
-    double simbody_max = 0.0;
+    const TwinMotion motion = SimbodyTwin(robot).calc_motion(state.q, state.qd, state.qdd);
+    CheckedAgainstTwin checked;
+    CrossCheckTable& checks = checked.checks;
     for (int i = 1; i <= n; ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
         const double gap = std::max(
-            max_abs(make_angular_acceleration(accelerations.H_0[i]) - body.b_GB),
-            max_abs(accelerations.H_0[i].apply(poses.M_0[i].p) - body.a_GB));
-        simbody_max = std::max(simbody_max, gap);
+            max_abs(make_angular_acceleration(now.accelerations.H_0[i]) - body.b_GB),
+            max_abs(now.accelerations.H_0[i].apply(now.poses.M_0[i].p) - body.a_GB));
+        checked.simbody_max = std::max(checked.simbody_max, gap);
         checks.add(fmt::format("α, a(O{}) from H0{}", i, i),
                    fmt::format("Simbody A_GB of body {}", i), gap, kMotionTol);
     }
-    const double tool_gap = std::max(max_abs(tcp.P_ddot_0 - motion.a_GT),
-                                     max_abs(tcp.omega_dot_0 - motion.bodies[n].b_GB));
-    simbody_max = std::max(simbody_max, tool_gap);
+    const double tool_gap = std::max(max_abs(now.tcp.P_ddot_0 - motion.a_GT),
+                                     max_abs(now.tcp.omega_dot_0 - motion.bodies[n].b_GB));
+    checked.simbody_max = std::max(checked.simbody_max, tool_gap);
     checks.add("P̈ = H0t · P, ω̇", "Simbody tool station acceleration", tool_gap, kMotionTol);
     checks.add("H0i, route 2", "H0i, route 1 (and W0i)", route_gap, kMotionTol);
-    checks.add("J q̈ + J̇ q̇", "(ω̇, P̈) from H0t", max_abs(J * qdd + J_dot_qd - twist_rate),
-               kMotionTol);
+    checks.add("J q̈ + J̇ q̇", "(ω̇, P̈) from H0t",
+               max_abs(now.J * state.qdd + now.J_dot_qd - now.twist_rate), kMotionTol);
     if (!inverse.singular())
         checks.add(n > 6   ? "J · q̈ from J⁺"
                    : n < 6 ? "q̈ from J⁺"
                            : "q̈ from J⁻¹",
                    n > 6 ? "(ω̇, P̈) - J̇ q̇" : "q̈ given",
-                   n > 6 ? inverse.residual : max_abs(inverse.x - qdd), kInverseRoundTripTol);
+                   n > 6 ? inverse.residual : max_abs(inverse.x - state.qdd),
+                   kInverseRoundTripTol);
     else
         checks.add("damped q̈ (singular)", "bound |rhs| / 2λ",
-                   std::max(0.0, inverse.x.norm() -
-                                     (twist_rate - J_dot_qd).norm() / (2 * inverse.damping)),
+                   std::max(0.0, inverse.x.norm() - (now.twist_rate - now.J_dot_qd).norm() /
+                                                        (2 * inverse.damping)),
                    0.0);
     checks.print("");
+    return checked;
+}
 
-    // The picture: the TCP's acceleration as two arrows.
-    nlohmann::json figures = nlohmann::json::array(), arrow_scales;
-    if (cli.figures_enabled()) {
-        const std::string picture = cli.output_folder() + "/tcp_acceleration.png";
-        const std::vector<double> scales = write_tcp_arrows_picture(
-            robot, q,
-            {{"a", "the TCP's acceleration", tcp.P_ddot_0, "m/s²", {0.0, 0.6, 0.6}, "teal"},
-             {"α", "its angular acceleration", tcp.omega_dot_0, "rad/s²", {0.75, 0.1, 0.65},
-              "magenta"}},
-            "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
-        std::cout << fmt::format(
-            "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n",
-            picture, scales[0], scales[1]);
-        figures.push_back(picture);
-        arrow_scales = {{"a_m_per_m_per_s2", scales[0]}, {"alpha_m_per_rad_per_s2", scales[1]}};
-    }
+// The picture: the TCP's acceleration as two arrows; its file and the arrows' scales.
+struct DrawnPicture {
+    nlohmann::json figures = nlohmann::json::array();
+    nlohmann::json arrow_scales;
+};
 
+DrawnPicture draw_tcp_acceleration(LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
+                                   const AccelerationKinematics& now) {
+    DrawnPicture drawn;
+    if (!cli.figures_enabled()) return drawn;
+    const std::string picture = cli.output_folder() + "/tcp_acceleration.png";
+    const std::vector<double> scales = write_tcp_arrows_picture(
+        robot, q,
+        {{"a", "the TCP's acceleration", now.tcp.P_ddot_0, "m/s²", {0.0, 0.6, 0.6}, "teal"},
+         {"α", "its angular acceleration", now.tcp.omega_dot_0, "rad/s²", {0.75, 0.1, 0.65},
+          "magenta"}},
+        "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
+    std::cout << fmt::format(
+        "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n",
+        picture, scales[0], scales[1]);
+    drawn.figures.push_back(picture);
+    drawn.arrow_scales = {{"a_m_per_m_per_s2", scales[0]}, {"alpha_m_per_rad_per_s2", scales[1]}};
+    return drawn;
+}
+
+// What the steps computed, for the lesson's JSON.
+struct LessonResults {
+    CourseRoute course_route;
+    InverseSolution inverse;
+    nlohmann::json course_notes;
+    CheckedAgainstTwin checked;
+    DrawnPicture picture;
+};
+
+nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
+                                const AccelerationKinematics& now, const LessonResults& results) {
+    const DhDerivativeRoute& route = results.course_route.route;
     nlohmann::json H_json = nlohmann::json::array(), H_route_json = nlohmann::json::array();
     nlohmann::json M_dot_json = nlohmann::json::array(), M_ddot_json = nlohmann::json::array();
-    for (int i = 1; i <= n; ++i) {
-        H_json.push_back(to_json_rows(accelerations.H_0[i]));
+    for (int i = 1; i <= robot.dof(); ++i) {
+        H_json.push_back(to_json_rows(now.accelerations.H_0[i]));
         H_route_json.push_back(to_json_rows(route.accelerations.H_0[i]));
         M_dot_json.push_back(to_json_rows(route.M_dot_im1_i[i]));
         M_ddot_json.push_back(to_json_rows(route.M_ddot_im1_i[i]));
     }
-    cli.write_json({{"lesson", "lesson04_acceleration"},
-                    {"robot", robot.name},
-                    {"units", "SI: rad, m, s"},
-                    {"q", to_json_array(q)},
-                    {"qd", to_json_array(qd)},
-                    {"qdd", to_json_array(qdd)},
-                    {"H0i", H_json},
-                    {"H0i_course_route", H_route_json},
-                    {"M_dot_prev_i", M_dot_json},
-                    {"M_ddot_prev_i", M_ddot_json},
-                    {"routes_max_abs_diff", route_gap},
-                    {"tcp_acceleration", to_json_array(tcp.P_ddot_0)},
-                    {"tcp_angular_acceleration", to_json_array(tcp.omega_dot_0)},
-                    {"jdot_qd", to_json_array(J_dot_qd)},
-                    {"inverse_acceleration",
-                     {{"method", to_string(inverse.method)},
-                      {"singular", inverse.singular()},
-                      {"measure", inverse.measure},
-                      {"tiny", options.tiny},
-                      {"damping", inverse.damping},
-                      {"qdd", to_json_array(inverse.x)},
-                      {"residual", inverse.residual}}},
-                    {"course_notes", notes_json},
-                    {"simbody_max_abs_diff", simbody_max},
-                    {"figures", figures},
-                    {"arrow_scales", arrow_scales},
-                    {"cross_checks", checks.to_json()},
-                    {"all_passed", checks.all_passed()}});
-    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+    const InverseSolution& inverse = results.inverse;
+    return {{"lesson", "lesson04_acceleration"},
+            {"robot", robot.name},
+            {"units", "SI: rad, m, s"},
+            {"q", to_json_array(state.q)},
+            {"qd", to_json_array(state.qd)},
+            {"qdd", to_json_array(state.qdd)},
+            {"H0i", H_json},
+            {"H0i_course_route", H_route_json},
+            {"M_dot_prev_i", M_dot_json},
+            {"M_ddot_prev_i", M_ddot_json},
+            {"routes_max_abs_diff", results.course_route.gap},
+            {"tcp_acceleration", to_json_array(now.tcp.P_ddot_0)},
+            {"tcp_angular_acceleration", to_json_array(now.tcp.omega_dot_0)},
+            {"jdot_qd", to_json_array(now.J_dot_qd)},
+            {"inverse_acceleration",
+             {{"method", to_string(inverse.method)},
+              {"singular", inverse.singular()},
+              {"measure", inverse.measure},
+              {"tiny", state.inverse.tiny},
+              {"damping", inverse.damping},
+              {"qdd", to_json_array(inverse.x)},
+              {"residual", inverse.residual}}},
+            {"course_notes", results.course_notes},
+            {"simbody_max_abs_diff", results.checked.simbody_max},
+            {"figures", results.picture.figures},
+            {"arrow_scales", results.picture.arrow_scales},
+            {"cross_checks", results.checked.checks.to_json()},
+            {"all_passed", results.checked.checks.all_passed()}};
+}
+
+// The chapter's outline: one call per printed step.
+int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
+    const int n = robot.dof();
+    const LessonState state = parse_lesson_state(robot, texts);
+    Chapter chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
+                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name,
+                                n, to_string(robot.convention), robot.source));
+    step_state(chapter, robot, state);
+    const AccelerationKinematics now = compute_all(robot, state);
+    step_from_lesson_3(chapter, n, now);
+    step_acceleration_matrices(chapter, n, now);
+    LessonResults results;
+    results.course_route = step_course_route(chapter, robot, state, now);
+    step_link_accelerations(chapter, n, now);
+    step_tool_centre_point(chapter, state, now);
+    results.inverse = step_inverse_acceleration(chapter, robot, state, now);
+    results.course_notes = step_course_notes(chapter, robot, state, now);
+    results.checked =
+        step_cross_check(chapter, robot, state, now, results.course_route.gap, results.inverse);
+    results.picture = draw_tcp_acceleration(cli, robot, state.q, now);
+    cli.write_json(make_lesson_json(robot, state, now, results));
+    return results.checked.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
 }  // namespace
