@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "io/course_units.hpp"
 #include "io/joint_rates.hpp"
@@ -39,6 +40,7 @@
 #include "math/tolerances.hpp"
 #include "model/dh.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "velocity/damped_bound.hpp"
 #include "velocity/inverse_velocity.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
@@ -71,6 +73,9 @@ std::string show_method(const InverseSolution& s) {
 }
 
 double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
+
+// What a damped solution is checked against when nothing bounds it (λ = 0).
+constexpr double kNoBound = std::numeric_limits<double>::infinity();
 
 // The screws, velocities and Jacobian at one configuration: what steps 3-7 show.
 struct VelocityKinematics {
@@ -223,7 +228,7 @@ nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
         "|J q̇ - (ω, Ṗ)| = {:.3e} is the part of the twist this J cannot give; |q̇| = {:.4f} stays "
         "below the damping's bound |v| / 2λ = {:.4f}.",
         damped.residual, damped.x.norm(),
-        damped.damping > 0 ? twist.norm() / (2 * damped.damping) : 0.0));
+        compute_damped_bound(damped, twist).value_or(0.0)));
     const Eigen::VectorXd null = at.properties.weakest_joint_motion;
     print_paragraph(
         fmt::format("The joint motion that moves nothing, (q̇1 ... q̇6) per unit (J times "
@@ -377,7 +382,9 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
                    kInverseRoundTripTol);
     else
         checks.add("damped q̇ (singular)", "bound |v| / 2λ",
-                   std::max(0.0, inverse.x.norm() - twist.norm() / (2 * inverse.damping)), 0.0);
+                   std::max(0.0, inverse.x.norm() - compute_damped_bound(inverse, twist)
+                                                        .value_or(kNoBound)),
+                   0.0);
     return checked;
 }
 

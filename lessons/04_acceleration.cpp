@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "io/course_units.hpp"
 #include "io/joint_rates.hpp"
@@ -40,6 +41,7 @@
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/dh_derivatives.hpp"
+#include "velocity/damped_bound.hpp"
 #include "velocity/inverse_velocity.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
@@ -61,6 +63,9 @@ std::string show(const Eigen::VectorXd& v, int precision = 4) {
 }
 
 double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
+
+// What a damped solution is checked against when nothing bounds it (λ = 0).
+constexpr double kNoBound = std::numeric_limits<double>::infinity();
 
 // Step 8: each Part 3 acceleration formula of the notes evaluated at this state, slips named.
 nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
@@ -280,8 +285,9 @@ CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
                    kInverseRoundTripTol);
     else
         checks.add("damped q̈ (singular)", "bound |rhs| / 2λ",
-                   std::max(0.0, inverse.x.norm() - (now.twist_rate - now.J_dot_qd).norm() /
-                                                        (2 * inverse.damping)),
+                   std::max(0.0, inverse.x.norm() -
+                                     compute_damped_bound(inverse, now.twist_rate - now.J_dot_qd)
+                                         .value_or(kNoBound)),
                    0.0);
     checks.print("");
     return checked;
