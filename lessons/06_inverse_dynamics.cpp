@@ -20,11 +20,14 @@
 #include <iostream>
 #include <optional>
 
+#include "dynamics/armature.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/equivalent_inertia.hpp"
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/mass_matrix.hpp"
+#include "dynamics/power_balance.hpp"
 #include "dynamics/pseudo_inertia.hpp"
+#include "dynamics/tool_wrench.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
@@ -42,7 +45,6 @@
 #include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
-#include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
@@ -57,19 +59,6 @@ struct Instant {
     ChainEnergy energy;
     Eigen::VectorXd equivalent_inertia;
     Eigen::MatrixXd M;
-    std::vector<PseudoInertiaMatrix> J_0;
-};
-
-// The wrench the environment applies on the tool at the TCP (--tcp-force, --tcp-moment), frame 0.
-struct ToolWrench {
-    Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, at the TCP
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // N m
-    bool given() const { return !force.isZero(0.0) || !moment.isZero(0.0); }
-    Eigen::VectorXd as_twist_dual() const {  // [C; F], paired with the tool Jacobian's rows
-        Eigen::VectorXd w(6);
-        w << moment, force;
-        return w;
-    }
 };
 
 Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors,
@@ -78,18 +67,14 @@ Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors,
     const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, s.qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
+    const std::vector<PseudoInertiaMatrix> J_0 = compute_pseudo_inertias_in_0(robot, poses);
     Instant instant;
-    instant.J_0 = compute_pseudo_inertias_in_0(robot, poses);
-    InverseDynamicsOptions links;
-    links.external_on_last_link = make_tcp_action_matrix(poses, wrench.force, wrench.moment);
-    instant.actions = compute_inverse_dynamics(robot, screws, instant.J_0, accelerations, s.qdd, links);
-    InverseDynamicsOptions with_motors = links;
-    with_motors.armature = true;
-    instant.phi_motors =
-        compute_inverse_dynamics(robot, screws, instant.J_0, accelerations, s.qdd, with_motors).phi;
-    instant.energy = compute_energy(robot, velocities, instant.J_0);
+    instant.actions = compute_inverse_dynamics(robot, screws, J_0, accelerations, s.qdd,
+                                               make_tool_wrench_options(poses, wrench));
+    instant.phi_motors = instant.actions.phi + compute_armature_actions(robot, s.qdd);
+    instant.energy = compute_energy(robot, velocities, J_0);
     instant.equivalent_inertia = compute_equivalent_inertias(robot, poses, motors);
-    instant.M = compute_mass_matrix(robot, screws, compute_composite_pseudo_inertias(instant.J_0), motors);
+    instant.M = compute_mass_matrix(robot, screws, compute_composite_pseudo_inertias(J_0), motors);
     return instant;
 }
 
@@ -97,7 +82,15 @@ std::string action_unit(const Robot& robot, int i) {
     return robot.joints[i].dh.type == JointType::Revolute ? "N m" : "N";
 }
 
-// The command line as typed; parsed in run() once the robot is known.
+std::string inertia_unit(const Robot& robot, int i) {
+    return robot.joints[i].dh.type == JointType::Revolute ? "kg m²" : "kg";
+}
+
+double max_abs_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return (a - b).cwiseAbs().maxCoeff();
+}
+
+// The command line as typed; parsed in read_setup() once the robot is known.
 struct LessonOptions {
     std::string profile = "quintic", euler = "XYZ";
     double payload = 1.0;
@@ -107,21 +100,38 @@ struct LessonOptions {
     std::string mesh_density;
 };
 
-int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
-    const int frames = typed.frames;
-    const double payload = typed.payload;
-    if (frames < 3 || frames > kMaxLessonFrames)
-        throw InputError(fmt::format("--frames: must be a whole number from 3 to {}, got {}", kMaxLessonFrames, frames));
-    if (!(payload >= 0.0 && payload <= 1.0))
-        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
-    const double mesh_density = parse_mass_from_meshes(typed.mesh_density);
-    const Robot robot = with_payload_ratio(apply_mass_from_meshes(robot_file, mesh_density), payload);
-    const int n = robot.dof();
-    const bool motors = !typed.no_motors;
+// What the command line sets up: the robot as loaded, the motion, the wrench on the tool.
+struct LessonSetup {
+    Robot robot;
+    double payload = 1.0, mesh_density = 0.0;
+    bool motors = true;
+    int frames = 0;
     ToolWrench wrench;
-    if (!typed.tcp_force.empty()) wrench.force = parse_vector3(typed.tcp_force, "--tcp-force", physical::kForce);
-    if (!typed.tcp_moment.empty()) wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment", physical::kMoment);
-    const ProfileKind kind = parse_profile_kind(typed.profile, "--profile");
+    ProfileKind kind{};
+    LessonMotion motion;
+    double T() const { return motion.plan.T; }
+    PlannedState at(double t) const { return evaluate_plan(motion.plan, t); }
+};
+
+LessonSetup read_setup(const Robot& robot_file, const LessonOptions& typed) {
+    LessonSetup setup;
+    setup.frames = typed.frames;
+    setup.payload = typed.payload;
+    if (setup.frames < 3 || setup.frames > kMaxLessonFrames)
+        throw InputError(fmt::format("--frames: must be a whole number from 3 to {}, got {}",
+                                     kMaxLessonFrames, setup.frames));
+    if (!(setup.payload >= 0.0 && setup.payload <= 1.0))
+        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}",
+                                     setup.payload));
+    setup.mesh_density = parse_mass_from_meshes(typed.mesh_density);
+    setup.robot = with_payload_ratio(apply_mass_from_meshes(robot_file, setup.mesh_density), setup.payload);
+    const Robot& robot = setup.robot;
+    setup.motors = !typed.no_motors;
+    if (!typed.tcp_force.empty())
+        setup.wrench.force = parse_vector3(typed.tcp_force, "--tcp-force", physical::kForce);
+    if (!typed.tcp_moment.empty())
+        setup.wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment", physical::kMoment);
+    setup.kind = parse_profile_kind(typed.profile, "--profile");
     const Eigen::VectorXd q_initial = typed.q.empty() ? default_lesson_configuration(robot)
                                                       : parse_joint_values(robot, typed.q, "--q");
     std::optional<Eigen::Matrix4d> goal;
@@ -129,236 +139,335 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
     std::optional<Eigen::VectorXd> q_final;
     if (!typed.q_final.empty()) q_final = parse_joint_values(robot, typed.q_final, "--q-final");
     if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
-    const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
-    check_motion_has_length(robot, motion.q_initial, motion.q_final,
+    setup.motion = plan_lesson_motion(robot, setup.kind, q_initial, goal, q_final);
+    check_motion_has_length(robot, setup.motion.q_initial, setup.motion.q_final,
                             goal ? "--pose" : q_final ? "--q-final" : "--q");
-    const double T = motion.plan.T;
+    return setup;
+}
 
-    Chapter chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
-                  fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
-                              robot.name, n, payload, motors ? "included" : "left out"));
-    const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
-    if (wrench.given())
-        std::cout << fmt::format("The environment pushes on the tool at the TCP with F = ({:g}, {:g}, "
-                                 "{:g}) N and C = ({:g}, {:g}, {:g}) N m (frame 0): the external "
-                                 "action Φ̃ on link {}.\n",
-                                 wrench.force.x(), wrench.force.y(), wrench.force.z(),
-                                 wrench.moment.x(), wrench.moment.y(), wrench.moment.z(), n);
+void print_tool_wrench(const LessonSetup& setup) {
+    const ToolWrench& wrench = setup.wrench;
+    if (!wrench.given()) return;
+    std::cout << fmt::format("The environment pushes on the tool at the TCP with F = ({:g}, {:g}, "
+                             "{:g}) N and C = ({:g}, {:g}, {:g}) N m (frame 0): the external "
+                             "action Φ̃ on link {}.\n",
+                             wrench.force.x(), wrench.force.y(), wrench.force.z(),
+                             wrench.moment.x(), wrench.moment.y(), wrench.moment.z(),
+                             setup.robot.dof());
+}
 
-    // Step 1: the motion.
+void step_the_motion(Chapter& chapter, const LessonSetup& setup) {
     chapter.step("The motion");
-    std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
-              << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
-              << "), " << profile_kind_name(kind) << " profile, all joints synchronised: T = "
-              << fmt::format("{:.4f} s", T) << ", sampled on " << frames << " frames.\n";
+    const Robot& robot = setup.robot;
+    std::cout << "From  " << format_joint_values(robot, setup.motion.q_initial) << "\nto    "
+              << format_joint_values(robot, setup.motion.q_final) << "\n("
+              << setup.motion.q_final_origin << "), " << profile_kind_name(setup.kind)
+              << " profile, all joints synchronised: T = " << fmt::format("{:.4f} s", setup.T())
+              << ", sampled on " << setup.frames << " frames.\n";
+}
 
-    // Step 2: the pseudo-inertias.
+void step_pseudo_inertias(Chapter& chapter, const Robot& robot) {
     chapter.step("Pseudo-inertia matrices J(i) in each link's frame");
     print_paragraph("J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
                     "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
                     "the inertia tensor about the same origin. The notes name the two the other way "
                     "round (their I is this J, their J the tensor); step 5 checks their formulas.");
-    for (int i = 1; i <= n; ++i)
+    for (int i = 1; i <= robot.dof(); ++i)
         print_matrix(fmt::format("J({})", i), to_pseudo_inertia(make_link_inertia(robot, i)));
+}
 
-    // Step 3: the start of the motion in detail.
-    const PlannedState start = evaluate_plan(motion.plan, 0.0);
-    const PlannedState middle = evaluate_plan(motion.plan, 0.5 * T);
-    const Instant at_start = compute_instant(robot, start, motors, wrench);
-    const Instant at_middle = compute_instant(robot, middle, motors, wrench);
-    chapter.step(fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * T));
-    std::cout << "q = " << format_joint_values(robot, middle.q) << '\n';
-    for (int i = n; i >= 1; --i) print_matrix(fmt::format("Φ*{}", i), at_middle.actions.Phi_star_0[i]);
+// Step 3's results the later steps use.
+struct OneInstant {
+    PlannedState start, middle;
+    Instant at_start, at_middle;
+    std::optional<ToolWrenchShare> wrench_share;  // at T/2, when a wrench is given
+};
+
+void print_actions_at(const Robot& robot, const Instant& instant, bool wrench_given) {
     std::vector<std::vector<std::string>> rows;
-    for (int i = 0; i < n; ++i)
-        rows.push_back({fmt::format("φ{}", i + 1), fmt::format("{:.4f} {}", at_middle.actions.phi[i], action_unit(robot, i)),
-                        fmt::format("{:.4f} {}", at_middle.phi_motors[i], action_unit(robot, i)),
-                        fmt::format("{:.4f} J", at_middle.energy.kinetic[i]),
-                        fmt::format("{:.4f} {}", at_middle.equivalent_inertia[i],
-                                    robot.joints[i].dh.type == JointType::Revolute ? "kg m²" : "kg")});
-    print_table({"joint", wrench.given() ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
+    for (int i = 0; i < robot.dof(); ++i)
+        rows.push_back({fmt::format("φ{}", i + 1),
+                        fmt::format("{:.4f} {}", instant.actions.phi[i], action_unit(robot, i)),
+                        fmt::format("{:.4f} {}", instant.phi_motors[i], action_unit(robot, i)),
+                        fmt::format("{:.4f} J", instant.energy.kinetic[i]),
+                        fmt::format("{:.4f} {}", instant.equivalent_inertia[i], inertia_unit(robot, i))});
+    print_table({"joint", wrench_given ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
                  "with motors' armature", "link kinetic energy", "equivalent inertia"},
                 rows);
-    if (motors && middle.qdd.cwiseAbs().maxCoeff() <= 1e-12)
+}
+
+// The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
+ToolWrenchShare print_tool_wrench_share(const LessonSetup& setup, const PlannedState& s) {
+    const Robot& robot = setup.robot;
+    print_matrix("Φ̃ (the tool wrench as an action matrix, frame 0)",
+                 make_tcp_action_matrix(compute_forward_kinematics(robot, s.q), setup.wrench.force,
+                                        setup.wrench.moment));
+    const ToolWrenchShare share = compute_tool_wrench_share(robot, s.q, s.qd, s.qdd, setup.wrench);
+    print_paragraph("What the wrench costs in the joints is -J_tᵀ [C; F], the tool Jacobian's "
+                    "transpose (virtual work: C·ω + F·v = [C; F]ᵀ J_t q̇):");
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i)
+        rows.push_back({fmt::format("φ{}", i + 1),
+                        fmt::format("{:.4f} {}", share.through_inverse_dynamics[i], action_unit(robot, i)),
+                        fmt::format("{:.4f} {}", share.by_virtual_work[i], action_unit(robot, i))});
+    print_table({"joint", "φ with the wrench - φ without", "-J_tᵀ [C; F]"}, rows);
+    return share;
+}
+
+OneInstant step_one_instant(Chapter& chapter, const LessonSetup& setup) {
+    const Robot& robot = setup.robot;
+    OneInstant instant;
+    instant.start = setup.at(0.0);
+    instant.middle = setup.at(0.5 * setup.T());
+    instant.at_start = compute_instant(robot, instant.start, setup.motors, setup.wrench);
+    instant.at_middle = compute_instant(robot, instant.middle, setup.motors, setup.wrench);
+    chapter.step(fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * setup.T()));
+    std::cout << "q = " << format_joint_values(robot, instant.middle.q) << '\n';
+    for (int i = robot.dof(); i >= 1; --i)
+        print_matrix(fmt::format("Φ*{}", i), instant.at_middle.actions.Phi_star_0[i]);
+    print_actions_at(robot, instant.at_middle, setup.wrench.given());
+    if (setup.motors && instant.middle.qdd.cwiseAbs().maxCoeff() <= kRoundingTol)
         std::cout << "(At T/2 every q̈i is zero, so the armature, which adds armature_i·q̈i, adds "
                      "nothing here; it shows along the motion in step 4.)\n";
-    // The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
-    double wrench_share_gap = 0.0, wrench_share_scale = 0.0;
-    if (wrench.given()) {
-        print_matrix("Φ̃ (the tool wrench as an action matrix, frame 0)",
-                     make_tcp_action_matrix(compute_forward_kinematics(robot, middle.q),
-                                            wrench.force, wrench.moment));
-        const Eigen::VectorXd without =
-            compute_instant(robot, middle, motors, ToolWrench{}).actions.phi;
-        const Eigen::VectorXd share = at_middle.actions.phi - without;
-        const Eigen::VectorXd by_jacobian =
-            -compute_tool_jacobian(robot, middle.q).transpose() * wrench.as_twist_dual();
-        wrench_share_gap = (share - by_jacobian).cwiseAbs().maxCoeff();
-        wrench_share_scale = std::max(1.0, by_jacobian.cwiseAbs().maxCoeff());
-        print_paragraph("What the wrench costs in the joints is -J_tᵀ [C; F], the tool Jacobian's "
-                        "transpose (virtual work: C·ω + F·v = [C; F]ᵀ J_t q̇):");
-        std::vector<std::vector<std::string>> share_rows;
-        for (int i = 0; i < n; ++i)
-            share_rows.push_back({fmt::format("φ{}", i + 1),
-                                  fmt::format("{:.4f} {}", share[i], action_unit(robot, i)),
-                                  fmt::format("{:.4f} {}", by_jacobian[i], action_unit(robot, i))});
-        print_table({"joint", "φ with the wrench - φ without", "-J_tᵀ [C; F]"}, share_rows);
-    }
+    if (setup.wrench.given()) instant.wrench_share = print_tool_wrench_share(setup, instant.middle);
     std::cout << fmt::format("Kinetic energy {:.4f} J, potential energy {:.4f} J (zero at frame 0's origin)\n",
-                             at_middle.energy.kinetic_total, at_middle.energy.potential_total);
-    print_matrix("M(q) at t = 0", at_start.M);
+                             instant.at_middle.energy.kinetic_total,
+                             instant.at_middle.energy.potential_total);
+    print_matrix("M(q) at t = 0", instant.at_start.M);
+    return instant;
+}
 
-    // Step 4: along the whole motion, with Simbody alongside.
-    chapter.step("Along the motion: actions, energy, power balance, and Simbody");
-    const SimbodyTwin twin(robot);
-    Eigen::RowVectorXd t = Eigen::RowVectorXd::LinSpaced(frames, 0.0, T);
-    Eigen::MatrixXd phi(n, frames), phi_motors(n, frames), equivalent(n, frames);
-    Eigen::RowVectorXd kinetic(frames), potential(frames);
-    double phi_gap = 0.0, phi_scale = 0.0, energy_gap = 0.0, energy_scale = 0.0, power_gap = 0.0,
-           power_scale = 0.0;
-    const double h = 1e-5 * std::max(T, 1e-3);
-    const auto total_energy = [&](double time) {
-        const Instant instant = compute_instant(robot, evaluate_plan(motion.plan, time), motors, wrench);
-        return instant.energy.kinetic_total + instant.energy.potential_total;
+// The motion sampled on the lesson's frames, and how it compares with Simbody and with the
+// power balance.
+struct AlongTheMotion {
+    Eigen::RowVectorXd t, kinetic, potential;
+    Eigen::MatrixXd phi, phi_motors, equivalent;
+    double phi_gap = 0.0, phi_scale = 0.0, energy_gap = 0.0, energy_scale = 0.0;
+    double power_gap = 0.0, power_scale = 0.0;
+    double mass_gap = 0.0, mass_gap_end = 0.0, mass_scale = 1.0;
+};
+
+void record_frame(const LessonSetup& setup, const SimbodyTwin& twin, int k, AlongTheMotion& along) {
+    const PlannedState s = setup.at(along.t[k]);
+    const Instant instant = compute_instant(setup.robot, s, setup.motors, setup.wrench);
+    along.phi.col(k) = instant.actions.phi;
+    along.phi_motors.col(k) = instant.phi_motors;
+    along.equivalent.col(k) = instant.equivalent_inertia;
+    along.kinetic[k] = instant.energy.kinetic_total;
+    along.potential[k] = instant.energy.potential_total;
+    const Eigen::VectorXd phi_simbody =
+        twin.calc_inverse_dynamics(s.q, s.qd, s.qdd, setup.wrench.force, setup.wrench.moment);
+    along.phi_gap = std::max(along.phi_gap, max_abs_difference(instant.actions.phi, phi_simbody));
+    along.phi_scale = std::max(along.phi_scale, phi_simbody.cwiseAbs().maxCoeff());
+    along.energy_gap = std::max(along.energy_gap,
+                                std::abs(along.kinetic[k] - twin.calc_kinetic_energy(s.q, s.qd)));
+    along.energy_scale = std::max(along.energy_scale, std::abs(along.kinetic[k]));
+}
+
+// Power balance: the joints' actions and the tool wrench put in what kinetic + potential energy
+// gain, at every frame at least one difference step inside the motion.
+void record_power_balance(const LessonSetup& setup, AlongTheMotion& along) {
+    const double T = setup.T(), h = 1e-5 * std::max(T, 1e-3);
+    const JointMotion motion = [&](double time) {
+        const PlannedState s = setup.at(time);
+        return JointMotionState{s.q, s.qd, s.qdd};
     };
-    for (int k = 0; k < frames; ++k) {
-        const PlannedState s = evaluate_plan(motion.plan, t[k]);
-        const Instant instant = compute_instant(robot, s, motors, wrench);
-        phi.col(k) = instant.actions.phi;
-        phi_motors.col(k) = instant.phi_motors;
-        equivalent.col(k) = instant.equivalent_inertia;
-        kinetic[k] = instant.energy.kinetic_total;
-        potential[k] = instant.energy.potential_total;
-        const Eigen::VectorXd phi_simbody =
-            twin.calc_inverse_dynamics(s.q, s.qd, s.qdd, wrench.force, wrench.moment);
-        phi_gap = std::max(phi_gap, (instant.actions.phi - phi_simbody).cwiseAbs().maxCoeff());
-        phi_scale = std::max(phi_scale, phi_simbody.cwiseAbs().maxCoeff());
-        energy_gap = std::max(energy_gap, std::abs(kinetic[k] - twin.calc_kinetic_energy(s.q, s.qd)));
-        energy_scale = std::max(energy_scale, std::abs(kinetic[k]));
-        // Power balance: the joints' actions and the tool wrench put in what kinetic + potential
-        // energy gain.
-        if (t[k] > h && t[k] < T - h) {
-            double power = instant.actions.phi.dot(s.qd);
-            if (wrench.given())
-                power += wrench.as_twist_dual().dot(compute_tool_jacobian(robot, s.q) * s.qd);
-            const double rate = (total_energy(t[k] + h) - total_energy(t[k] - h)) / (2 * h);
-            power_gap = std::max(power_gap, std::abs(power - rate));
-            power_scale = std::max(power_scale, std::abs(power));
-        }
+    for (Eigen::Index k = 0; k < along.t.size(); ++k) {
+        if (!(along.t[k] > h && along.t[k] < T - h)) continue;
+        const PowerBalance balance = compute_power_balance(setup.robot, motion, along.t[k], h, setup.wrench);
+        along.power_gap = std::max(along.power_gap, balance.gap());
+        along.power_scale = std::max(along.power_scale, std::abs(balance.power_in()));
     }
-    std::vector<std::vector<std::string>> peaks;
-    for (int i = 0; i < n; ++i)
-        peaks.push_back({fmt::format("φ{}", i + 1),
-                         fmt::format("{:.4f} {}", phi.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i)),
-                         fmt::format("{:.4f} {}", phi_motors.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i))});
-    print_table({"joint", wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)", "peak |φ| with armature"}, peaks);
-    std::cout << fmt::format("Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
-                             kinetic.maxCoeff(), potential[0], potential[frames - 1]);
+}
 
-    const double mass_gap =
-        std::max((at_start.M - twin.calc_mass_matrix(start.q) -
-                  (motors ? Eigen::MatrixXd(Eigen::VectorXd(Eigen::VectorXd::NullaryExpr(n, [&](Eigen::Index i) {
-                                return robot.joints[i].armature; })).asDiagonal())
-                          : Eigen::MatrixXd::Zero(n, n)))
-                     .cwiseAbs()
-                     .maxCoeff(),
-                 0.0);
-    const PlannedState end = evaluate_plan(motion.plan, T);
-    const Eigen::MatrixXd M_end = compute_instant(robot, end, false, wrench).M;
-    const double mass_gap_end = (M_end - twin.calc_mass_matrix(end.q)).cwiseAbs().maxCoeff();
-    const double mass_scale = std::max(1.0, twin.calc_mass_matrix(start.q).cwiseAbs().maxCoeff());
+// M(q) at both ends against Simbody's calcM, which has no motors: their armature diagonal is
+// taken off ours first.
+void record_mass_matrices(const LessonSetup& setup, const SimbodyTwin& twin, const OneInstant& instant,
+                          AlongTheMotion& along) {
+    const Robot& robot = setup.robot;
+    const Eigen::MatrixXd motors_part =
+        setup.motors ? compute_armature_matrix(robot) : Eigen::MatrixXd::Zero(robot.dof(), robot.dof());
+    const Eigen::MatrixXd M_simbody_start = twin.calc_mass_matrix(instant.start.q);
+    along.mass_gap = (instant.at_start.M - M_simbody_start - motors_part).cwiseAbs().maxCoeff();
+    const PlannedState end = setup.at(setup.T());
+    along.mass_gap_end = max_abs_difference(compute_instant(robot, end, false, setup.wrench).M,
+                                            twin.calc_mass_matrix(end.q));
+    along.mass_scale = std::max(1.0, M_simbody_start.cwiseAbs().maxCoeff());
+}
 
+AlongTheMotion sample_the_motion(const LessonSetup& setup, const OneInstant& instant) {
+    const int n = setup.robot.dof(), frames = setup.frames;
+    const SimbodyTwin twin(setup.robot);
+    AlongTheMotion along;
+    along.t = Eigen::RowVectorXd::LinSpaced(frames, 0.0, setup.T());
+    along.phi.resize(n, frames);
+    along.phi_motors.resize(n, frames);
+    along.equivalent.resize(n, frames);
+    along.kinetic.resize(frames);
+    along.potential.resize(frames);
+    for (int k = 0; k < frames; ++k) record_frame(setup, twin, k, along);
+    record_power_balance(setup, along);
+    record_mass_matrices(setup, twin, instant, along);
+    return along;
+}
+
+CrossCheckTable make_cross_checks(const LessonSetup& setup, const OneInstant& instant,
+                                  const AlongTheMotion& along) {
+    const bool pushed = setup.wrench.given();
     CrossCheckTable checks;
-    checks.add(fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", frames, phi_scale),
-               "Simbody inverse dynamics", phi_gap / std::max(phi_scale, 1e-300), kDynamicsTol);
+    checks.add(fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", setup.frames, along.phi_scale),
+               "Simbody inverse dynamics", along.phi_gap / std::max(along.phi_scale, 1e-300), kDynamicsTol);
     checks.add("kinetic energy ½ trace{W J Wᵀ} (relative)", "Simbody calcKineticEnergy",
-               energy_gap / std::max(energy_scale, 1e-300), kDynamicsTol);
-    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", mass_gap / mass_scale, kMassMatrixTol);
-    checks.add("M(q) at t = T (relative)", "Simbody calcM", mass_gap_end / mass_scale,
+               along.energy_gap / std::max(along.energy_scale, 1e-300), kDynamicsTol);
+    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", along.mass_gap / along.mass_scale, kMassMatrixTol);
+    checks.add("M(q) at t = T (relative)", "Simbody calcM", along.mass_gap_end / along.mass_scale,
                kMassMatrixTol);
-    checks.add(wrench.given() ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
-               "d(E + U)/dt by central differences", power_gap / std::max(power_scale, 1e-300),
+    checks.add(pushed ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
+               "d(E + U)/dt by central differences", along.power_gap / std::max(along.power_scale, 1e-300),
                kFiniteDifferenceTol);
-    checks.add(
-        "equivalent inertia (course's route)", "diagonal of M(q)",
-        (at_start.equivalent_inertia - at_start.M.diagonal()).cwiseAbs().maxCoeff() / mass_scale,
-        kDynamicsTol);
-    if (wrench.given())
+    checks.add("equivalent inertia (course's route)", "diagonal of M(q)",
+               max_abs_difference(instant.at_start.equivalent_inertia, instant.at_start.M.diagonal()) /
+                   along.mass_scale,
+               kDynamicsTol);
+    if (instant.wrench_share)
         checks.add("the tool wrench's share of φ at t = T/2", "-J_tᵀ [C; F]",
-                   wrench_share_gap / wrench_share_scale, kDynamicsTol);
+                   instant.wrench_share->max_abs_difference() / instant.wrench_share->scale(), kDynamicsTol);
+    return checks;
+}
+
+void print_peaks(const LessonSetup& setup, const AlongTheMotion& along) {
+    const Robot& robot = setup.robot;
+    std::vector<std::vector<std::string>> peaks;
+    for (int i = 0; i < robot.dof(); ++i)
+        peaks.push_back({fmt::format("φ{}", i + 1),
+                         fmt::format("{:.4f} {}", along.phi.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i)),
+                         fmt::format("{:.4f} {}", along.phi_motors.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i))});
+    print_table({"joint", setup.wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)",
+                 "peak |φ| with armature"},
+                peaks);
+    std::cout << fmt::format("Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
+                             along.kinetic.maxCoeff(), along.potential[0],
+                             along.potential[setup.frames - 1]);
+}
+
+AlongTheMotion step_along_the_motion(Chapter& chapter, const LessonSetup& setup,
+                                     const OneInstant& instant, CrossCheckTable& checks) {
+    chapter.step("Along the motion: actions, energy, power balance, and Simbody");
+    AlongTheMotion along = sample_the_motion(setup, instant);
+    print_peaks(setup, along);
+    checks = make_cross_checks(setup, instant, along);
     checks.print("");
+    return along;
+}
 
-    // Step 5: the notes' own formulas, evaluated at the instant of step 3.
+// The notes' own formulas, evaluated at the instant of step 3.
+nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup, const OneInstant& instant) {
+    const Robot& robot = setup.robot;
     nlohmann::json notes_json = nlohmann::json::array();
-    if (is_course_robot(robot)) {
-        chapter.step("The course notes' Part 5 formulas at t = T/2, as printed");
-        if (wrench.given())
-            std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
-                         "example, and compared with the library's values for Φ̃ = 0.)\n";
-        notes_json = print_course_notes_formulas(
-            5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
-                                         make_part5_state(robot, middle.q, middle.qd, middle.qdd)));
-    }
+    if (!is_course_robot(robot)) return notes_json;
+    const PlannedState& middle = instant.middle;
+    chapter.step("The course notes' Part 5 formulas at t = T/2, as printed");
+    if (setup.wrench.given())
+        std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
+                     "example, and compared with the library's values for Φ̃ = 0.)\n";
+    notes_json = print_course_notes_formulas(
+        5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
+                                     make_part5_state(robot, middle.q, middle.qd, middle.qdd)));
+    return notes_json;
+}
 
-    // Step 6: the figures.
+std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& robot,
+                                       const AlongTheMotion& along) {
+    const int n = robot.dof(), frames = static_cast<int>(along.t.size());
+    const std::vector<double> time(along.t.data(), along.t.data() + along.t.size());
+    std::vector<FigureFiles> written;
+    written.push_back(write_joint_comparison_plots(
+        folder, "joint_actions", "Joint actions along the motion", time,
+        {{"links only", along.phi.transpose()}, {"with motors' armature", along.phi_motors.transpose()}},
+        make_joint_labels(robot, "phi"), make_joint_units(robot, JointQuantity::Action)));
+    Eigen::MatrixXd energies(frames, 3);
+    energies.col(0) = along.kinetic.transpose();
+    energies.col(1) = along.potential.transpose() - Eigen::VectorXd::Constant(frames, along.potential[0]);
+    energies.col(2) = energies.col(0) + energies.col(1);
+    written.push_back(write_joint_plots(folder, "energy", "Energy along the motion", time, energies,
+                                        {"kinetic E", "potential U - U(0)", "E + U - U(0)"},
+                                        {"J", "J", "J"}));
+    std::vector<std::string> inertia_units;
+    for (int i = 0; i < n; ++i)
+        inertia_units.push_back(robot.joints[i].dh.type == JointType::Revolute ? "kg m^2" : "kg");
+    written.push_back(write_joint_plots(folder, "equivalent_inertia", "Equivalent inertia each motor sees",
+                                        time, along.equivalent.transpose(), make_joint_labels(robot, "I_eq"),
+                                        inertia_units));
+    return written;
+}
+
+nlohmann::json step_figures(Chapter& chapter, LessonCli& cli, const Robot& robot,
+                            const AlongTheMotion& along) {
     nlohmann::json figures = nlohmann::json::array();
-    if (cli.figures_enabled()) {
-        chapter.step("Figures");
-        const std::string folder = cli.output_folder();
-        const std::vector<double> time(t.data(), t.data() + t.size());
-        std::vector<FigureFiles> written;
-        written.push_back(write_joint_comparison_plots(
-            folder, "joint_actions", "Joint actions along the motion", time,
-            {{"links only", phi.transpose()}, {"with motors' armature", phi_motors.transpose()}},
-            make_joint_labels(robot, "phi"), make_joint_units(robot, JointQuantity::Action)));
-        Eigen::MatrixXd energies(frames, 3);
-        energies.col(0) = kinetic.transpose();
-        energies.col(1) = potential.transpose() - Eigen::VectorXd::Constant(frames, potential[0]);
-        energies.col(2) = energies.col(0) + energies.col(1);
-        written.push_back(write_joint_plots(folder, "energy", "Energy along the motion", time, energies,
-                                            {"kinetic E", "potential U - U(0)", "E + U - U(0)"},
-                                            {"J", "J", "J"}));
-        std::vector<std::string> inertia_units;
-        for (int i = 0; i < n; ++i)
-            inertia_units.push_back(robot.joints[i].dh.type == JointType::Revolute ? "kg m^2" : "kg");
-        written.push_back(write_joint_plots(folder, "equivalent_inertia", "Equivalent inertia each motor sees",
-                                            time, equivalent.transpose(), make_joint_labels(robot, "I_eq"),
-                                            inertia_units));
-        for (const FigureFiles& files : written) {
-            for (const std::string& path : files.written()) {
-                std::cout << "  " << path << '\n';
-                figures.push_back(path);
-            }
-            if (!files.plotted) std::cout << "  (" << files.message << ")\n";
+    if (!cli.figures_enabled()) return figures;
+    chapter.step("Figures");
+    for (const FigureFiles& files : write_figures(cli.output_folder(), robot, along)) {
+        for (const std::string& path : files.written()) {
+            std::cout << "  " << path << '\n';
+            figures.push_back(path);
         }
+        if (!files.plotted) std::cout << "  (" << files.message << ")\n";
     }
+    return figures;
+}
 
-    nlohmann::json json = {{"lesson", "lesson06_inverse_dynamics"},
-                           {"robot", robot.name},
-                           {"units", "SI: rad, m, s, N m, N, J"},
-                           {"profile", profile_kind_name(kind)},
-                           {"payload", payload},
-                           {"motors", motors},
-                           {"tcp_force", to_json_array(wrench.force)},
-                           {"tcp_moment", to_json_array(wrench.moment)},
-                           {"mass_from_meshes", mesh_masses_json},
-                           {"T", T},
-                           {"t", to_json_array(t.transpose())},
-                           {"phi", to_json_rows(phi)},
-                           {"phi_with_motors", to_json_rows(phi_motors)},
-                           {"kinetic_energy", to_json_array(kinetic.transpose())},
-                           {"potential_energy", to_json_array(potential.transpose())},
-                           {"equivalent_inertia", to_json_rows(equivalent)},
-                           {"mass_matrix_start", to_json_rows(at_start.M)},
-                           {"simbody_phi_max_abs_diff", phi_gap},
-                           {"simbody_phi_max_abs", phi_scale},
-                           {"simbody_energy_max_abs_diff", energy_gap},
-                           {"simbody_mass_matrix_max_abs_diff", std::max(mass_gap, mass_gap_end)},
-                           {"course_notes", notes_json},
-                           {"figures", figures},
-                           {"cross_checks", checks.to_json()},
-                           {"all_passed", checks.all_passed()}};
-    cli.write_json(json);
+nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& mesh_masses_json,
+                                const OneInstant& instant, const AlongTheMotion& along,
+                                const nlohmann::json& notes_json, const nlohmann::json& figures,
+                                const CrossCheckTable& checks) {
+    return {{"lesson", "lesson06_inverse_dynamics"},
+            {"robot", setup.robot.name},
+            {"units", "SI: rad, m, s, N m, N, J"},
+            {"profile", profile_kind_name(setup.kind)},
+            {"payload", setup.payload},
+            {"motors", setup.motors},
+            {"tcp_force", to_json_array(setup.wrench.force)},
+            {"tcp_moment", to_json_array(setup.wrench.moment)},
+            {"mass_from_meshes", mesh_masses_json},
+            {"T", setup.T()},
+            {"t", to_json_array(along.t.transpose())},
+            {"phi", to_json_rows(along.phi)},
+            {"phi_with_motors", to_json_rows(along.phi_motors)},
+            {"kinetic_energy", to_json_array(along.kinetic.transpose())},
+            {"potential_energy", to_json_array(along.potential.transpose())},
+            {"equivalent_inertia", to_json_rows(along.equivalent)},
+            {"mass_matrix_start", to_json_rows(instant.at_start.M)},
+            {"simbody_phi_max_abs_diff", along.phi_gap},
+            {"simbody_phi_max_abs", along.phi_scale},
+            {"simbody_energy_max_abs_diff", along.energy_gap},
+            {"simbody_mass_matrix_max_abs_diff", std::max(along.mass_gap, along.mass_gap_end)},
+            {"course_notes", notes_json},
+            {"figures", figures},
+            {"cross_checks", checks.to_json()},
+            {"all_passed", checks.all_passed()}};
+}
+
+// The chapter's outline: the motion, the pseudo-inertias, one instant in detail, the whole
+// motion against Simbody and the power balance, the notes' formulas, the figures.
+int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
+    const LessonSetup setup = read_setup(robot_file, typed);
+    const Robot& robot = setup.robot;
+    Chapter chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
+                    fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
+                                robot.name, robot.dof(), setup.payload,
+                                setup.motors ? "included" : "left out"));
+    const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, setup.mesh_density);
+    print_tool_wrench(setup);
+
+    step_the_motion(chapter, setup);
+    step_pseudo_inertias(chapter, robot);
+    const OneInstant instant = step_one_instant(chapter, setup);
+    CrossCheckTable checks;
+    const AlongTheMotion along = step_along_the_motion(chapter, setup, instant, checks);
+    const nlohmann::json notes_json = step_course_notes(chapter, setup, instant);
+    const nlohmann::json figures = step_figures(chapter, cli, robot, along);
+
+    cli.write_json(make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks));
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
