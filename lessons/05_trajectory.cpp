@@ -29,7 +29,6 @@
 
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
-#include "io/pose_input.hpp"
 #include "io/trajectory_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
@@ -39,6 +38,7 @@
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
 #include "lesson/lesson_pictures.hpp"
+#include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
@@ -55,8 +55,6 @@
 namespace {
 
 using namespace robomech;
-
-constexpr int kMaxFrames = 100000;
 
 std::string show(const Robot& robot, int i, double value, const std::string& per = "") {
     const JointType type = robot.joints[i].dh.type;
@@ -511,25 +509,13 @@ nlohmann::json run_cartesian(const Robot& robot, ProfileKind kind, const LessonM
 
 // ---- the lesson --------------------------------------------------------------------------------
 
-int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int frames,
-        bool cartesian, const std::vector<std::string>& q_text,
-        const std::vector<std::string>& q_final_text, const std::vector<std::string>& pose_text,
-        const std::string& euler_name) {
-    if (frames < 2 || frames > kMaxFrames)
-        throw InputError(fmt::format("--frames: must be a whole number from 2 to {}, got {}",
-                                     kMaxFrames, frames));
+int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cartesian) {
     const int n = robot.dof();
-    const ProfileKind kind = parse_profile_kind(profile_name, "--profile");
-    const Eigen::VectorXd q_initial = q_text.empty() ? default_lesson_configuration(robot)
-                                                     : parse_joint_values(robot, q_text, "--q");
-    std::optional<Eigen::Matrix4d> goal;
-    if (!pose_text.empty()) goal = parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
-    std::optional<Eigen::VectorXd> q_final;
-    if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
-    if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
-    const LessonMotion motion = plan_lesson_motion(robot, kind, q_initial, goal, q_final);
-    check_motion_has_length(robot, motion.q_initial, motion.q_final,
-                            goal ? "--pose" : q_final ? "--q-final" : "--q");
+    const int frames = typed.frames;
+    const ProfileKind kind = typed.profile;
+    const std::optional<Eigen::Matrix4d>& goal = typed.goal_pose;
+    const std::optional<Eigen::VectorXd>& q_final = typed.q_final;
+    const LessonMotion motion = plan_lesson_motion(robot, typed);
     const SynchronisedPlan& plan = motion.plan;
     Outputs outputs{cli};
     CrossCheckTable checks;
@@ -733,32 +719,18 @@ int main(int argc, char** argv) {
                   "Lesson 5: trajectory planning — the trapezoid's three cases, the polynomial, "
                   "asymmetric and cycloidal laws, synchronisation, Trajectory.mat; checked on "
                   "Simbody.");
-    std::string profile = "quintic", euler_name = "XYZ";
-    int frames = 501;
+    MotionOptionChoice choice;
+    choice.q_final = true;
+    choice.pose = true;
+    choice.profile = true;
+    choice.frames = true;
+    choice.default_frames = 501;
+    choice.frames_help = "Frames along the motion";
+    const MotionOptions motion_options(cli, choice);
     bool cartesian = false;
-    std::vector<std::string> q_text, q_final_text, pose_text;
-    cli.app()
-        .add_option("--profile", profile,
-                    "Motion law: trapezoidal, quintic, asymmetric, cubic, cycloidal or septic")
-        ->capture_default_str();
-    cli.app()
-        .add_option("--frames", frames,
-                    fmt::format("Frames along the motion (2 to {})", kMaxFrames))
-        ->capture_default_str();
     cli.app().add_flag("--cartesian", cartesian,
                        "Also move the tool on a straight line to the goal (beyond the course)");
-    cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
-    cli.add_joint_values_option("--q-final", q_final_text,
-                                "Final configuration (default: from the goal pose)");
-    cli.app()
-        .add_option("--pose", pose_text, "Goal of the tool: x y z (m) and Euler angles (degrees)")
-        ->expected(1, 6)
-        ->allow_extra_args();
-    cli.app()
-        .add_option("--euler", euler_name, "Euler convention of --pose")
-        ->capture_default_str();
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, robot, profile, frames, cartesian, q_text, q_final_text, pose_text,
-                   euler_name);
+        return run(cli, robot, motion_options.read(robot), cartesian);
     });
 }

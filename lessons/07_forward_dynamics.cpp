@@ -35,6 +35,7 @@
 #include "lesson/lesson_motion.hpp"
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/mesh_masses.hpp"
+#include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
@@ -75,18 +76,13 @@ void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
     print_table({"joint", "max |q_integrated - q_planned|"}, rows);
 }
 
-int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name, double step_ratio,
-        int frames, bool feedback, double payload, bool no_motors, double fps,
-        const Eigen::Vector2i& frame_size, double mesh_density, const std::vector<std::string>& q_text,
-        const std::vector<std::string>& q_final_text) {
-    if (!(payload >= 0.0 && payload <= 1.0))
-        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}", payload));
-    if (frames < 2 || frames > kMaxLessonFrames)
-        throw InputError(fmt::format("--frames: must be a whole number from 2 to {}, got {}", kMaxLessonFrames, frames));
+int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const std::string& solver_name,
+        double step_ratio, bool feedback, double fps, const Eigen::Vector2i& frame_size) {
+    const int frames = typed.frames;
+    const double mesh_density = typed.mesh_density;
     if (!(step_ratio >= kMinStepRatio && step_ratio <= 1.0))
         throw InputError(fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
-    const Robot robot =
-        with_payload_ratio(apply_mass_from_meshes(robot_file, mesh_density), payload);
+    const Robot robot = make_lesson_robot(robot_file, typed);
     const int n = robot.dof();
     IntegrationOptions options;
     options.solver = parse_ode_solver(solver_name);
@@ -94,14 +90,9 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
     options.frames = frames;
     options.on_progress = make_progress_callback("integrating (" + to_string(options.solver) + ")");
     InverseDynamicsOptions dynamics;
-    dynamics.armature = !no_motors;
+    dynamics.armature = typed.motors;
 
-    const Eigen::VectorXd q_initial =
-        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
-    std::optional<Eigen::VectorXd> q_final;
-    if (!q_final_text.empty()) q_final = parse_joint_values(robot, q_final_text, "--q-final");
-    const LessonMotion motion = plan_lesson_motion(robot, ProfileKind::Quintic, q_initial, std::nullopt, q_final);
-    check_motion_has_length(robot, motion.q_initial, motion.q_final, q_final ? "--q-final" : "--q");
+    const LessonMotion motion = plan_lesson_motion(robot, typed);
     const SynchronisedPlan& plan = motion.plan;
     const double T = plan.T;
     if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, T);
@@ -123,8 +114,8 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                                                                      Eigen::VectorXd::Zero(n), dynamics);
     print_matrix("M", at_start.M);
     print_matrix("F", at_start.F);
-    std::cout << fmt::format("The motion: {} from Qin to {}, T = {:.4f} s.\n", "quintic, synchronised",
-                             motion.q_final_origin, T);
+    std::cout << fmt::format("The motion: {}, synchronised from Qin to {}, T = {:.4f} s.\n",
+                             profile_kind_name(typed.profile), motion.q_final_origin, T);
 
     // Step 2: open loop.
     chapter.step("The planned actions, open loop, integrated from Qin");
@@ -276,6 +267,11 @@ int run(LessonCli& cli, const Robot& robot_file, const std::string& solver_name,
                            {"solver", to_string(options.solver)},
                            {"step_ratio", step_ratio},
                            {"frames", frames},
+                           {"profile", profile_kind_name(typed.profile)},
+                           {"q_initial", to_json_array(motion.q_initial)},
+                           {"q_final", to_json_array(motion.q_final)},
+                           {"q_final_origin", motion.q_final_origin},
+                           {"goal_pose", typed.goal_pose ? to_json_rows(Eigen::MatrixXd(*typed.goal_pose)) : nlohmann::json(nullptr)},
                            {"T", T},
                            {"steps", open_loop.steps},
                            {"tracking_error_max", to_json_array(open_error)},
@@ -300,24 +296,26 @@ int main(int argc, char** argv) {
                   "Lesson 7: forward dynamics M(q) q̈ = F + φ integrated with Boost.Odeint, open loop "
                   "along the worked example, checked against the plan, energy and Simbody's integrator.");
     std::string solver = "dopri5";
-    double step_ratio = 0.01, payload = 1.0;
-    int frames = 5000;
-    bool feedback = false, no_motors = false;
-    std::string fps_text = "25", frame_size_text = "640x480", density_text;
-    std::vector<std::string> q_text, q_final_text;
-    cli.add_joint_values_option("--q", q_text, "Initial configuration (default: Qin)");
-    cli.add_joint_values_option("--q-final", q_final_text,
-                                "Final configuration (default: the worked example's goal pose)");
+    double step_ratio = 0.01;
+    bool feedback = false;
+    std::string fps_text = "25", frame_size_text = "640x480";
+    MotionOptionChoice choice;
+    choice.q_final = true;
+    choice.pose = true;
+    choice.profile = true;
+    choice.frames = true;
+    choice.default_frames = 5000;
+    choice.frames_help = "Samples of the integrated motion";
+    choice.payload = true;
+    choice.motors = true;
+    choice.mass_from_meshes = true;
+    const MotionOptions motion_options(cli, choice);
     cli.app().add_option("--solver", solver,
                          "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
         ->capture_default_str();
     cli.app().add_option("--step-ratio", step_ratio, "Maximum step as a ratio of the motion's duration, in [1e-4, 1]")
         ->capture_default_str();
-    cli.app().add_option("--frames", frames, fmt::format("Samples of the integrated motion (2 to {})", kMaxLessonFrames))
-        ->capture_default_str();
     cli.app().add_flag("--feedback", feedback, "Also run the plan with a computed-torque PD loop");
-    cli.app().add_option("--payload", payload, "Payload ratio p in [0, 1]")->capture_default_str();
-    cli.app().add_flag("--no-motors", no_motors, "Leave the motors' rotor inertia (armature) out");
     cli.app().add_option("--fps", fps_text,
                          fmt::format("Animation frames per second, in [{:g}, {:g}]", kMinFrameRate, kMaxFrameRate))
         ->capture_default_str();
@@ -325,12 +323,10 @@ int main(int argc, char** argv) {
                          fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",
                                      kMinFrameSide, kMaxFrameSide))
         ->capture_default_str();
-    add_mass_from_meshes_option(cli, density_text);
     return cli.run(argc, argv, [&](const Robot& robot) {
         const double fps = parse_frame_rate(fps_text, "--fps");
         const Eigen::Vector2i frame_size = parse_frame_size(frame_size_text, "--frame-size");
-        const double density = parse_mass_from_meshes(density_text);
-        return run(cli, robot, solver, step_ratio, frames, feedback, payload, no_motors, fps,
-                   frame_size, density, q_text, q_final_text);
+        const MotionValues typed = motion_options.read(robot);
+        return run(cli, robot, typed, solver, step_ratio, feedback, fps, frame_size);
     });
 }

@@ -12,14 +12,17 @@
 
 #include "hardening_support.hpp"
 #include "lesson/lesson_cli.hpp"
+#include "lesson/motion_options.hpp"
 
 namespace robomech::test {
 namespace {
 
 using Arguments = std::vector<std::string>;
 
-// The lessons with a --q option: 1..6 (lesson 7 always starts at Qin).
-const std::vector<int> kLessonsWithQ = {1, 2, 3, 4, 5, 6};
+// The lessons with a --q option: all of them; the motion lessons also take --q-final, --pose and
+// --profile (lesson/motion_options.hpp).
+const std::vector<int> kLessonsWithQ = {1, 2, 3, 4, 5, 6, 7};
+const std::vector<int> kMotionLessons = {5, 6, 7};
 const Arguments kQin = {"-90", "0.1", "0.4", "60", "50", "20"};
 
 Arguments with(Arguments arguments, const Arguments& more) {
@@ -44,7 +47,7 @@ TEST_CASE("command line: a wrong count of joint values", "[hardening][command_li
                                 {"--q: expected 6 values (one per joint of 'cylindrical': "
                                  "degrees for revolute, metres for prismatic), got 3"});
     }
-    for (const int number : {5, 6}) {
+    for (const int number : kMotionLessons) {
         expect_refused_argument(number, {"--q-final", "0", "0.5"},
                                 {"--q-final: expected 6 values", "got 2"});
     }
@@ -114,7 +117,7 @@ TEST_CASE("command line: a joint value outside its range", "[hardening][command_
                                 {"--q: joint 1 (revolute) value -190° is outside its range "
                                  "[-180, 180]°"});
     }
-    for (const int number : {5, 6}) {
+    for (const int number : kMotionLessons) {
         expect_refused_argument(number, {"--q-final", "0", "0.5", "-0.1", "0", "0", "0"},
                                 {"--q-final: joint 3 (prismatic) value -0.1 m is outside its range "
                                  "[0, 0.9] m"});
@@ -128,7 +131,7 @@ TEST_CASE("command line: a joint value outside its range", "[hardening][command_
 }
 
 TEST_CASE("command line: an Euler convention that does not exist", "[hardening][command_line]") {
-    for (const int number : {2, 5, 6}) {
+    for (const int number : {2, 5, 6, 7}) {
         CAPTURE(number);
         expect_refused_argument(number, {"--pose", "0.5", "0.5", "1", "180", "0", "0", "--euler", "XYX"},
                                 {"--euler: unknown Euler convention 'XYX': expected XYZ, ZXZ or ZYZ"});
@@ -156,26 +159,23 @@ TEST_CASE("command line: a goal matrix that is not a rigid transformation",
 }
 
 TEST_CASE("command line: --frames 0, negative or too many", "[hardening][command_line]") {
-    const std::string most = std::to_string(kMaxLessonFrames);
-    struct Frames {
-        int lesson;
-        int fewest;
-        int most;
-    };
-    for (const Frames& f : {Frames{5, 2, 100000}, Frames{6, 3, kMaxLessonFrames},
-                            Frames{7, 2, kMaxLessonFrames}}) {
-        CAPTURE(f.lesson);
-        const std::string range = "--frames: must be a whole number from " + std::to_string(f.fewest) +
-                                  " to " + std::to_string(f.most) + ", got ";
-        expect_refused_argument(f.lesson, {"--frames", "0"}, {range + "0"});
-        expect_refused_argument(f.lesson, {"--frames", "-5"}, {range + "-5"});
-        expect_refused_argument(f.lesson, {"--frames", std::to_string(f.most + 1)},
-                                {range + std::to_string(f.most + 1)});
+    // One set of bounds for every lesson (lesson/motion_options.hpp): lesson 6's central
+    // differences need 3 frames.
+    const std::string fewest = std::to_string(kMinLessonFrames), most = std::to_string(kMaxLessonFrames);
+    const std::string range = "--frames: must be a whole number from " + fewest + " to " + most + ", got ";
+    const std::string allowed = "(" + fewest + " to " + most + ")";
+    for (const int lesson : {5, 6, 7}) {
+        CAPTURE(lesson);
+        expect_refused_argument(lesson, {"--frames", "0"}, {range + "0"});
+        expect_refused_argument(lesson, {"--frames", "-5"}, {range + "-5"});
+        expect_refused_argument(lesson, {"--frames", std::to_string(kMinLessonFrames - 1)},
+                                {range + std::to_string(kMinLessonFrames - 1)});
+        expect_refused_argument(lesson, {"--frames", std::to_string(kMaxLessonFrames + 1)},
+                                {range + std::to_string(kMaxLessonFrames + 1)});
         const std::string takes = "--frames takes a whole number: ";
-        const std::string allowed = "(" + std::to_string(f.fewest) + " to " + std::to_string(f.most) + ")";
-        expect_refused_argument(f.lesson, {"--frames", "ten"},
+        expect_refused_argument(lesson, {"--frames", "ten"},
                                 {"--frames: 'ten' is not a whole number", takes, allowed});
-        expect_refused_argument(f.lesson, {"--frames", "2.5"},
+        expect_refused_argument(lesson, {"--frames", "2.5"},
                                 {"--frames: '2.5' is not a whole number", takes, allowed});
     }
 }
@@ -207,7 +207,7 @@ TEST_CASE("command line: a wrench of the wrong length, a density that is not one
 
 TEST_CASE("command line: an unknown profile or solver, a step ratio out of range",
           "[hardening][command_line]") {
-    for (const int number : {5, 6}) {
+    for (const int number : kMotionLessons) {
         expect_refused_argument(number, {"--profile", "linear"},
                                 {"--profile: unknown profile 'linear', expected one of trapezoidal|"});
     }
@@ -229,7 +229,7 @@ TEST_CASE("command line: a goal given twice", "[hardening][command_line]") {
     expect_refused_argument(2, with(pose, {"--matrix", "1", "0", "0", "0", "0", "1", "0", "0", "0",
                                            "0", "1", "1", "0", "0", "0", "1"}),
                             {"--pose and --matrix: give the goal one way, not both"});
-    for (const int number : {5, 6})
+    for (const int number : kMotionLessons)
         expect_refused_argument(number, with(pose, with({"--q-final"}, kQin)),
                                 {"--pose and --q-final: give the goal one way, not both"});
 }

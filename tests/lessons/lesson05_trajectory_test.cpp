@@ -251,8 +251,9 @@ TEST_CASE("Lesson 5 refuses bad input with exit code 2", "[lesson05][errors]") {
     };
     const std::vector<Case> cases = {
         {{"--profile", "linear"}, "--profile: unknown profile 'linear'"},
-        {{"--frames", "0"}, "--frames: must be a whole number from 2 to 100000, got 0"},
-        {{"--frames", "1"}, "--frames: must be a whole number from 2 to 100000, got 1"},
+        {{"--frames", "0"}, "--frames: must be a whole number from 3 to 20000, got 0"},
+        {{"--frames", "2"}, "--frames: must be a whole number from 3 to 20000, got 2"},
+        {{"--frames", "20001"}, "--frames: must be a whole number from 3 to 20000, got 20001"},
         {{"--frames", "many"}, "--frames"},
         {{"--q", "1", "2"}, "--q: expected 6 values"},
         {{"--pose", "0", "0", "9", "0", "0", "0"}, "cannot be reached"},
