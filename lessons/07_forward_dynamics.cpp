@@ -14,7 +14,9 @@
 // Run: lesson07_forward_dynamics [--solver dopri5|rkck54|rkf78|abm|rk4|euler] [--step-ratio R]
 //      [--frames N] [--feedback] [--payload P] [--no-motors] [--robot FILE] [--json FILE]
 //      [--output DIR] [--no-figures] [--fps F] [--frame-size WxH] [--mass-from-meshes DENSITY]
-//      [--q V1..Vn] [--q-final V1..Vn]   (default: from Qin to the worked example's goal pose)
+//      [--profile quintic] [--q V1..Vn] [--q-final V1..Vn | --pose x y z a b c --euler XYZ]
+//      (default: quintic, from Qin to the worked example's goal pose; a goal pose's admissible
+//      inverse-kinematics solution reached first, as in lesson 5)
 #include <fmt/format.h>
 
 #include <cmath>

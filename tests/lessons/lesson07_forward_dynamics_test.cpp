@@ -6,6 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "io/robot_file.hpp"
+#include "kinematics/forward_kinematics.hpp"
+#include "math/euler_angles.hpp"
+#include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "render/animation_timing.hpp"
 #include "render/mass_from_meshes.hpp"
 #include "render/picture_checks.hpp"
@@ -16,12 +20,15 @@ using Catch::Matchers::Contains;
 namespace {
 const std::string kLesson = LESSON07_FORWARD_DYNAMICS_EXE;
 
-nlohmann::json run_and_read(std::vector<std::string> arguments, int expected_exit = 0) {
+nlohmann::json run_and_read(std::vector<std::string> arguments, int expected_exit = 0,
+                            const std::string& lesson = kLesson) {
     const std::string folder = robomech::test::make_temporary_folder("lesson07");
     arguments.push_back("--json");
     arguments.push_back(folder + "/out.json");
+    arguments.push_back("--output");
+    arguments.push_back(folder + "/output");
     arguments.push_back("--no-figures");
-    const auto result = robomech::test::run_program(kLesson, arguments);
+    const auto result = robomech::test::run_program(lesson, arguments);
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == expected_exit);
     std::ifstream in(folder + "/out.json");
@@ -61,6 +68,63 @@ TEST_CASE("Lesson 7 integrates a motion of another robot from --q to --q-final",
         kLesson, {"--robot", planar, "--q", "0", "10", "-20", "--q-final", "0", "10", "-20"});
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Contains("--q-final"));
+}
+
+Eigen::VectorXd to_vector(const nlohmann::json& values) {
+    Eigen::VectorXd v(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) v[static_cast<int>(i)] = values[i].get<double>();
+    return v;
+}
+
+Eigen::Matrix4d to_matrix4(const nlohmann::json& rows) {
+    Eigen::Matrix4d M;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) M(r, c) = rows.at(r).at(c).get<double>();
+    return M;
+}
+
+TEST_CASE("Lesson 7 --profile and --pose plan the motion as lesson 5 does", "[lesson07]") {
+    using namespace robomech;
+    const Robot robot = load_default_robot();
+    // The goal pose: x y z (m), then XYZ Euler angles (degrees), as --help says.
+    const std::vector<std::string> pose = {"--pose", "0.5", "0.5", "1", "180", "0", "0"};
+    const Eigen::Vector3d angles(kPi, 0.0, 0.0);
+    Eigen::Matrix4d M_0_t_goal = Eigen::Matrix4d::Identity();
+    M_0_t_goal.topLeftCorner<3, 3>() = make_rotation_from_euler(EulerConvention::XYZ, angles);
+    M_0_t_goal.topRightCorner<3, 1>() = Eigen::Vector3d(0.5, 0.5, 1.0);
+    double T_trapezoid = 0.0, T_quintic = 0.0;
+    for (const std::string profile : {"quintic", "trapezoidal"}) {
+        CAPTURE(profile);
+        std::vector<std::string> arguments = pose;
+        arguments.insert(arguments.end(), {"--profile", profile, "--frames", "400"});
+        const nlohmann::json json = run_and_read(arguments);
+        CHECK(json.at("profile") == profile);
+        CHECK(json.at("all_passed").get<bool>());
+        CHECK_THAT(json.at("q_final_origin").get<std::string>(), Contains("of Paul's method"));
+        CHECK((to_matrix4(json.at("goal_pose")) - M_0_t_goal).cwiseAbs().maxCoeff() <= kPoseTol);
+        // The motion ends on the goal pose: forward kinematics of its last configuration.
+        const Eigen::VectorXd q_final = to_vector(json.at("q_final"));
+        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, q_final).M_0_t.to_matrix();
+        CHECK((reached - M_0_t_goal).cwiseAbs().maxCoeff() <= kPoseTol);
+        // Lesson 5 plans the same motion from the same options.
+        const nlohmann::json lesson5 = run_and_read(arguments, 0, LESSON05_TRAJECTORY_EXE);
+        CHECK((to_vector(lesson5.at("q_final")) - q_final).cwiseAbs().maxCoeff() <= kRoundingTol);
+        CHECK(json.at("T").get<double>() ==
+              Approx(lesson5.at("T").get<double>()).margin(kTrajectoryExactTol));
+        (profile == "quintic" ? T_quintic : T_trapezoid) = json.at("T").get<double>();
+    }
+    // The trapezoid holds each limit as long as it can: it is the faster law.
+    CHECK(T_trapezoid < T_quintic);
+    // Without --pose the goal is the worked example's and no goal pose is reported.
+    const nlohmann::json worked = run_and_read({"--frames", "400"});
+    CHECK(worked.at("profile") == "quintic");
+    CHECK(worked.at("goal_pose").is_null());
+    // --pose and --q-final together are refused, naming both.
+    std::vector<std::string> twice = pose;
+    twice.insert(twice.end(), {"--q-final", "-90", "0.1", "0.4", "60", "50", "20"});
+    const auto refused = robomech::test::run_program(kLesson, twice);
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.err, Contains("--pose and --q-final: give the goal one way, not both"));
 }
 
 TEST_CASE("Lesson 7 runs with every solver, Euler the least accurate", "[lesson07]") {
