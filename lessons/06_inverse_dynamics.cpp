@@ -30,7 +30,6 @@
 #include "dynamics/tool_wrench.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
-#include "io/pose_input.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/course_notes_part5.hpp"
@@ -40,6 +39,7 @@
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_motion.hpp"
 #include "lesson/mesh_masses.hpp"
+#include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
@@ -90,14 +90,9 @@ double max_abs_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
     return (a - b).cwiseAbs().maxCoeff();
 }
 
-// The command line as typed; parsed in read_setup() once the robot is known.
-struct LessonOptions {
-    std::string profile = "quintic", euler = "XYZ";
-    double payload = 1.0;
-    bool no_motors = false;
-    int frames = 201;
-    std::vector<std::string> q, q_final, pose, tcp_force, tcp_moment;
-    std::string mesh_density;
+// Lesson 6's own options, as typed; the motion options are the shared ones (MotionOptions).
+struct WrenchOptions {
+    std::vector<std::string> tcp_force, tcp_moment;
 };
 
 // What the command line sets up: the robot as loaded, the motion, the wrench on the tool.
@@ -113,35 +108,19 @@ struct LessonSetup {
     PlannedState at(double t) const { return evaluate_plan(motion.plan, t); }
 };
 
-LessonSetup read_setup(const Robot& robot_file, const LessonOptions& typed) {
+LessonSetup read_setup(const Robot& robot_file, const MotionValues& typed, const WrenchOptions& wrench) {
     LessonSetup setup;
     setup.frames = typed.frames;
     setup.payload = typed.payload;
-    if (setup.frames < 3 || setup.frames > kMaxLessonFrames)
-        throw InputError(fmt::format("--frames: must be a whole number from 3 to {}, got {}",
-                                     kMaxLessonFrames, setup.frames));
-    if (!(setup.payload >= 0.0 && setup.payload <= 1.0))
-        throw InputError(fmt::format("--payload: the payload ratio must lie in [0, 1], got {}",
-                                     setup.payload));
-    setup.mesh_density = parse_mass_from_meshes(typed.mesh_density);
-    setup.robot = with_payload_ratio(apply_mass_from_meshes(robot_file, setup.mesh_density), setup.payload);
-    const Robot& robot = setup.robot;
-    setup.motors = !typed.no_motors;
-    if (!typed.tcp_force.empty())
-        setup.wrench.force = parse_vector3(typed.tcp_force, "--tcp-force", physical::kForce);
-    if (!typed.tcp_moment.empty())
-        setup.wrench.moment = parse_vector3(typed.tcp_moment, "--tcp-moment", physical::kMoment);
-    setup.kind = parse_profile_kind(typed.profile, "--profile");
-    const Eigen::VectorXd q_initial = typed.q.empty() ? default_lesson_configuration(robot)
-                                                      : parse_joint_values(robot, typed.q, "--q");
-    std::optional<Eigen::Matrix4d> goal;
-    if (!typed.pose.empty()) goal = parse_pose_with_euler_angles(typed.pose, typed.euler, "--pose");
-    std::optional<Eigen::VectorXd> q_final;
-    if (!typed.q_final.empty()) q_final = parse_joint_values(robot, typed.q_final, "--q-final");
-    if (goal && q_final) throw InputError("--pose and --q-final: give the goal one way, not both");
-    setup.motion = plan_lesson_motion(robot, setup.kind, q_initial, goal, q_final);
-    check_motion_has_length(robot, setup.motion.q_initial, setup.motion.q_final,
-                            goal ? "--pose" : q_final ? "--q-final" : "--q");
+    setup.mesh_density = typed.mesh_density;
+    setup.motors = typed.motors;
+    setup.kind = typed.profile;
+    setup.robot = make_lesson_robot(robot_file, typed);
+    if (!wrench.tcp_force.empty())
+        setup.wrench.force = parse_vector3(wrench.tcp_force, "--tcp-force", physical::kForce);
+    if (!wrench.tcp_moment.empty())
+        setup.wrench.moment = parse_vector3(wrench.tcp_moment, "--tcp-moment", physical::kMoment);
+    setup.motion = plan_lesson_motion(setup.robot, typed);
     return setup;
 }
 
@@ -449,8 +428,8 @@ nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& 
 
 // The chapter's outline: the motion, the pseudo-inertias, one instant in detail, the whole
 // motion against Simbody and the power balance, the notes' formulas, the figures.
-int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
-    const LessonSetup setup = read_setup(robot_file, typed);
+int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const WrenchOptions& wrench) {
+    const LessonSetup setup = read_setup(robot_file, typed, wrench);
     const Robot& robot = setup.robot;
     Chapter chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
                     fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
@@ -477,31 +456,25 @@ int main(int argc, char** argv) {
     LessonCli cli("lesson06_inverse_dynamics",
                   "Lesson 6: inverse dynamics with action matrices, kinetic and potential energy, "
                   "power balance and equivalent inertia along the worked example, checked on Simbody.");
-    LessonOptions typed;
-    cli.app().add_option("--profile", typed.profile,
-                         "Motion law: trapezoidal, quintic, asymmetric, cubic, cycloidal or septic")
-        ->capture_default_str();
-    cli.app().add_option("--payload", typed.payload, "Payload ratio p in [0, 1] (1 = full load)")
-        ->capture_default_str();
-    cli.app().add_flag("--no-motors", typed.no_motors, "Leave the motors' rotor inertia (armature) out");
-    cli.app().add_option("--frames", typed.frames, fmt::format("Samples along the motion (3 to {})", kMaxLessonFrames))
-        ->capture_default_str();
-    cli.add_joint_values_option("--q", typed.q, "Initial configuration (default: Qin)");
-    cli.add_joint_values_option("--q-final", typed.q_final, "Final configuration (default: from the goal pose)");
-    cli.app().add_option("--pose", typed.pose, "Goal of the tool: x y z (m) and Euler angles (degrees)")
-        ->expected(1, 6)
-        ->allow_extra_args();
-    cli.app().add_option("--euler", typed.euler, "Euler convention of --pose")->capture_default_str();
-    cli.app().add_option("--tcp-force", typed.tcp_force,
+    MotionOptionChoice choice;
+    choice.q_final = true;
+    choice.pose = true;
+    choice.profile = true;
+    choice.frames = true;
+    choice.payload = true;
+    choice.motors = true;
+    choice.mass_from_meshes = true;
+    const MotionOptions motion_options(cli, choice);
+    WrenchOptions wrench;
+    cli.app().add_option("--tcp-force", wrench.tcp_force,
                          "Force the environment applies on the tool at the TCP: Fx Fy Fz (N, frame 0)")
         ->expected(1, 3)
         ->allow_extra_args();
-    cli.app().add_option("--tcp-moment", typed.tcp_moment,
+    cli.app().add_option("--tcp-moment", wrench.tcp_moment,
                          "Moment the environment applies on the tool: Cx Cy Cz (N m, frame 0)")
         ->expected(1, 3)
         ->allow_extra_args();
-    add_mass_from_meshes_option(cli, typed.mesh_density);
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, robot, typed);
+        return run(cli, robot, motion_options.read(robot), wrench);
     });
 }
