@@ -8,7 +8,9 @@
 // Φ*i = -skew{H0i J0i} + skew{Hg J0i} + Φ*i+1, and the joint action is φi = -Φ*i • L0i. The
 // kinetic energy of a link is ½ trace{W0i J0i W0iᵀ}; the power the motors put in, Σ φi q̇i, is
 // the rate of change of kinetic plus potential energy. The equivalent inertia is what each motor
-// feels with the other joints held. Every number is compared with the Simbody twin.
+// feels with the other joints held. Every number is compared with the Simbody twin; the
+// cross-checks and the library functions behind them are listed in docs/dynamics.md. The
+// lesson computes nothing itself: run() is the chapter's outline, one step_* per printed step.
 //
 // Run: lesson06_inverse_dynamics [--profile quintic] [--payload P] [--no-motors] [--frames N]
 //      [--q V1..Vn] [--q-final V1..Vn | --pose x y z a b c --euler XYZ]
