@@ -20,6 +20,7 @@
 
 #include "io/course_units.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/tool_orientation.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
@@ -73,35 +74,21 @@ void print_dh_table(const Robot& robot) {
         print_table({"i", "type", "θi", "di", "ai-1", "αi-1", "range of qi"}, rows);
 }
 
-void print_euler_angles(const Eigen::Matrix3d& R, nlohmann::json& euler_json,
-                        nlohmann::json& euler_details) {
+void print_euler_angles(const std::vector<ToolEulerAngles>& tool_angles) {
+    const auto show = [](const Eigen::Vector3d& a) {
+        return fmt::format("({:9.4f}°, {:9.4f}°, {:9.4f}°)", a[0] * kDegreesPerRadian,
+                           a[1] * kDegreesPerRadian, a[2] * kDegreesPerRadian);
+    };
     std::vector<std::vector<std::string>> rows;
-    for (const EulerConvention convention : kEulerConventions) {
-        const EulerAngles angles = to_euler_angles(convention, R);
-        const auto show = [](const Eigen::Vector3d& a) {
-            return fmt::format("({:9.4f}°, {:9.4f}°, {:9.4f}°)", a[0] * kDegreesPerRadian,
-                               a[1] * kDegreesPerRadian, a[2] * kDegreesPerRadian);
-        };
-        rows.push_back({to_string(convention), show(angles.branch_1), show(angles.branch_2),
-                        angles.singular ? "singular: only φ±ψ defined, ψ set to 0" : ""});
-        euler_json[to_string(convention)] = to_json_array(angles.branch_1);
-        euler_details[to_string(convention)] = {{"branch_1", to_json_array(angles.branch_1)},
-                                                {"branch_2", to_json_array(angles.branch_2)},
-                                                {"singular", angles.singular}};
-    }
+    for (const ToolEulerAngles& tool : tool_angles)
+        rows.push_back({to_string(tool.convention), show(tool.angles.branch_1),
+                        show(tool.angles.branch_2),
+                        tool.angles.singular ? "singular: only φ±ψ defined, ψ set to 0" : ""});
     print_table({"convention", "(φ, θ, ψ) branch 1", "(φ, θ, ψ) branch 2", ""}, rows);
 }
 
-int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& robot) {
-    const int n = robot.dof();
-    const Eigen::VectorXd q =
-        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
-
-    Chapter chapter("Lesson 1 — Denavit-Hartenberg frames and forward kinematics",
-                  fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
-                              to_string(robot.convention), robot.source));
-
-    // Step 1: the rules that place the frames.
+// Step 1: the rules that place the frames, in the robot's convention.
+void step_dh_rules(Chapter& chapter, const Robot& robot) {
     chapter.step("The Denavit-Hartenberg rules");
     if (robot.convention == DhConvention::Standard)
         print_paragraph(
@@ -118,18 +105,22 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
             "along that axis. The row of joint i holds a(i-1) and α(i-1) (the common normal "
             "from Z_(i-1) to Z_i and the twist about X_(i-1)) with θi and di measured about and "
             "along Z_i, and M(i-1,i) = Rx(α(i-1)) Tx(a(i-1)) Rz(θi) Tz(di).");
+}
 
-    // Step 2: the robot's table.
+// Step 2: the robot's table, and where its tool sits on the last link.
+void step_dh_table(Chapter& chapter, const Robot& robot) {
     chapter.step("The DH table of the robot");
     print_dh_table(robot);
-    std::cout << "Tool frame t in frame " << n << ":\n";
-    print_matrix(fmt::format("M{}t", n), robot.M_n_t.to_matrix());
+    std::cout << "Tool frame t in frame " << robot.dof() << ":\n";
+    print_matrix(fmt::format("M{}t", robot.dof()), robot.M_n_t.to_matrix());
+}
 
-    // Step 3: one matrix per joint.
+// Step 3: one matrix per joint, from its row of the table and its joint value.
+void step_joint_matrices(Chapter& chapter, const Robot& robot, const Eigen::VectorXd& q,
+                         const ChainPoses& poses) {
     chapter.step("The joint matrices M(i-1,i)(qi)");
     std::cout << "Configuration: " << format_joint_values(robot, q) << "\n\n";
-    const ChainPoses poses = compute_forward_kinematics(robot, q);
-    for (int i = 1; i <= n; ++i) {
+    for (int i = 1; i <= robot.dof(); ++i) {
         const Joint& joint = robot.joints[i - 1];
         std::cout << fmt::format("θ{} = {:.4f}°, d{} = {:.4f} m, a = {:g} m, α = {:g}°\n", i,
                                  joint_theta(joint.dh, q[i - 1]) * kDegreesPerRadian, i,
@@ -138,43 +129,62 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
         print_matrix(frame_pair(i), poses.M_im1_i[i]);
         std::cout << '\n';
     }
+}
 
-    // Step 4: the chain.
+// Step 4: the chain of products that places every frame in the base frame.
+void step_frames_in_base(Chapter& chapter, const ChainPoses& poses) {
     chapter.step("Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)");
-    for (int i = 1; i <= n; ++i) {
+    for (std::size_t i = 1; i < poses.M_0.size(); ++i) {
         print_matrix(fmt::format("M0{}", i), poses.M_0[i].to_matrix());
         std::cout << '\n';
     }
+}
 
-    // Step 5: the tool.
+// Step 5: the tool frame, the TCP it carries and its orientation as Euler angles.
+std::vector<ToolEulerAngles> step_tool_frame(Chapter& chapter, const ChainPoses& poses) {
     chapter.step("The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles");
     print_matrix("M0t", poses.M_0_t.to_matrix());
-    const Eigen::Vector3d p_tcp = poses.M_0_t.p;
+    const Eigen::Vector3d& p_tcp = poses.M_0_t.p;
     std::cout << fmt::format("\nTCP position in frame 0: ({:.4f}, {:.4f}, {:.4f}) m\n", p_tcp[0],
                              p_tcp[1], p_tcp[2]);
     std::cout << "Orientation of the tool, R0t = R1(φ) R2(θ) R3(ψ), both angle sets:\n";
-    nlohmann::json euler_json, euler_details;
-    const Eigen::Matrix3d R_0_t = poses.M_0_t.R;
-    print_euler_angles(R_0_t, euler_json, euler_details);
+    const std::vector<ToolEulerAngles> tool_angles = compute_tool_euler_angles(poses.M_0_t.R);
+    print_euler_angles(tool_angles);
+    return tool_angles;
+}
 
-    // Step 6: where the course notes print something else.
-    if (is_course_robot(robot)) {
-        chapter.step("The course notes' printed matrices at this configuration");
-        int slips = 0;
-        for (const PrintedFrame& frame : course_notes_part1_frames(robot)) {
-            const Eigen::Matrix4d correct =
-                compute_relative_pose(poses, frame.from, frame.to).to_matrix();
-            const double gap = (frame.printed(q) - correct).cwiseAbs().maxCoeff();
-            if (gap <= 1e-9) continue;
-            ++slips;
-            std::cout << fmt::format("Course notes, Part 1, {}: {} (largest entry off by {:.4f}; "
-                                     "the correct {} is printed above).\n",
-                                     frame.name, frame.slip, gap, frame.name);
-        }
-        if (slips == 0) std::cout << "Every printed Part 1 matrix agrees at this configuration.\n";
+// Step 6 (the course robot only): where the course notes print something else.
+void step_course_notes_matrices(Chapter& chapter, const Robot& robot, const Eigen::VectorXd& q,
+                                const ChainPoses& poses) {
+    chapter.step("The course notes' printed matrices at this configuration");
+    int slips = 0;
+    for (const PrintedFrame& frame : course_notes_part1_frames(robot)) {
+        const Eigen::Matrix4d correct =
+            compute_relative_pose(poses, frame.from, frame.to).to_matrix();
+        const double gap = (frame.printed(q) - correct).cwiseAbs().maxCoeff();
+        if (gap <= 1e-9) continue;
+        ++slips;
+        std::cout << fmt::format("Course notes, Part 1, {}: {} (largest entry off by {:.4f}; "
+                                 "the correct {} is printed above).\n",
+                                 frame.name, frame.slip, gap, frame.name);
     }
+    if (slips == 0) std::cout << "Every printed Part 1 matrix agrees at this configuration.\n";
+}
 
-    // Step 7: the same frames from Simbody.
+double largest_difference(const Eigen::Matrix4d& A, const Eigen::Matrix4d& B) {
+    return (A - B).cwiseAbs().maxCoeff();
+}
+
+struct SimbodyCrossCheck {
+    CrossCheckTable checks;
+    double largest_frame_difference = 0.0;  // over M0i and M0t against the twin's bodies
+};
+
+// Last step: every frame against the same body of the Simbody twin, and the Euler angles
+// against the rotation they came from.
+SimbodyCrossCheck step_simbody_cross_check(Chapter& chapter, const Robot& robot,
+                                           const Eigen::VectorXd& q, const ChainPoses& poses,
+                                           const std::vector<ToolEulerAngles>& tool_angles) {
     chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "The Simbody twin builds the robot from the same file with one Pin (revolute) or "
@@ -182,64 +192,90 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
         "Below: per frame, the largest absolute difference between M0i and Simbody's body "
         "transform X_GB.");
     const SimbodyTwin twin(robot);
-    CrossCheckTable checks;
-    double simbody_max = 0.0;
-    for (int i = 1; i <= n; ++i) {
-        const double gap = (poses.M_0[i].to_matrix() - twin.calc_body_pose(q, i)).cwiseAbs().maxCoeff();
-        simbody_max = std::max(simbody_max, gap);
-        checks.add(fmt::format("M0{}", i), fmt::format("Simbody X_GB of body {}", i), gap,
-                   kKinematicsTol);
-    }
-    const Eigen::Matrix4d X_GT = twin.calc_motion(q, Eigen::VectorXd::Zero(n),
-                                                  Eigen::VectorXd::Zero(n)).X_GT;
-    const double tool_gap = (poses.M_0_t.to_matrix() - X_GT).cwiseAbs().maxCoeff();
-    simbody_max = std::max(simbody_max, tool_gap);
-    checks.add("M0t", "Simbody tool frame X_GT", tool_gap, kKinematicsTol);
-    double euler_gap = 0.0;
-    for (const EulerConvention convention : kEulerConventions) {
-        const EulerAngles angles = to_euler_angles(convention, R_0_t);
-        for (const Eigen::Vector3d& set : {angles.branch_1, angles.branch_2})
-            euler_gap = std::max(euler_gap, (make_rotation_from_euler(convention, set) - R_0_t)
-                                                .cwiseAbs()
-                                                .maxCoeff());
-    }
-    checks.add("Euler angles (3 conventions, 2 sets)", "R0t rebuilt from the angles", euler_gap,
-               kKinematicsTol);
-    checks.print("");
+    SimbodyCrossCheck result;
+    const auto add = [&](const std::string& quantity, const std::string& reference, double gap) {
+        result.largest_frame_difference = std::max(result.largest_frame_difference, gap);
+        result.checks.add(quantity, reference, gap, kKinematicsTol);
+    };
+    for (int i = 1; i <= robot.dof(); ++i)
+        add(fmt::format("M0{}", i), fmt::format("Simbody X_GB of body {}", i),
+            largest_difference(poses.M_0[i].to_matrix(), twin.calc_body_pose(q, i)));
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
+    add("M0t", "Simbody tool frame X_GT",
+        largest_difference(poses.M_0_t.to_matrix(), twin.calc_motion(q, zero, zero).X_GT));
+    result.checks.add("Euler angles (3 conventions, 2 sets)", "R0t rebuilt from the angles",
+                      compute_largest_round_trip_error(tool_angles), kKinematicsTol);
+    result.checks.print("");
+    return result;
+}
 
-    // The picture: the robot at q with every DH frame, drawn from the Simbody twin's bodies.
+// The picture: the robot at q with every DH frame, drawn from the Simbody twin's bodies.
+nlohmann::json draw_dh_frames_picture(const LessonCli& cli, const Robot& robot,
+                                      const Eigen::VectorXd& q) {
     nlohmann::json figures = nlohmann::json::array();
-    if (cli.figures_enabled()) {
-        Scene scene;
-        scene.title = fmt::format("Lesson 1: the DH frames of the robot '{}'\n{}", robot.name,
-                                  format_joint_values(robot, q, 2));
-        scene.add_robot(q).show_all_frames();
-        const std::string picture = cli.output_folder() + "/robot_dh_frames.png";
-        RobotRenderer(robot).render(scene).write_png(picture);
-        std::cout << "\nPicture of the frames: " << picture << '\n';
-        figures.push_back(picture);
-    }
+    if (!cli.figures_enabled()) return figures;
+    Scene scene;
+    scene.title = fmt::format("Lesson 1: the DH frames of the robot '{}'\n{}", robot.name,
+                              format_joint_values(robot, q, 2));
+    scene.add_robot(q).show_all_frames();
+    const std::string picture = cli.output_folder() + "/robot_dh_frames.png";
+    RobotRenderer(robot).render(scene).write_png(picture);
+    std::cout << "\nPicture of the frames: " << picture << '\n';
+    figures.push_back(picture);
+    return figures;
+}
 
-    nlohmann::json M_0_i = nlohmann::json::array(), M_prev = nlohmann::json::array();
-    for (int i = 1; i <= n; ++i) {
+void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
+                       const ChainPoses& poses, const std::vector<ToolEulerAngles>& tool_angles,
+                       const SimbodyCrossCheck& simbody, const nlohmann::json& figures) {
+    nlohmann::json M_0_i = nlohmann::json::array(), M_im1_i = nlohmann::json::array();
+    for (int i = 1; i <= robot.dof(); ++i) {
         M_0_i.push_back(to_json_rows(poses.M_0[i].to_matrix()));
-        M_prev.push_back(to_json_rows(poses.M_im1_i[i]));
+        M_im1_i.push_back(to_json_rows(poses.M_im1_i[i]));
+    }
+    nlohmann::json euler, euler_details;
+    for (const ToolEulerAngles& tool : tool_angles) {
+        euler[to_string(tool.convention)] = to_json_array(tool.angles.branch_1);
+        euler_details[to_string(tool.convention)] = {
+            {"branch_1", to_json_array(tool.angles.branch_1)},
+            {"branch_2", to_json_array(tool.angles.branch_2)},
+            {"singular", tool.angles.singular}};
     }
     cli.write_json({{"lesson", "lesson01_dh_frames"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
                     {"q", to_json_array(q)},
-                    {"M_prev_i", M_prev},
+                    {"M_prev_i", M_im1_i},
                     {"M0i", M_0_i},
                     {"M0t", to_json_rows(poses.M_0_t.to_matrix())},
-                    {"tcp_position", to_json_array(p_tcp)},
-                    {"euler", euler_json},
+                    {"tcp_position", to_json_array(poses.M_0_t.p)},
+                    {"euler", euler},
                     {"euler_both_branches", euler_details},
-                    {"simbody_max_abs_diff", simbody_max},
-                    {"cross_checks", checks.to_json()},
-                    {"all_passed", checks.all_passed()},
+                    {"simbody_max_abs_diff", simbody.largest_frame_difference},
+                    {"cross_checks", simbody.checks.to_json()},
+                    {"all_passed", simbody.checks.all_passed()},
                     {"figures", figures}});
-    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+}
+
+// The chapter's outline: one step per printed section.
+int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& robot) {
+    const Eigen::VectorXd q = q_text.empty() ? default_lesson_configuration(robot)
+                                             : parse_joint_values(robot, q_text, "--q");
+    Chapter chapter("Lesson 1 — Denavit-Hartenberg frames and forward kinematics",
+                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name,
+                                robot.dof(), to_string(robot.convention), robot.source));
+    step_dh_rules(chapter, robot);
+    step_dh_table(chapter, robot);
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    step_joint_matrices(chapter, robot, q, poses);
+    step_frames_in_base(chapter, poses);
+    const std::vector<ToolEulerAngles> tool_angles = step_tool_frame(chapter, poses);
+    if (is_course_robot(robot)) step_course_notes_matrices(chapter, robot, q, poses);
+    const SimbodyCrossCheck simbody =
+        step_simbody_cross_check(chapter, robot, q, poses, tool_angles);
+    const nlohmann::json figures = draw_dh_frames_picture(cli, robot, q);
+    write_lesson_json(cli, robot, q, poses, tool_angles, simbody, figures);
+    return simbody.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
 }  // namespace

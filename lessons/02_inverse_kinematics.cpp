@@ -17,11 +17,11 @@
 
 #include <cmath>
 #include <iostream>
-#include <limits>
 
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/joint_distance.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
@@ -121,9 +121,18 @@ void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
                  "two distinct columns, not four.)\n";
 }
 
+// The tool pose the solution reaches on the Simbody twin, against the goal: max abs difference.
+double simbody_tool_pose_error(const SimbodyTwin& twin, const Eigen::VectorXd& q,
+                               const Eigen::Matrix4d& goal) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+    return (twin.calc_motion(q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
+}
+
 // A robot outside the closed form's family: damped least squares from the current configuration.
-int run_numerical(Chapter& chapter, LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
-                  const Eigen::VectorXd& q_current, const std::string& mismatch) {
+NumericalIkResult step_numerical_solution(Chapter& chapter, const Robot& robot,
+                                          const Eigen::Matrix4d& goal,
+                                          const Eigen::VectorXd& q_current,
+                                          const std::string& mismatch) {
     chapter.step("Paul's closed form does not apply: numerical inverse kinematics");
     print_paragraph("Paul's method is written for the course robot's family (R-P-P with a "
                     "spherical wrist); for this robot " + mismatch +
@@ -136,23 +145,45 @@ int run_numerical(Chapter& chapter, LessonCli& cli, const Robot& robot, const Ei
                              result.converged ? "Converged" : "Did NOT converge", result.iterations,
                              result.restarts_used, result.solution.pose_error);
     std::cout << "q = " << format_joint_values(robot, result.solution.q) << '\n';
-    chapter.step("Cross-check on the Simbody twin");
-    const SimbodyTwin twin(robot);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
-    const double simbody_error =
-        (twin.calc_motion(result.solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
+    return result;
+}
+
+struct NumericalCrossCheck {
     CrossCheckTable checks;
-    checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame", simbody_error, kPoseTol);
-    checks.print("");
+    double simbody_pose_error = 0.0;
+};
+
+NumericalCrossCheck step_numerical_cross_check(Chapter& chapter, const Robot& robot,
+                                               const Eigen::Matrix4d& goal,
+                                               const NumericalIkResult& result) {
+    chapter.step("Cross-check on the Simbody twin");
+    NumericalCrossCheck cross_check;
+    cross_check.simbody_pose_error =
+        simbody_tool_pose_error(SimbodyTwin(robot), result.solution.q, goal);
+    cross_check.checks.add("numerical solution: X_GT(q) - goal", "Simbody tool frame",
+                           cross_check.simbody_pose_error, kPoseTol);
+    cross_check.checks.print("");
+    return cross_check;
+}
+
+nlohmann::json draw_numerical_search_picture(const LessonCli& cli, const Robot& robot,
+                                             const Eigen::VectorXd& q_current,
+                                             const NumericalIkResult& result,
+                                             const Eigen::Matrix4d& goal) {
     nlohmann::json figures = nlohmann::json::array();
-    if (cli.figures_enabled()) {
-        const std::string picture = cli.output_folder() + "/ik_solutions.png";
-        write_numerical_ik_picture(robot, q_current, result, goal, picture);
-        std::cout << "\nPicture: " << picture
-                  << " (where the search started, greyed, and what it found; the goal frame as "
-                     "arrows)\n";
-        figures.push_back(picture);
-    }
+    if (!cli.figures_enabled()) return figures;
+    const std::string picture = cli.output_folder() + "/ik_solutions.png";
+    write_numerical_ik_picture(robot, q_current, result, goal, picture);
+    std::cout << "\nPicture: " << picture
+              << " (where the search started, greyed, and what it found; the goal frame as "
+                 "arrows)\n";
+    figures.push_back(picture);
+    return figures;
+}
+
+void write_numerical_json(const LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
+                          const NumericalIkResult& result, const NumericalCrossCheck& cross_check,
+                          const nlohmann::json& figures) {
     cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
@@ -162,44 +193,52 @@ int run_numerical(Chapter& chapter, LessonCli& cli, const Robot& robot, const Ei
                     {"solutions", {{{"q", to_json_array(result.solution.q)},
                                     {"admissible", result.solution.admissible},
                                     {"pose_error", result.solution.pose_error},
-                                    {"simbody_pose_error", simbody_error},
+                                    {"simbody_pose_error", cross_check.simbody_pose_error},
                                     {"singular", false}}}},
                     {"nearest", result.converged && result.solution.admissible ? 0 : -1},
                     {"figures", figures},
-                    {"cross_checks", checks.to_json()},
-                    {"all_passed", checks.all_passed()}});
+                    {"cross_checks", cross_check.checks.to_json()},
+                    {"all_passed", cross_check.checks.all_passed()}});
+}
+
+// The outline for a robot outside Paul's family.
+int run_numerical(Chapter& chapter, const LessonCli& cli, const Robot& robot,
+                  const Eigen::Matrix4d& goal, const Eigen::VectorXd& q_current,
+                  const std::string& mismatch) {
+    const NumericalIkResult result =
+        step_numerical_solution(chapter, robot, goal, q_current, mismatch);
+    const NumericalCrossCheck cross_check =
+        step_numerical_cross_check(chapter, robot, goal, result);
+    const nlohmann::json figures =
+        draw_numerical_search_picture(cli, robot, q_current, result, goal);
+    write_numerical_json(cli, robot, goal, result, cross_check, figures);
     if (!result.converged)
         throw InputError("the numerical inverse kinematics found no configuration for the goal (" +
                          result.reason + ")");
-    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+    return cross_check.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
-int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::string& euler_name,
-        const std::vector<std::string>& matrix_text, const std::vector<std::string>& q_text,
-        const Robot& robot) {
-    const int n = robot.dof();
-    const std::string mismatch = describe_paul_family_mismatch(robot);
+// The goal from --matrix, from --pose with --euler, or the worked example's (course robot only).
+Eigen::Matrix4d read_goal_pose(const Robot& robot, const std::vector<std::string>& pose_text,
+                               const std::string& euler_name,
+                               const std::vector<std::string>& matrix_text) {
     if (!pose_text.empty() && !matrix_text.empty())
         throw InputError("--pose and --matrix: give the goal one way, not both");
-    const bool course = is_course_robot(robot);
-    if (pose_text.empty() && matrix_text.empty() && !course)
+    if (pose_text.empty() && matrix_text.empty() && !is_course_robot(robot))
         throw InputError("--pose or --matrix: the worked example's goal is for the course robot; "
                          "give a goal pose for '" + robot.name + "'");
-    const Eigen::Matrix4d goal =
-        !matrix_text.empty() ? parse_pose_matrix(matrix_text, "--matrix")
-        : !pose_text.empty() ? parse_pose_with_euler_angles(pose_text, euler_name, "--pose")
-                             : worked_example_goal_pose();
-    const Eigen::VectorXd q_current =
-        q_text.empty() ? default_lesson_configuration(robot) : parse_joint_values(robot, q_text, "--q");
+    if (!matrix_text.empty()) return parse_pose_matrix(matrix_text, "--matrix");
+    if (!pose_text.empty()) return parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
+    return worked_example_goal_pose();
+}
 
-    Chapter chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
-                  fmt::format("Robot '{}' ({} joints), from {}", robot.name, n, robot.source));
-    if (!mismatch.empty()) return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
-
-    // Step 1: the goal.
+// Step 1: the goal, and the configuration the robot is in now.
+void step_goal_pose(Chapter& chapter, const Robot& robot, const Eigen::Matrix4d& goal,
+                    const Eigen::VectorXd& q_current) {
     chapter.step("The goal pose of the tool, M0t");
     print_matrix("M0t", goal);
-    const EulerAngles goal_euler = to_euler_angles(EulerConvention::XYZ, goal.topLeftCorner<3, 3>());
+    const EulerAngles goal_euler =
+        to_euler_angles(EulerConvention::XYZ, goal.topLeftCorner<3, 3>());
     std::cout << fmt::format("Euler XYZ of the goal: ({:.4f}°, {:.4f}°, {:.4f}°)\n",
                              goal_euler.branch_1[0] * kDegreesPerRadian,
                              goal_euler.branch_1[1] * kDegreesPerRadian,
@@ -207,11 +246,11 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
     std::cout << "Current configuration (decides the free joints at a singularity, and which "
                  "solution the motion takes): "
               << format_joint_values(robot, q_current) << '\n';
+}
 
-    const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, q_current);
+// Step 2: remove the tool, which leaves the last frame and the wrist centre.
+void step_remove_tool(Chapter& chapter, const Robot& robot, const PaulIkResult& result) {
     const PaulSteps& steps = result.steps;
-
-    // Step 2: remove the tool.
     chapter.step("Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
     print_matrix("M6t", robot.M_n_t.to_matrix());
     print_matrix("M06", steps.M_0_n);
@@ -222,8 +261,10 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
         steps.height);
     if (result.on_base_axis)
         std::cout << "The wrist centre lies on Z0: q1 is free and keeps its current value.\n";
+}
 
-    // Step 3: the arm.
+// Step 3: the arm, both branches of the radius.
+void step_arm_joints(Chapter& chapter, const Robot& robot, const PaulSteps& steps) {
     chapter.step("q1, q2, q3 from the wrist centre");
     const double h = robot.joints[1].dh.d, w = robot.joints[2].dh.d;
     print_paragraph(fmt::format(
@@ -237,15 +278,17 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                                  arm.radius_sign > 0 ? "positive" : "negative",
                                  arm.q_arm[0] * kDegreesPerRadian, steps.height, h, arm.q_arm[1],
                                  arm.radius_sign > 0 ? "" : "-", steps.radius, w, arm.q_arm[2]);
+}
 
-    // Step 4: the wrist.
+// Step 4: the wrist, from the rotation the arm leaves to it.
+void step_wrist_joints(Chapter& chapter, const PaulIkResult& result) {
     chapter.step("q4, q5, q6 from R36 = R03⁻¹ R06");
     print_paragraph(
         "With q1, q2, q3 known, R03 is known, and what the wrist must still turn is "
         "R36 = R03⁻¹ R06 = R03ᵀ R06. For this wrist R36 = Rz(θ4) Ry(-θ5) Rz(-θ6) Rx(180° + α6): "
         "ZYZ Euler angles, with θ4 = q4 + 270° and θ5 = q5 + 90° from the DH table, and two "
         "branches (θ5 and -θ5).");
-    for (const PaulArmBranch& arm : steps.arm) {
+    for (const PaulArmBranch& arm : result.steps.arm) {
         std::cout << (arm.radius_sign > 0 ? "Positive radius:\n" : "Negative radius:\n");
         print_matrix("R03⁻¹", arm.R_0_3.transpose());
         print_matrix("R36", arm.R_3_6);
@@ -253,8 +296,12 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
     if (result.wrist_singular)
         std::cout << "The wrist is singular (q5 = ±90°: joints 4 and 6 aligned): only q4 ± q6 is "
                      "defined; q4 keeps its current value and q6 takes the rest.\n";
+}
 
-    // Step 5: the four solutions.
+// Step 5: the four solutions, and the one a motion from the current configuration goes to
+// (-1 when none is admissible).
+int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult& result,
+                        const Eigen::VectorXd& q_current) {
     chapter.step("The four solutions");
     const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
     print_solution_table(robot, result.solutions, nearest);
@@ -263,56 +310,77 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                                  "solutions, the one the slowest joint reaches first from the "
                                  "current configuration.\n",
                                  nearest + 1);
+    return nearest;
+}
 
-    if (course) {
-        chapter.step("The course notes' hand table");
-        print_course_table_slips(robot, result);
-    }
+// Step 6 (the course robot only): where the notes' hand table gives another answer.
+void step_course_hand_table(Chapter& chapter, const Robot& robot, const PaulIkResult& result) {
+    chapter.step("The course notes' hand table");
+    print_course_table_slips(robot, result);
+}
 
-    // Step 7: the cross-check.
+// How close the numerical solver, started from the current configuration, lands on one of the
+// closed form's solutions, in joint values (rad or m): it stops at a pose error of 1e-12, which
+// the Jacobian's conditioning may amplify in the joint values.
+constexpr double kNumericalMatchesClosedFormTol = 1e-8;
+
+struct ClosedFormCrossCheck {
+    CrossCheckTable checks;
+    std::vector<double> simbody_pose_errors;  // per solution
+};
+
+// Last step: each solution's tool pose by our forward kinematics and on the Simbody twin, and
+// the numerical solver against the closed form.
+ClosedFormCrossCheck step_closed_form_cross_check(Chapter& chapter, const Robot& robot,
+                                                  const Eigen::Matrix4d& goal,
+                                                  const PaulIkResult& result,
+                                                  const Eigen::VectorXd& q_current) {
     chapter.step("Cross-check: each solution on the Simbody twin");
     const SimbodyTwin twin(robot);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-    CrossCheckTable checks;
-    nlohmann::json solutions_json = nlohmann::json::array();
+    ClosedFormCrossCheck cross_check;
     for (std::size_t k = 0; k < result.solutions.size(); ++k) {
         const IkSolution& solution = result.solutions[k];
-        const double simbody_error =
-            (twin.calc_motion(solution.q, zero, zero).X_GT - goal).cwiseAbs().maxCoeff();
-        checks.add(fmt::format("NS{}: FK(q) - goal", k + 1), "our forward kinematics",
-                   solution.pose_error, kPoseTol);
-        checks.add(fmt::format("NS{}: X_GT(q) - goal", k + 1), "Simbody tool frame", simbody_error,
-                   kPoseTol);
-        solutions_json.push_back({{"q", to_json_array(solution.q)},
-                                  {"admissible", solution.admissible},
-                                  {"pose_error", solution.pose_error},
-                                  {"simbody_pose_error", simbody_error},
-                                  {"singular", solution.singular}});
+        const double simbody_error = simbody_tool_pose_error(twin, solution.q, goal);
+        cross_check.checks.add(fmt::format("NS{}: FK(q) - goal", k + 1), "our forward kinematics",
+                               solution.pose_error, kPoseTol);
+        cross_check.checks.add(fmt::format("NS{}: X_GT(q) - goal", k + 1), "Simbody tool frame",
+                               simbody_error, kPoseTol);
+        cross_check.simbody_pose_errors.push_back(simbody_error);
     }
-    // The numerical solver, started from the current configuration, must land on one of them.
     const NumericalIkResult numerical = solve_numerical_inverse_kinematics(robot, goal, q_current);
-    double numerical_gap = numerical.converged ? 1e300 : std::numeric_limits<double>::infinity();
-    for (const IkSolution& solution : result.solutions) {
-        double gap = 0.0;
-        for (int i = 0; i < n; ++i) {
-            const double d = solution.q[i] - numerical.solution.q[i];
-            gap = std::max(gap, std::abs(robot.joints[i].dh.type == JointType::Revolute
-                                             ? std::remainder(d, 2 * kPi)
-                                             : d));
-        }
-        numerical_gap = std::min(numerical_gap, gap);
-    }
-    checks.add("numerical IK from the current q", "nearest of NS1..NS4 (joint values)", numerical_gap, 1e-8);
-    checks.print("");
+    const double numerical_gap =
+        compute_distance_to_nearest_solution(robot, result.solutions, numerical.solution.q);
+    cross_check.checks.add("numerical IK from the current q", "nearest of NS1..NS4 (joint values)",
+                           numerical_gap, kNumericalMatchesClosedFormTol);
+    cross_check.checks.print("");
+    return cross_check;
+}
 
-    // The picture: the four solutions side by side.
+// The picture: the four solutions side by side.
+nlohmann::json draw_ik_solutions_picture(const LessonCli& cli, const Robot& robot,
+                                         const PaulIkResult& result, int nearest) {
     nlohmann::json figures = nlohmann::json::array();
-    if (cli.figures_enabled()) {
-        const std::string picture = cli.output_folder() + "/ik_solutions.png";
-        write_ik_solutions_picture(robot, result.solutions, nearest, picture);
-        std::cout << "\nPicture: " << picture
-                  << " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)\n";
-        figures.push_back(picture);
+    if (!cli.figures_enabled()) return figures;
+    const std::string picture = cli.output_folder() + "/ik_solutions.png";
+    write_ik_solutions_picture(robot, result.solutions, nearest, picture);
+    std::cout << "\nPicture: " << picture
+              << " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)\n";
+    figures.push_back(picture);
+    return figures;
+}
+
+void write_closed_form_json(const LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
+                            const Eigen::VectorXd& q_current, const PaulIkResult& result,
+                            int nearest, const ClosedFormCrossCheck& cross_check,
+                            const nlohmann::json& figures) {
+    nlohmann::json solutions = nlohmann::json::array();
+    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+        const IkSolution& solution = result.solutions[k];
+        solutions.push_back({{"q", to_json_array(solution.q)},
+                             {"admissible", solution.admissible},
+                             {"pose_error", solution.pose_error},
+                             {"simbody_pose_error", cross_check.simbody_pose_errors[k]},
+                             {"singular", solution.singular}});
     }
     cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
                     {"robot", robot.name},
@@ -320,24 +388,53 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
                     {"method", "closed form (Paul)"},
                     {"goal", to_json_rows(goal)},
                     {"q_current", to_json_array(q_current)},
-                    {"wrist_centre", to_json_array(steps.wrist_centre)},
+                    {"wrist_centre", to_json_array(result.steps.wrist_centre)},
                     {"wrist_singular", result.wrist_singular},
                     {"on_base_axis", result.on_base_axis},
-                    {"solutions", solutions_json},
+                    {"solutions", solutions},
                     {"nearest", nearest},
                     {"figures", figures},
-                    {"cross_checks", checks.to_json()},
-                    {"all_passed", checks.all_passed()}});
+                    {"cross_checks", cross_check.checks.to_json()},
+                    {"all_passed", cross_check.checks.all_passed()}});
+}
 
-    if (nearest < 0) {
-        std::string reasons;
-        for (const IkSolution& solution : result.solutions)
-            for (const JointViolation& violation : solution.violations)
-                if (reasons.find(describe_violation(robot, violation)) == std::string::npos)
-                    reasons += "\n  " + describe_violation(robot, violation);
-        throw InputError("the goal pose cannot be reached inside the joint ranges:" + reasons);
-    }
-    return checks.all_passed() ? 0 : kExitCrossCheckFailed;
+// Why no solution is admissible: each joint range a solution leaves, once.
+std::string describe_unreachable_goal(const Robot& robot,
+                                      const std::vector<IkSolution>& solutions) {
+    std::string reasons;
+    for (const IkSolution& solution : solutions)
+        for (const JointViolation& violation : solution.violations)
+            if (reasons.find(describe_violation(robot, violation)) == std::string::npos)
+                reasons += "\n  " + describe_violation(robot, violation);
+    return "the goal pose cannot be reached inside the joint ranges:" + reasons;
+}
+
+// The chapter's outline: one step per printed section.
+int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::string& euler_name,
+        const std::vector<std::string>& matrix_text, const std::vector<std::string>& q_text,
+        const Robot& robot) {
+    const std::string mismatch = describe_paul_family_mismatch(robot);
+    const Eigen::Matrix4d goal = read_goal_pose(robot, pose_text, euler_name, matrix_text);
+    const Eigen::VectorXd q_current = q_text.empty() ? default_lesson_configuration(robot)
+                                                     : parse_joint_values(robot, q_text, "--q");
+    Chapter chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
+                    fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(),
+                                robot.source));
+    if (!mismatch.empty()) return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
+
+    step_goal_pose(chapter, robot, goal, q_current);
+    const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, q_current);
+    step_remove_tool(chapter, robot, result);
+    step_arm_joints(chapter, robot, result.steps);
+    step_wrist_joints(chapter, result);
+    const int nearest = step_four_solutions(chapter, robot, result, q_current);
+    if (is_course_robot(robot)) step_course_hand_table(chapter, robot, result);
+    const ClosedFormCrossCheck cross_check =
+        step_closed_form_cross_check(chapter, robot, goal, result, q_current);
+    const nlohmann::json figures = draw_ik_solutions_picture(cli, robot, result, nearest);
+    write_closed_form_json(cli, robot, goal, q_current, result, nearest, cross_check, figures);
+    if (nearest < 0) throw InputError(describe_unreachable_goal(robot, result.solutions));
+    return cross_check.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
 }  // namespace
