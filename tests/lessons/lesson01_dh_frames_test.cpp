@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -21,6 +22,19 @@ const std::string kLesson = LESSON01_DH_FRAMES_EXE;
 nlohmann::json read_json(const std::string& path) {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
+}
+
+// The titles of the "Step N: title" banners, in the order printed; N must count 1, 2, 3, ...
+std::vector<std::string> step_titles(const std::string& out) {
+    std::vector<std::string> titles;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        const std::string prefix = "Step " + std::to_string(titles.size() + 1) + ": ";
+        if (line.rfind("Step ", 0) != 0) continue;
+        CHECK(line.rfind(prefix, 0) == 0);
+        titles.push_back(line.substr(line.find(": ") + 2));
+    }
+    return titles;
 }
 
 Eigen::Matrix4d to_matrix(const nlohmann::json& rows) {
@@ -147,4 +161,29 @@ joints:
     CHECK(json.at("M0i").size() == 3);
     CHECK(json.at("simbody_max_abs_diff").get<double>() <= robomech::kKinematicsTol);
     std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 1's steps follow the chapter's outline, the course notes' step for the course "
+          "robot only",
+          "[lesson01]") {
+    const std::vector<std::string> common = {
+        "The Denavit-Hartenberg rules", "The DH table of the robot",
+        "The joint matrices M(i-1,i)(qi)",
+        "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)",
+        "The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles"};
+    std::vector<std::string> course = common, other = common;
+    course.push_back("The course notes' printed matrices at this configuration");
+    course.push_back("Cross-check against the Simbody twin");
+    other.push_back("Cross-check against the Simbody twin");
+
+    const auto course_run = test::run_program(kLesson, {"--no-figures"});
+    INFO(course_run.out << course_run.err);
+    REQUIRE(course_run.exit_code == 0);
+    CHECK(step_titles(course_run.out) == course);
+
+    const std::string planar = ROBOMECH_SOURCE_DIR "/robots/planar_3r_modified.yaml";
+    const auto planar_run = test::run_program(kLesson, {"--no-figures", "--robot", planar});
+    INFO(planar_run.out << planar_run.err);
+    REQUIRE(planar_run.exit_code == 0);
+    CHECK(step_titles(planar_run.out) == other);
 }

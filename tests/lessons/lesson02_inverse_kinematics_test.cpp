@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -25,6 +26,19 @@ std::string fmt_double(double value) {
     char text[64];
     std::snprintf(text, sizeof text, "%.17g", value);
     return text;
+}
+
+// The titles of the "Step N: title" banners, in the order printed; N must count 1, 2, 3, ...
+std::vector<std::string> step_titles(const std::string& out) {
+    std::vector<std::string> titles;
+    std::istringstream lines(out);
+    for (std::string line; std::getline(lines, line);) {
+        const std::string prefix = "Step " + std::to_string(titles.size() + 1) + ": ";
+        if (line.rfind("Step ", 0) != 0) continue;
+        CHECK(line.rfind(prefix, 0) == 0);
+        titles.push_back(line.substr(line.find(": ") + 2));
+    }
+    return titles;
 }
 
 nlohmann::json run_and_read(const std::vector<std::string>& arguments, int expected_exit) {
@@ -219,4 +233,36 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     // The goal frame's z arrow (blue) is drawn in both tiles, at the same place.
     for (const Image& tile : tiles) CHECK(test::count_pixels_of_hue(tile, {0.1, 0.2, 0.85}) > 50);
     std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 2's steps follow the chapter's outline, for the closed form and for the "
+          "numerical fallback",
+          "[lesson02]") {
+    const auto course_run = test::run_program(kLesson, {"--no-figures"});
+    INFO(course_run.out << course_run.err);
+    REQUIRE(course_run.exit_code == 0);
+    CHECK(step_titles(course_run.out) ==
+          std::vector<std::string>{"The goal pose of the tool, M0t",
+                                   "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre",
+                                   "q1, q2, q3 from the wrist centre",
+                                   "q4, q5, q6 from R36 = R03⁻¹ R06", "The four solutions",
+                                   "The course notes' hand table",
+                                   "Cross-check: each solution on the Simbody twin"});
+
+    // The planar arm at q = (30°, -45°, 60°): outside Paul's family.
+    const std::string planar = ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml";
+    const Robot robot = load_robot(planar);
+    Eigen::VectorXd q(3);
+    q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
+    const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
+    std::vector<std::string> arguments = {"--no-figures", "--robot", planar, "--matrix"};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
+    const auto planar_run = test::run_program(kLesson, arguments);
+    INFO(planar_run.out << planar_run.err);
+    REQUIRE(planar_run.exit_code == 0);
+    CHECK(step_titles(planar_run.out) ==
+          std::vector<std::string>{
+              "Paul's closed form does not apply: numerical inverse kinematics",
+              "Cross-check on the Simbody twin"});
 }
