@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
@@ -28,6 +29,7 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/lesson_pictures.hpp"
+#include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
@@ -218,17 +220,17 @@ int run_numerical(Chapter& chapter, const LessonCli& cli, const Robot& robot,
     return cross_check.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
-// The goal from --matrix, from --pose with --euler, or the worked example's (course robot only).
-Eigen::Matrix4d read_goal_pose(const Robot& robot, const std::vector<std::string>& pose_text,
-                               const std::string& euler_name,
+// The goal from --matrix, from --pose with --euler (read by the shared motion options), or the
+// worked example's (course robot only).
+Eigen::Matrix4d read_goal_pose(const Robot& robot, const std::optional<Eigen::Matrix4d>& pose,
                                const std::vector<std::string>& matrix_text) {
-    if (!pose_text.empty() && !matrix_text.empty())
+    if (pose && !matrix_text.empty())
         throw InputError("--pose and --matrix: give the goal one way, not both");
-    if (pose_text.empty() && matrix_text.empty() && !is_course_robot(robot))
+    if (!pose && matrix_text.empty() && !is_course_robot(robot))
         throw InputError("--pose or --matrix: the worked example's goal is for the course robot; "
                          "give a goal pose for '" + robot.name + "'");
     if (!matrix_text.empty()) return parse_pose_matrix(matrix_text, "--matrix");
-    if (!pose_text.empty()) return parse_pose_with_euler_angles(pose_text, euler_name, "--pose");
+    if (pose) return *pose;
     return worked_example_goal_pose();
 }
 
@@ -410,13 +412,12 @@ std::string describe_unreachable_goal(const Robot& robot,
 }
 
 // The chapter's outline: one step per printed section.
-int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::string& euler_name,
-        const std::vector<std::string>& matrix_text, const std::vector<std::string>& q_text,
-        const Robot& robot) {
+int run(const LessonCli& cli, const MotionOptions& motion_options,
+        const std::vector<std::string>& matrix_text, const Robot& robot) {
     const std::string mismatch = describe_paul_family_mismatch(robot);
-    const Eigen::Matrix4d goal = read_goal_pose(robot, pose_text, euler_name, matrix_text);
-    const Eigen::VectorXd q_current = q_text.empty() ? default_lesson_configuration(robot)
-                                                     : parse_joint_values(robot, q_text, "--q");
+    const MotionValues values = motion_options.read(robot);
+    const Eigen::Matrix4d goal = read_goal_pose(robot, values.goal_pose, matrix_text);
+    const Eigen::VectorXd& q_current = values.q_initial;
     Chapter chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
                     fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(),
                                 robot.source));
@@ -443,20 +444,20 @@ int main(int argc, char** argv) {
     LessonCli cli("lesson02_inverse_kinematics",
                   "Lesson 2: inverse kinematics by Paul's method, all four solutions, checked on "
                   "the Simbody twin.");
-    std::vector<std::string> pose_text, matrix_text, q_text;
-    std::string euler_name = "XYZ";
-    cli.app().add_option("--pose", pose_text,
-                         "Goal of the tool: x y z (m) and three Euler angles (degrees) "
-                         "(default: the worked example's goal)")
-        ->expected(1, 6)
-        ->allow_extra_args();
-    cli.app().add_option("--euler", euler_name, "Euler convention of --pose: XYZ, ZXZ or ZYZ")
-        ->capture_default_str();
-    cli.app().add_option("--matrix", matrix_text, "Goal of the tool as a 4x4 matrix, 16 numbers row by row")
+    // --q and --pose/--euler are the motion options every lesson shares; --matrix is this
+    // lesson's own.
+    MotionOptionChoice choice;
+    choice.q_help = "Current configuration (default: the worked example's Qin)";
+    choice.pose = true;
+    choice.pose_help = "Goal of the tool: x y z (m) and three Euler angles (degrees) "
+                       "(default: the worked example's goal)";
+    const MotionOptions motion_options(cli, choice);
+    std::vector<std::string> matrix_text;
+    cli.app().add_option("--matrix", matrix_text,
+                         "Goal of the tool as a 4x4 matrix, 16 numbers row by row")
         ->expected(1, 16)
         ->allow_extra_args();
-    cli.add_joint_values_option("--q", q_text, "Current configuration (default: the worked example's Qin)");
     return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, pose_text, euler_name, matrix_text, q_text, robot);
+        return run(cli, motion_options, matrix_text, robot);
     });
 }
