@@ -349,9 +349,16 @@ ClosedFormCrossCheck step_closed_form_cross_check(Chapter& chapter, const Robot&
                                simbody_error, kPoseTol);
         cross_check.simbody_pose_errors.push_back(simbody_error);
     }
+    // The numerical solver, started from the current configuration, must land on one of the
+    // closed form's solutions. At a singularity those are families (q4 ± q6 at the wrist, q1 on
+    // the base axis) whose free joint the closed form takes from the configuration it is given:
+    // asked from where the solver landed, it takes it as the solver did. Elsewhere the free
+    // joints do not exist and the four solutions are the ones above.
     const NumericalIkResult numerical = solve_numerical_inverse_kinematics(robot, goal, q_current);
-    const double numerical_gap =
-        compute_distance_to_nearest_solution(robot, result.solutions, numerical.solution.q);
+    const PaulIkResult closed_form_there =
+        solve_paul_inverse_kinematics(robot, goal, numerical.solution.q);
+    const double numerical_gap = compute_distance_to_nearest_solution(
+        robot, closed_form_there.solutions, numerical.solution.q);
     cross_check.checks.add("numerical IK from the current q", "nearest of NS1..NS4 (joint values)",
                            numerical_gap, kNumericalMatchesClosedFormTol);
     cross_check.checks.print("");

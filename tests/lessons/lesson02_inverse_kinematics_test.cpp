@@ -266,3 +266,33 @@ TEST_CASE("Lesson 2's steps follow the chapter's outline, for the closed form an
               "Paul's closed form does not apply: numerical inverse kinematics",
               "Cross-check on the Simbody twin"});
 }
+
+TEST_CASE("Lesson 2 at the wrist singularity: the numerical solver lands on the closed form's "
+          "family and every cross-check passes",
+          "[lesson02]") {
+    // Goals whose wrist is singular (q5 = ±90°: joints 4 and 6 aligned), seen from another
+    // current configuration, so that the solver's q4 is its own and not the closed form's.
+    const Robot robot = load_default_robot();
+    test::RandomStates random(1221);
+    for (int k = 0; k < 3; ++k) {
+        Eigen::VectorXd q = random.configuration(robot);
+        q[4] = (k % 2 ? -1 : 1) * kPi / 2;
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
+        const Eigen::VectorXd q_current = random.configuration(robot);
+        std::vector<std::string> arguments = {"--matrix"};
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
+        arguments.push_back("--q");
+        for (int i = 0; i < 6; ++i)
+            arguments.push_back(fmt_double(robot.joints[i].dh.type == JointType::Revolute
+                                               ? q_current[i] * kDegreesPerRadian
+                                               : q_current[i]));
+        CAPTURE(q, q_current);
+        const nlohmann::json json = run_and_read(arguments, 0);
+        CHECK(json.at("wrist_singular").get<bool>());
+        CHECK(json.at("all_passed").get<bool>());
+        const nlohmann::json& numerical_row = json.at("cross_checks").back();
+        CHECK(numerical_row.at("quantity") == "numerical IK from the current q");
+        CHECK(numerical_row.at("difference").get<double>() <= kInverseRoundTripTol);
+    }
+}
