@@ -23,13 +23,10 @@
 #include <iostream>
 #include <optional>
 
-#include "dynamics/energy.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
-#include "dynamics/pseudo_inertia.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
 #include "io/progress_bar.hpp"
-#include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
@@ -44,30 +41,12 @@
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
-#include "velocity/screw.hpp"
-#include "velocity/velocity.hpp"
 
 namespace {
 
 using namespace robomech;
 
 constexpr double kFeedbackFrequency = 20.0;       // rad/s: Kp = ω², Kd = 2ω
-
-// Links' kinetic and potential energy, plus the rotors' when the motors are modelled.
-double total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, bool motors) {
-    const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
-    const ChainEnergy energy = compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
-    return energy.kinetic_total + energy.potential_total +
-           (motors ? compute_rotor_kinetic_energy(robot, qd) : 0.0);
-}
-
-Eigen::VectorXd tracking_error(const Robot& robot, const SynchronisedPlan& plan, const IntegratedMotion& motion) {
-    Eigen::VectorXd error = Eigen::VectorXd::Zero(robot.dof());
-    for (int k = 0; k < motion.t.size(); ++k)
-        error = error.cwiseMax((motion.Q.col(k) - evaluate_plan(plan, motion.t[k]).q).cwiseAbs());
-    return error;
-}
 
 void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
     std::vector<std::vector<std::string>> rows;
@@ -78,216 +57,287 @@ void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
     print_table({"joint", "max |q_integrated - q_planned|"}, rows);
 }
 
-int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const std::string& solver_name,
-        double step_ratio, bool feedback, double fps, const Eigen::Vector2i& frame_size) {
-    const int frames = typed.frames;
-    const double mesh_density = typed.mesh_density;
+// What every step integrates: the robot, the planned motion, the solver and the armature.
+struct Run {
+    const Robot& robot;
+    const LessonMotion& motion;
+    PlannedMotion planned;
+    IntegrationOptions options;
+    InverseDynamicsOptions dynamics;
+    ProfileKind kind;
+    // A fixed-step solver's accuracy is set by its step, not a tolerance: its numbers are shown
+    // for comparison, and only the adaptive solvers are held to the tolerances.
+    bool adaptive() const { return is_adaptive(options.solver); }
+    double T() const { return motion.plan.T; }
+    Eigen::VectorXd at_rest() const { return Eigen::VectorXd::Zero(robot.dof()); }
+};
+
+IntegrationOptions make_integration_options(const std::string& solver_name, double step_ratio, int frames) {
     if (!(step_ratio >= kMinStepRatio && step_ratio <= 1.0))
         throw InputError(fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
-    const Robot robot = make_lesson_robot(robot_file, typed);
-    const int n = robot.dof();
     IntegrationOptions options;
     options.solver = parse_ode_solver(solver_name);
     options.step_ratio = step_ratio;
     options.frames = frames;
     options.on_progress = make_progress_callback("integrating (" + to_string(options.solver) + ")");
-    InverseDynamicsOptions dynamics;
-    dynamics.armature = typed.motors;
+    return options;
+}
 
-    const LessonMotion motion = plan_lesson_motion(robot, typed);
-    const SynchronisedPlan& plan = motion.plan;
-    const double T = plan.T;
-    if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, T);
-    const PlannedMotion planned = [&plan](double t) { return evaluate_plan(plan, t); };
+// ---- Step 1: the equation of motion at the start -------------------------------------------
 
-    Chapter chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
-                  fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames",
-                              robot.name, n, to_string(options.solver),
-                              options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
-                              step_ratio, frames));
-    const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, mesh_density);
-
-    // Step 1: the equation of motion at the start.
-    chapter.step("The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
+JointSpaceDynamics step_equation_of_motion(const Run& run) {
     print_paragraph("m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
                     "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
                     "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
-    const JointSpaceDynamics at_start = compute_joint_space_dynamics(robot, motion.q_initial,
-                                                                     Eigen::VectorXd::Zero(n), dynamics);
+    const JointSpaceDynamics at_start =
+        compute_joint_space_dynamics(run.robot, run.motion.q_initial, run.at_rest(), run.dynamics);
     print_matrix("M", at_start.M);
     print_matrix("F", at_start.F);
     std::cout << fmt::format("The motion: {}, synchronised from Qin to {}, T = {:.4f} s.\n",
-                             profile_kind_name(typed.profile), motion.q_final_origin, T);
+                             profile_kind_name(run.kind), run.motion.q_final_origin, run.T());
+    return at_start;
+}
 
-    // Step 2: open loop.
-    chapter.step("The planned actions, open loop, integrated from Qin");
-    const IntegratedMotion open_loop = integrate_forward_dynamics(
-        robot, motion.q_initial, Eigen::VectorXd::Zero(n), make_open_loop_actions(robot, planned, dynamics), T,
-        options, dynamics);
-    if (!open_loop.completed) throw InputError("the open-loop integration failed: " + open_loop.failure);
-    const Eigen::VectorXd open_error = tracking_error(robot, plan, open_loop);
-    std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n", open_loop.steps);
-    print_tracking(robot, open_error);
+// ---- Step 2: open loop ---------------------------------------------------------------------
 
-    CrossCheckTable checks;
-    const bool adaptive = is_adaptive(options.solver);
-    // A fixed-step solver's accuracy is set by its step, not a tolerance: its numbers are shown
-    // for comparison, and only the adaptive solvers are held to the tolerances.
-    if (adaptive)
-        checks.add("open-loop tracking, every joint", "the planned motion", open_error.maxCoeff(),
+struct Tracked {
+    IntegratedMotion integrated;
+    Eigen::VectorXd error;  // each joint's largest |q_integrated - q_planned|
+};
+
+Tracked step_open_loop(const Run& run, CrossCheckTable& checks) {
+    Tracked open_loop;
+    open_loop.integrated = integrate_forward_dynamics(
+        run.robot, run.motion.q_initial, run.at_rest(),
+        make_open_loop_actions(run.robot, run.planned, run.dynamics), run.T(), run.options, run.dynamics);
+    if (!open_loop.integrated.completed)
+        throw InputError("the open-loop integration failed: " + open_loop.integrated.failure);
+    open_loop.error = compute_tracking_error(run.motion.plan, open_loop.integrated);
+    std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n", open_loop.integrated.steps);
+    print_tracking(run.robot, open_loop.error);
+    if (run.adaptive())
+        checks.add("open-loop tracking, every joint", "the planned motion", open_loop.error.maxCoeff(),
                    kOpenLoopTrackingTol);
-    Eigen::VectorXd feedback_error;
-    if (feedback) {
-        chapter.step("The same motion with a computed-torque loop");
-        print_paragraph(fmt::format(
-            "φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)) with Kp = {0:g}² and Kd = 2·{0:g}: the "
-            "robot's own dynamics cancel and the error obeys ë + Kd ė + Kp e = 0.",
-            kFeedbackFrequency));
-        const IntegratedMotion closed = integrate_forward_dynamics(
-            robot, motion.q_initial, Eigen::VectorXd::Zero(n),
-            make_computed_torque_actions(robot, planned, kFeedbackFrequency, 1.0, dynamics), T, options, dynamics);
-        if (!closed.completed) throw InputError("the closed-loop integration failed: " + closed.failure);
-        feedback_error = tracking_error(robot, plan, closed);
-        print_tracking(robot, feedback_error);
-        if (adaptive)
-            checks.add("computed-torque tracking", "the planned motion", feedback_error.maxCoeff(),
-                       kFeedbackTrackingTol);
-    }
+    return open_loop;
+}
 
-    // Step 4: free motion keeps its energy.
-    chapter.step("Free motion without gravity or actions keeps its energy");
-    Robot weightless = robot;
+// ---- Step 3 (with --feedback): computed torque -----------------------------------------------
+
+Eigen::VectorXd step_computed_torque(const Run& run, CrossCheckTable& checks) {
+    print_paragraph(fmt::format(
+        "φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)) with Kp = {0:g}² and Kd = 2·{0:g}: the "
+        "robot's own dynamics cancel and the error obeys ë + Kd ė + Kp e = 0.",
+        kFeedbackFrequency));
+    const IntegratedMotion closed = integrate_forward_dynamics(
+        run.robot, run.motion.q_initial, run.at_rest(),
+        make_computed_torque_actions(run.robot, run.planned, kFeedbackFrequency, 1.0, run.dynamics), run.T(),
+        run.options, run.dynamics);
+    if (!closed.completed) throw InputError("the closed-loop integration failed: " + closed.failure);
+    const Eigen::VectorXd error = compute_tracking_error(run.motion.plan, closed);
+    print_tracking(run.robot, error);
+    if (run.adaptive())
+        checks.add("computed-torque tracking", "the planned motion", error.maxCoeff(), kFeedbackTrackingTol);
+    return error;
+}
+
+// ---- Step 4: free motion keeps its energy ----------------------------------------------------
+
+double step_free_motion_energy(const Run& run, CrossCheckTable& checks) {
+    Robot weightless = run.robot;
     weightless.gravity_in_0.setZero();
-    const Eigen::VectorXd qd_free = evaluate_plan(plan, 0.5 * T).qd;
-    IntegrationOptions free_options = options;
-    free_options.frames = std::min(frames, 201);
+    const Eigen::VectorXd qd_free = evaluate_plan(run.motion.plan, 0.5 * run.T()).qd;
+    IntegrationOptions free_options = run.options;
+    free_options.frames = std::min(run.options.frames, 201);
     const IntegratedMotion free_motion = integrate_forward_dynamics(
-        weightless, motion.q_initial, qd_free, make_zero_actions(n), T, free_options, dynamics);
+        weightless, run.motion.q_initial, qd_free, make_zero_actions(run.robot.dof()), run.T(), free_options,
+        run.dynamics);
     if (!free_motion.completed) throw InputError("the free-motion integration failed: " + free_motion.failure);
-    const double E0 = total_energy(weightless, motion.q_initial, qd_free, dynamics.armature);
-    double drift = 0.0;
-    for (int k = 0; k < free_motion.t.size(); ++k)
-        drift = std::max(drift, std::abs(total_energy(weightless, free_motion.Q.col(k), free_motion.Qd.col(k), dynamics.armature) - E0));
-    const double relative_drift = drift / std::max(E0, 1e-300);
+    const EnergyDrift drift = compute_energy_drift(weightless, free_motion, run.dynamics.armature);
     std::cout << fmt::format("Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
                              "drift over {:.3f} s: {:.3e} (relative).\n",
-                             E0, T, relative_drift);
-    if (adaptive)
-        checks.add("free-motion energy drift (relative)", "energy conservation", relative_drift,
+                             drift.E0, run.T(), drift.relative_drift);
+    if (run.adaptive())
+        checks.add("free-motion energy drift (relative)", "energy conservation", drift.relative_drift,
                    kEnergyDriftTol);
     else
-        std::cout << "(" << to_string(options.solver)
+        std::cout << "(" << to_string(run.options.solver)
                   << " is a fixed-step solver: its accuracy is set by the step, so its tracking and "
                      "drift are shown above but not held to the adaptive solvers' tolerances.)\n";
+    return drift.relative_drift;
+}
 
-    // Step 5: Simbody integrates the same run.
-    chapter.step("Simbody's own integrator on the twin");
+// ---- Step 5: Simbody integrates the same run -------------------------------------------------
+
+double step_simbody_integrator(const Run& run, CrossCheckTable& checks) {
     print_paragraph("The twin has no rotor model, so both runs leave the armature out here: the "
                     "same open-loop actions drive the twin through a Force::Custom element, "
                     "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
     InverseDynamicsOptions links_only;
-    const ActionLaw open_loop_links = make_open_loop_actions(robot, planned, links_only);
-    IntegrationOptions compare_options = options;
+    const ActionLaw open_loop_links = make_open_loop_actions(run.robot, run.planned, links_only);
+    IntegrationOptions compare_options = run.options;
     compare_options.solver = OdeSolver::DormandPrince45;
-    compare_options.frames = std::min(frames, 201);
-    const IntegratedMotion ours = integrate_forward_dynamics(robot, motion.q_initial, Eigen::VectorXd::Zero(n),
-                                                            open_loop_links, T, compare_options, links_only);
-    const SimbodyTwin twin(robot);
-    const Eigen::MatrixXd Q_simbody = twin.simulate(motion.q_initial, Eigen::VectorXd::Zero(n),
-                                                    open_loop_links, ours.t, 1e-10);
+    compare_options.frames = std::min(run.options.frames, 201);
+    const IntegratedMotion ours = integrate_forward_dynamics(run.robot, run.motion.q_initial, run.at_rest(),
+                                                            open_loop_links, run.T(), compare_options, links_only);
+    const SimbodyTwin twin(run.robot);
+    const Eigen::MatrixXd Q_simbody =
+        twin.simulate(run.motion.q_initial, run.at_rest(), open_loop_links, ours.t, 1e-10);
     const double simbody_gap = (ours.Q - Q_simbody).cwiseAbs().maxCoeff();
     checks.add("integrated motion (dopri5, ours)", "Simbody RungeKuttaMerson on the twin",
                simbody_gap, kIntegrationAgreementTol);
-    checks.print("");
+    return simbody_gap;
+}
 
-    // The figures: planned against integrated, and the tracking error.
-    nlohmann::json figures = nlohmann::json::array(), animation_json;
+// ---- Step 6 (with figures): planned against integrated, and the animation ---------------------
+
+void write_tracking_figures(const Run& run, const IntegratedMotion& open_loop, const std::string& folder,
+                            nlohmann::json& figures) {
+    const int n = run.robot.dof();
+    // At most ~1000 points per curve: enough for the eye, small files.
+    const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);
+    std::vector<double> time;
+    std::vector<int> picked;
+    for (int k = 0; k < open_loop.t.size(); k += stride) picked.push_back(k), time.push_back(open_loop.t[k]);
+    Eigen::MatrixXd planned_q(picked.size(), n), integrated_q(picked.size(), n), error(picked.size(), n);
+    for (std::size_t r = 0; r < picked.size(); ++r) {
+        const Eigen::VectorXd q_plan = evaluate_plan(run.motion.plan, time[r]).q;
+        planned_q.row(r) = q_plan.transpose();
+        integrated_q.row(r) = open_loop.Q.col(picked[r]).transpose();
+        error.row(r) = (open_loop.Q.col(picked[r]) - q_plan).transpose();
+    }
+    std::vector<FigureFiles> written;
+    written.push_back(write_joint_comparison_plots(
+        folder, "planned_vs_integrated", "Planned and integrated motion (" + to_string(run.options.solver) + ")",
+        time, {{"planned", planned_q}, {"integrated", integrated_q}}, make_joint_labels(run.robot, "q"),
+        make_joint_units(run.robot, JointQuantity::Position)));
+    written.push_back(write_joint_plots(folder, "tracking_error", "Tracking error, integrated - planned",
+                                        time, error, make_joint_labels(run.robot, "e"),
+                                        make_joint_units(run.robot, JointQuantity::Position)));
+    for (const FigureFiles& files : written) {
+        for (const std::string& path : files.written()) {
+            std::cout << "  " << path << '\n';
+            figures.push_back(path);
+        }
+        if (!files.plotted) std::cout << "  (" << files.message << ")\n";
+    }
+}
+
+// The animation: frames at --fps read from the integrated motion between its samples.
+nlohmann::json write_animation(const Run& run, const IntegratedMotion& open_loop, const std::string& folder,
+                               double fps, const Eigen::Vector2i& frame_size) {
+    AnimationOptions animation_options;
+    animation_options.fps = fps;
+    animation_options.render.width = frame_size.x();
+    animation_options.render.height = frame_size.y();
+    const AnimationResult animation = write_motion_animation(
+        run.robot, open_loop.t, open_loop.Q, open_loop.Qd,
+        "Lesson 7: the integrated motion (" + to_string(run.options.solver) + ", open loop)", folder,
+        animation_options);
+    const VideoFiles& videos = animation.videos;
+    std::cout << fmt::format(
+        "  animation: {} frames of {}x{} at {:g} fps over {:.3f} s, rendered at {:.1f} frames "
+        "per second, in {}/\n",
+        animation.times.size(), frame_size.x(), frame_size.y(), fps, run.T(), animation.render_fps,
+        animation.frames_folder);
+    if (!videos.mp4.empty()) std::cout << "  " << videos.mp4 << " (" << videos.mp4_codec << ")\n";
+    if (!videos.gif.empty()) std::cout << "  " << videos.gif << '\n';
+    if (!videos.message.empty()) std::cout << "  (" << videos.message << ")\n";
+    const auto path_or_null = [](const std::string& path) {
+        return path.empty() ? nlohmann::json(nullptr) : nlohmann::json(path);
+    };
+    return {{"frames", animation.times.size()},
+            {"fps", fps},
+            {"frame_size", {frame_size.x(), frame_size.y()}},
+            {"render_fps", animation.render_fps},
+            {"render_seconds", animation.render_seconds},
+            {"frames_folder", animation.frames_folder},
+            {"mp4", path_or_null(videos.mp4)},
+            {"mp4_codec", videos.mp4_codec},
+            {"gif", path_or_null(videos.gif)},
+            {"message", videos.message}};
+}
+
+// What the steps found, for the JSON.
+struct Findings {
+    JointSpaceDynamics at_start;
+    Tracked open_loop;
+    std::optional<Eigen::VectorXd> feedback_error;
+    double relative_drift = 0.0;
+    double simbody_gap = 0.0;
+    nlohmann::json figures = nlohmann::json::array(), animation, mesh_masses;
+};
+
+nlohmann::json make_lesson_json(const Run& run, const MotionValues& typed, const Findings& found,
+                                const CrossCheckTable& checks) {
+    nlohmann::json json = {
+        {"lesson", "lesson07_forward_dynamics"},
+        {"robot", run.robot.name},
+        {"units", "SI: rad, m, s, N m, N, J"},
+        {"solver", to_string(run.options.solver)},
+        {"step_ratio", run.options.step_ratio},
+        {"frames", run.options.frames},
+        {"profile", profile_kind_name(typed.profile)},
+        {"q_initial", to_json_array(run.motion.q_initial)},
+        {"q_final", to_json_array(run.motion.q_final)},
+        {"q_final_origin", run.motion.q_final_origin},
+        {"goal_pose", typed.goal_pose ? to_json_rows(Eigen::MatrixXd(*typed.goal_pose)) : nlohmann::json(nullptr)},
+        {"T", run.T()},
+        {"steps", found.open_loop.integrated.steps},
+        {"tracking_error_max", to_json_array(found.open_loop.error)},
+        {"free_motion_energy_drift", found.relative_drift},
+        {"simbody_motion_max_abs_diff", found.simbody_gap},
+        {"mass_matrix_start", to_json_rows(found.at_start.M)},
+        {"F_start", to_json_array(found.at_start.F)},
+        {"figures", found.figures},
+        {"animation", found.animation},
+        {"mass_from_meshes", found.mesh_masses},
+        {"cross_checks", checks.to_json()},
+        {"all_passed", checks.all_passed()}};
+    if (found.feedback_error) json["feedback_tracking_error_max"] = to_json_array(*found.feedback_error);
+    return json;
+}
+
+// ---- the lesson ------------------------------------------------------------------------------
+
+int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const std::string& solver_name,
+        double step_ratio, bool feedback, double fps, const Eigen::Vector2i& frame_size) {
+    const IntegrationOptions options = make_integration_options(solver_name, step_ratio, typed.frames);
+    const Robot robot = make_lesson_robot(robot_file, typed);
+    const LessonMotion motion = plan_lesson_motion(robot, typed);
+    if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, motion.plan.T);
+    InverseDynamicsOptions dynamics;
+    dynamics.armature = typed.motors;
+    const SynchronisedPlan& plan = motion.plan;
+    const Run lesson{robot, motion, [&plan](double t) { return evaluate_plan(plan, t); }, options, dynamics,
+                     typed.profile};
+
+    Chapter chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
+                    fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames", robot.name,
+                                robot.dof(), to_string(options.solver),
+                                options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
+                                step_ratio, typed.frames));
+    Findings found;
+    found.mesh_masses = describe_mass_from_meshes(robot, typed.mesh_density);
+    CrossCheckTable checks;
+    chapter.step("The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
+    found.at_start = step_equation_of_motion(lesson);
+    chapter.step("The planned actions, open loop, integrated from Qin");
+    found.open_loop = step_open_loop(lesson, checks);
+    if (feedback) {
+        chapter.step("The same motion with a computed-torque loop");
+        found.feedback_error = step_computed_torque(lesson, checks);
+    }
+    chapter.step("Free motion without gravity or actions keeps its energy");
+    found.relative_drift = step_free_motion_energy(lesson, checks);
+    chapter.step("Simbody's own integrator on the twin");
+    found.simbody_gap = step_simbody_integrator(lesson, checks);
+    checks.print("");
     if (cli.figures_enabled()) {
         chapter.step("Figures and the animation");
-        const std::string folder = cli.output_folder();
-        // At most ~1000 points per curve: enough for the eye, small files.
-        const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);
-        std::vector<double> time;
-        std::vector<int> picked;
-        for (int k = 0; k < open_loop.t.size(); k += stride) picked.push_back(k), time.push_back(open_loop.t[k]);
-        Eigen::MatrixXd planned_q(picked.size(), n), integrated_q(picked.size(), n), error(picked.size(), n);
-        for (std::size_t r = 0; r < picked.size(); ++r) {
-            const Eigen::VectorXd q_plan = evaluate_plan(plan, time[r]).q;
-            planned_q.row(r) = q_plan.transpose();
-            integrated_q.row(r) = open_loop.Q.col(picked[r]).transpose();
-            error.row(r) = (open_loop.Q.col(picked[r]) - q_plan).transpose();
-        }
-        std::vector<FigureFiles> written;
-        written.push_back(write_joint_comparison_plots(
-            folder, "planned_vs_integrated", "Planned and integrated motion (" + to_string(options.solver) + ")",
-            time, {{"planned", planned_q}, {"integrated", integrated_q}}, make_joint_labels(robot, "q"),
-            make_joint_units(robot, JointQuantity::Position)));
-        written.push_back(write_joint_plots(folder, "tracking_error", "Tracking error, integrated - planned",
-                                            time, error, make_joint_labels(robot, "e"),
-                                            make_joint_units(robot, JointQuantity::Position)));
-        for (const FigureFiles& files : written) {
-            for (const std::string& path : files.written()) {
-                std::cout << "  " << path << '\n';
-                figures.push_back(path);
-            }
-            if (!files.plotted) std::cout << "  (" << files.message << ")\n";
-        }
-
-        // The animation: frames at --fps read from the integrated motion between its samples.
-        AnimationOptions animation_options;
-        animation_options.fps = fps;
-        animation_options.render.width = frame_size.x();
-        animation_options.render.height = frame_size.y();
-        const AnimationResult animation = write_motion_animation(
-            robot, open_loop.t, open_loop.Q, open_loop.Qd,
-            "Lesson 7: the integrated motion (" + to_string(options.solver) + ", open loop)", folder,
-            animation_options);
-        const VideoFiles& videos = animation.videos;
-        std::cout << fmt::format(
-            "  animation: {} frames of {}x{} at {:g} fps over {:.3f} s, rendered at {:.1f} frames "
-            "per second, in {}/\n",
-            animation.times.size(), frame_size.x(), frame_size.y(), fps, T, animation.render_fps,
-            animation.frames_folder);
-        if (!videos.mp4.empty()) std::cout << "  " << videos.mp4 << " (" << videos.mp4_codec << ")\n";
-        if (!videos.gif.empty()) std::cout << "  " << videos.gif << '\n';
-        if (!videos.message.empty()) std::cout << "  (" << videos.message << ")\n";
-        animation_json = {{"frames", animation.times.size()},
-                          {"fps", fps},
-                          {"frame_size", {frame_size.x(), frame_size.y()}},
-                          {"render_fps", animation.render_fps},
-                          {"render_seconds", animation.render_seconds},
-                          {"frames_folder", animation.frames_folder},
-                          {"mp4", videos.mp4.empty() ? nlohmann::json(nullptr) : nlohmann::json(videos.mp4)},
-                          {"mp4_codec", videos.mp4_codec},
-                          {"gif", videos.gif.empty() ? nlohmann::json(nullptr) : nlohmann::json(videos.gif)},
-                          {"message", videos.message}};
+        write_tracking_figures(lesson, found.open_loop.integrated, cli.output_folder(), found.figures);
+        found.animation = write_animation(lesson, found.open_loop.integrated, cli.output_folder(), fps, frame_size);
     }
-
-    nlohmann::json json = {{"lesson", "lesson07_forward_dynamics"},
-                           {"robot", robot.name},
-                           {"units", "SI: rad, m, s, N m, N, J"},
-                           {"solver", to_string(options.solver)},
-                           {"step_ratio", step_ratio},
-                           {"frames", frames},
-                           {"profile", profile_kind_name(typed.profile)},
-                           {"q_initial", to_json_array(motion.q_initial)},
-                           {"q_final", to_json_array(motion.q_final)},
-                           {"q_final_origin", motion.q_final_origin},
-                           {"goal_pose", typed.goal_pose ? to_json_rows(Eigen::MatrixXd(*typed.goal_pose)) : nlohmann::json(nullptr)},
-                           {"T", T},
-                           {"steps", open_loop.steps},
-                           {"tracking_error_max", to_json_array(open_error)},
-                           {"free_motion_energy_drift", relative_drift},
-                           {"simbody_motion_max_abs_diff", simbody_gap},
-                           {"mass_matrix_start", to_json_rows(at_start.M)},
-                           {"F_start", to_json_array(at_start.F)},
-                           {"figures", figures},
-                           {"animation", animation_json},
-                           {"mass_from_meshes", mesh_masses_json},
-                           {"cross_checks", checks.to_json()},
-                           {"all_passed", checks.all_passed()}};
-    if (feedback) json["feedback_tracking_error_max"] = to_json_array(feedback_error);
-    cli.write_json(json);
+    cli.write_json(make_lesson_json(lesson, typed, found, checks));
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 

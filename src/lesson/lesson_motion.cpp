@@ -1,10 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/lesson_motion.hpp"
 
-#include "velocity/numerical_inverse_kinematics.hpp"
+#include <algorithm>
+#include <cmath>
+
+#include "dynamics/energy.hpp"
+#include "dynamics/pseudo_inertia.hpp"
+#include "kinematics/forward_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "math/input_error.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/tcp_motion.hpp"
+#include "velocity/velocity.hpp"
 
 namespace robomech {
 
@@ -56,6 +65,59 @@ PlannedState evaluate_plan(const SynchronisedPlan& plan, double t) {
         state.qdd[i] = joint.qdd;
     }
     return state;
+}
+
+TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& twin,
+                                        const SampledTrajectory& samples) {
+    const int n = robot.dof();
+    TwinMotionGaps gaps;
+    for (int k = 0; k < samples.Q.cols(); ++k) {
+        const Eigen::VectorXd q = samples.Q.col(k), qd = samples.Qd.col(k);
+        const ChainPoses poses = compute_forward_kinematics(robot, q);
+        const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
+        const TcpVelocity tcp = make_tcp_velocity(poses, velocities);
+        const TwinMotion twin_motion = twin.calc_motion(q, qd, samples.Qdd.col(k));
+        gaps.position = std::max(
+            gaps.position, (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
+        gaps.frame = std::max(gaps.frame,
+                              (twin_motion.X_GT - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff());
+        gaps.velocity = std::max(gaps.velocity, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
+        gaps.angular_velocity =
+            std::max(gaps.angular_velocity,
+                     (twin_motion.bodies[n].w_GB - tcp.omega_0).cwiseAbs().maxCoeff());
+    }
+    return gaps;
+}
+
+double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            bool with_rotors) {
+    const ChainPoses poses = compute_forward_kinematics(robot, q);
+    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
+    const ChainEnergy energy =
+        compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
+    return energy.kinetic_total + energy.potential_total +
+           (with_rotors ? compute_rotor_kinetic_energy(robot, qd) : 0.0);
+}
+
+Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan, const IntegratedMotion& motion) {
+    Eigen::VectorXd error = Eigen::VectorXd::Zero(motion.Q.rows());
+    for (int k = 0; k < motion.t.size(); ++k)
+        error = error.cwiseMax((motion.Q.col(k) - evaluate_plan(plan, motion.t[k]).q).cwiseAbs());
+    return error;
+}
+
+EnergyDrift compute_energy_drift(const Robot& robot, const IntegratedMotion& motion, bool with_rotors) {
+    EnergyDrift drift;
+    if (motion.t.size() == 0) return drift;
+    drift.E0 = compute_total_energy(robot, motion.Q.col(0), motion.Qd.col(0), with_rotors);
+    double largest = 0.0;
+    for (int k = 0; k < motion.t.size(); ++k)
+        largest = std::max(largest, std::abs(compute_total_energy(robot, motion.Q.col(k),
+                                                                  motion.Qd.col(k), with_rotors) -
+                                             drift.E0));
+    // Guarded against E0 = 0 (a free motion at rest): the ratio stays finite.
+    drift.relative_drift = largest / std::max(drift.E0, 1e-300);
+    return drift;
 }
 
 }  // namespace robomech
