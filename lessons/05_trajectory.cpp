@@ -47,9 +47,6 @@
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"
 #include "trajectory/trapezoid.hpp"
-#include "velocity/screw.hpp"
-#include "velocity/tcp_motion.hpp"
-#include "velocity/velocity.hpp"
 #include "math/units.hpp"
 
 namespace {
@@ -121,30 +118,13 @@ struct TrapezoidExample {
     Profile profile;
 };
 
-nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
-                                   CrossCheckTable& checks) {
-    const int j = std::min(2, robot.dof()) - 1;  // the course's joint 2, the carriage lift
-    const Joint& joint = robot.joints[j];
+// The three cases' table and their checks: each case's T against the course's formula of the
+// same case evaluated by hand, the case recognised, and the rates reached at the minimum time.
+nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j, std::vector<TrapezoidExample>& examples,
+                                        CrossCheckTable& checks) {
+    const JointLimits& limits = robot.joints[j].limits;
     const std::string name = "joint " + joint_label(robot, j);
-    check_joint_limits(joint.limits, name);
-    const JointLimits& limits = joint.limits;
     const double S_lim = make_limiting_displacement(limits);
-
-    print_paragraph(
-        "The trapezoidal velocity profile speeds up at a, cruises at v_max and slows down at d. "
-        "Each ramp to v_max covers v_max²/(2·its rate), so the profile reaches v_max only when "
-        "the displacement S = |DQ| is at least the limiting displacement S_lim = v_max²/2·(1/a + "
-        "1/d). Case 1, S > S_lim: T = S/v_max + v_max/2·(1/a + 1/d). Case 2, S < S_lim (a "
-        "triangle, v_max never reached): T = sqrt(2S·(1/a + 1/d)), 2·sqrt(S/a) when a = d. Case "
-        "3, S = S_lim: T = v_max·(1/a + 1/d). At the minimum time A = a_max and D = d_max.");
-    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}  →  S_lim = {}\n",
-                             joint_label(robot, j), show(robot, j, limits.v_max, "/s"),
-                             show(robot, j, limits.a_max, "/s²"),
-                             show(robot, j, limits.d_max, "/s²"), show(robot, j, S_lim));
-
-    std::vector<TrapezoidExample> examples = {{TrapezoidCase::CruiseReached, 2.4 * S_lim, {}, {}},
-                                              {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
-                                              {TrapezoidCase::Borderline, S_lim, {}, {}}};
     const std::vector<std::string> S_choice = {"2.4·S_lim", "0.4·S_lim", "S_lim"};
     std::vector<std::vector<std::string>> rows;
     double formula_gap = 0.0, case_mismatch = 0.0, limit_gap = 0.0;
@@ -158,13 +138,11 @@ nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
         return *found;
     };
     nlohmann::json json = nlohmann::json::array();
-    double T_longest = 0.0;
     for (std::size_t c = 0; c < examples.size(); ++c) {
         TrapezoidExample& e = examples[c];
         e.recognised = classify_trapezoid(e.S, limits);
         e.profile = plan_minimum_time(ProfileKind::Trapezoidal, 0.0, e.S, limits, name);
         const TrapezoidRamps& r = e.profile.ramps;
-        T_longest = std::max(T_longest, r.T);
         rows.push_back({trapezoid_case_name(e.recognised),
                         fmt::format("{} = {}", S_choice[c], show(robot, j, e.S)),
                         fmt::format("{:.4f} s", r.T), show(robot, j, r.V, "/s"),
@@ -184,56 +162,86 @@ nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
             e.intended == TrapezoidCase::Triangular ? 0.0 : std::abs(r.V / limits.v_max - 1.0);
         limit_gap = std::max({limit_gap, std::abs(r.A / limits.a_max - 1.0),
                               std::abs(r.D / limits.d_max - 1.0), reached_v});
-        json.push_back({{"case", trapezoid_case_name(e.recognised)},
-                        {"S", e.S},
-                        {"S_lim", S_lim},
-                        {"T", r.T},
-                        {"V_r", r.V},
-                        {"A_r", r.A},
-                        {"D_r", r.D},
-                        {"t_a", r.t_a},
-                        {"t_c", r.t_c},
-                        {"t_d", r.t_d}});
+        json.push_back({{"case", trapezoid_case_name(e.recognised)}, {"S", e.S}, {"S_lim", S_lim},
+                        {"T", r.T}, {"V_r", r.V}, {"A_r", r.A}, {"D_r", r.D}, {"t_a", r.t_a},
+                        {"t_c", r.t_c}, {"t_d", r.t_d}});
     }
     print_table({"case", "S", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}, rows);
-    std::cout << fmt::format(
-        "In case 2 the profile never cruises (t_c = 0) and tops out at "
-        "V_r = {} < v_max; case 3 just touches v_max.\n",
-        show(robot, j, examples[1].profile.ramps.V, "/s"));
     checks.add("trapezoid T, three cases (relative)", "the Part 4 formula of each case, by hand",
                formula_gap, kTrajectoryExactTol);
     checks.add("trapezoid case of 2.4, 0.4 and 1·S_lim", "classify_trapezoid (1 = a mismatch)",
                case_mismatch, 0.0);
     checks.add("trapezoid A_r, D_r (and V_r in cases 1, 3) at T", "a_max, d_max, v_max (ratio − 1)",
                limit_gap, kTrajectoryLimitTol);
-
-    if (outputs.cli.figures_enabled()) {
-        LinePlot plot;
-        plot.title = fmt::format("Lesson 5: the trapezoid's three cases, joint {} (S_lim = {})",
-                                 joint_label(robot, j), show(robot, j, S_lim));
-        const std::string unit = joint.dh.type == JointType::Revolute ? "rad" : "m";
-        PlotPanel q{"", "q − Qin [" + unit + "]", {}}, qd{"", "q̇ [" + unit + "/s]", {}},
-            qdd{"", "q̈ [" + unit + "/s²]", {}};
-        for (std::size_t c = 0; c < examples.size(); ++c) {
-            const SampledTrajectory frames = sample_profiles({examples[c].profile}, T_longest, nf);
-            if (plot.x.empty()) plot.x = to_vector(frames.t);
-            const std::string label =
-                fmt::format("{}, S = {}", trapezoid_case_name(examples[c].recognised),
-                            show(robot, j, examples[c].S));
-            q.curves.push_back({label, to_vector(frames.Q.row(0))});
-            qd.curves.push_back({label, to_vector(frames.Qd.row(0))});
-            qdd.curves.push_back({label, to_vector(frames.Qdd.row(0))});
-        }
-        plot.panels = {q, qd, qdd};
-        plot.columns = 1;
-        outputs.report(write_line_plot(outputs.cli.output_folder(), "trapezoid_cases", plot));
-    }
     return json;
+}
+
+// q, q̇, q̈ of the three cases on one time axis, the longest case's.
+void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<TrapezoidExample>& examples, int nf,
+                          Outputs& outputs) {
+    if (!outputs.cli.figures_enabled()) return;
+    double T_longest = 0.0;
+    for (const TrapezoidExample& e : examples) T_longest = std::max(T_longest, e.profile.ramps.T);
+    LinePlot plot;
+    plot.title = fmt::format("Lesson 5: the trapezoid's three cases, joint {} (S_lim = {})",
+                             joint_label(robot, j),
+                             show(robot, j, make_limiting_displacement(robot.joints[j].limits)));
+    const std::string unit = robot.joints[j].dh.type == JointType::Revolute ? "rad" : "m";
+    PlotPanel q{"", "q − Qin [" + unit + "]", {}}, qd{"", "q̇ [" + unit + "/s]", {}},
+        qdd{"", "q̈ [" + unit + "/s²]", {}};
+    for (const TrapezoidExample& e : examples) {
+        const SampledTrajectory frames = sample_profiles({e.profile}, T_longest, nf);
+        if (plot.x.empty()) plot.x = to_vector(frames.t);
+        const std::string label =
+            fmt::format("{}, S = {}", trapezoid_case_name(e.recognised), show(robot, j, e.S));
+        q.curves.push_back({label, to_vector(frames.Q.row(0))});
+        qd.curves.push_back({label, to_vector(frames.Qd.row(0))});
+        qdd.curves.push_back({label, to_vector(frames.Qdd.row(0))});
+    }
+    plot.panels = {q, qd, qdd};
+    plot.columns = 1;
+    outputs.report(write_line_plot(outputs.cli.output_folder(), "trapezoid_cases", plot));
+}
+
+nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs, CrossCheckTable& checks) {
+    const int j = std::min(2, robot.dof()) - 1;  // the course's joint 2, the carriage lift
+    check_joint_limits(robot.joints[j].limits, "joint " + joint_label(robot, j));
+    const JointLimits& limits = robot.joints[j].limits;
+    const double S_lim = make_limiting_displacement(limits);
+    print_paragraph(
+        "The trapezoidal velocity profile speeds up at a, cruises at v_max and slows down at d. "
+        "Each ramp to v_max covers v_max²/(2·its rate), so the profile reaches v_max only when "
+        "the displacement S = |DQ| is at least the limiting displacement S_lim = v_max²/2·(1/a + "
+        "1/d). Case 1, S > S_lim: T = S/v_max + v_max/2·(1/a + 1/d). Case 2, S < S_lim (a "
+        "triangle, v_max never reached): T = sqrt(2S·(1/a + 1/d)), 2·sqrt(S/a) when a = d. Case "
+        "3, S = S_lim: T = v_max·(1/a + 1/d). At the minimum time A = a_max and D = d_max.");
+    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}  →  S_lim = {}\n",
+                             joint_label(robot, j), show(robot, j, limits.v_max, "/s"),
+                             show(robot, j, limits.a_max, "/s²"),
+                             show(robot, j, limits.d_max, "/s²"), show(robot, j, S_lim));
+    std::vector<TrapezoidExample> examples = {{TrapezoidCase::CruiseReached, 2.4 * S_lim, {}, {}},
+                                              {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
+                                              {TrapezoidCase::Borderline, S_lim, {}, {}}};
+    const nlohmann::json json = tabulate_trapezoid_cases(robot, j, examples, checks);
+    std::cout << fmt::format(
+        "In case 2 the profile never cruises (t_c = 0) and tops out at "
+        "V_r = {} < v_max; case 3 just touches v_max.\n",
+        show(robot, j, examples[1].profile.ramps.V, "/s"));
+    plot_trapezoid_cases(robot, j, examples, nf, outputs);
+    return json;
+}
+
+// ---- Step 2: where the motion goes ------------------------------------------------------------
+
+void step_goal_of_motion(const Robot& robot, const LessonMotion& motion) {
+    std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
+              << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
+              << ")\n";
 }
 
 // ---- Step 3: each joint's minimum time -------------------------------------------------------
 
-void print_minimum_times(const Robot& robot, ProfileKind kind, const LessonMotion& motion) {
+void step_minimum_times(const Robot& robot, ProfileKind kind, const LessonMotion& motion) {
     const int n = robot.dof();
     std::vector<std::vector<std::string>> rows;
     const bool trapezoid = kind == ProfileKind::Trapezoidal;
@@ -345,6 +353,90 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
             joint_label(robot, plan.setting_joint), setting.velocity_ratio,
             setting.acceleration_ratio);
     }
+}
+
+// The frames of the synchronised motion and the peak ratios measured on them.
+struct SampledMotion {
+    SampledTrajectory samples;
+    SampledPeakRatios sampled;
+};
+
+SampledMotion step_synchronise(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan, int frames) {
+    SampledMotion motion;
+    motion.samples = sample_trajectory(plan, frames);
+    std::vector<JointLimits> limits;
+    for (const Joint& joint : robot.joints) limits.push_back(joint.limits);
+    motion.sampled = measure_peak_ratios(motion.samples, limits);
+    print_synchronised(robot, kind, plan, motion.sampled);
+    return motion;
+}
+
+// ---- Step 5: sampled, and written for MATLAB / Octave ----------------------------------------
+
+struct TrajectoryFiles {
+    std::string mat_path, csv_path;
+};
+
+void draw_sampled_motion(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan,
+                         const SampledTrajectory& samples, Outputs& outputs) {
+    const std::string law = profile_kind_name(kind);
+    outputs.joint_plots(robot, "trajectory_Q", "Lesson 5: Q, " + law + " profile, synchronised",
+                        samples.t, samples.Q, "q", JointQuantity::Position);
+    outputs.joint_plots(robot, "trajectory_Qd", "Lesson 5: Qd, " + law + " profile, synchronised",
+                        samples.t, samples.Qd, "qd", JointQuantity::Velocity);
+    outputs.joint_plots(robot, "trajectory_Qdd", "Lesson 5: Qdd, " + law + " profile, synchronised",
+                        samples.t, samples.Qdd, "qdd", JointQuantity::Acceleration);
+    if (!outputs.cli.figures_enabled()) return;
+    const std::string picture = outputs.cli.output_folder() + "/tcp_path.png";
+    write_tcp_path_picture(
+        robot, samples.Q,
+        fmt::format("Lesson 5: the TCP path, {} profile, T = {:.3f} s\nthe robot at the start "
+                    "in colour, at the end greyed\nblue: the TCP's path, FK of every frame "
+                    "of Q",
+                    law, plan.T),
+        picture);
+    std::cout << "Picture: " << picture << "  (the TCP path from the start to the end pose)\n";
+    outputs.figures.push_back(picture);
+}
+
+TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan,
+                                    const SampledTrajectory& samples, Outputs& outputs) {
+    const std::string folder = outputs.cli.output_folder();
+    const TrajectoryFiles files{folder + "/Trajectory.mat", folder + "/Trajectory.csv"};
+    write_trajectory_mat(files.mat_path, samples, "--output (Trajectory.mat)");
+    write_trajectory_csv(files.csv_path, samples, "--output (Trajectory.csv)");
+    const int frames = static_cast<int>(samples.t.size());
+    std::cout << fmt::format(
+        "Q, Qd, Qdd are {} × {} arrays (joints × frames) at t_k = T·k/{}, SI units.\n"
+        "MATLAB / Octave: load('{}') gives Q, Qd, Qdd, t and execution_time = {:.4f} s.\n"
+        "The same frames as CSV: {}\n",
+        robot.dof(), frames, frames - 1, files.mat_path, samples.execution_time, files.csv_path);
+    draw_sampled_motion(robot, kind, plan, samples, outputs);
+    return files;
+}
+
+// ---- Step 6: the same motion with every law --------------------------------------------------
+
+nlohmann::json step_every_law(const Robot& robot, const LessonMotion& motion) {
+    std::vector<std::vector<std::string>> laws;
+    nlohmann::json laws_json = nlohmann::json::array();
+    for (const ProfileKind other : all_profile_kinds()) {
+        const SynchronisedPlan p =
+            plan_synchronised(robot, other, motion.q_initial, motion.q_final);
+        const std::string setter = p.setting_joint >= 0 ? joint_label(robot, p.setting_joint) : "-";
+        const std::string why =
+            p.setting_joint >= 0 ? timing_case_name(p.joints[p.setting_joint].timing_case) : "";
+        laws.push_back({profile_kind_name(other), fmt::format("{:.4f} s", p.T), setter, why});
+        laws_json.push_back({{"profile", profile_kind_name(other)},
+                             {"T", p.T},
+                             {"setting_joint", p.setting_joint + 1}});
+    }
+    print_table({"law", "T", "set by joint", "its limit"}, laws);
+    print_paragraph(
+        "The trapezoid is the fastest: it holds each limit for as long as it can. The "
+        "smooth laws pay for their continuous acceleration (and the septic for its "
+        "zero jerk at both ends) with a longer T.");
+    return laws_json;
 }
 
 // ---- Step 7: the course notes' slips ----------------------------------------------------------
@@ -460,7 +552,7 @@ LineReport report_line(const Robot& robot, const SimbodyTwin& twin, const Cartes
     return report;
 }
 
-nlohmann::json run_cartesian(const Robot& robot, ProfileKind kind, const LessonMotion& motion,
+nlohmann::json step_tool_on_straight_line(const Robot& robot, ProfileKind kind, const LessonMotion& motion,
                              const Eigen::Matrix4d& goal, int nf, const SimbodyTwin& twin,
                              Outputs& outputs, CrossCheckTable& checks) {
     print_paragraph(
@@ -507,207 +599,159 @@ nlohmann::json run_cartesian(const Robot& robot, ProfileKind kind, const LessonM
     return json;
 }
 
-// ---- the lesson --------------------------------------------------------------------------------
+// The straight line's goal: the goal pose, or the tool pose at --q-final, or the worked example's.
+Eigen::Matrix4d make_line_goal(const Robot& robot, const MotionValues& typed) {
+    if (typed.goal_pose) return *typed.goal_pose;
+    if (typed.q_final) return compute_forward_kinematics(robot, *typed.q_final).M_0_t.to_matrix();
+    return worked_example_goal_pose();
+}
 
-int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cartesian) {
-    const int n = robot.dof();
-    const int frames = typed.frames;
-    const ProfileKind kind = typed.profile;
-    const std::optional<Eigen::Matrix4d>& goal = typed.goal_pose;
-    const std::optional<Eigen::VectorXd>& q_final = typed.q_final;
-    const LessonMotion motion = plan_lesson_motion(robot, typed);
-    const SynchronisedPlan& plan = motion.plan;
-    Outputs outputs{cli};
-    CrossCheckTable checks;
+// ---- Step 9: the Simbody twin driven along the motion, and the limits --------------------------
 
-    Chapter chapter(
-        "Lesson 5 — Trajectory planning: the trapezoid's three cases, polynomial laws, "
-        "synchronisation",
-        fmt::format("Robot '{}' ({} joints), {} profile, {} frames", robot.name, n,
-                    profile_kind_name(kind), frames));
+// Each joint's plan, column by column (for the checks and the JSON).
+struct PlanColumns {
+    Eigen::VectorXd T_joint, V_r, A_r, D_r, velocity_ratio, acceleration_ratio;
+    nlohmann::json cases = nlohmann::json::array();
+};
 
-    // Step 1: one joint, the trapezoid's three cases.
-    chapter.step("One joint, the trapezoidal velocity profile's three cases");
-    const nlohmann::json trapezoid_json = run_trapezoid_cases(robot, frames, outputs, checks);
-
-    // Step 2: where the motion goes.
-    chapter.step("The worked example: from Qin to the goal");
-    std::cout << "From  " << format_joint_values(robot, motion.q_initial) << "\nto    "
-              << format_joint_values(robot, motion.q_final) << "\n(" << motion.q_final_origin
-              << ")\n";
-
-    // Step 3: each joint on its own.
-    chapter.step(fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
-    print_minimum_times(robot, kind, motion);
-
-    // Step 4: synchronised.
-    chapter.step("All joints synchronised to T: the reached V_r, A_r and the peak ratios");
-    const SampledTrajectory samples = sample_trajectory(plan, frames);
-    std::vector<JointLimits> limits;
-    for (const Joint& joint : robot.joints) limits.push_back(joint.limits);
-    const SampledPeakRatios sampled = measure_peak_ratios(samples, limits);
-    print_synchronised(robot, kind, plan, sampled);
-
-    // Step 5: sampled, and written for MATLAB / Octave.
-    chapter.step("Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
-    const std::string folder = cli.output_folder();
-    const std::string mat_path = folder + "/Trajectory.mat", csv_path = folder + "/Trajectory.csv";
-    write_trajectory_mat(mat_path, samples, "--output (Trajectory.mat)");
-    write_trajectory_csv(csv_path, samples, "--output (Trajectory.csv)");
-    std::cout << fmt::format(
-        "Q, Qd, Qdd are {} × {} arrays (joints × frames) at t_k = T·k/{}, SI units.\n"
-        "MATLAB / Octave: load('{}') gives Q, Qd, Qdd, t and execution_time = {:.4f} s.\n"
-        "The same frames as CSV: {}\n",
-        n, frames, frames - 1, mat_path, samples.execution_time, csv_path);
-    const std::string law = profile_kind_name(kind);
-    outputs.joint_plots(robot, "trajectory_Q", "Lesson 5: Q, " + law + " profile, synchronised",
-                        samples.t, samples.Q, "q", JointQuantity::Position);
-    outputs.joint_plots(robot, "trajectory_Qd", "Lesson 5: Qd, " + law + " profile, synchronised",
-                        samples.t, samples.Qd, "qd", JointQuantity::Velocity);
-    outputs.joint_plots(robot, "trajectory_Qdd", "Lesson 5: Qdd, " + law + " profile, synchronised",
-                        samples.t, samples.Qdd, "qdd", JointQuantity::Acceleration);
-    if (cli.figures_enabled()) {
-        const std::string picture = folder + "/tcp_path.png";
-        write_tcp_path_picture(
-            robot, samples.Q,
-            fmt::format("Lesson 5: the TCP path, {} profile, T = {:.3f} s\nthe robot at the start "
-                        "in colour, at the end greyed\nblue: the TCP's path, FK of every frame "
-                        "of Q",
-                        law, plan.T),
-            picture);
-        std::cout << "Picture: " << picture << "  (the TCP path from the start to the end pose)\n";
-        outputs.figures.push_back(picture);
+PlanColumns make_plan_columns(const SynchronisedPlan& plan) {
+    const int n = static_cast<int>(plan.joints.size());
+    PlanColumns columns{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n),
+                        Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    for (int i = 0; i < n; ++i) {
+        const JointPlan& joint = plan.joints[i];
+        columns.T_joint[i] = joint.T_min;
+        columns.V_r[i] = joint.V_r;
+        columns.A_r[i] = joint.A_r;
+        columns.D_r[i] = joint.D_r;
+        columns.velocity_ratio[i] = joint.velocity_ratio;
+        columns.acceleration_ratio[i] = joint.acceleration_ratio;
+        columns.cases.push_back(timing_case_name(joint.timing_case));
     }
+    return columns;
+}
 
-    // Step 6: the same motion with every law.
-    chapter.step("The same motion with every law");
-    std::vector<std::vector<std::string>> laws;
-    nlohmann::json laws_json = nlohmann::json::array();
-    for (const ProfileKind other : all_profile_kinds()) {
-        const SynchronisedPlan p =
-            plan_synchronised(robot, other, motion.q_initial, motion.q_final);
-        const std::string setter = p.setting_joint >= 0 ? joint_label(robot, p.setting_joint) : "-";
-        const std::string why =
-            p.setting_joint >= 0 ? timing_case_name(p.joints[p.setting_joint].timing_case) : "";
-        laws.push_back({profile_kind_name(other), fmt::format("{:.4f} s", p.T), setter, why});
-        laws_json.push_back({{"profile", profile_kind_name(other)},
-                             {"T", p.T},
-                             {"setting_joint", p.setting_joint + 1}});
-    }
-    print_table({"law", "T", "set by joint", "its limit"}, laws);
-    print_paragraph(
-        "The trapezoid is the fastest: it holds each limit for as long as it can. The "
-        "smooth laws pay for their continuous acceleration (and the septic for its "
-        "zero jerk at both ends) with a longer T.");
-
-    // Step 7: the course notes.
-    chapter.step("The course notes, Part 4: the printed formulas");
-    const nlohmann::json notes_json = print_course_notes_slips();
-
-    // Step 8 (optional): the tool on a straight line.
-    const SimbodyTwin twin(robot);
-    nlohmann::json cartesian_json;
-    if (cartesian) {
-        chapter.step("Beyond the course: the tool on a straight line");
-        const Eigen::Matrix4d line_goal = goal ? *goal
-                                          : q_final
-                                              ? compute_forward_kinematics(robot, *q_final).M_0_t.to_matrix()
-                                              : worked_example_goal_pose();
-        cartesian_json =
-            run_cartesian(robot, kind, motion, line_goal, frames, twin, outputs, checks);
-    }
-
-    // Step 9: the Simbody twin driven along the motion.
-    chapter.step("Cross-checks: the Simbody twin driven along the motion, and the limits");
+TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin, const LessonMotion& motion,
+                                    const SampledMotion& sampled, CrossCheckTable& checks) {
     print_paragraph(
         "At every frame the twin is set to (q, q̇) and asked for its tool frame X_GT and "
         "the velocity of the tool point v_GT; ours are M0t by forward kinematics and "
         "Ṗ = W0t·P from the velocity matrices.");
-    double position_gap = 0.0, velocity_gap = 0.0, frame_gap = 0.0, omega_gap = 0.0;
-    for (int k = 0; k < frames; ++k) {
-        const Eigen::VectorXd q = samples.Q.col(k), qd = samples.Qd.col(k);
-        const ChainPoses poses = compute_forward_kinematics(robot, q);
-        const ChainVelocities velocities =
-            compute_velocities(compute_screws(robot, poses), qd);
-        const TcpVelocity tcp = make_tcp_velocity(poses, velocities);
-        const TwinMotion twin_motion = twin.calc_motion(q, qd, samples.Qdd.col(k));
-        position_gap =
-            std::max(position_gap,
-                     (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
-        frame_gap = std::max(frame_gap, (twin_motion.X_GT - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff());
-        velocity_gap =
-            std::max(velocity_gap, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
-        omega_gap =
-            std::max(omega_gap, (twin_motion.bodies[n].w_GB - tcp.omega_0).cwiseAbs().maxCoeff());
-    }
-    const double tcp_gap = std::max(position_gap, velocity_gap);
-    Eigen::VectorXd T_joint(n), V_r(n), A_r(n), D_r(n), velocity_ratio(n), acceleration_ratio(n);
-    nlohmann::json cases = nlohmann::json::array();
-    for (int i = 0; i < n; ++i) {
-        const JointPlan& joint = plan.joints[i];
-        T_joint[i] = joint.T_min;
-        V_r[i] = joint.V_r;
-        A_r[i] = joint.A_r;
-        D_r[i] = joint.D_r;
-        velocity_ratio[i] = joint.velocity_ratio;
-        acceleration_ratio[i] = joint.acceleration_ratio;
-        cases.push_back(timing_case_name(joint.timing_case));
-    }
-    const double worst_ratio = std::max(velocity_ratio.maxCoeff(), acceleration_ratio.maxCoeff());
-    const double sampled_excess = std::max((sampled.velocity - velocity_ratio).maxCoeff(),
-                                           (sampled.acceleration - acceleration_ratio).maxCoeff());
+    const SampledTrajectory& samples = sampled.samples;
+    const int frames = static_cast<int>(samples.t.size());
+    const TwinMotionGaps gaps = compare_motion_with_twin(robot, twin, samples);
+    const SynchronisedPlan& plan = motion.plan;
+    const PlanColumns columns = make_plan_columns(plan);
+    const double worst_ratio = std::max(columns.velocity_ratio.maxCoeff(), columns.acceleration_ratio.maxCoeff());
+    const double sampled_excess =
+        std::max((sampled.sampled.velocity - columns.velocity_ratio).maxCoeff(),
+                 (sampled.sampled.acceleration - columns.acceleration_ratio).maxCoeff());
     const double end_gap = (samples.Q.col(frames - 1) - motion.q_final).cwiseAbs().maxCoeff();
-    checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin",
-               position_gap, kKinematicsTol);
-    checks.add("tool frame M0t", "Simbody X_GT", frame_gap, kKinematicsTol);
-    checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", velocity_gap, kKinematicsTol);
-    checks.add("tool angular velocity ω of W0n", "Simbody w_GB of link n", omega_gap,
+    checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin", gaps.position,
+               kKinematicsTol);
+    checks.add("tool frame M0t", "Simbody X_GT", gaps.frame, kKinematicsTol);
+    checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", gaps.velocity, kKinematicsTol);
+    checks.add("tool angular velocity ω of W0n", "Simbody w_GB of link n", gaps.angular_velocity,
                kKinematicsTol);
     checks.add("every joint's peak ratio − 1 (if > 0)", "v_max, a_max, d_max",
                std::max(0.0, worst_ratio - 1.0), kTrajectoryLimitTol);
     if (plan.setting_joint >= 0)
         checks.add(fmt::format("joint {}'s ratio (it sets T)", plan.setting_joint + 1), "1",
-                   std::abs(std::max(velocity_ratio[plan.setting_joint],
-                                     acceleration_ratio[plan.setting_joint]) -
+                   std::abs(std::max(columns.velocity_ratio[plan.setting_joint],
+                                     columns.acceleration_ratio[plan.setting_joint]) -
                             1.0),
                    kTrajectorySettingTol);
     checks.add("peak ratios on the frames − exact peaks (if > 0)", "each law's exact peaks",
                std::max(0.0, sampled_excess), kTrajectoryExactTol);
     checks.add("Q at the last frame", "the goal configuration", end_gap, 0.0);
     checks.print("");
+    return gaps;
+}
 
-    nlohmann::json json = {{"lesson", "lesson05_trajectory"},
-                           {"robot", robot.name},
-                           {"units", "SI: rad, m, s"},
-                           {"profile", profile_kind_name(kind)},
-                           {"frames", frames},
-                           {"q_initial", to_json_array(motion.q_initial)},
-                           {"q_final", to_json_array(motion.q_final)},
-                           {"q_final_origin", motion.q_final_origin},
-                           {"T_joint", to_json_array(T_joint)},
-                           {"T", plan.T},
-                           {"setting_joint", plan.setting_joint + 1},
-                           {"V_r", to_json_array(V_r)},
-                           {"A_r", to_json_array(A_r)},
-                           {"D_r", to_json_array(D_r)},
-                           {"case", cases},
-                           {"max_velocity_ratio", to_json_array(velocity_ratio)},
-                           {"max_acceleration_ratio", to_json_array(acceleration_ratio)},
-                           {"sampled_velocity_ratio", to_json_array(sampled.velocity)},
-                           {"sampled_acceleration_ratio", to_json_array(sampled.acceleration)},
-                           {"simbody_tcp_max_abs_diff", tcp_gap},
-                           {"simbody_tcp_position_max_abs_diff", position_gap},
-                           {"simbody_tcp_velocity_max_abs_diff", velocity_gap},
-                           {"simbody_tool_frame_max_abs_diff", frame_gap},
-                           {"trapezoid_cases", trapezoid_json},
-                           {"all_profiles", laws_json},
-                           {"course_notes_part4", notes_json},
-                           {"mat_file", mat_path},
-                           {"csv_file", csv_path},
-                           {"figures", outputs.figures},
-                           {"cross_checks", checks.to_json()},
-                           {"all_passed", checks.all_passed()}};
-    if (cartesian) json["cartesian"] = cartesian_json;
+// ---- the JSON ----------------------------------------------------------------------------------
+
+// What the steps found, for the JSON.
+struct Findings {
+    nlohmann::json trapezoid_cases, all_profiles, course_notes, cartesian;
+    SampledMotion sampled;
+    TrajectoryFiles files;
+    TwinMotionGaps gaps;
+};
+
+nlohmann::json make_lesson_json(const Robot& robot, const MotionValues& typed, const LessonMotion& motion,
+                                const Findings& found, const Outputs& outputs, const CrossCheckTable& checks) {
+    const SynchronisedPlan& plan = motion.plan;
+    const PlanColumns columns = make_plan_columns(plan);
+    return {{"lesson", "lesson05_trajectory"},
+            {"robot", robot.name},
+            {"units", "SI: rad, m, s"},
+            {"profile", profile_kind_name(typed.profile)},
+            {"frames", typed.frames},
+            {"q_initial", to_json_array(motion.q_initial)},
+            {"q_final", to_json_array(motion.q_final)},
+            {"q_final_origin", motion.q_final_origin},
+            {"T_joint", to_json_array(columns.T_joint)},
+            {"T", plan.T},
+            {"setting_joint", plan.setting_joint + 1},
+            {"V_r", to_json_array(columns.V_r)},
+            {"A_r", to_json_array(columns.A_r)},
+            {"D_r", to_json_array(columns.D_r)},
+            {"case", columns.cases},
+            {"max_velocity_ratio", to_json_array(columns.velocity_ratio)},
+            {"max_acceleration_ratio", to_json_array(columns.acceleration_ratio)},
+            {"sampled_velocity_ratio", to_json_array(found.sampled.sampled.velocity)},
+            {"sampled_acceleration_ratio", to_json_array(found.sampled.sampled.acceleration)},
+            {"simbody_tcp_max_abs_diff", std::max(found.gaps.position, found.gaps.velocity)},
+            {"simbody_tcp_position_max_abs_diff", found.gaps.position},
+            {"simbody_tcp_velocity_max_abs_diff", found.gaps.velocity},
+            {"simbody_tool_frame_max_abs_diff", found.gaps.frame},
+            {"trapezoid_cases", found.trapezoid_cases},
+            {"all_profiles", found.all_profiles},
+            {"course_notes_part4", found.course_notes},
+            {"mat_file", found.files.mat_path},
+            {"csv_file", found.files.csv_path},
+            {"figures", outputs.figures},
+            {"cross_checks", checks.to_json()},
+            {"all_passed", checks.all_passed()}};
+}
+
+// ---- the lesson --------------------------------------------------------------------------------
+
+int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cartesian) {
+    const LessonMotion motion = plan_lesson_motion(robot, typed);
+    const ProfileKind kind = typed.profile;
+    Outputs outputs{cli};
+    CrossCheckTable checks;
+    Findings found;
+    Chapter chapter(
+        "Lesson 5 — Trajectory planning: the trapezoid's three cases, polynomial laws, "
+        "synchronisation",
+        fmt::format("Robot '{}' ({} joints), {} profile, {} frames", robot.name, robot.dof(),
+                    profile_kind_name(kind), typed.frames));
+    chapter.step("One joint, the trapezoidal velocity profile's three cases");
+    found.trapezoid_cases = step_trapezoid_cases(robot, typed.frames, outputs, checks);
+    chapter.step("The worked example: from Qin to the goal");
+    step_goal_of_motion(robot, motion);
+    chapter.step(fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
+    step_minimum_times(robot, kind, motion);
+    chapter.step("All joints synchronised to T: the reached V_r, A_r and the peak ratios");
+    found.sampled = step_synchronise(robot, kind, motion.plan, typed.frames);
+    chapter.step("Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
+    found.files = step_sampled_frames(robot, kind, motion.plan, found.sampled.samples, outputs);
+    chapter.step("The same motion with every law");
+    found.all_profiles = step_every_law(robot, motion);
+    chapter.step("The course notes, Part 4: the printed formulas");
+    found.course_notes = print_course_notes_slips();
+    const SimbodyTwin twin(robot);
+    if (cartesian) {
+        chapter.step("Beyond the course: the tool on a straight line");
+        found.cartesian = step_tool_on_straight_line(robot, kind, motion, make_line_goal(robot, typed), typed.frames,
+                                        twin, outputs, checks);
+    }
+    chapter.step("Cross-checks: the Simbody twin driven along the motion, and the limits");
+    found.gaps = step_twin_and_limits(robot, twin, motion, found.sampled, checks);
+    nlohmann::json json = make_lesson_json(robot, typed, motion, found, outputs, checks);
+    if (cartesian) json["cartesian"] = found.cartesian;
     cli.write_json(json);
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
