@@ -58,7 +58,7 @@ void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
 }
 
 // What every step integrates: the robot, the planned motion, the solver and the armature.
-struct Run {
+struct MotionRun {
     const Robot& robot;
     const LessonMotion& motion;
     PlannedMotion planned;
@@ -85,7 +85,7 @@ IntegrationOptions make_integration_options(const std::string& solver_name, doub
 
 // ---- Step 1: the equation of motion at the start -------------------------------------------
 
-JointSpaceDynamics step_equation_of_motion(const Run& run) {
+JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
     print_paragraph("m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
                     "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
                     "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
@@ -105,7 +105,7 @@ struct Tracked {
     Eigen::VectorXd error;  // each joint's largest |q_integrated - q_planned|
 };
 
-Tracked step_open_loop(const Run& run, CrossCheckTable& checks) {
+Tracked step_open_loop(const MotionRun& run, CrossCheckTable& checks) {
     Tracked open_loop;
     open_loop.integrated = integrate_forward_dynamics(
         run.robot, run.motion.q_initial, run.at_rest(),
@@ -123,7 +123,7 @@ Tracked step_open_loop(const Run& run, CrossCheckTable& checks) {
 
 // ---- Step 3 (with --feedback): computed torque -----------------------------------------------
 
-Eigen::VectorXd step_computed_torque(const Run& run, CrossCheckTable& checks) {
+Eigen::VectorXd step_computed_torque(const MotionRun& run, CrossCheckTable& checks) {
     print_paragraph(fmt::format(
         "φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)) with Kp = {0:g}² and Kd = 2·{0:g}: the "
         "robot's own dynamics cancel and the error obeys ë + Kd ė + Kp e = 0.",
@@ -142,7 +142,7 @@ Eigen::VectorXd step_computed_torque(const Run& run, CrossCheckTable& checks) {
 
 // ---- Step 4: free motion keeps its energy ----------------------------------------------------
 
-double step_free_motion_energy(const Run& run, CrossCheckTable& checks) {
+double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
     Robot weightless = run.robot;
     weightless.gravity_in_0.setZero();
     const Eigen::VectorXd qd_free = evaluate_plan(run.motion.plan, 0.5 * run.T()).qd;
@@ -168,7 +168,7 @@ double step_free_motion_energy(const Run& run, CrossCheckTable& checks) {
 
 // ---- Step 5: Simbody integrates the same run -------------------------------------------------
 
-double step_simbody_integrator(const Run& run, CrossCheckTable& checks) {
+double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
     print_paragraph("The twin has no rotor model, so both runs leave the armature out here: the "
                     "same open-loop actions drive the twin through a Force::Custom element, "
                     "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
@@ -190,7 +190,7 @@ double step_simbody_integrator(const Run& run, CrossCheckTable& checks) {
 
 // ---- Step 6 (with figures): planned against integrated, and the animation ---------------------
 
-void write_tracking_figures(const Run& run, const IntegratedMotion& open_loop, const std::string& folder,
+void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_loop, const std::string& folder,
                             nlohmann::json& figures) {
     const int n = run.robot.dof();
     // At most ~1000 points per curve: enough for the eye, small files.
@@ -223,7 +223,7 @@ void write_tracking_figures(const Run& run, const IntegratedMotion& open_loop, c
 }
 
 // The animation: frames at --fps read from the integrated motion between its samples.
-nlohmann::json write_animation(const Run& run, const IntegratedMotion& open_loop, const std::string& folder,
+nlohmann::json write_animation(const MotionRun& run, const IntegratedMotion& open_loop, const std::string& folder,
                                double fps, const Eigen::Vector2i& frame_size) {
     AnimationOptions animation_options;
     animation_options.fps = fps;
@@ -267,7 +267,7 @@ struct Findings {
     nlohmann::json figures = nlohmann::json::array(), animation, mesh_masses;
 };
 
-nlohmann::json make_lesson_json(const Run& run, const MotionValues& typed, const Findings& found,
+nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed, const Findings& found,
                                 const CrossCheckTable& checks) {
     nlohmann::json json = {
         {"lesson", "lesson07_forward_dynamics"},
@@ -308,8 +308,8 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, cons
     InverseDynamicsOptions dynamics;
     dynamics.armature = typed.motors;
     const SynchronisedPlan& plan = motion.plan;
-    const Run lesson{robot, motion, [&plan](double t) { return evaluate_plan(plan, t); }, options, dynamics,
-                     typed.profile};
+    const MotionRun lesson{robot, motion, [&plan](double t) { return evaluate_plan(plan, t); },
+                           options, dynamics, typed.profile};
 
     Chapter chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
                     fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames", robot.name,
