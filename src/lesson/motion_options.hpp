@@ -57,6 +57,9 @@ class MotionOptions {
 public:
     // Declares the chosen options on `cli` (before cli.run). The object must outlive the parse.
     MotionOptions(LessonCli& cli, MotionOptionChoice choice);
+    // CLI11 writes into the members: a copy would not see the command line.
+    MotionOptions(const MotionOptions&) = delete;
+    MotionOptions& operator=(const MotionOptions&) = delete;
 
     // The typed values, once the command line is parsed and the robot known. InputError naming
     // the option and its range for a value outside it (--frames outside 3..kMaxLessonFrames,
