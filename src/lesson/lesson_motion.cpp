@@ -89,16 +89,6 @@ TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& t
     return gaps;
 }
 
-double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            bool with_rotors) {
-    const ChainPoses poses = compute_forward_kinematics(robot, q);
-    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
-    const ChainEnergy energy =
-        compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
-    return energy.kinetic_total + energy.potential_total +
-           (with_rotors ? compute_rotor_kinetic_energy(robot, qd) : 0.0);
-}
-
 Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan, const IntegratedMotion& motion) {
     Eigen::VectorXd error = Eigen::VectorXd::Zero(motion.Q.rows());
     for (int k = 0; k < motion.t.size(); ++k)

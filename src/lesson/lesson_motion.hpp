@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "dynamics/power_balance.hpp"
 #include "model/robot.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
@@ -48,10 +49,7 @@ TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& t
                                         const SampledTrajectory& samples);
 
 // Lesson 7's quantities of an integrated motion.
-// The total energy (J): the links' kinetic and potential energy, plus the rotors' kinetic energy
-// when `with_rotors` (the motors' armature is modelled).
-double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            bool with_rotors);
+// The total energy of a frame is compute_total_energy (dynamics/power_balance.hpp).
 
 // Each joint's largest |q_integrated - q_planned| over the integrated frames (rad or m).
 Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan, const IntegratedMotion& motion);
