@@ -160,18 +160,7 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     // Step 6: where the course notes print something else.
     if (is_course_robot(robot)) {
         chapter.step("The course notes' printed matrices at this configuration");
-        int slips = 0;
-        for (const PrintedFrame& frame : course_notes_part1_frames(robot)) {
-            const Eigen::Matrix4d correct =
-                compute_relative_pose(poses, frame.from, frame.to).to_matrix();
-            const double gap = (frame.printed(q) - correct).cwiseAbs().maxCoeff();
-            if (gap <= 1e-9) continue;
-            ++slips;
-            std::cout << fmt::format("Course notes, Part 1, {}: {} (largest entry off by {:.4f}; "
-                                     "the correct {} is printed above).\n",
-                                     frame.name, frame.slip, gap, frame.name);
-        }
-        if (slips == 0) std::cout << "Every printed Part 1 matrix agrees at this configuration.\n";
+        print_course_notes_part1(robot, {q, poses});
     }
 
     // Step 7: the same frames from Simbody.

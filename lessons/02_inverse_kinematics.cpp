@@ -70,57 +70,6 @@ void print_solution_table(const Robot& robot, const std::vector<IkSolution>& sol
     print_table(header, rows);
 }
 
-// Where the notes' hand table gives another answer, one line per column: how far its tool pose
-// is from the goal, in which joints it differs from the correct solution of the same arm branch,
-// and why.
-void print_course_table_slips(const Robot& robot, const PaulIkResult& result) {
-    constexpr double kTwoPi = 2 * kPi;
-    const auto printed = course_notes_part2_solutions(robot, result.steps.M_0_n);
-    const auto joint_gap = [&](int i, double a, double b) {
-        return robot.joints[i].dh.type == JointType::Revolute ? std::remainder(a - b, kTwoPi) : a - b;
-    };
-    for (std::size_t k = 0; k < printed.size(); ++k) {
-        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, printed[k]).M_0_t.to_matrix();
-        const double miss = (reached - result.steps.M_0_t).cwiseAbs().maxCoeff();
-        if (miss <= 1e-9) {
-            std::cout << fmt::format("Course notes, Part 2, NS{}: the printed formulas reach the goal.\n", k + 1);
-            continue;
-        }
-        // The printed NS1, NS3 take +r and NS2, NS4 take -r: compare with our solutions of that arm.
-        const std::size_t first = k % 2 == 0 ? 0 : 2;
-        std::size_t closest = first;
-        double closest_gap = 1e300;
-        for (std::size_t j = first; j < first + 2; ++j) {
-            double gap = 0.0;
-            for (int i = 0; i < robot.dof(); ++i)
-                gap += std::abs(joint_gap(i, result.solutions[j].q[i], printed[k][i]));
-            if (gap < closest_gap) closest_gap = gap, closest = j;
-        }
-        std::string differences;
-        bool base_differs = false, wrist_differs = false;
-        for (int i = 0; i < robot.dof(); ++i) {
-            if (std::abs(joint_gap(i, result.solutions[closest].q[i], printed[k][i])) <= 1e-9) continue;
-            differences += fmt::format("{}q{} = {} instead of {}", differences.empty() ? "" : ", ",
-                                       i + 1, show_value(robot, i, printed[k][i]),
-                                       show_value(robot, i, result.solutions[closest].q[i]));
-            base_differs |= i == 0;
-            wrist_differs |= i >= 3;
-        }
-        std::string why;
-        if (base_differs) why += "the table keeps q1 for a negative radius, where the base must turn by 180°";
-        if (wrist_differs)
-            why += std::string(why.empty() ? "" : "; ") +
-                   "its wrist formulas drop the DH offsets (θ4 = q4 + 270°, θ5 = q5 + 90°) and the "
-                   "square in sqrt(1 - R36(3,3)²)";
-        std::cout << fmt::format(
-            "Course notes, Part 2, NS{}: the printed formulas give {} (correct: NS{}); its tool "
-            "pose misses the goal by {:.3f} in M0t's largest entry, because {}.\n",
-            k + 1, differences, closest + 1, miss, why);
-    }
-    std::cout << "(The printed NS3 repeats NS1's formulas and NS4 repeats NS2's, so the table has "
-                 "two distinct columns, not four.)\n";
-}
-
 // A robot outside the closed form's family: damped least squares from the current configuration.
 int run_numerical(Chapter& chapter, LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
                   const Eigen::VectorXd& q_current, const std::string& mismatch) {
@@ -266,7 +215,7 @@ int run(LessonCli& cli, const std::vector<std::string>& pose_text, const std::st
 
     if (course) {
         chapter.step("The course notes' hand table");
-        print_course_table_slips(robot, result);
+        print_course_notes_part2(robot, result);
     }
 
     // Step 7: the cross-check.

@@ -228,11 +228,6 @@ nlohmann::json print_analytic_jacobians(const VelocityKinematics& now, const Eig
     return analytic_json;
 }
 
-// Step 9: each Part 3 velocity formula of the notes evaluated at this state, the slips named.
-nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
-    return print_part3_formulas(course_notes_part3_velocity(robot), state);
-}
-
 // Step 10: the Simbody twin's body velocities, tool station velocity and frame Jacobian, and the
 // identities J q̇ = (ω, Ṗ) and the inverse round trip.
 struct CheckedAgainstTwin {
@@ -437,7 +432,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     nlohmann::json notes_json = nlohmann::json::array();
     if (course) {
         chapter.step("The course notes' Part 3 formulas at this state");
-        notes_json = print_course_notes(
+        notes_json = print_course_notes_part3_velocity(
             robot, {q, qd, Eigen::VectorXd::Zero(n), now.poses, now.screws, now.velocities, {}});
     }
 

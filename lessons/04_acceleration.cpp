@@ -62,11 +62,6 @@ std::string show(const Eigen::VectorXd& v, int precision = 4) {
 
 double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
 
-// Step 8: each Part 3 acceleration formula of the notes evaluated at this state, slips named.
-nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
-    return print_part3_formulas(course_notes_part3_acceleration(robot), state);
-}
-
 int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const int n = robot.dof();
     const LessonState state = parse_lesson_state(robot, texts);
@@ -193,8 +188,8 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     nlohmann::json notes_json = nlohmann::json::array();
     if (course) {
         chapter.step("The course notes' Part 3 acceleration formulas at this state");
-        notes_json =
-            print_course_notes(robot, {q, qd, qdd, poses, screws, velocities, accelerations});
+        notes_json = print_course_notes_part3_acceleration(
+            robot, {q, qd, qdd, poses, screws, velocities, accelerations});
     }
 
     // Step 9: Simbody.

@@ -71,29 +71,6 @@ std::vector<double> to_vector(const Eigen::RowVectorXd& row) {
     return std::vector<double>(row.data(), row.data() + row.size());
 }
 
-const char* quantity_unit(Part4Quantity quantity) {
-    switch (quantity) {
-        case Part4Quantity::LimitingDisplacement:
-            return " m";
-        case Part4Quantity::TriangularAcceleration:
-        case Part4Quantity::QuinticAcceleration:
-        case Part4Quantity::AsymmetricAcceleration:
-            return " m/s²";
-        case Part4Quantity::TriangularVelocity:
-        case Part4Quantity::QuinticVelocity:
-        case Part4Quantity::AsymmetricVelocity:
-            return " m/s";
-        case Part4Quantity::QuinticJerk:
-        case Part4Quantity::AsymmetricJerk:
-            return " m/s³";
-        case Part4Quantity::QuinticAccelerationInstant:
-        case Part4Quantity::AsymmetricAccelerationInstant:
-            return "";
-        default:
-            return " s";
-    }
-}
-
 // Where the figures and data files of one run go, and what was written.
 struct Outputs {
     const LessonCli& cli;
@@ -150,15 +127,6 @@ nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
     const std::vector<std::string> S_choice = {"2.4·S_lim", "0.4·S_lim", "S_lim"};
     std::vector<std::vector<std::string>> rows;
     double formula_gap = 0.0, case_mismatch = 0.0, limit_gap = 0.0;
-    const std::vector<PrintedFormula> part4 = course_notes_part4_formulas();
-    const auto hand_formula = [&](Part4Quantity quantity) -> const PrintedFormula& {
-        const auto found = std::find_if(part4.begin(), part4.end(), [&](const PrintedFormula& f) {
-            return f.quantity == quantity;
-        });
-        if (found == part4.end())
-            throw std::logic_error("course_notes_part4: a case time is missing");
-        return *found;
-    };
     nlohmann::json json = nlohmann::json::array();
     double T_longest = 0.0;
     for (std::size_t c = 0; c < examples.size(); ++c) {
@@ -180,7 +148,7 @@ nlohmann::json run_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
                                                        : Part4Quantity::BorderlineTime;
         const Part4Example at{e.S, limits.v_max, limits.a_max, limits.d_max, 0.0, 0.0};
         formula_gap =
-            std::max(formula_gap, std::abs(r.T - hand_formula(quantity).correct_value(at)) / r.T);
+            std::max(formula_gap, std::abs(r.T - evaluate_part4_correct_value(quantity, at)) / r.T);
         case_mismatch = std::max(case_mismatch, e.recognised == e.intended ? 0.0 : 1.0);
         const double reached_v =
             e.intended == TrapezoidCase::Triangular ? 0.0 : std::abs(r.V / limits.v_max - 1.0);
@@ -347,39 +315,6 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
             joint_label(robot, plan.setting_joint), setting.velocity_ratio,
             setting.acceleration_ratio);
     }
-}
-
-// ---- Step 7: the course notes' slips ----------------------------------------------------------
-
-nlohmann::json print_course_notes_slips() {
-    nlohmann::json json = nlohmann::json::array();
-    std::string right;
-    for (const PrintedFormula& f : course_notes_part4_formulas()) {
-        const double printed = f.printed_value(f.example), correct = f.correct_value(f.example);
-        json.push_back({{"name", f.name},
-                        {"printed", f.printed},
-                        {"correct", f.correct},
-                        {"slip", f.slip},
-                        {"printed_value", printed},
-                        {"correct_value", correct}});
-        if (f.slip.empty()) {
-            right += (right.empty() ? "" : "; ") + f.name;
-            continue;
-        }
-        const char* unit = quantity_unit(f.quantity);
-        const Part4Example& e = f.example;
-        const std::string at =
-            fmt::format("{}v_max = {:g} m/s, a = {:g} m/s², d = {:g} m/s²{}",
-                        e.S > 0.0 ? fmt::format("S = {:g} m, ", e.S) : "", e.v_max, e.a_max,
-                        e.d_max, e.T > 0.0 ? fmt::format(", T_i = {:.4f} s", e.T) : "");
-        std::cout << fmt::format(
-            "Course notes, Part 4, {}: printed {} gives {:.6f}{}, right {} "
-            "gives {:.6f}{} (at {}) — {}.\n",
-            f.name, f.printed, printed, unit, f.correct, correct, unit, at, f.slip);
-    }
-    print_paragraph("Checked and right (each agrees with the library across its domain): " + right +
-                    ".");
-    return json;
 }
 
 // ---- Step 8: the tool on a straight line -------------------------------------------------------
@@ -616,7 +551,7 @@ int run(LessonCli& cli, const Robot& robot, const std::string& profile_name, int
 
     // Step 7: the course notes.
     chapter.step("The course notes, Part 4: the printed formulas");
-    const nlohmann::json notes_json = print_course_notes_slips();
+    const nlohmann::json notes_json = print_course_notes_part4();
 
     // Step 8 (optional): the tool on a straight line.
     const SimbodyTwin twin(robot);

@@ -295,9 +295,8 @@ int run(LessonCli& cli, const Robot& robot_file, const LessonOptions& typed) {
         if (wrench.given())
             std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
                          "example, and compared with the library's values for Φ̃ = 0.)\n";
-        notes_json = print_course_notes_formulas(
-            5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
-                                         make_part5_state(robot, middle.q, middle.qd, middle.qdd)));
+        notes_json = print_course_notes_part5(
+            robot, make_part5_state(robot, middle.q, middle.qd, middle.qdd));
     }
 
     // Step 6: the figures.

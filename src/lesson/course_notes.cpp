@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/course_notes.hpp"
 
-#include <cmath>
+#include <fmt/format.h>
 
+#include <cmath>
+#include <functional>
+#include <iostream>
+
+#include "io/course_units.hpp"
+#include "lesson/course_notes_report.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
+#include "math/matrix_views.hpp"
 #include "math/units.hpp"
+#include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
 namespace {
@@ -114,61 +122,193 @@ std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_ro
     return columns;
 }
 
-std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {
-    const double h0 = course_robot.joints[1].dh.d;  // 0.80 m
-    const double w0 = course_robot.joints[2].dh.d;  // 0.50 m
-    // Every entry below is copied from the notes' Part 1, symbol by symbol.
-    std::vector<PrintedFrame> frames;
-    frames.push_back({"M01", 0, 1, [](const Eigen::VectorXd& q) {
+namespace {
+
+// Joint i's value in course units ("84.4278°", "0.6000 m").
+std::string show_joint_value(const Robot& robot, int i, double value) {
+    const JointType type = robot.joints[i].dh.type;
+    return fmt::format("{:.4f}{}", to_course_units(type, value), course_unit(type));
+}
+
+// "q1 = 84.4278° instead of -95.5722°, ... (correct: NS4)": the printed column against the
+// library's solution of the same arm branch nearest to it (+r: NS1, NS2; -r: NS3, NS4).
+std::string compare_with_library(const Robot& robot, const PaulIkResult& paul,
+                                 const Eigen::VectorXd& printed, std::size_t column) {
+    const auto joint_gap = [&](int i, double a, double b) {
+        return robot.joints[i].dh.type == JointType::Revolute ? std::remainder(a - b, 2 * kPi)
+                                                              : a - b;
+    };
+    const std::size_t first = column % 2 == 0 ? 0 : 2;
+    std::size_t closest = first;
+    double closest_gap = 1e300;
+    for (std::size_t j = first; j < first + 2 && j < paul.solutions.size(); ++j) {
+        double gap = 0.0;
+        for (int i = 0; i < robot.dof(); ++i)
+            gap += std::abs(joint_gap(i, paul.solutions[j].q[i], printed[i]));
+        if (gap < closest_gap) closest_gap = gap, closest = j;
+    }
+    if (closest >= paul.solutions.size()) return "a column the library has no solution for";
+    std::string differences;
+    for (int i = 0; i < robot.dof(); ++i) {
+        const double right = paul.solutions[closest].q[i];
+        if (std::abs(joint_gap(i, right, printed[i])) <= 1e-9) continue;
+        differences += fmt::format("{}q{} = {} instead of {}", differences.empty() ? "" : ", ", i + 1,
+                                   show_joint_value(robot, i, printed[i]),
+                                   show_joint_value(robot, i, right));
+    }
+    return fmt::format("{} (correct: NS{})", differences, closest + 1);
+}
+
+const char* const kPart2PrintedPositiveRadius =
+    "q1 = atan2(y, x), q2 = z − h, q3 = r − w, q4 = atan2(R36(1,3), −R36(2,3)), "
+    "q5 = atan2(R36(3,3), −sqrt(1 − R36(3,3))), q6 = atan2(−R36(3,2), R36(3,1))";
+const char* const kPart2PrintedNegativeRadius =
+    "q1 = atan2(y, x), q2 = z − h, q3 = −r − w, q4 = atan2(R36(1,3), −R36(2,3)), "
+    "q5 = atan2(R36(3,3), sqrt(1 − R36(3,3))), q6 = atan2(−R36(3,2), −R36(3,1))";
+const char* const kPart2WristSlip =
+    "its wrist formulas drop the DH offsets (θ4 = q4 + 270°, θ5 = q5 + 90°) and the square in "
+    "sqrt(1 - R36(3,3)²)";
+
+const CourseNotesLayout kPart2Layout{2, false, SlipLineDetail::JointsAndToolMiss,
+                                     "The printed NS1..NS4 reach the goal at this pose.", ""};
+
+}  // namespace
+
+std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(const Robot& course_robot) {
+    std::vector<CourseNotesFormula<PaulIkResult>> columns;
+    for (std::size_t k = 0; k < 4; ++k) {
+        const bool positive_radius = k % 2 == 0;  // NS3 repeats NS1's formulas, NS4 NS2's
+        const std::string slip =
+            positive_radius ? std::string(kPart2WristSlip)
+                            : std::string("the table keeps q1 for a negative radius, where the base "
+                                          "must turn by 180°; ") + kPart2WristSlip;
+        columns.push_back(
+            {fmt::format("NS{}", k + 1),
+             positive_radius ? kPart2PrintedPositiveRadius : kPart2PrintedNegativeRadius,
+             "Paul's solution of the same arm, with the DH offsets", slip,
+             [robot = course_robot, k](const PaulIkResult& paul) -> Eigen::MatrixXd {
+                 const Eigen::VectorXd q = course_notes_part2_solutions(robot, paul.steps.M_0_n)[k];
+                 return compute_forward_kinematics(robot, q).M_0_t.to_matrix();
+             },
+             [](const PaulIkResult& paul) -> Eigen::MatrixXd { return paul.steps.M_0_t; }});
+    }
+    return columns;
+}
+
+nlohmann::json print_course_notes_part2(const Robot& course_robot, const PaulIkResult& paul) {
+    const std::vector<Eigen::VectorXd> printed =
+        course_notes_part2_solutions(course_robot, paul.steps.M_0_n);
+    std::vector<EvaluatedFormula> evaluated =
+        evaluate_course_notes(course_notes_part2_hand_table(course_robot), paul);
+    for (std::size_t k = 0; k < evaluated.size(); ++k)
+        evaluated[k].where = compare_with_library(course_robot, paul, printed[k], k);
+    const nlohmann::json json = print_course_notes(kPart2Layout, evaluated);
+    std::cout << "(The printed NS3 repeats NS1's formulas and NS4 repeats NS2's, so the table has "
+                 "two distinct columns, not four.)\n";
+    return json;
+}
+
+namespace {
+
+using Part1Formula = CourseNotesFormula<Part1State>;
+
+// The library's pose of frame `to` in frame `from`, the right value of every Part 1 matrix.
+std::function<Eigen::MatrixXd(const Part1State&)> library_pose(int from, int to) {
+    return [from, to](const Part1State& s) -> Eigen::MatrixXd {
+        return compute_relative_pose(s.poses, from, to).to_matrix();
+    };
+}
+
+// The printed matrix, a function of q, read as a value at the state.
+std::function<Eigen::MatrixXd(const Part1State&)> printed_pose(
+    std::function<Eigen::Matrix4d(const Eigen::VectorXd&)> of_q) {
+    return [of_q](const Part1State& s) -> Eigen::MatrixXd { return of_q(s.q); };
+}
+
+// M01 ... M56, one joint each. Every entry below is copied from the notes' Part 1, symbol by symbol.
+std::vector<Part1Formula> part1_joint_frames(double w0) {
+    std::vector<Part1Formula> frames;
+    frames.push_back({"M01", "[C1 -S1 0 0; S1 C1 0 0; 0 0 1 0; 0 0 0 1]", "the same", "",
+                      printed_pose([](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           return rows({C1, -S1, 0, 0, S1, C1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-                      }, ""});
-    frames.push_back({"M12", 1, 2, [w0](const Eigen::VectorXd& q) {
+                      }), library_pose(0, 1)});
+    frames.push_back({"M12", "[0 0 1 0; 1 0 0 0; 0 1 0 w; 0 0 0 1]",
+                      "[0 0 1 0; 1 0 0 0; 0 1 0 h; 0 0 0 1]",
+                      "printed with the arm length w as its z translation; joint 2 moves the "
+                      "carriage, so it is h = q2 + 0.80 m",
+                      printed_pose([w0](const Eigen::VectorXd& q) {
                           const double w = q[2] + w0;
                           return rows({0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, w, 0, 0, 0, 1});
-                      },
-                      "printed with the arm length w as its z translation; joint 2 moves the "
-                      "carriage, so it is h = q2 + 0.80 m"});
-    frames.push_back({"M23", 2, 3, [w0](const Eigen::VectorXd& q) {
+                      }), library_pose(1, 2)});
+    frames.push_back({"M23", "[1 0 0 0; 0 1 0 0; 0 0 1 w; 0 0 0 1]", "the same", "",
+                      printed_pose([w0](const Eigen::VectorXd& q) {
                           const double w = q[2] + w0;
                           return rows({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, w, 0, 0, 0, 1});
-                      }, ""});
-    frames.push_back({"M34", 3, 4, [](const Eigen::VectorXd& q) {
+                      }), library_pose(2, 3)});
+    frames.push_back({"M34", "[C4 0 S4 0; S4 0 -C4 0; 0 1 0 0; 0 0 0 1]",
+                      "[S4 0 -C4 0; -C4 0 -S4 0; 0 1 0 0; 0 0 0 1]",
+                      "printed for θ4 = q4, but the DH table has θ4 = q4 + 270°, so cos θ4 = S4 "
+                      "and sin θ4 = -C4",
+                      printed_pose([](const Eigen::VectorXd& q) {
                           const double C4 = std::cos(q[3]), S4 = std::sin(q[3]);
                           return rows({C4, 0, S4, 0, S4, 0, -C4, 0, 0, 1, 0, 0, 0, 0, 0, 1});
-                      },
-                      "printed for θ4 = q4, but the DH table has θ4 = q4 + 270°, so cos θ4 = S4 "
-                      "and sin θ4 = -C4"});
-    frames.push_back({"M45", 4, 5, [](const Eigen::VectorXd& q) {
+                      }), library_pose(3, 4)});
+    frames.push_back({"M45", "[C5 0 S5 0; S5 0 -C5 0; 0 1 0 0; 0 0 0 1]",
+                      "[-S5 0 C5 0; C5 0 S5 0; 0 1 0 0; 0 0 0 1]",
+                      "printed for θ5 = q5, but the DH table has θ5 = q5 + 90°, so cos θ5 = -S5 "
+                      "and sin θ5 = C5",
+                      printed_pose([](const Eigen::VectorXd& q) {
                           const double C5 = std::cos(q[4]), S5 = std::sin(q[4]);
                           return rows({C5, 0, S5, 0, S5, 0, -C5, 0, 0, 1, 0, 0, 0, 0, 0, 1});
-                      },
-                      "printed for θ5 = q5, but the DH table has θ5 = q5 + 90°, so cos θ5 = -S5 "
-                      "and sin θ5 = C5"});
-    frames.push_back({"M56", 5, 6, [](const Eigen::VectorXd& q) {
+                      }), library_pose(4, 5)});
+    frames.push_back({"M56", "[C6 -S6 0 0; S6 C6 0 0; 0 0 1 0; 0 0 0 1]", "the same", "",
+                      printed_pose([](const Eigen::VectorXd& q) {
                           const double C6 = std::cos(q[5]), S6 = std::sin(q[5]);
                           return rows({C6, -S6, 0, 0, S6, C6, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-                      }, ""});
-    frames.push_back({"M02", 0, 2, [h0](const Eigen::VectorXd& q) {
+                      }), library_pose(5, 6)});
+    return frames;
+}
+
+// M02 and M03, the products the printed wrist frames build on.
+std::vector<Part1Formula> part1_arm_frames(double h0, double w0) {
+    std::vector<Part1Formula> frames;
+    frames.push_back({"M02", "[S1 0 C1 0; C1 0 S1 0; 0 1 0 h; 0 0 0 1]",
+                      "[-S1 0 C1 0; C1 0 S1 0; 0 1 0 h; 0 0 0 1]",
+                      "the first entry is printed S1; M01·M12 gives -S1",
+                      printed_pose([h0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]), h = q[1] + h0;
                           return rows({S1, 0, C1, 0, C1, 0, S1, 0, 0, 1, 0, h, 0, 0, 0, 1});
-                      },
-                      "the first entry is printed S1; M01·M12 gives -S1"});
-    frames.push_back({"M03", 0, 3, [h0, w0](const Eigen::VectorXd& q) {
+                      }), library_pose(0, 2)});
+    // The notes print "Cθ" for the (2,1) entry: read as C1.
+    frames.push_back({"M03", "[-S1 0 C1 C1·w; C1 0 S1 S1·w; 0 1 0 h; 0 0 0 1]", "the same", "",
+                      printed_pose([h0, w0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           const double h = q[1] + h0, w = q[2] + w0;
-                          // The notes print "Cθ" for the (2,1) entry: read as C1.
                           return rows({-S1, 0, C1, C1 * w, C1, 0, S1, S1 * w, 0, 1, 0, h, 0, 0, 0, 1});
-                      }, ""});
-    frames.push_back({"M04", 0, 4, [h0, w0](const Eigen::VectorXd& q) {
+                      }), library_pose(0, 3)});
+    return frames;
+}
+
+// M04, M05 and M06 as printed: each carries the wrist's missing DH offsets.
+std::vector<Part1Formula> part1_wrist_frames(double h0, double w0) {
+    std::vector<Part1Formula> frames;
+    frames.push_back({"M04", "[-S1C4 C1 -S1S4 C1·w; C1C4 S1 C1S4 S1·w; S4 0 -C4 h; 0 0 0 1]",
+                      "M03 · M34 with θ4 = q4 + 270°",
+                      "carries the M34 slip (θ4 = q4 instead of q4 + 270°)",
+                      printed_pose([h0, w0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           const double C4 = std::cos(q[3]), S4 = std::sin(q[3]);
                           const double h = q[1] + h0, w = q[2] + w0;
                           return rows({-S1 * C4, C1, -S1 * S4, C1 * w, C1 * C4, S1, C1 * S4, S1 * w,
                                        S4, 0, -C4, h, 0, 0, 0, 1});
-                      },
-                      "carries the M34 slip (θ4 = q4 instead of q4 + 270°)"});
-    frames.push_back({"M05", 0, 5, [h0, w0](const Eigen::VectorXd& q) {
+                      }), library_pose(0, 4)});
+    frames.push_back({"M05",
+                      "[-S1C4C5+C1S5 -S1S4 -S1C4S5-C1C5 C1·w; C1C4C5+S1S5 C1S4 C1C4S5-S1C5 S1·w; "
+                      "S4C5 -C4 S4S5 h; 0 0 0 1]",
+                      "M04 · M45 with θ4 = q4 + 270°, θ5 = q5 + 90°",
+                      "carries the M34 and M45 slips (θ4 = q4, θ5 = q5 without their offsets)",
+                      printed_pose([h0, w0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           const double C4 = std::cos(q[3]), S4 = std::sin(q[3]);
                           const double C5 = std::cos(q[4]), S5 = std::sin(q[4]);
@@ -177,9 +317,13 @@ std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {
                                        C1 * w, C1 * C4 * C5 + S1 * S5, C1 * S4,
                                        C1 * C4 * S5 - S1 * C5, S1 * w, S4 * C5, -C4, S4 * S5, h,
                                        0, 0, 0, 1});
-                      },
-                      "carries the M34 and M45 slips (θ4 = q4, θ5 = q5 without their offsets)"});
-    frames.push_back({"M06", 0, 6, [h0, w0](const Eigen::VectorXd& q) {
+                      }), library_pose(0, 5)});
+    frames.push_back({"M06", "M05 · M56 multiplied out, a = -S1C4C5+C1S5, b = C1C4C5+S1S5: "
+                      "[aC6-S1S4S6 -aS6-S1S4C6 -S1C4S5-C1C5 C1·w; bC6+C1S4S6 -bS6+C1S4C6 "
+                      "C1C4S5-S1C5 S1·w; S4C5C6-C4S6 -S4C5S6-C4C6 S4S5 h; 0 0 1]",
+                      "M05 · M56 with θ4 = q4 + 270°, θ5 = q5 + 90°",
+                      "carries the M34 and M45 slips; the printed last row also lacks one 0",
+                      printed_pose([h0, w0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           const double C4 = std::cos(q[3]), S4 = std::sin(q[3]);
                           const double C5 = std::cos(q[4]), S5 = std::sin(q[4]);
@@ -192,24 +336,41 @@ std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot) {
                                        C1 * C4 * S5 - S1 * C5, S1 * w,
                                        S4 * C5 * C6 - C4 * S6, -S4 * C5 * S6 - C4 * C6, S4 * S5, h,
                                        0, 0, 0, 1});
-                      },
-                      "carries the M34 and M45 slips; the printed last row also lacks one 0"});
+                      }), library_pose(0, 6)});
     return frames;
+}
+
+const CourseNotesLayout kPart1Layout{1, false, SlipLineDetail::LargestEntry,
+                                     "Every printed Part 1 matrix agrees at this configuration.",
+                                     ""};
+
+}  // namespace
+
+std::vector<CourseNotesFormula<Part1State>> course_notes_part1_frames(const Robot& course_robot) {
+    const double h0 = course_robot.joints[1].dh.d;  // 0.80 m
+    const double w0 = course_robot.joints[2].dh.d;  // 0.50 m
+    std::vector<Part1Formula> frames = part1_joint_frames(w0);
+    for (Part1Formula& f : part1_arm_frames(h0, w0)) frames.push_back(std::move(f));
+    for (Part1Formula& f : part1_wrist_frames(h0, w0)) frames.push_back(std::move(f));
+    return frames;
+}
+
+nlohmann::json print_course_notes_part1(const Robot& course_robot, const Part1State& state) {
+    return print_course_notes(kPart1Layout,
+                              evaluate_course_notes(course_notes_part1_frames(course_robot), state));
 }
 
 }  // namespace robomech
 
 // ---- Part 3: velocity and acceleration, as printed ------------------------------------------
-#include "math/homogeneous.hpp"
-#include "math/matrix_views.hpp"
-#include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
 
-std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot) {
-    const Eigen::Matrix4d M_6_t = course_robot.M_n_t.to_matrix();  // the TCP, 0.10 m along Z6
-    const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
-    std::vector<PrintedPart3Formula> formulas;
+namespace {
+
+// Screw matrices, a screw in another frame and the velocity matrix of the hand.
+std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
+    std::vector<CourseNotesFormula<Part3State>> formulas;
     formulas.push_back(
         {"screw matrices in frame 0", "L0i = M0,i-1 · Li · M(i-1,0)", "the same", "",
          [](const Part3State& s) {
@@ -251,6 +412,14 @@ std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course
              return W;
          },
          [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6].to_matrix(); }});
+    return formulas;
+}
+
+// The velocities of points (the wrist centre, the TCP), the Jacobian and its inverse.
+std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(const Robot& course_robot) {
+    const Eigen::Matrix4d M_6_t = course_robot.M_n_t.to_matrix();  // the TCP, 0.10 m along Z6
+    const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
+    std::vector<CourseNotesFormula<Part3State>> formulas;
     formulas.push_back(
         {"velocity of the wrist centre O6", "W0i = [ω V_O(i)], \"linear velocity of that joint\"",
          "v(O_i) = W0i · O_i",
@@ -291,8 +460,29 @@ std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course
     return formulas;
 }
 
-std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& course_robot) {
-    std::vector<PrintedPart3Formula> formulas;
+const CourseNotesLayout kPart3Layout{3, true, SlipLineDetail::SlipOnly, "", ""};
+
+}  // namespace
+
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_velocity(const Robot& course_robot) {
+    std::vector<CourseNotesFormula<Part3State>> formulas = part3_screw_formulas();
+    for (auto& f : part3_point_velocity_formulas(course_robot)) formulas.push_back(std::move(f));
+    return formulas;
+}
+
+nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot, const Part3State& state) {
+    return print_course_notes(kPart3Layout,
+                              evaluate_course_notes(course_notes_part3_velocity(course_robot), state));
+}
+
+nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
+                                                     const Part3State& state) {
+    return print_course_notes(
+        kPart3Layout, evaluate_course_notes(course_notes_part3_acceleration(course_robot), state));
+}
+
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(const Robot& course_robot) {
+    std::vector<CourseNotesFormula<Part3State>> formulas;
     formulas.push_back(
         {"acceleration matrices", "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
          "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",

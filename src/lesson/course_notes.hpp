@@ -7,24 +7,33 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "kinematics/forward_kinematics.hpp"
+#include "kinematics/paul_inverse_kinematics.hpp"
+#include "lesson/course_notes_formula.hpp"
 #include "model/robot.hpp"
+#include "velocity/acceleration.hpp"
+#include "velocity/screw.hpp"
+#include "velocity/velocity.hpp"
 
 namespace robomech {
 
-struct PrintedFrame {
-    std::string name;  // "M12", "M04", ...
-    int from = 0;      // the matrix is the pose of frame `to` in frame `from`
-    int to = 0;
-    std::function<Eigen::Matrix4d(const Eigen::VectorXd& q)> printed;  // q in SI
-    std::string slip;  // what differs from the DH table, in one line; empty when it is right
+// Part 1 is evaluated at a configuration, against the library's poses there.
+struct Part1State {
+    Eigen::VectorXd q;  // SI
+    ChainPoses poses;   // compute_forward_kinematics(course_robot, q)
 };
 
-// Part 1: M01 ... M56 and M02 ... M06 as printed.
-std::vector<PrintedFrame> course_notes_part1_frames(const Robot& course_robot);
+// Part 1: M01 ... M56 and M02 ... M06 as printed; the correct value of M(i,j) is the library's
+// pose of frame j in frame i at the state (compute_relative_pose).
+std::vector<CourseNotesFormula<Part1State>> course_notes_part1_frames(const Robot& course_robot);
+
+// Prints the Part 1 matrices that differ at q (one line each, with the largest entry's gap);
+// returns them as JSON (print_course_notes).
+nlohmann::json print_course_notes_part1(const Robot& course_robot, const Part1State& state);
 
 // The worked example's initial configuration Qin = [-90°, 0.10 m, 0.40 m, 60°, 50°, 20°] (SI).
 Eigen::VectorXd worked_example_q_initial();
@@ -42,6 +51,16 @@ Eigen::VectorXd default_lesson_configuration(const Robot& robot);
 std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_robot,
                                                           const Eigen::Matrix4d& M_0_6);
 
+// Part 2's hand table as formulas: one per column NS1..NS4, evaluated at the library's inverse
+// kinematics of a goal (solve_paul_inverse_kinematics). The printed value is the tool pose the
+// printed column reaches, the correct value is the goal itself.
+std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(const Robot& course_robot);
+
+// Prints, for each column that misses the goal, the joints in which it differs from the
+// library's solution of the same arm and by how much its tool pose misses; returns the columns as
+// JSON (print_course_notes).
+nlohmann::json print_course_notes_part2(const Robot& course_robot, const PaulIkResult& paul);
+
 // The joint velocities and accelerations lessons 3 and 4 show without --qd / --qdd: on the course
 // robot a mix of every joint well inside its limits; elsewhere half of each limit, alternating.
 Eigen::VectorXd default_lesson_velocities(const Robot& robot);
@@ -50,15 +69,7 @@ Eigen::VectorXd default_lesson_accelerations(const Robot& robot);
 // True when the robot has the course robot's joint types and DH constants (1e-12).
 bool is_course_robot(const Robot& robot);
 
-}  // namespace robomech
-
 // ---- Part 3: velocity and acceleration, as printed ------------------------------------------
-// (Appended; the velocity headers are included here so the parts above stay as they were.)
-#include "velocity/acceleration.hpp"
-#include "velocity/screw.hpp"
-#include "velocity/velocity.hpp"
-
-namespace robomech {
 
 // The library's results at one state of the course robot, against which the printed Part 3
 // formulas are evaluated. `accelerations` may be left empty for the velocity formulas.
@@ -70,23 +81,15 @@ struct Part3State {
     ChainAccelerations accelerations;
 };
 
-// One printed formula next to the one the library uses. `printed_value` and `correct_value`
-// evaluate both at a state (as matrices of the same size); both are empty when the slip is in
-// the words rather than in a formula that can be evaluated.
-template <typename State>
-struct PrintedStateFormula {
-    std::string name;     // what it computes
-    std::string printed;  // as printed in the notes
-    std::string correct;  // as the library computes it
-    std::string slip;     // one line; empty when the printed formula is right
-    std::function<Eigen::MatrixXd(const State&)> printed_value;
-    std::function<Eigen::MatrixXd(const State&)> correct_value;
-};
-using PrintedPart3Formula = PrintedStateFormula<Part3State>;
-
 // Part 3, screw and velocity matrices, the TCP's velocity, the Jacobian and its inverse.
-std::vector<PrintedPart3Formula> course_notes_part3_velocity(const Robot& course_robot);
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_velocity(const Robot& course_robot);
 // Part 3, acceleration matrices and the TCP's acceleration.
-std::vector<PrintedPart3Formula> course_notes_part3_acceleration(const Robot& course_robot);
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(const Robot& course_robot);
+
+// Print the Part 3 table at the state and the slips that show there (print_course_notes); return
+// the formulas as JSON. The acceleration formulas need `state.accelerations`.
+nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot, const Part3State& state);
+nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
+                                                     const Part3State& state);
 
 }  // namespace robomech

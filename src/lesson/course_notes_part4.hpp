@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: MIT
 // The course notes' Part 4 (trajectory planning) formulas, transcribed as printed next to the
 // right ones, so a lesson can print each with its value and name the slips in one line. The
-// right formula is evaluated here by hand, independently of the library; tests/trajectory/
+// right formula is evaluated here by hand, independently of the library; tests/lessons/
 // course_notes_part4_test.cpp checks that it matches the library, that each slip really differs
 // at its example and that each formula marked right agrees everywhere in its domain.
 #pragma once
 
-#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "lesson/course_notes_formula.hpp"
 
 namespace robomech {
 
@@ -47,17 +49,27 @@ struct Part4Example {
     double t = 0.0;
 };
 
-struct PrintedFormula {
-    std::string name;  // "case 2 time (triangular)"
-    Part4Quantity quantity;
-    std::string printed;   // as printed, in plain UTF-8
-    std::string correct;   // the right formula
-    std::string slip;      // what is wrong, in one line; empty when the printed formula is right
+// A Part 4 formula is evaluated at an example of its own (the values are 1x1): it carries the
+// example the lesson shows it at, and which library quantity it gives.
+struct Part4Formula : CourseNotesFormula<Part4Example> {
+    Part4Quantity quantity = Part4Quantity::LimitingDisplacement;
     Part4Example example;  // where the lesson shows it (inside the formula's domain)
-    std::function<double(const Part4Example&)> printed_value;
-    std::function<double(const Part4Example&)> correct_value;
 };
 
-std::vector<PrintedFormula> course_notes_part4_formulas();
+// The trapezoid's S_lim and times, the triangle's peaks, the quintic's and the asymmetric law's.
+std::vector<Part4Formula> course_notes_part4_formulas();
+
+// The unit of a quantity's value, as a slip line prints it: " m", " s", " m/s²", ... or "".
+std::string part4_unit(Part4Quantity quantity);
+
+// The right formula of `quantity` worked by hand at `at` (the lesson checks the library with it).
+double evaluate_part4_correct_value(Part4Quantity quantity, const Part4Example& at);
+
+// Every Part 4 formula judged at its own example, with its unit and the example in words.
+std::vector<EvaluatedFormula> evaluate_course_notes_part4();
+
+// Prints one line per slip (printed and right value at the example), then names the formulas
+// printed right; returns the formulas as JSON (print_course_notes).
+nlohmann::json print_course_notes_part4();
 
 }  // namespace robomech

@@ -7,6 +7,7 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/inverse_dynamics.hpp"
+#include "lesson/course_notes_report.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
 #include "math/matrix_views.hpp"
@@ -108,27 +109,11 @@ std::vector<Eigen::Matrix4d> library_action_matrices(const Robot& robot, const P
         compute_inverse_dynamics(robot, s.screws, s.J_0, s.accelerations, s.qdd).Phi_star_0);
 }
 
-}  // namespace
 
-Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            const Eigen::VectorXd& qdd) {
-    Part5State s;
-    s.q = q;
-    s.qd = qd;
-    s.qdd = qdd;
-    s.poses = compute_forward_kinematics(robot, q);
-    s.screws = compute_screws(robot, s.poses);
-    s.velocities = compute_velocities(s.screws, qd);
-    s.accelerations = compute_accelerations(s.screws, s.velocities, qdd);
-    s.J_0 = compute_pseudo_inertias_in_0(robot, s.poses);
-    s.J_in_0 = to_matrices(s.J_0);
-    return s;
-}
-
-std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course_robot) {
-    const Robot robot = course_robot;
+// Pseudo-inertias, the equation of motion and the mass matrix.
+std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& robot) {
     const int n = robot.dof();
-    std::vector<PrintedPart5Formula> formulas;
+    std::vector<CourseNotesFormula<Part5State>> formulas;
     formulas.push_back(
         {"pseudo-inertia from the inertia tensor",
          "Ixx = (-Jxx+Jyy+Jzz)/2, Iyy = (Jxx-Jyy+Jzz)/2, Ixx = (-Jxx+Jyy+Jzz)/2; Ixy = -Jxy, "
@@ -195,6 +180,13 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_mass_matrix(robot, s.screws, compute_composite_pseudo_inertias(s.J_0));
          }});
+    return formulas;
+}
+
+// The velocity products, the F vector, the action matrices and the joint actions.
+std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& robot) {
+    const int n = robot.dof();
+    std::vector<CourseNotesFormula<Part5State>> formulas;
     formulas.push_back(
         {"velocity-product accelerations", "H*j = Σ_{h≤j} L²h q̇h² + 2 Σ_{r≤j} Σ_{s<r} Ls Lr q̇s q̇r",
          "H0j at q̈ = 0", "",
@@ -243,6 +235,13 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_joint_actions(robot, s.q, s.qd, s.qdd);
          }});
+    return formulas;
+}
+
+// The kinetic energy, gravity's acceleration matrix and the equivalent inertia.
+std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(const Robot& robot) {
+    const int n = robot.dof();
+    std::vector<CourseNotesFormula<Part5State>> formulas;
     formulas.push_back(
         {"kinetic energy (summary)", "Eci = ½ trace{W0i Ii Wi0ᵀ}", "Eci = ½ trace{W0i Ii W0iᵀ}",
          "the summary writes Wi0ᵀ = -W0iᵀ for W0iᵀ (the main text is right), which makes every "
@@ -295,6 +294,38 @@ std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course
              return compute_equivalent_inertias(robot, s.poses, false);
          }});
     return formulas;
+}
+
+const CourseNotesLayout kPart5Layout{5, true, SlipLineDetail::SlipOnly, "", ""};
+
+}  // namespace
+
+Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            const Eigen::VectorXd& qdd) {
+    Part5State s;
+    s.q = q;
+    s.qd = qd;
+    s.qdd = qdd;
+    s.poses = compute_forward_kinematics(robot, q);
+    s.screws = compute_screws(robot, s.poses);
+    s.velocities = compute_velocities(s.screws, qd);
+    s.accelerations = compute_accelerations(s.screws, s.velocities, qdd);
+    s.J_0 = compute_pseudo_inertias_in_0(robot, s.poses);
+    s.J_in_0 = to_matrices(s.J_0);
+    return s;
+}
+
+std::vector<CourseNotesFormula<Part5State>> course_notes_part5_dynamics(const Robot& course_robot) {
+    std::vector<CourseNotesFormula<Part5State>> formulas;
+    for (auto topic : {part5_inertia_formulas, part5_action_formulas,
+                       part5_energy_and_inertia_formulas})
+        for (auto& f : topic(course_robot)) formulas.push_back(std::move(f));
+    return formulas;
+}
+
+nlohmann::json print_course_notes_part5(const Robot& course_robot, const Part5State& state) {
+    return print_course_notes(kPart5Layout,
+                              evaluate_course_notes(course_notes_part5_dynamics(course_robot), state));
 }
 
 }  // namespace robomech

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "lesson/course_notes.hpp"
@@ -35,11 +36,13 @@ struct Part5State {
 Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& qdd);
 
-using PrintedPart5Formula = PrintedStateFormula<Part5State>;
-
 // Pseudo-inertias, mass matrix, the F vector, action matrices, joint actions, kinetic energy,
 // gravity, equivalent inertia. The robot's gravity and payload are the ones the library uses;
 // the motors' armature is left out (the notes have none).
-std::vector<PrintedPart5Formula> course_notes_part5_dynamics(const Robot& course_robot);
+std::vector<CourseNotesFormula<Part5State>> course_notes_part5_dynamics(const Robot& course_robot);
+
+// Prints the Part 5 table at the state and the slips that show there (print_course_notes);
+// returns the formulas as JSON.
+nlohmann::json print_course_notes_part5(const Robot& course_robot, const Part5State& state);
 
 }  // namespace robomech

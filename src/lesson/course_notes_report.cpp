@@ -5,33 +5,92 @@
 
 #include <iostream>
 
+#include "lesson/json_values.hpp"
 #include "lesson/narration.hpp"
 
 namespace robomech {
+namespace {
 
-nlohmann::json print_course_notes_formulas(int part, const std::vector<EvaluatedFormula>& formulas) {
+// A formula marked right whose readings disagree is a transcription error; it is reported too.
+bool slip_shows(const EvaluatedFormula& f) {
+    return f.slip.empty() ? f.evaluated && !f.agrees : !f.evaluated || !f.agrees;
+}
+
+std::string verdict(const EvaluatedFormula& f) {
+    if (f.evaluated) return f.agrees ? "agrees" : fmt::format("off by {:.4g}", f.difference);
+    return f.slip.empty() ? "right" : "wording";
+}
+
+nlohmann::json value_json(const EvaluatedFormula& f, const Eigen::MatrixXd& value) {
+    if (!f.evaluated) return nullptr;
+    if (value.size() == 1) return value(0, 0);
+    return to_json_rows(value);
+}
+
+}  // namespace
+
+std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormula& f) {
+    if (!slip_shows(f)) return "";
+    const std::string head = fmt::format("Course notes, Part {}, {}: ", layout.part, f.name);
+    if (f.slip.empty())
+        return head + fmt::format("marked right, but its two readings differ here by {:.4g} (a "
+                                  "transcription error).",
+                                  f.difference);
+    switch (layout.detail) {
+        case SlipLineDetail::LargestEntry:
+            return head + fmt::format("{} (largest entry off by {:.4f}; the correct {} is printed "
+                                      "above).",
+                                      f.slip, f.difference, f.name);
+        case SlipLineDetail::BothValues:
+            if (f.evaluated && f.printed_value.size() == 1)
+                return head + fmt::format("printed {} gives {:.6f}{}, right {} gives {:.6f}{} (at "
+                                          "{}) — {}.",
+                                          f.printed, f.printed_value(0, 0), f.unit, f.correct,
+                                          f.correct_value(0, 0), f.unit, f.where, f.slip);
+            return head + f.slip + ".";
+        case SlipLineDetail::JointsAndToolMiss:
+            return head + fmt::format("the printed formulas give {}; its tool pose misses the goal "
+                                      "by {:.3f} in M0t's largest entry, because {}.",
+                                      f.where, f.difference, f.slip);
+        case SlipLineDetail::SlipOnly:
+            break;
+    }
+    return head + f.slip + ".";
+}
+
+nlohmann::json print_course_notes(const CourseNotesLayout& layout,
+                                  const std::vector<EvaluatedFormula>& formulas) {
     nlohmann::json notes_json = nlohmann::json::array();
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> slips;
+    std::string right_ones;
     for (const EvaluatedFormula& f : formulas) {
-        std::string verdict = "right";
-        if (f.evaluated)
-            verdict = f.agrees ? "agrees" : fmt::format("off by {:.4g}", f.difference);
-        else if (!f.slip.empty())
-            verdict = "wording";
-        rows.push_back({f.name, f.printed, verdict});
-        // A formula whose slip does not show at this particular state is not reported as one.
-        if (!f.slip.empty() && (!f.evaluated || !f.agrees))
-            slips.push_back(fmt::format("Course notes, Part {}, {}: {}.", part, f.name, f.slip));
+        rows.push_back({f.name, f.printed, verdict(f)});
+        const std::string line = make_slip_line(layout, f);
+        if (!line.empty()) slips.push_back(line);
+        if (f.slip.empty()) right_ones += (right_ones.empty() ? "" : "; ") + f.name;
         notes_json.push_back({{"name", f.name},
                               {"printed", f.printed},
                               {"correct", f.correct},
                               {"slip", f.slip},
-                              {"difference", f.difference}});
+                              {"difference", f.difference},
+                              {"printed_value", value_json(f, f.printed_value)},
+                              {"correct_value", value_json(f, f.correct_value)}});
     }
-    print_table({"quantity", "as printed", "here"}, rows);
-    std::cout << '\n';
-    for (const std::string& slip : slips) print_paragraph(slip);
+    if (layout.overview_table) {
+        print_table({"quantity", "as printed", "here"}, rows);
+        std::cout << '\n';
+    }
+    for (const std::string& line : slips) {
+        if (layout.detail == SlipLineDetail::SlipOnly)
+            print_paragraph(line);
+        else
+            std::cout << line << '\n';
+    }
+    if (slips.empty() && !layout.when_none_shows.empty())
+        std::cout << layout.when_none_shows << '\n';
+    if (!layout.right_ones_intro.empty())
+        print_paragraph(layout.right_ones_intro + ": " + right_ones + ".");
     return notes_json;
 }
 

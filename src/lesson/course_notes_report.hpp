@@ -1,53 +1,47 @@
 // SPDX-License-Identifier: MIT
-// The notes' printed formulas next to the library's: a table of each formula as printed and how
-// it fares at the lesson's state (agrees, off by how much, or a slip of wording), then one line
-// per slip. Lessons 3, 4 (Part 3) and 6 (Part 5) print their formulas through it.
+// The one printer of the course notes' formulas: it judges a Part's table at a state
+// (course_notes_formula.hpp) and prints what the notes get wrong there, in the same words for
+// every Part ("Course notes, Part <part>, <name>: ..."), and returns the formulas as JSON. Lessons
+// 1 (Part 1), 3 and 4 (Part 3), 5 (Part 4) and 6 (Part 5) print their notes through it.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "lesson/course_notes.hpp"
+#include "lesson/course_notes_formula.hpp"
 
 namespace robomech {
 
-// A printed formula evaluated at one state: `difference` is the largest absolute gap between the
-// printed and the library's value (0 when there is nothing to evaluate).
-struct EvaluatedFormula {
-    std::string name, printed, correct, slip;
-    bool evaluated = false;
-    double difference = 0.0;
-    bool agrees = true;  // the gap is round-off: at most 1e-9 of max(1, |library's value|)
+// What a slip line says after "Course notes, Part <part>, <name>: ".
+enum class SlipLineDetail {
+    SlipOnly,      // "<slip>."
+    LargestEntry,  // "<slip> (largest entry off by 1.3660; the correct <name> is printed above)."
+    BothValues,    // "printed <printed> gives <value><unit>, right <correct> gives ... (at <where>)
+                   //  — <slip>." (scalars)
+    JointsAndToolMiss,  // "the printed formulas give <where>; its tool pose misses the goal by
+                        //  <difference> in M0t's largest entry, because <slip>." (Part 2)
 };
 
-template <typename State>
-std::vector<EvaluatedFormula> evaluate_printed_formulas(
-    const std::vector<PrintedStateFormula<State>>& formulas, const State& state) {
-    std::vector<EvaluatedFormula> evaluated;
-    for (const PrintedStateFormula<State>& f : formulas) {
-        EvaluatedFormula e{f.name, f.printed, f.correct, f.slip};
-        if (f.printed_value) {
-            const Eigen::MatrixXd correct = f.correct_value(state);
-            e.evaluated = true;
-            e.difference = (f.printed_value(state) - correct).cwiseAbs().maxCoeff();
-            const double scale = std::max(1.0, correct.cwiseAbs().maxCoeff());
-            e.agrees = e.difference <= 1e-9 * scale;
-        } else {
-            e.agrees = f.slip.empty();
-        }
-        evaluated.push_back(e);
-    }
-    return evaluated;
-}
+// How one Part is printed; each Part's file holds its own as data.
+struct CourseNotesLayout {
+    int part = 0;
+    bool overview_table = false;  // "quantity | as printed | here" (agrees, off by, wording) first
+    SlipLineDetail detail = SlipLineDetail::SlipOnly;
+    std::string when_none_shows;  // printed when no slip shows at this state; "" prints nothing
+    std::string right_ones_intro;  // when given, one paragraph "<intro>: <names of the right ones>."
+};
 
-// Prints the table and the slip lines ("Course notes, Part <part>, <name>: <slip>."); returns
-// them as JSON (name, printed, correct, slip, difference).
-nlohmann::json print_course_notes_formulas(int part, const std::vector<EvaluatedFormula>& formulas);
+// A slip is reported when it shows at this state: a slip of wording always, an evaluated one when
+// the printed value does not agree; a formula marked right whose readings differ is reported as
+// a transcription error. Lines that carry numbers are not wrapped, so that each can be
+// found whole in the output. Returns one JSON object per formula, in the table's order: name,
+// printed, correct, slip, difference, printed_value and correct_value (a number for a 1x1 value,
+// rows for a matrix, null when there is nothing to evaluate).
+nlohmann::json print_course_notes(const CourseNotesLayout& layout,
+                                  const std::vector<EvaluatedFormula>& formulas);
 
-inline nlohmann::json print_part3_formulas(const std::vector<PrintedPart3Formula>& formulas,
-                                           const Part3State& state) {
-    return print_course_notes_formulas(3, evaluate_printed_formulas(formulas, state));
-}
+// The one slip line, without the newline; empty when the formula's slip does not show.
+std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormula& formula);
 
 }  // namespace robomech

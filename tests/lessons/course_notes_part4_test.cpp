@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The transcribed Part 4 formulas: each slip really differs from the right value at the example
 // the lesson shows, each formula marked right agrees with it everywhere in its domain, and the
-// right value (worked by hand in course_notes_part4.cpp) is the library's, so the notes, the
+// right value (worked by hand in src/lesson/course_notes_part4.cpp) is the library's, so the notes, the
 // transcription and the library are checked against each other.
 #include "lesson/course_notes_part4.hpp"
 
@@ -159,9 +159,9 @@ TEST_CASE("Course notes Part 4: each slip differs at its example, the rest agree
     const auto formulas = course_notes_part4_formulas();
     REQUIRE(formulas.size() == 21);
     int slips = 0;
-    for (const PrintedFormula& f : formulas) {
-        const double printed = f.printed_value(f.example);
-        const double correct = f.correct_value(f.example);
+    for (const Part4Formula& f : formulas) {
+        const double printed = f.printed_value(f.example)(0, 0);
+        const double correct = f.correct_value(f.example)(0, 0);
         const double scale = scale_of(f.quantity, f.example, correct);
         CAPTURE(f.name, f.printed, f.correct, f.slip, printed, correct);
         REQUIRE(std::isfinite(printed));
@@ -178,9 +178,9 @@ TEST_CASE("Course notes Part 4: each slip differs at its example, the rest agree
 }
 
 TEST_CASE("Course notes Part 4: the right value is the library's", "[notes]") {
-    for (const PrintedFormula& f : course_notes_part4_formulas()) {
+    for (const Part4Formula& f : course_notes_part4_formulas()) {
         const double at_example = library_value(f.quantity, f.example);
-        const double correct = f.correct_value(f.example);
+        const double correct = f.correct_value(f.example)(0, 0);
         CAPTURE(f.name, correct, at_example);
         CHECK(gap(correct, at_example, scale_of(f.quantity, f.example, correct)) <=
               kTrajectoryExactTol);
@@ -189,16 +189,16 @@ TEST_CASE("Course notes Part 4: the right value is the library's", "[notes]") {
 
 TEST_CASE("Course notes Part 4: right formulas hold across their domain", "[notes]") {
     test::RandomStates random(531);
-    for (const PrintedFormula& f : course_notes_part4_formulas()) {
+    for (const Part4Formula& f : course_notes_part4_formulas()) {
         double worst_library = 0.0, worst_printed = 0.0;
         for (int k = 0; k < 300; ++k) {
             const Part4Example e = random_example(f.quantity, random);
-            const double correct = f.correct_value(e);
+            const double correct = f.correct_value(e)(0, 0);
             const double scale = scale_of(f.quantity, e, correct);
             worst_library =
                 std::max(worst_library, gap(correct, library_value(f.quantity, e), scale));
             if (f.slip.empty())
-                worst_printed = std::max(worst_printed, gap(correct, f.printed_value(e), scale));
+                worst_printed = std::max(worst_printed, gap(correct, f.printed_value(e)(0, 0), scale));
         }
         CAPTURE(f.name, worst_library, worst_printed);
         // The borderline's S_lim and T_i are each rounded once more than the hand formula.

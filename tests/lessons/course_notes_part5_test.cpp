@@ -19,7 +19,7 @@ TEST_CASE("Course notes Part 5 (dynamics): right formulas agree, slips differ", 
     const auto formulas = course_notes_part5_dynamics(robot);
     REQUIRE(formulas.size() == 13);
     int slips = 0;
-    for (const PrintedPart5Formula& f : formulas) {
+    for (const CourseNotesFormula<Part5State>& f : formulas) {
         CAPTURE(f.name, f.slip);
         if (!f.slip.empty()) ++slips;
         if (!f.printed_value) {
@@ -51,7 +51,7 @@ TEST_CASE("Course notes Part 5: the evaluation flags exactly the slips that show
     const Part5State s = make_part5_state(robot, random.configuration(robot),
                                           random.velocities(robot), random.accelerations(robot));
     const auto formulas = course_notes_part5_dynamics(robot);
-    const std::vector<EvaluatedFormula> evaluated = evaluate_printed_formulas(formulas, s);
+    const std::vector<EvaluatedFormula> evaluated = evaluate_course_notes(formulas, s);
     REQUIRE(evaluated.size() == formulas.size());
     for (const EvaluatedFormula& e : evaluated) {
         CAPTURE(e.name);

@@ -20,13 +20,14 @@ TEST_CASE("Course notes Part 1: right formulas agree, slips differ", "[course_no
     test::RandomStates random(91);
     const auto frames = course_notes_part1_frames(robot);
     REQUIRE(frames.size() == 11);
-    for (const PrintedFrame& frame : frames) {
+    for (const CourseNotesFormula<Part1State>& frame : frames) {
         double largest = 0.0;
         for (int k = 0; k < 200; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
-            const ChainPoses poses = compute_forward_kinematics(robot, q);
-            const Eigen::Matrix4d correct = compute_relative_pose(poses, frame.from, frame.to).to_matrix();
-            largest = std::max(largest, (frame.printed(q) - correct).cwiseAbs().maxCoeff());
+            const Part1State state{q, compute_forward_kinematics(robot, q)};
+            largest = std::max(largest, (frame.printed_value(state) - frame.correct_value(state))
+                                            .cwiseAbs()
+                                            .maxCoeff());
         }
         CAPTURE(frame.name, frame.slip, largest);
         if (frame.slip.empty())
@@ -40,25 +41,21 @@ TEST_CASE("The printed M0i are the products of the printed M(i-1,i)", "[course_n
     const Robot robot = load_default_robot();
     const auto frames = course_notes_part1_frames(robot);
     test::RandomStates random(92);
+    // The right value of M03 is the product of the right M01, M12, M23 (a check of the table's
+    // correct readings), and the printed M04..M06 follow from the printed M03 and the printed
+    // (offset-free) M34, M45, M56.
     for (int k = 0; k < 200; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        Eigen::Matrix4d product = frames[0].printed(q);
-        for (int i = 2; i <= 6; ++i) {
-            product = product * frames[i - 1].printed(q);
-            if (i == 2) continue;  // the printed M02 carries its own sign slip
-            CAPTURE(i, q);
-            // M03 is printed right although M12 and M02 are not: check from M03 on against the
-            // product of the right M01, M12 and the printed M23...M(i-1,i).
-        }
-    }
-    // Printed M04..M06 follow from the printed M03 and the printed (offset-free) M34, M45, M56.
-    for (int k = 0; k < 200; ++k) {
-        const Eigen::VectorXd q = random.configuration(robot);
-        Eigen::Matrix4d chain = frames[7].printed(q);  // M03
+        const Part1State state{q, compute_forward_kinematics(robot, q)};
+        const Eigen::MatrixXd M_0_3 = frames[0].correct_value(state) *
+                                      frames[1].correct_value(state) * frames[2].correct_value(state);
+        CHECK((M_0_3 - frames[7].correct_value(state)).cwiseAbs().maxCoeff() <
+              robomech::kKinematicsTol);
+        Eigen::MatrixXd chain = frames[7].printed_value(state);  // M03
         for (int i = 4; i <= 6; ++i) {
-            chain = chain * frames[i - 1].printed(q);
+            chain = chain * frames[i - 1].printed_value(state);
             CAPTURE(i, q);
-            CHECK((chain - frames[4 + i].printed(q)).cwiseAbs().maxCoeff() <
+            CHECK((chain - frames[4 + i].printed_value(state)).cwiseAbs().maxCoeff() <
                   robomech::kKinematicsTol);
         }
     }
@@ -105,5 +102,31 @@ TEST_CASE("Course notes Part 2: the hand table's right parts agree, its slips di
         CHECK(std::abs(columns[0][2] - q[2]) < 1e-12);
         // The negative-radius column keeps q1: its arm points away from the wrist centre.
         CHECK(std::abs(columns[1][2] + q[2] + 2 * 0.5) < 1e-12);
+    }
+}
+
+TEST_CASE("Course notes Part 2: each printed column misses the goal the library's solutions reach",
+          "[course_notes]") {
+    const Robot robot = load_default_robot();
+    const auto columns = course_notes_part2_hand_table(robot);
+    REQUIRE(columns.size() == 4);
+    test::RandomStates random(96);
+    for (int k = 0; k < 100; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
+        const PaulIkResult paul = solve_paul_inverse_kinematics(robot, goal, q);
+        CAPTURE(q);
+        for (const auto& column : columns) {
+            CAPTURE(column.name);
+            const Eigen::MatrixXd correct = column.correct_value(paul);
+            CHECK((correct - goal).cwiseAbs().maxCoeff() == 0.0);
+            // Every slip of the table shows: the printed column's tool pose is not the goal.
+            CHECK((column.printed_value(paul) - correct).cwiseAbs().maxCoeff() > 1e-6);
+        }
+        // The correct value is the goal the library's four solutions reach (an independent route).
+        for (const IkSolution& solution : paul.solutions)
+            CHECK((compute_forward_kinematics(robot, solution.q).M_0_t.to_matrix() - goal)
+                      .cwiseAbs()
+                      .maxCoeff() < robomech::kPoseTol);
     }
 }

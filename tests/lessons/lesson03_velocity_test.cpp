@@ -247,7 +247,7 @@ TEST_CASE("Course notes Part 3 (velocity): right formulas agree, slips differ", 
     test::RandomStates random(482);
     const auto formulas = course_notes_part3_velocity(robot);
     REQUIRE(formulas.size() == 8);
-    for (const PrintedPart3Formula& f : formulas) {
+    for (const auto& f : formulas) {
         CAPTURE(f.name, f.slip);
         if (!f.printed_value) {
             CHECK_FALSE(f.slip.empty());  // a wording slip has nothing to evaluate

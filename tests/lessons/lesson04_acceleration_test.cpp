@@ -175,7 +175,7 @@ TEST_CASE("Course notes Part 3 (acceleration): right formulas agree, slips diffe
     test::RandomStates random(492);
     const auto formulas = course_notes_part3_acceleration(robot);
     REQUIRE(formulas.size() == 5);
-    for (const PrintedPart3Formula& f : formulas) {
+    for (const auto& f : formulas) {
         CAPTURE(f.name, f.slip);
         if (!f.printed_value) {
             CHECK_FALSE(f.slip.empty());

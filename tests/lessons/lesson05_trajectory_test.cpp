@@ -179,7 +179,7 @@ TEST_CASE("Lesson 5: the trapezoid's three cases and the course notes' slips", "
 
     // One line per slip, naming the printed and the right value.
     std::size_t slips = 0;
-    for (const PrintedFormula& formula : course_notes_part4_formulas()) {
+    for (const auto& formula : course_notes_part4_formulas()) {
         if (formula.slip.empty()) continue;
         ++slips;
         CHECK_THAT(out, Contains("Course notes, Part 4, " + formula.name + ": printed"));

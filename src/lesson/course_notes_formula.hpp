@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// One formula of the course notes: as printed, as it should read, the slip in one line, and an
+// evaluator for each at a state. Every Part (course_notes.hpp for Parts 1-3, course_notes_part4.hpp,
+// course_notes_part5.hpp) gives its formulas as a table of these, and one printer
+// (course_notes_report.hpp) judges and prints any Part's table at a state.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace robomech {
+
+// `printed_value` and `correct_value` evaluate both readings at a state, as matrices of the same
+// size (a scalar is 1x1); both are empty when the slip is in the words rather than in a formula
+// that can be evaluated. The strings are plain UTF-8 for the reader; a symbolic form of each
+// reading (an expression a computer-algebra system can compare) would sit next to them.
+template <typename State>
+struct CourseNotesFormula {
+    std::string name;     // what it computes: "M34", "case 2 time (triangular)", ...
+    std::string printed;  // as printed in the notes
+    std::string correct;  // as it should read (the library's formula)
+    std::string slip;     // what is wrong, in one line; empty when the printed formula is right
+    std::function<Eigen::MatrixXd(const State&)> printed_value;
+    std::function<Eigen::MatrixXd(const State&)> correct_value;
+};
+
+// A formula judged at one state: `difference` is the largest absolute gap between the printed and
+// the correct value (0 when there is nothing to evaluate).
+struct EvaluatedFormula {
+    std::string name, printed, correct, slip;
+    bool evaluated = false;
+    Eigen::MatrixXd printed_value, correct_value;  // empty when not evaluated
+    double difference = 0.0;
+    bool agrees = true;  // the gap is round-off: at most kAgreementTol of max(1, |correct value|)
+    std::string unit;    // of the values (" m", " s", ...), for a line that shows them
+    std::string where;   // the state in words, for a line that shows the values
+};
+
+// The largest gap still read as round-off, relative to max(1, |correct value|).
+inline constexpr double kCourseNotesAgreementTol = 1e-9;
+
+template <typename State>
+EvaluatedFormula evaluate_course_notes_formula(const CourseNotesFormula<State>& f,
+                                               const State& state) {
+    EvaluatedFormula e;
+    e.name = f.name;
+    e.printed = f.printed;
+    e.correct = f.correct;
+    e.slip = f.slip;
+    if (!f.printed_value) {
+        e.agrees = f.slip.empty();
+        return e;
+    }
+    e.evaluated = true;
+    e.printed_value = f.printed_value(state);
+    e.correct_value = f.correct_value(state);
+    e.difference = (e.printed_value - e.correct_value).cwiseAbs().maxCoeff();
+    const double scale = std::max(1.0, e.correct_value.cwiseAbs().maxCoeff());
+    e.agrees = e.difference <= kCourseNotesAgreementTol * scale;
+    return e;
+}
+
+// Every formula of a Part's table at one state, in the table's order.
+template <typename State>
+std::vector<EvaluatedFormula> evaluate_course_notes(
+    const std::vector<CourseNotesFormula<State>>& formulas, const State& state) {
+    std::vector<EvaluatedFormula> evaluated;
+    for (const CourseNotesFormula<State>& f : formulas)
+        evaluated.push_back(evaluate_course_notes_formula(f, state));
+    return evaluated;
+}
+
+}  // namespace robomech
