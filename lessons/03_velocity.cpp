@@ -26,7 +26,6 @@
 #include "io/joint_rates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
-#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"

@@ -31,7 +31,6 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/course_notes_part5.hpp"
-#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"

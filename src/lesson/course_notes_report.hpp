@@ -2,7 +2,8 @@
 // The one printer of the course notes' formulas: it judges a Part's table at a state
 // (course_notes_formula.hpp) and prints what the notes get wrong there, in the same words for
 // every Part ("Course notes, Part <part>, <name>: ..."), and returns the formulas as JSON. Lessons
-// 1 (Part 1), 3 and 4 (Part 3), 5 (Part 4) and 6 (Part 5) print their notes through it.
+// 1 (Part 1), 2 (Part 2), 3 and 4 (Part 3), 5 (Part 4) and 6 (Part 5) print their notes through
+// it, each with one call of its Part's print_course_notes_part* function.
 #pragma once
 
 #include <nlohmann/json.hpp>
