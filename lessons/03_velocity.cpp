@@ -28,7 +28,6 @@
 #include "io/joint_rates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
-#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -334,11 +333,6 @@ nlohmann::json print_analytic_jacobians(const VelocityKinematics& now, const Eig
     return analytic_json;
 }
 
-// Step 9: each Part 3 velocity formula of the notes evaluated at this state, the slips named.
-nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
-    return print_part3_formulas(course_notes_part3_velocity(robot), state);
-}
-
 // Step 10: the Simbody twin's body velocities, tool station velocity and frame Jacobian, and the
 // identities J q̇ = (ω, Ṗ) and the inverse round trip.
 struct CheckedAgainstTwin {
@@ -541,7 +535,7 @@ nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const Les
                                  const VelocityKinematics& now) {
     if (!is_course_robot(robot)) return nlohmann::json::array();
     chapter.step("The course notes' Part 3 formulas at this state");
-    return print_course_notes(robot, {state.q, state.qd, Eigen::VectorXd::Zero(robot.dof()),
+    return print_course_notes_part3_velocity(robot, {state.q, state.qd, Eigen::VectorXd::Zero(robot.dof()),
                                       now.poses, now.screws, now.velocities, {}});
 }
 

@@ -28,7 +28,6 @@
 #include "io/joint_rates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
-#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -66,11 +65,6 @@ double max_abs(const Eigen::MatrixXd& A) { return A.cwiseAbs().maxCoeff(); }
 
 // What a damped solution is checked against when nothing bounds it (λ = 0).
 constexpr double kNoBound = std::numeric_limits<double>::infinity();
-
-// Step 8: each Part 3 acceleration formula of the notes evaluated at this state, slips named.
-nlohmann::json print_course_notes(const Robot& robot, const Part3State& state) {
-    return print_part3_formulas(course_notes_part3_acceleration(robot), state);
-}
 
 // Everything the steps show at one state: lesson 3's screws and velocities, the acceleration
 // matrices (route 1), the TCP's motion and the Jacobian with its derivative.
@@ -239,7 +233,7 @@ nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const Les
                                  const AccelerationKinematics& now) {
     if (!is_course_robot(robot)) return nlohmann::json::array();
     chapter.step("The course notes' Part 3 acceleration formulas at this state");
-    return print_course_notes(robot, {state.q, state.qd, state.qdd, now.poses, now.screws,
+    return print_course_notes_part3_acceleration(robot, {state.q, state.qd, state.qdd, now.poses, now.screws,
                                       now.velocities, now.accelerations});
 }
 

@@ -35,7 +35,6 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/course_notes_part5.hpp"
-#include "lesson/course_notes_report.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -351,9 +350,8 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup, con
     if (setup.wrench.given())
         std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
                      "example, and compared with the library's values for Φ̃ = 0.)\n";
-    notes_json = print_course_notes_formulas(
-        5, evaluate_printed_formulas(course_notes_part5_dynamics(robot),
-                                     make_part5_state(robot, middle.q, middle.qd, middle.qdd)));
+    notes_json = print_course_notes_part5(
+        robot, make_part5_state(robot, middle.q, middle.qd, middle.qdd));
     return notes_json;
 }
 
