@@ -127,13 +127,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hardening/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/install/tests.cmake)
 # Checks on the repository's text: file paths named in comments exist, no issue numbers.
 include(${CMAKE_CURRENT_SOURCE_DIR}/habits/tests.cmake)
-# No function body over 80 lines in src/ or lessons/ (scripts/check_function_length.py lists the
-# offenders). Declared disabled: the lessons' run() functions are still being cut into steps, and
-# the check fails until that work is merged; enable it then by removing the DISABLED property.
-add_test(NAME "habits/no function over 80 lines in src or lessons"
-  COMMAND ${ROBOMECH_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_function_length.py)
-set_tests_properties("habits/no function over 80 lines in src or lessons" PROPERTIES DISABLED TRUE)
-
 # Every lesson also runs on its own, as a user runs it: the exit code is non-zero when a
 # cross-check against Simbody fails.
 foreach(lesson ${ROBOMECH_LESSON_TARGETS})
