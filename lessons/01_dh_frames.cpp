@@ -30,15 +30,14 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "model/dh.hpp"
 #include "render/robot_renderer.hpp"
 #include "simbody/simbody_twin.hpp"
-#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
-
 
 std::string describe_theta(const Joint& joint, int i) {
     const double constant = joint.dh.theta * kDegreesPerRadian;
@@ -60,13 +59,13 @@ void print_dh_table(const Robot& robot) {
     std::vector<std::vector<std::string>> rows;
     for (int i = 1; i <= robot.dof(); ++i) {
         const Joint& joint = robot.joints[i - 1];
-        rows.push_back({std::to_string(i), to_string(joint.dh.type), describe_theta(joint, i),
-                        describe_d(joint, i), fmt::format("{:g} m", joint.dh.a),
-                        fmt::format("{:g}°", joint.dh.alpha() * kDegreesPerRadian),
-                        fmt::format("[{:g}, {:g}]{}",
-                                    to_course_units(joint.dh.type, joint.limits.q_min),
-                                    to_course_units(joint.dh.type, joint.limits.q_max),
-                                    course_unit(joint.dh.type))});
+        rows.push_back(
+            {std::to_string(i), to_string(joint.dh.type), describe_theta(joint, i),
+             describe_d(joint, i), fmt::format("{:g} m", joint.dh.a),
+             fmt::format("{:g}°", joint.dh.alpha() * kDegreesPerRadian),
+             fmt::format("[{:g}, {:g}]{}", to_course_units(joint.dh.type, joint.limits.q_min),
+                         to_course_units(joint.dh.type, joint.limits.q_max),
+                         course_unit(joint.dh.type))});
     }
     if (standard)
         print_table({"i", "type", "θi", "di", "ai", "αi", "range of qi"}, rows);
@@ -232,9 +231,13 @@ void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::Ve
     }
     nlohmann::json dh_table = nlohmann::json::array();  // the robot's DH rows, SI, as in its file
     for (const Joint& joint : robot.joints)
-        dh_table.push_back({{"joint", joint.name}, {"type", to_string(joint.dh.type)},
-                            {"theta", joint.dh.theta}, {"d", joint.dh.d}, {"a", joint.dh.a},
-                            {"alpha", joint.dh.alpha()}, {"q_min", joint.limits.q_min},
+        dh_table.push_back({{"joint", joint.name},
+                            {"type", to_string(joint.dh.type)},
+                            {"theta", joint.dh.theta},
+                            {"d", joint.dh.d},
+                            {"a", joint.dh.a},
+                            {"alpha", joint.dh.alpha()},
+                            {"q_min", joint.limits.q_min},
                             {"q_max", joint.limits.q_max}});
     cli.write_json({{"lesson", "lesson01_dh_frames"},
                     {"robot", robot.name},
@@ -283,7 +286,6 @@ int main(int argc, char** argv) {
                   "Lesson 1: Denavit-Hartenberg frames, M(i-1,i), M0i, the tool frame M0t and its "
                   "Euler angles, cross-checked against Simbody.");
     std::vector<std::string> q_text;
-    cli.add_joint_values_option("--q", q_text,
-                                "Configuration (default: the worked example's Qin)");
+    cli.add_joint_values_option("--q", q_text, "Configuration (default: the worked example's Qin)");
     return cli.run(argc, argv, [&](const Robot& robot) { return run(cli, q_text, robot); });
 }

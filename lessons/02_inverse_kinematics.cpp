@@ -35,24 +35,25 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/numerical_inverse_kinematics.hpp"
-#include "math/units.hpp"
 
 namespace {
 
 using namespace robomech;
-
 
 std::string show_value(const Robot& robot, int i, double value) {
     const JointType type = robot.joints[i].dh.type;
     return fmt::format("{:.4f}{}", to_course_units(type, value), course_unit(type));
 }
 
-void print_solution_table(const Robot& robot, const std::vector<IkSolution>& solutions, int nearest) {
+void print_solution_table(const Robot& robot, const std::vector<IkSolution>& solutions,
+                          int nearest) {
     std::vector<std::string> header = {""};
     for (std::size_t k = 0; k < solutions.size(); ++k)
-        header.push_back(fmt::format("NS{}{}", k + 1, static_cast<int>(k) == nearest ? " (chosen)" : ""));
+        header.push_back(
+            fmt::format("NS{}{}", k + 1, static_cast<int>(k) == nearest ? " (chosen)" : ""));
     std::vector<std::vector<std::string>> rows;
     for (int i = 0; i < robot.dof(); ++i) {
         std::vector<std::string> row = {fmt::format("q{}", i + 1)};
@@ -85,11 +86,13 @@ NumericalIkResult step_numerical_solution(Chapter& chapter, const Robot& robot,
                                           const Eigen::VectorXd& q_current,
                                           const std::string& mismatch) {
     chapter.step("Paul's closed form does not apply: numerical inverse kinematics");
-    print_paragraph("Paul's method is written for the course robot's family (R-P-P with a "
-                    "spherical wrist); for this robot " + mismatch +
-                    ". The goal is solved numerically instead: damped least squares on the tool "
-                    "Jacobian, q ← q + Jᵀ(J Jᵀ + λ²1)⁻¹ e, starting from the current configuration, "
-                    "inside the joint ranges.");
+    print_paragraph(
+        "Paul's method is written for the course robot's family (R-P-P with a "
+        "spherical wrist); for this robot " +
+        mismatch +
+        ". The goal is solved numerically instead: damped least squares on the tool "
+        "Jacobian, q ← q + Jᵀ(J Jᵀ + λ²1)⁻¹ e, starting from the current configuration, "
+        "inside the joint ranges.");
     print_matrix("M0t goal", goal);
     const NumericalIkResult result = solve_numerical_inverse_kinematics(robot, goal, q_current);
     std::cout << fmt::format("{} after {} iterations ({} restarts): pose error {:.2e}\n",
@@ -141,11 +144,12 @@ void write_numerical_json(const LessonCli& cli, const Robot& robot, const Eigen:
                     {"method", "numerical (damped least squares)"},
                     {"goal", to_json_rows(goal)},
                     {"converged", result.converged},
-                    {"solutions", {{{"q", to_json_array(result.solution.q)},
-                                    {"admissible", result.solution.admissible},
-                                    {"pose_error", result.solution.pose_error},
-                                    {"simbody_pose_error", cross_check.simbody_pose_error},
-                                    {"singular", false}}}},
+                    {"solutions",
+                     {{{"q", to_json_array(result.solution.q)},
+                       {"admissible", result.solution.admissible},
+                       {"pose_error", result.solution.pose_error},
+                       {"simbody_pose_error", cross_check.simbody_pose_error},
+                       {"singular", false}}}},
                     {"nearest", result.converged && result.solution.admissible ? 0 : -1},
                     {"figures", figures},
                     {"cross_checks", cross_check.checks.to_json()},
@@ -176,8 +180,10 @@ Eigen::Matrix4d read_goal_pose(const Robot& robot, const std::optional<Eigen::Ma
     if (pose && !matrix_text.empty())
         throw InputError("--pose and --matrix: give the goal one way, not both");
     if (!pose && matrix_text.empty() && !is_course_robot(robot))
-        throw InputError("--pose or --matrix: the worked example's goal is for the course robot; "
-                         "give a goal pose for '" + robot.name + "'");
+        throw InputError(
+            "--pose or --matrix: the worked example's goal is for the course robot; "
+            "give a goal pose for '" +
+            robot.name + "'");
     if (!matrix_text.empty()) return parse_pose_matrix(matrix_text, "--matrix");
     if (pose) return *pose;
     return worked_example_goal_pose();
@@ -224,11 +230,12 @@ void step_arm_joints(Chapter& chapter, const Robot& robot, const PaulSteps& step
         "the wrist centre: q1 = atan2(y, x) for +r, and atan2(y, x) + 180° for -r.",
         h, w));
     for (const PaulArmBranch& arm : steps.arm)
-        std::cout << fmt::format("  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m, "
-                                 "q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
-                                 arm.radius_sign > 0 ? "positive" : "negative",
-                                 arm.q_arm[0] * kDegreesPerRadian, steps.height, h, arm.q_arm[1],
-                                 arm.radius_sign > 0 ? "" : "-", steps.radius, w, arm.q_arm[2]);
+        std::cout << fmt::format(
+            "  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m, "
+            "q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
+            arm.radius_sign > 0 ? "positive" : "negative", arm.q_arm[0] * kDegreesPerRadian,
+            steps.height, h, arm.q_arm[1], arm.radius_sign > 0 ? "" : "-", steps.radius, w,
+            arm.q_arm[2]);
 }
 
 // Step 4: the wrist, from the rotation the arm leaves to it.
@@ -257,10 +264,11 @@ int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult
     const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
     print_solution_table(robot, result.solutions, nearest);
     if (nearest >= 0)
-        std::cout << fmt::format("\nThe motion of lesson 5 goes to NS{}: of the admissible "
-                                 "solutions, the one the slowest joint reaches first from the "
-                                 "current configuration.\n",
-                                 nearest + 1);
+        std::cout << fmt::format(
+            "\nThe motion of lesson 5 goes to NS{}: of the admissible "
+            "solutions, the one the slowest joint reaches first from the "
+            "current configuration.\n",
+            nearest + 1);
     return nearest;
 }
 
@@ -374,9 +382,9 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     const MotionValues values = motion_options.read(robot);
     const Eigen::Matrix4d goal = read_goal_pose(robot, values.goal_pose, matrix_text);
     const Eigen::VectorXd& q_current = values.q_initial;
-    Chapter chapter("Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
-                    fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(),
-                                robot.source));
+    Chapter chapter(
+        "Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
+        fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(), robot.source));
     if (!mismatch.empty()) return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
 
     step_goal_pose(chapter, robot, goal, q_current);
@@ -405,12 +413,14 @@ int main(int argc, char** argv) {
     MotionOptionChoice choice;
     choice.q_help = "Current configuration (default: the worked example's Qin)";
     choice.pose = true;
-    choice.pose_help = "Goal of the tool: x y z (m) and three Euler angles (degrees) "
-                       "(default: the worked example's goal)";
+    choice.pose_help =
+        "Goal of the tool: x y z (m) and three Euler angles (degrees) "
+        "(default: the worked example's goal)";
     const MotionOptions motion_options(cli, choice);
     std::vector<std::string> matrix_text;
-    cli.app().add_option("--matrix", matrix_text,
-                         "Goal of the tool as a 4x4 matrix, 16 numbers row by row")
+    cli.app()
+        .add_option("--matrix", matrix_text,
+                    "Goal of the tool as a 4x4 matrix, 16 numbers row by row")
         ->expected(1, 16)
         ->allow_extra_args();
     return cli.run(argc, argv, [&](const Robot& robot) {

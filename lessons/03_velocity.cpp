@@ -37,6 +37,7 @@
 #include "math/euler_angles.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "model/dh.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/damped_bound.hpp"
@@ -46,7 +47,6 @@
 #include "velocity/singularities.hpp"
 #include "velocity/tcp_motion.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 namespace {
 
@@ -193,9 +193,9 @@ void print_where_singular(const Robot& robot, const Eigen::VectorXd& q,
         "No other: det J does not depend on {} (the sweep above).",
         show_angle_pair(wrist.values), show_joint_variable(robot, 5),
         show_degrees(joint_theta(row5, wrist.values[0])),
-        show_degrees(joint_theta(row5, wrist.values[1])),
-        joint_axis_frame(robot.convention, 6), joint_axis_frame(robot.convention, 4),
-        joint_axis_frame(robot.convention, 4), joint_axis_frame(robot.convention, 5),
+        show_degrees(joint_theta(row5, wrist.values[1])), joint_axis_frame(robot.convention, 6),
+        joint_axis_frame(robot.convention, 4), joint_axis_frame(robot.convention, 4),
+        joint_axis_frame(robot.convention, 5),
         wrist.within_limits[0] || wrist.within_limits[1]
             ? "It lies inside the range of q5, so the robot can reach it."
             : "It lies outside the range of q5, so the robot cannot reach it.",
@@ -226,8 +226,7 @@ nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
     print_paragraph(fmt::format(
         "|J q̇ - (ω, Ṗ)| = {:.3e} is the part of the twist this J cannot give; |q̇| = {:.4f} stays "
         "below the damping's bound |v| / 2λ = {:.4f}.",
-        damped.residual, damped.x.norm(),
-        compute_damped_bound(damped, twist).value_or(0.0)));
+        damped.residual, damped.x.norm(), compute_damped_bound(damped, twist).value_or(0.0)));
     const Eigen::VectorXd null = at.properties.weakest_joint_motion;
     print_paragraph(
         fmt::format("The joint motion that moves nothing, (q̇1 ... q̇6) per unit (J times "
@@ -239,12 +238,9 @@ nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
         "lost turn about Z3 × Z4 through W comes with a velocity of the TCP):");
     std::cout << "  " << show(at.properties.weakest_twist.head<3>()) << "; "
               << show(at.properties.weakest_twist.tail<3>()) << '\n';
-    return {{"q", to_json_array(q_singular)},
-            {"det_jacobian", *at.properties.determinant},
-            {"method", to_string(damped.method)},
-            {"damping", damped.damping},
-            {"qd", to_json_array(damped.x)},
-            {"residual", damped.residual},
+    return {{"q", to_json_array(q_singular)},     {"det_jacobian", *at.properties.determinant},
+            {"method", to_string(damped.method)}, {"damping", damped.damping},
+            {"qd", to_json_array(damped.x)},      {"residual", damped.residual},
             {"null_motion", to_json_array(null)}};
 }
 
@@ -356,9 +352,9 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
     };
     for (int i = 1; i <= n; ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
-        const double gap = std::max(
-            max_abs(now.velocities.W_0[i].omega - body.w_GB),
-            max_abs(now.velocities.W_0[i].apply(now.poses.M_0[i].p) - body.v_GB));
+        const double gap =
+            std::max(max_abs(now.velocities.W_0[i].omega - body.w_GB),
+                     max_abs(now.velocities.W_0[i].apply(now.poses.M_0[i].p) - body.v_GB));
         add_simbody(fmt::format("ω, v(O{}) from W0{}", i, i),
                     fmt::format("Simbody V_GB of body {}", i), gap, kMotionTol);
     }
@@ -376,8 +372,8 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
                    kInverseRoundTripTol);
     else
         checks.add("damped q̇ (singular)", "bound |v| / 2λ",
-                   std::max(0.0, inverse.x.norm() - compute_damped_bound(inverse, twist)
-                                                        .value_or(kNoBound)),
+                   std::max(0.0, inverse.x.norm() -
+                                     compute_damped_bound(inverse, twist).value_or(kNoBound)),
                    0.0);
     return checked;
 }
@@ -535,14 +531,18 @@ nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const Les
                                  const VelocityKinematics& now) {
     if (!is_course_robot(robot)) return nlohmann::json::array();
     chapter.step("The course notes' Part 3 formulas at this state");
-    return print_course_notes_part3_velocity(robot, {state.q, state.qd, Eigen::VectorXd::Zero(robot.dof()),
-                                      now.poses, now.screws, now.velocities, {}});
+    return print_course_notes_part3_velocity(robot, {state.q,
+                                                     state.qd,
+                                                     Eigen::VectorXd::Zero(robot.dof()),
+                                                     now.poses,
+                                                     now.screws,
+                                                     now.velocities,
+                                                     {}});
 }
 
 // Step 10: Simbody.
-CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
-                                    const LessonState& state, const VelocityKinematics& now,
-                                    const InverseSolution& inverse) {
+CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot, const LessonState& state,
+                                    const VelocityKinematics& now, const InverseSolution& inverse) {
     chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
         "The twin's body velocities V_GB = (ω, velocity of the body origin), its tool station "
@@ -598,37 +598,37 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
                                  : nlohmann::json(nullptr)},
         {"manipulability", now.properties.manipulability}};
     const InverseSolution& inverse = results.inverse;
-    return {{"lesson", "lesson03_velocity"},
-            {"robot", robot.name},
-            {"units", "SI: rad, m, s"},
-            {"q", to_json_array(state.q)},
-            {"qd", to_json_array(state.qd)},
-            {"L0i", L_json},
-            {"W0i", W_json},
-            {"tcp_position", to_json_array(now.tcp.P_0)},
-            {"tcp_velocity", to_json_array(now.tcp.P_dot_0)},
-            {"tcp_angular_velocity", to_json_array(now.tcp.omega_0)},
-            {"jacobian", to_json_rows(now.J)},
-            {"det_jacobian", now.properties.determinant
-                                 ? nlohmann::json(*now.properties.determinant)
-                                 : nlohmann::json(nullptr)},
-            {"jacobian_properties", properties_json},
-            {"analytic_jacobian", results.analytic},
-            {"inverse_velocity",
-             {{"method", to_string(inverse.method)},
-              {"singular", inverse.singular()},
-              {"measure", inverse.measure},
-              {"tiny", state.inverse.tiny},
-              {"damping", inverse.damping},
-              {"qd", to_json_array(inverse.x)},
-              {"residual", inverse.residual}}},
-            {"singularities", results.singularities},
-            {"course_notes", results.course_notes},
-            {"simbody_max_abs_diff", results.checked.simbody_max},
-            {"figures", results.picture.figures},
-            {"arrow_scales", results.picture.arrow_scales},
-            {"cross_checks", results.checked.checks.to_json()},
-            {"all_passed", results.checked.checks.all_passed()}};
+    return {
+        {"lesson", "lesson03_velocity"},
+        {"robot", robot.name},
+        {"units", "SI: rad, m, s"},
+        {"q", to_json_array(state.q)},
+        {"qd", to_json_array(state.qd)},
+        {"L0i", L_json},
+        {"W0i", W_json},
+        {"tcp_position", to_json_array(now.tcp.P_0)},
+        {"tcp_velocity", to_json_array(now.tcp.P_dot_0)},
+        {"tcp_angular_velocity", to_json_array(now.tcp.omega_0)},
+        {"jacobian", to_json_rows(now.J)},
+        {"det_jacobian", now.properties.determinant ? nlohmann::json(*now.properties.determinant)
+                                                    : nlohmann::json(nullptr)},
+        {"jacobian_properties", properties_json},
+        {"analytic_jacobian", results.analytic},
+        {"inverse_velocity",
+         {{"method", to_string(inverse.method)},
+          {"singular", inverse.singular()},
+          {"measure", inverse.measure},
+          {"tiny", state.inverse.tiny},
+          {"damping", inverse.damping},
+          {"qd", to_json_array(inverse.x)},
+          {"residual", inverse.residual}}},
+        {"singularities", results.singularities},
+        {"course_notes", results.course_notes},
+        {"simbody_max_abs_diff", results.checked.simbody_max},
+        {"figures", results.picture.figures},
+        {"arrow_scales", results.picture.arrow_scales},
+        {"cross_checks", results.checked.checks.to_json()},
+        {"all_passed", results.checked.checks.all_passed()}};
 }
 
 // The chapter's outline: one call per printed step.
@@ -636,8 +636,8 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const int n = robot.dof();
     const LessonState state = parse_lesson_state(robot, texts);
     Chapter chapter("Lesson 3 — Velocity: screw matrices, velocity matrices and the Jacobian",
-                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name,
-                                n, to_string(robot.convention), robot.source));
+                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
+                                to_string(robot.convention), robot.source));
     step_state(chapter, robot, state);
     step_screw_in_own_frame(chapter);
     const VelocityKinematics now = compute_all(robot, state.q, state.qd);
@@ -664,7 +664,5 @@ int main(int argc, char** argv) {
                   "Simbody.");
     LessonStateTexts texts;
     add_lesson_state_options(cli, texts, /*with_accelerations=*/false);
-    return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, texts, robot);
-    });
+    return cli.run(argc, argv, [&](const Robot& robot) { return run(cli, texts, robot); });
 }

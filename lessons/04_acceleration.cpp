@@ -39,8 +39,8 @@
 #include "model/dh.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "velocity/acceleration.hpp"
-#include "velocity/dh_derivatives.hpp"
 #include "velocity/damped_bound.hpp"
+#include "velocity/dh_derivatives.hpp"
 #include "velocity/inverse_velocity.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
@@ -152,10 +152,10 @@ CourseRoute step_course_route(Chapter& chapter, const Robot& robot, const Lesson
         std::cout << '\n';
         print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_im1_i[i]);
         std::cout << '\n';
-        const double gap_W = max_abs(route.velocities.W_0[i].to_matrix() -
-                                     now.velocities.W_0[i].to_matrix());
-        const double gap_H = max_abs(route.accelerations.H_0[i].to_matrix() -
-                                     now.accelerations.H_0[i].to_matrix());
+        const double gap_W =
+            max_abs(route.velocities.W_0[i].to_matrix() - now.velocities.W_0[i].to_matrix());
+        const double gap_H =
+            max_abs(route.accelerations.H_0[i].to_matrix() - now.accelerations.H_0[i].to_matrix());
         course.gap = std::max({course.gap, gap_W, gap_H});
         route_rows.push_back(
             {std::to_string(i), fmt::format("{:.3e}", gap_W), fmt::format("{:.3e}", gap_H)});
@@ -167,8 +167,7 @@ CourseRoute step_course_route(Chapter& chapter, const Robot& robot, const Lesson
 
 // Step 5: what H says about each link.
 void step_link_accelerations(Chapter& chapter, int n, const AccelerationKinematics& now) {
-    chapter.step(
-        "Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
+    chapter.step("Angular and linear accelerations: α = axial(H0i - W0i²), a(O_i) = H0i · O_i");
     print_paragraph(
         "H0i = [[α]× + [ω]×²  a; 0 0], so H - W² = Ẇ leaves [α]× in its upper-left block. Like "
         "W's, H's last column belongs to the point of link i at the origin of frame 0; the origin "
@@ -194,8 +193,7 @@ void step_tool_centre_point(Chapter& chapter, const LessonState& state,
         "accelerates by with q̈ = 0 — the centripetal and Coriolis parts.");
     print_matrix("J̇", now.J_dot);
     std::cout << "\nJ̇ q̇ = " << show(now.J_dot_qd) << '\n'
-              << "J q̈ + J̇ q̇ = " << show(now.J * state.qdd + now.J_dot_qd)
-              << " = (ω̇, P̈) above\n";
+              << "J q̈ + J̇ q̇ = " << show(now.J * state.qdd + now.J_dot_qd) << " = (ω̇, P̈) above\n";
 }
 
 // Step 7: the joint accelerations back from the tool's.
@@ -233,8 +231,9 @@ nlohmann::json step_course_notes(Chapter& chapter, const Robot& robot, const Les
                                  const AccelerationKinematics& now) {
     if (!is_course_robot(robot)) return nlohmann::json::array();
     chapter.step("The course notes' Part 3 acceleration formulas at this state");
-    return print_course_notes_part3_acceleration(robot, {state.q, state.qd, state.qdd, now.poses, now.screws,
-                                      now.velocities, now.accelerations});
+    return print_course_notes_part3_acceleration(
+        robot,
+        {state.q, state.qd, state.qdd, now.poses, now.screws, now.velocities, now.accelerations});
 }
 
 struct CheckedAgainstTwin {
@@ -243,9 +242,9 @@ struct CheckedAgainstTwin {
 };
 
 // Step 9: Simbody's body and tool accelerations, the two routes, and the identities.
-CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
-                                    const LessonState& state, const AccelerationKinematics& now,
-                                    double route_gap, const InverseSolution& inverse) {
+CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot, const LessonState& state,
+                                    const AccelerationKinematics& now, double route_gap,
+                                    const InverseSolution& inverse) {
     const int n = robot.dof();
     chapter.step("Cross-check against the Simbody twin");
     print_paragraph(
@@ -256,9 +255,9 @@ CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
     CrossCheckTable& checks = checked.checks;
     for (int i = 1; i <= n; ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
-        const double gap = std::max(
-            max_abs(make_angular_acceleration(now.accelerations.H_0[i]) - body.b_GB),
-            max_abs(now.accelerations.H_0[i].apply(now.poses.M_0[i].p) - body.a_GB));
+        const double gap =
+            std::max(max_abs(make_angular_acceleration(now.accelerations.H_0[i]) - body.b_GB),
+                     max_abs(now.accelerations.H_0[i].apply(now.poses.M_0[i].p) - body.a_GB));
         checked.simbody_max = std::max(checked.simbody_max, gap);
         checks.add(fmt::format("α, a(O{}) from H0{}", i, i),
                    fmt::format("Simbody A_GB of body {}", i), gap, kMotionTol);
@@ -275,8 +274,7 @@ CheckedAgainstTwin step_cross_check(Chapter& chapter, const Robot& robot,
                    : n < 6 ? "q̈ from J⁺"
                            : "q̈ from J⁻¹",
                    n > 6 ? "(ω̇, P̈) - J̇ q̇" : "q̈ given",
-                   n > 6 ? inverse.residual : max_abs(inverse.x - state.qdd),
-                   kInverseRoundTripTol);
+                   n > 6 ? inverse.residual : max_abs(inverse.x - state.qdd), kInverseRoundTripTol);
     else
         checks.add("damped q̈ (singular)", "bound |rhs| / 2λ",
                    std::max(0.0, inverse.x.norm() -
@@ -301,12 +299,16 @@ DrawnPicture draw_tcp_acceleration(LessonCli& cli, const Robot& robot, const Eig
     const std::vector<double> scales = write_tcp_arrows_picture(
         robot, q,
         {{"a", "the TCP's acceleration", now.tcp.P_ddot_0, "m/s²", {0.0, 0.6, 0.6}, "teal"},
-         {"α", "its angular acceleration", now.tcp.omega_dot_0, "rad/s²", {0.75, 0.1, 0.65},
+         {"α",
+          "its angular acceleration",
+          now.tcp.omega_dot_0,
+          "rad/s²",
+          {0.75, 0.1, 0.65},
           "magenta"}},
         "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
     std::cout << fmt::format(
-        "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n",
-        picture, scales[0], scales[1]);
+        "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n", picture,
+        scales[0], scales[1]);
     drawn.figures.push_back(picture);
     drawn.arrow_scales = {{"a_m_per_m_per_s2", scales[0]}, {"alpha_m_per_rad_per_s2", scales[1]}};
     return drawn;
@@ -368,8 +370,8 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     const int n = robot.dof();
     const LessonState state = parse_lesson_state(robot, texts);
     Chapter chapter("Lesson 4 — Acceleration: the acceleration matrices H, two ways",
-                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name,
-                                n, to_string(robot.convention), robot.source));
+                    fmt::format("Robot '{}' ({} joints, {} DH convention), from {}", robot.name, n,
+                                to_string(robot.convention), robot.source));
     step_state(chapter, robot, state);
     const AccelerationKinematics now = compute_all(robot, state);
     step_from_lesson_3(chapter, n, now);
@@ -396,7 +398,5 @@ int main(int argc, char** argv) {
                   "acceleration, cross-checked against Simbody.");
     LessonStateTexts texts;
     add_lesson_state_options(cli, texts, /*with_accelerations=*/true);
-    return cli.run(argc, argv, [&](const Robot& robot) {
-        return run(cli, texts, robot);
-    });
+    return cli.run(argc, argv, [&](const Robot& robot) { return run(cli, texts, robot); });
 }

@@ -42,12 +42,12 @@
 #include "lesson/narration.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "trajectory/cartesian_line.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"
 #include "trajectory/trapezoid.hpp"
-#include "math/units.hpp"
 
 namespace {
 
@@ -97,7 +97,8 @@ struct TrapezoidExample {
 
 // The three cases' table and their checks: each case's T against the course's formula of the
 // same case evaluated by hand, the case recognised, and the rates reached at the minimum time.
-nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j, std::vector<TrapezoidExample>& examples,
+nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j,
+                                        std::vector<TrapezoidExample>& examples,
                                         CrossCheckTable& checks) {
     const JointLimits& limits = robot.joints[j].limits;
     const std::string name = "joint " + joint_label(robot, j);
@@ -130,9 +131,16 @@ nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j, std::vector<T
             e.intended == TrapezoidCase::Triangular ? 0.0 : std::abs(r.V / limits.v_max - 1.0);
         limit_gap = std::max({limit_gap, std::abs(r.A / limits.a_max - 1.0),
                               std::abs(r.D / limits.d_max - 1.0), reached_v});
-        json.push_back({{"case", trapezoid_case_name(e.recognised)}, {"S", e.S}, {"S_lim", S_lim},
-                        {"T", r.T}, {"V_r", r.V}, {"A_r", r.A}, {"D_r", r.D}, {"t_a", r.t_a},
-                        {"t_c", r.t_c}, {"t_d", r.t_d}});
+        json.push_back({{"case", trapezoid_case_name(e.recognised)},
+                        {"S", e.S},
+                        {"S_lim", S_lim},
+                        {"T", r.T},
+                        {"V_r", r.V},
+                        {"A_r", r.A},
+                        {"D_r", r.D},
+                        {"t_a", r.t_a},
+                        {"t_c", r.t_c},
+                        {"t_d", r.t_d}});
     }
     print_table({"case", "S", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}, rows);
     checks.add("trapezoid T, three cases (relative)", "the Part 4 formula of each case, by hand",
@@ -145,8 +153,8 @@ nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j, std::vector<T
 }
 
 // q, q̇, q̈ of the three cases on one time axis, the longest case's.
-void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<TrapezoidExample>& examples, int nf,
-                          Outputs& outputs) {
+void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<TrapezoidExample>& examples,
+                          int nf, Outputs& outputs) {
     if (!outputs.cli.figures_enabled()) return;
     double T_longest = 0.0;
     for (const TrapezoidExample& e : examples) T_longest = std::max(T_longest, e.profile.ramps.T);
@@ -171,7 +179,8 @@ void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<Trapezoid
     outputs.report(write_line_plot(outputs.cli.output_folder(), "trapezoid_cases", plot));
 }
 
-nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs, CrossCheckTable& checks) {
+nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs,
+                                    CrossCheckTable& checks) {
     const int j = std::min(2, robot.dof()) - 1;  // the course's joint 2, the carriage lift
     check_joint_limits(robot.joints[j].limits, "joint " + joint_label(robot, j));
     const JointLimits& limits = robot.joints[j].limits;
@@ -329,7 +338,8 @@ struct SampledMotion {
     SampledPeakRatios sampled;
 };
 
-SampledMotion step_synchronise(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan, int frames) {
+SampledMotion step_synchronise(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan,
+                               int frames) {
     SampledMotion motion;
     motion.samples = sample_trajectory(plan, frames);
     std::vector<JointLimits> limits;
@@ -367,8 +377,9 @@ void draw_sampled_motion(const Robot& robot, ProfileKind kind, const Synchronise
     outputs.figures.push_back(picture);
 }
 
-TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind, const SynchronisedPlan& plan,
-                                    const SampledTrajectory& samples, Outputs& outputs) {
+TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind,
+                                    const SynchronisedPlan& plan, const SampledTrajectory& samples,
+                                    Outputs& outputs) {
     const std::string folder = outputs.cli.output_folder();
     const TrajectoryFiles files{folder + "/Trajectory.mat", folder + "/Trajectory.csv"};
     write_trajectory_mat(files.mat_path, samples, "--output (Trajectory.mat)");
@@ -487,9 +498,10 @@ LineReport report_line(const Robot& robot, const SimbodyTwin& twin, const Cartes
     return report;
 }
 
-nlohmann::json step_tool_on_straight_line(const Robot& robot, ProfileKind kind, const LessonMotion& motion,
-                             const Eigen::Matrix4d& goal, int nf, const SimbodyTwin& twin,
-                             Outputs& outputs, CrossCheckTable& checks) {
+nlohmann::json step_tool_on_straight_line(const Robot& robot, ProfileKind kind,
+                                          const LessonMotion& motion, const Eigen::Matrix4d& goal,
+                                          int nf, const SimbodyTwin& twin, Outputs& outputs,
+                                          CrossCheckTable& checks) {
     print_paragraph(
         "Beyond the course: the tool on a straight line, P(s) = (1 − s)·P_A + s·P_B, turning "
         "from R_A to R_B about one fixed axis (slerp), with s = σ(t/T) following the same law "
@@ -566,8 +578,9 @@ PlanColumns make_plan_columns(const SynchronisedPlan& plan) {
     return columns;
 }
 
-TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin, const LessonMotion& motion,
-                                    const SampledMotion& sampled, CrossCheckTable& checks) {
+TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin,
+                                    const LessonMotion& motion, const SampledMotion& sampled,
+                                    CrossCheckTable& checks) {
     print_paragraph(
         "At every frame the twin is set to (q, q̇) and asked for its tool frame X_GT and "
         "the velocity of the tool point v_GT; ours are M0t by forward kinematics and "
@@ -577,13 +590,14 @@ TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin,
     const TwinMotionGaps gaps = compare_motion_with_twin(robot, twin, samples);
     const SynchronisedPlan& plan = motion.plan;
     const PlanColumns columns = make_plan_columns(plan);
-    const double worst_ratio = std::max(columns.velocity_ratio.maxCoeff(), columns.acceleration_ratio.maxCoeff());
+    const double worst_ratio =
+        std::max(columns.velocity_ratio.maxCoeff(), columns.acceleration_ratio.maxCoeff());
     const double sampled_excess =
         std::max((sampled.sampled.velocity - columns.velocity_ratio).maxCoeff(),
                  (sampled.sampled.acceleration - columns.acceleration_ratio).maxCoeff());
     const double end_gap = (samples.Q.col(frames - 1) - motion.q_final).cwiseAbs().maxCoeff();
-    checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin", gaps.position,
-               kKinematicsTol);
+    checks.add(fmt::format("TCP position at {} frames", frames), "Simbody X_GT origin",
+               gaps.position, kKinematicsTol);
     checks.add("tool frame M0t", "Simbody X_GT", gaps.frame, kKinematicsTol);
     checks.add("TCP velocity Ṗ = W0t·P", "Simbody v_GT", gaps.velocity, kKinematicsTol);
     checks.add("tool angular velocity ω of W0n", "Simbody w_GB of link n", gaps.angular_velocity,
@@ -613,8 +627,9 @@ struct Findings {
     TwinMotionGaps gaps;
 };
 
-nlohmann::json make_lesson_json(const Robot& robot, const MotionValues& typed, const LessonMotion& motion,
-                                const Findings& found, const Outputs& outputs, const CrossCheckTable& checks) {
+nlohmann::json make_lesson_json(const Robot& robot, const MotionValues& typed,
+                                const LessonMotion& motion, const Findings& found,
+                                const Outputs& outputs, const CrossCheckTable& checks) {
     const SynchronisedPlan& plan = motion.plan;
     const PlanColumns columns = make_plan_columns(plan);
     return {{"lesson", "lesson05_trajectory"},
@@ -680,8 +695,8 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     const SimbodyTwin twin(robot);
     if (cartesian) {
         chapter.step("Beyond the course: the tool on a straight line");
-        found.cartesian = step_tool_on_straight_line(robot, kind, motion, make_line_goal(robot, typed), typed.frames,
-                                        twin, outputs, checks);
+        found.cartesian = step_tool_on_straight_line(
+            robot, kind, motion, make_line_goal(robot, typed), typed.frames, twin, outputs, checks);
     }
     chapter.step("Cross-checks: the Simbody twin driven along the motion, and the limits");
     found.gaps = step_twin_and_limits(robot, twin, motion, found.sampled, checks);

@@ -109,7 +109,8 @@ struct LessonSetup {
     PlannedState at(double t) const { return evaluate_plan(motion.plan, t); }
 };
 
-LessonSetup read_setup(const Robot& robot_file, const MotionValues& typed, const WrenchOptions& wrench) {
+LessonSetup read_setup(const Robot& robot_file, const MotionValues& typed,
+                       const WrenchOptions& wrench) {
     LessonSetup setup;
     setup.frames = typed.frames;
     setup.payload = typed.payload;
@@ -128,12 +129,12 @@ LessonSetup read_setup(const Robot& robot_file, const MotionValues& typed, const
 void print_tool_wrench(const LessonSetup& setup) {
     const ToolWrench& wrench = setup.wrench;
     if (!wrench.given()) return;
-    std::cout << fmt::format("The environment pushes on the tool at the TCP with F = ({:g}, {:g}, "
-                             "{:g}) N and C = ({:g}, {:g}, {:g}) N m (frame 0): the external "
-                             "action Φ̃ on link {}.\n",
-                             wrench.force.x(), wrench.force.y(), wrench.force.z(),
-                             wrench.moment.x(), wrench.moment.y(), wrench.moment.z(),
-                             setup.robot.dof());
+    std::cout << fmt::format(
+        "The environment pushes on the tool at the TCP with F = ({:g}, {:g}, "
+        "{:g}) N and C = ({:g}, {:g}, {:g}) N m (frame 0): the external "
+        "action Φ̃ on link {}.\n",
+        wrench.force.x(), wrench.force.y(), wrench.force.z(), wrench.moment.x(), wrench.moment.y(),
+        wrench.moment.z(), setup.robot.dof());
 }
 
 void step_the_motion(Chapter& chapter, const LessonSetup& setup) {
@@ -148,10 +149,11 @@ void step_the_motion(Chapter& chapter, const LessonSetup& setup) {
 
 void step_pseudo_inertias(Chapter& chapter, const Robot& robot) {
     chapter.step("Pseudo-inertia matrices J(i) in each link's frame");
-    print_paragraph("J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
-                    "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
-                    "the inertia tensor about the same origin. The notes name the two the other way "
-                    "round (their I is this J, their J the tensor); step 5 checks their formulas.");
+    print_paragraph(
+        "J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
+        "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
+        "the inertia tensor about the same origin. The notes name the two the other way "
+        "round (their I is this J, their J the tensor); step 5 checks their formulas.");
     for (int i = 1; i <= robot.dof(); ++i)
         print_matrix(fmt::format("J({})", i), to_pseudo_inertia(make_link_inertia(robot, i)));
 }
@@ -166,14 +168,16 @@ struct OneInstant {
 void print_actions_at(const Robot& robot, const Instant& instant, bool wrench_given) {
     std::vector<std::vector<std::string>> rows;
     for (int i = 0; i < robot.dof(); ++i)
-        rows.push_back({fmt::format("φ{}", i + 1),
-                        fmt::format("{:.4f} {}", instant.actions.phi[i], action_unit(robot, i)),
-                        fmt::format("{:.4f} {}", instant.phi_motors[i], action_unit(robot, i)),
-                        fmt::format("{:.4f} J", instant.energy.kinetic[i]),
-                        fmt::format("{:.4f} {}", instant.equivalent_inertia[i], inertia_unit(robot, i))});
-    print_table({"joint", wrench_given ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
-                 "with motors' armature", "link kinetic energy", "equivalent inertia"},
-                rows);
+        rows.push_back(
+            {fmt::format("φ{}", i + 1),
+             fmt::format("{:.4f} {}", instant.actions.phi[i], action_unit(robot, i)),
+             fmt::format("{:.4f} {}", instant.phi_motors[i], action_unit(robot, i)),
+             fmt::format("{:.4f} J", instant.energy.kinetic[i]),
+             fmt::format("{:.4f} {}", instant.equivalent_inertia[i], inertia_unit(robot, i))});
+    print_table(
+        {"joint", wrench_given ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
+         "with motors' armature", "link kinetic energy", "equivalent inertia"},
+        rows);
 }
 
 // The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
@@ -183,13 +187,15 @@ ToolWrenchShare print_tool_wrench_share(const LessonSetup& setup, const PlannedS
                  make_tcp_action_matrix(compute_forward_kinematics(robot, s.q), setup.wrench.force,
                                         setup.wrench.moment));
     const ToolWrenchShare share = compute_tool_wrench_share(robot, s.q, s.qd, s.qdd, setup.wrench);
-    print_paragraph("What the wrench costs in the joints is -J_tᵀ [C; F], the tool Jacobian's "
-                    "transpose (virtual work: C·ω + F·v = [C; F]ᵀ J_t q̇):");
+    print_paragraph(
+        "What the wrench costs in the joints is -J_tᵀ [C; F], the tool Jacobian's "
+        "transpose (virtual work: C·ω + F·v = [C; F]ᵀ J_t q̇):");
     std::vector<std::vector<std::string>> rows;
     for (int i = 0; i < robot.dof(); ++i)
-        rows.push_back({fmt::format("φ{}", i + 1),
-                        fmt::format("{:.4f} {}", share.through_inverse_dynamics[i], action_unit(robot, i)),
-                        fmt::format("{:.4f} {}", share.by_virtual_work[i], action_unit(robot, i))});
+        rows.push_back(
+            {fmt::format("φ{}", i + 1),
+             fmt::format("{:.4f} {}", share.through_inverse_dynamics[i], action_unit(robot, i)),
+             fmt::format("{:.4f} {}", share.by_virtual_work[i], action_unit(robot, i))});
     print_table({"joint", "φ with the wrench - φ without", "-J_tᵀ [C; F]"}, rows);
     return share;
 }
@@ -210,9 +216,9 @@ OneInstant step_one_instant(Chapter& chapter, const LessonSetup& setup) {
         std::cout << "(At T/2 every q̈i is zero, so the armature, which adds armature_i·q̈i, adds "
                      "nothing here; it shows along the motion in step 4.)\n";
     if (setup.wrench.given()) instant.wrench_share = print_tool_wrench_share(setup, instant.middle);
-    std::cout << fmt::format("Kinetic energy {:.4f} J, potential energy {:.4f} J (zero at frame 0's origin)\n",
-                             instant.at_middle.energy.kinetic_total,
-                             instant.at_middle.energy.potential_total);
+    std::cout << fmt::format(
+        "Kinetic energy {:.4f} J, potential energy {:.4f} J (zero at frame 0's origin)\n",
+        instant.at_middle.energy.kinetic_total, instant.at_middle.energy.potential_total);
     print_matrix("M(q) at t = 0", instant.at_start.M);
     return instant;
 }
@@ -254,7 +260,8 @@ void record_power_balance(const LessonSetup& setup, AlongTheMotion& along) {
     };
     for (Eigen::Index k = 0; k < along.t.size(); ++k) {
         if (!(along.t[k] > h && along.t[k] < T - h)) continue;
-        const PowerBalance balance = compute_power_balance(setup.robot, motion, along.t[k], h, setup.wrench);
+        const PowerBalance balance =
+            compute_power_balance(setup.robot, motion, along.t[k], h, setup.wrench);
         along.power_gap = std::max(along.power_gap, balance.gap());
         along.power_scale = std::max(along.power_scale, std::abs(balance.power_in()));
     }
@@ -262,11 +269,12 @@ void record_power_balance(const LessonSetup& setup, AlongTheMotion& along) {
 
 // M(q) at both ends against Simbody's calcM, which has no motors: their armature diagonal is
 // taken off ours first.
-void record_mass_matrices(const LessonSetup& setup, const SimbodyTwin& twin, const OneInstant& instant,
-                          AlongTheMotion& along) {
+void record_mass_matrices(const LessonSetup& setup, const SimbodyTwin& twin,
+                          const OneInstant& instant, AlongTheMotion& along) {
     const Robot& robot = setup.robot;
-    const Eigen::MatrixXd motors_part =
-        setup.motors ? compute_armature_matrix(robot) : Eigen::MatrixXd::Zero(robot.dof(), robot.dof());
+    const Eigen::MatrixXd motors_part = setup.motors
+                                            ? compute_armature_matrix(robot)
+                                            : Eigen::MatrixXd::Zero(robot.dof(), robot.dof());
     const Eigen::MatrixXd M_simbody_start = twin.calc_mass_matrix(instant.start.q);
     along.mass_gap = (instant.at_start.M - M_simbody_start - motors_part).cwiseAbs().maxCoeff();
     const PlannedState end = setup.at(setup.T());
@@ -295,23 +303,28 @@ CrossCheckTable make_cross_checks(const LessonSetup& setup, const OneInstant& in
                                   const AlongTheMotion& along) {
     const bool pushed = setup.wrench.given();
     CrossCheckTable checks;
-    checks.add(fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", setup.frames, along.phi_scale),
-               "Simbody inverse dynamics", along.phi_gap / std::max(along.phi_scale, 1e-300), kDynamicsTol);
+    checks.add(
+        fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", setup.frames, along.phi_scale),
+        "Simbody inverse dynamics", along.phi_gap / std::max(along.phi_scale, 1e-300),
+        kDynamicsTol);
     checks.add("kinetic energy ½ trace{W J Wᵀ} (relative)", "Simbody calcKineticEnergy",
                along.energy_gap / std::max(along.energy_scale, 1e-300), kDynamicsTol);
-    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", along.mass_gap / along.mass_scale, kMassMatrixTol);
+    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", along.mass_gap / along.mass_scale,
+               kMassMatrixTol);
     checks.add("M(q) at t = T (relative)", "Simbody calcM", along.mass_gap_end / along.mass_scale,
                kMassMatrixTol);
     checks.add(pushed ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
-               "d(E + U)/dt by central differences", along.power_gap / std::max(along.power_scale, 1e-300),
-               kFiniteDifferenceTol);
-    checks.add("equivalent inertia (course's route)", "diagonal of M(q)",
-               max_abs_difference(instant.at_start.equivalent_inertia, instant.at_start.M.diagonal()) /
-                   along.mass_scale,
-               kDynamicsTol);
+               "d(E + U)/dt by central differences",
+               along.power_gap / std::max(along.power_scale, 1e-300), kFiniteDifferenceTol);
+    checks.add(
+        "equivalent inertia (course's route)", "diagonal of M(q)",
+        max_abs_difference(instant.at_start.equivalent_inertia, instant.at_start.M.diagonal()) /
+            along.mass_scale,
+        kDynamicsTol);
     if (instant.wrench_share)
         checks.add("the tool wrench's share of φ at t = T/2", "-J_tᵀ [C; F]",
-                   instant.wrench_share->max_abs_difference() / instant.wrench_share->scale(), kDynamicsTol);
+                   instant.wrench_share->max_abs_difference() / instant.wrench_share->scale(),
+                   kDynamicsTol);
     return checks;
 }
 
@@ -320,14 +333,17 @@ void print_peaks(const LessonSetup& setup, const AlongTheMotion& along) {
     std::vector<std::vector<std::string>> peaks;
     for (int i = 0; i < robot.dof(); ++i)
         peaks.push_back({fmt::format("φ{}", i + 1),
-                         fmt::format("{:.4f} {}", along.phi.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i)),
-                         fmt::format("{:.4f} {}", along.phi_motors.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i))});
-    print_table({"joint", setup.wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)",
-                 "peak |φ| with armature"},
-                peaks);
-    std::cout << fmt::format("Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
-                             along.kinetic.maxCoeff(), along.potential[0],
-                             along.potential[setup.frames - 1]);
+                         fmt::format("{:.4f} {}", along.phi.row(i).cwiseAbs().maxCoeff(),
+                                     action_unit(robot, i)),
+                         fmt::format("{:.4f} {}", along.phi_motors.row(i).cwiseAbs().maxCoeff(),
+                                     action_unit(robot, i))});
+    print_table(
+        {"joint", setup.wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)",
+         "peak |φ| with armature"},
+        peaks);
+    std::cout << fmt::format(
+        "Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
+        along.kinetic.maxCoeff(), along.potential[0], along.potential[setup.frames - 1]);
 }
 
 AlongTheMotion step_along_the_motion(Chapter& chapter, const LessonSetup& setup,
@@ -341,7 +357,8 @@ AlongTheMotion step_along_the_motion(Chapter& chapter, const LessonSetup& setup,
 }
 
 // The notes' own formulas, evaluated at the instant of step 3.
-nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup, const OneInstant& instant) {
+nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup,
+                                 const OneInstant& instant) {
     const Robot& robot = setup.robot;
     nlohmann::json notes_json = nlohmann::json::array();
     if (!is_course_robot(robot)) return notes_json;
@@ -350,8 +367,8 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup, con
     if (setup.wrench.given())
         std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
                      "example, and compared with the library's values for Φ̃ = 0.)\n";
-    notes_json = print_course_notes_part5(
-        robot, make_part5_state(robot, middle.q, middle.qd, middle.qdd));
+    notes_json =
+        print_course_notes_part5(robot, make_part5_state(robot, middle.q, middle.qd, middle.qdd));
     return notes_json;
 }
 
@@ -362,11 +379,13 @@ std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& r
     std::vector<FigureFiles> written;
     written.push_back(write_joint_comparison_plots(
         folder, "joint_actions", "Joint actions along the motion", time,
-        {{"links only", along.phi.transpose()}, {"with motors' armature", along.phi_motors.transpose()}},
+        {{"links only", along.phi.transpose()},
+         {"with motors' armature", along.phi_motors.transpose()}},
         make_joint_labels(robot, "phi"), make_joint_units(robot, JointQuantity::Action)));
     Eigen::MatrixXd energies(frames, 3);
     energies.col(0) = along.kinetic.transpose();
-    energies.col(1) = along.potential.transpose() - Eigen::VectorXd::Constant(frames, along.potential[0]);
+    energies.col(1) =
+        along.potential.transpose() - Eigen::VectorXd::Constant(frames, along.potential[0]);
     energies.col(2) = energies.col(0) + energies.col(1);
     written.push_back(write_joint_plots(folder, "energy", "Energy along the motion", time, energies,
                                         {"kinetic E", "potential U - U(0)", "E + U - U(0)"},
@@ -374,9 +393,9 @@ std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& r
     std::vector<std::string> inertia_units;
     for (int i = 0; i < n; ++i)
         inertia_units.push_back(robot.joints[i].dh.type == JointType::Revolute ? "kg m^2" : "kg");
-    written.push_back(write_joint_plots(folder, "equivalent_inertia", "Equivalent inertia each motor sees",
-                                        time, along.equivalent.transpose(), make_joint_labels(robot, "I_eq"),
-                                        inertia_units));
+    written.push_back(write_joint_plots(
+        folder, "equivalent_inertia", "Equivalent inertia each motor sees", time,
+        along.equivalent.transpose(), make_joint_labels(robot, "I_eq"), inertia_units));
     return written;
 }
 
@@ -428,13 +447,15 @@ nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& 
 
 // The chapter's outline: the motion, the pseudo-inertias, one instant in detail, the whole
 // motion against Simbody and the power balance, the notes' formulas, the figures.
-int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const WrenchOptions& wrench) {
+int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
+        const WrenchOptions& wrench) {
     const LessonSetup setup = read_setup(robot_file, typed, wrench);
     const Robot& robot = setup.robot;
-    Chapter chapter("Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
-                    fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
-                                robot.name, robot.dof(), setup.payload,
-                                setup.motors ? "included" : "left out"));
+    Chapter chapter(
+        "Lesson 6 — Inverse dynamics with action matrices, energy, equivalent inertia",
+        fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}",
+                    robot.name, robot.dof(), setup.payload,
+                    setup.motors ? "included" : "left out"));
     const nlohmann::json mesh_masses_json = describe_mass_from_meshes(robot, setup.mesh_density);
     print_tool_wrench(setup);
 
@@ -446,16 +467,18 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, cons
     const nlohmann::json notes_json = step_course_notes(chapter, setup, instant);
     const nlohmann::json figures = step_figures(chapter, cli, robot, along);
 
-    cli.write_json(make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks));
+    cli.write_json(
+        make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks));
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    LessonCli cli("lesson06_inverse_dynamics",
-                  "Lesson 6: inverse dynamics with action matrices, kinetic and potential energy, "
-                  "power balance and equivalent inertia along the worked example, checked on Simbody.");
+    LessonCli cli(
+        "lesson06_inverse_dynamics",
+        "Lesson 6: inverse dynamics with action matrices, kinetic and potential energy, "
+        "power balance and equivalent inertia along the worked example, checked on Simbody.");
     MotionOptionChoice choice;
     choice.q_final = true;
     choice.pose = true;
@@ -466,12 +489,14 @@ int main(int argc, char** argv) {
     choice.mass_from_meshes = true;
     const MotionOptions motion_options(cli, choice);
     WrenchOptions wrench;
-    cli.app().add_option("--tcp-force", wrench.tcp_force,
-                         "Force the environment applies on the tool at the TCP: Fx Fy Fz (N, frame 0)")
+    cli.app()
+        .add_option("--tcp-force", wrench.tcp_force,
+                    "Force the environment applies on the tool at the TCP: Fx Fy Fz (N, frame 0)")
         ->expected(1, 3)
         ->allow_extra_args();
-    cli.app().add_option("--tcp-moment", wrench.tcp_moment,
-                         "Moment the environment applies on the tool: Cx Cy Cz (N m, frame 0)")
+    cli.app()
+        .add_option("--tcp-moment", wrench.tcp_moment,
+                    "Moment the environment applies on the tool: Cx Cy Cz (N m, frame 0)")
         ->expected(1, 3)
         ->allow_extra_args();
     return cli.run(argc, argv, [&](const Robot& robot) {

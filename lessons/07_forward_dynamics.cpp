@@ -46,7 +46,7 @@ namespace {
 
 using namespace robomech;
 
-constexpr double kFeedbackFrequency = 20.0;       // rad/s: Kp = ω², Kd = 2ω
+constexpr double kFeedbackFrequency = 20.0;  // rad/s: Kp = ω², Kd = 2ω
 
 void print_tracking(const Robot& robot, const Eigen::VectorXd& error) {
     std::vector<std::vector<std::string>> rows;
@@ -72,9 +72,11 @@ struct MotionRun {
     Eigen::VectorXd at_rest() const { return Eigen::VectorXd::Zero(robot.dof()); }
 };
 
-IntegrationOptions make_integration_options(const std::string& solver_name, double step_ratio, int frames) {
+IntegrationOptions make_integration_options(const std::string& solver_name, double step_ratio,
+                                            int frames) {
     if (!(step_ratio >= kMinStepRatio && step_ratio <= 1.0))
-        throw InputError(fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
+        throw InputError(
+            fmt::format("--step-ratio: must lie in [{:g}, 1], got {}", kMinStepRatio, step_ratio));
     IntegrationOptions options;
     options.solver = parse_ode_solver(solver_name);
     options.step_ratio = step_ratio;
@@ -86,9 +88,10 @@ IntegrationOptions make_integration_options(const std::string& solver_name, doub
 // ---- Step 1: the equation of motion at the start -------------------------------------------
 
 JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
-    print_paragraph("m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
-                    "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
-                    "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
+    print_paragraph(
+        "m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
+        "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
+        "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
     const JointSpaceDynamics at_start =
         compute_joint_space_dynamics(run.robot, run.motion.q_initial, run.at_rest(), run.dynamics);
     print_matrix("M", at_start.M);
@@ -107,17 +110,19 @@ struct Tracked {
 
 Tracked step_open_loop(const MotionRun& run, CrossCheckTable& checks) {
     Tracked open_loop;
-    open_loop.integrated = integrate_forward_dynamics(
-        run.robot, run.motion.q_initial, run.at_rest(),
-        make_open_loop_actions(run.robot, run.planned, run.dynamics), run.T(), run.options, run.dynamics);
+    open_loop.integrated =
+        integrate_forward_dynamics(run.robot, run.motion.q_initial, run.at_rest(),
+                                   make_open_loop_actions(run.robot, run.planned, run.dynamics),
+                                   run.T(), run.options, run.dynamics);
     if (!open_loop.integrated.completed)
         throw InputError("the open-loop integration failed: " + open_loop.integrated.failure);
     open_loop.error = compute_tracking_error(run.motion.plan, open_loop.integrated);
-    std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n", open_loop.integrated.steps);
+    std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n",
+                             open_loop.integrated.steps);
     print_tracking(run.robot, open_loop.error);
     if (run.adaptive())
-        checks.add("open-loop tracking, every joint", "the planned motion", open_loop.error.maxCoeff(),
-                   kOpenLoopTrackingTol);
+        checks.add("open-loop tracking, every joint", "the planned motion",
+                   open_loop.error.maxCoeff(), kOpenLoopTrackingTol);
     return open_loop;
 }
 
@@ -130,13 +135,15 @@ Eigen::VectorXd step_computed_torque(const MotionRun& run, CrossCheckTable& chec
         kFeedbackFrequency));
     const IntegratedMotion closed = integrate_forward_dynamics(
         run.robot, run.motion.q_initial, run.at_rest(),
-        make_computed_torque_actions(run.robot, run.planned, kFeedbackFrequency, 1.0, run.dynamics), run.T(),
-        run.options, run.dynamics);
-    if (!closed.completed) throw InputError("the closed-loop integration failed: " + closed.failure);
+        make_computed_torque_actions(run.robot, run.planned, kFeedbackFrequency, 1.0, run.dynamics),
+        run.T(), run.options, run.dynamics);
+    if (!closed.completed)
+        throw InputError("the closed-loop integration failed: " + closed.failure);
     const Eigen::VectorXd error = compute_tracking_error(run.motion.plan, closed);
     print_tracking(run.robot, error);
     if (run.adaptive())
-        checks.add("computed-torque tracking", "the planned motion", error.maxCoeff(), kFeedbackTrackingTol);
+        checks.add("computed-torque tracking", "the planned motion", error.maxCoeff(),
+                   kFeedbackTrackingTol);
     return error;
 }
 
@@ -149,36 +156,41 @@ double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
     IntegrationOptions free_options = run.options;
     free_options.frames = std::min(run.options.frames, 201);
     const IntegratedMotion free_motion = integrate_forward_dynamics(
-        weightless, run.motion.q_initial, qd_free, make_zero_actions(run.robot.dof()), run.T(), free_options,
-        run.dynamics);
-    if (!free_motion.completed) throw InputError("the free-motion integration failed: " + free_motion.failure);
+        weightless, run.motion.q_initial, qd_free, make_zero_actions(run.robot.dof()), run.T(),
+        free_options, run.dynamics);
+    if (!free_motion.completed)
+        throw InputError("the free-motion integration failed: " + free_motion.failure);
     const EnergyDrift drift = compute_energy_drift(weightless, free_motion, run.dynamics.armature);
-    std::cout << fmt::format("Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
-                             "drift over {:.3f} s: {:.3e} (relative).\n",
-                             drift.E0, run.T(), drift.relative_drift);
+    std::cout << fmt::format(
+        "Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
+        "drift over {:.3f} s: {:.3e} (relative).\n",
+        drift.E0, run.T(), drift.relative_drift);
     if (run.adaptive())
-        checks.add("free-motion energy drift (relative)", "energy conservation", drift.relative_drift,
-                   kEnergyDriftTol);
+        checks.add("free-motion energy drift (relative)", "energy conservation",
+                   drift.relative_drift, kEnergyDriftTol);
     else
-        std::cout << "(" << to_string(run.options.solver)
-                  << " is a fixed-step solver: its accuracy is set by the step, so its tracking and "
-                     "drift are shown above but not held to the adaptive solvers' tolerances.)\n";
+        std::cout
+            << "(" << to_string(run.options.solver)
+            << " is a fixed-step solver: its accuracy is set by the step, so its tracking and "
+               "drift are shown above but not held to the adaptive solvers' tolerances.)\n";
     return drift.relative_drift;
 }
 
 // ---- Step 5: Simbody integrates the same run -------------------------------------------------
 
 double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
-    print_paragraph("The twin has no rotor model, so both runs leave the armature out here: the "
-                    "same open-loop actions drive the twin through a Force::Custom element, "
-                    "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
+    print_paragraph(
+        "The twin has no rotor model, so both runs leave the armature out here: the "
+        "same open-loop actions drive the twin through a Force::Custom element, "
+        "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
     InverseDynamicsOptions links_only;
     const ActionLaw open_loop_links = make_open_loop_actions(run.robot, run.planned, links_only);
     IntegrationOptions compare_options = run.options;
     compare_options.solver = OdeSolver::DormandPrince45;
     compare_options.frames = std::min(run.options.frames, 201);
-    const IntegratedMotion ours = integrate_forward_dynamics(run.robot, run.motion.q_initial, run.at_rest(),
-                                                            open_loop_links, run.T(), compare_options, links_only);
+    const IntegratedMotion ours =
+        integrate_forward_dynamics(run.robot, run.motion.q_initial, run.at_rest(), open_loop_links,
+                                   run.T(), compare_options, links_only);
     const SimbodyTwin twin(run.robot);
     const Eigen::MatrixXd Q_simbody =
         twin.simulate(run.motion.q_initial, run.at_rest(), open_loop_links, ours.t, 1e-10);
@@ -190,15 +202,17 @@ double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
 
 // ---- Step 6 (with figures): planned against integrated, and the animation ---------------------
 
-void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_loop, const std::string& folder,
-                            nlohmann::json& figures) {
+void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_loop,
+                            const std::string& folder, nlohmann::json& figures) {
     const int n = run.robot.dof();
     // At most ~1000 points per curve: enough for the eye, small files.
     const int stride = std::max<int>(1, static_cast<int>(open_loop.t.size()) / 1000);
     std::vector<double> time;
     std::vector<int> picked;
-    for (int k = 0; k < open_loop.t.size(); k += stride) picked.push_back(k), time.push_back(open_loop.t[k]);
-    Eigen::MatrixXd planned_q(picked.size(), n), integrated_q(picked.size(), n), error(picked.size(), n);
+    for (int k = 0; k < open_loop.t.size(); k += stride)
+        picked.push_back(k), time.push_back(open_loop.t[k]);
+    Eigen::MatrixXd planned_q(picked.size(), n), integrated_q(picked.size(), n),
+        error(picked.size(), n);
     for (std::size_t r = 0; r < picked.size(); ++r) {
         const Eigen::VectorXd q_plan = evaluate_plan(run.motion.plan, time[r]).q;
         planned_q.row(r) = q_plan.transpose();
@@ -207,12 +221,13 @@ void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_l
     }
     std::vector<FigureFiles> written;
     written.push_back(write_joint_comparison_plots(
-        folder, "planned_vs_integrated", "Planned and integrated motion (" + to_string(run.options.solver) + ")",
-        time, {{"planned", planned_q}, {"integrated", integrated_q}}, make_joint_labels(run.robot, "q"),
+        folder, "planned_vs_integrated",
+        "Planned and integrated motion (" + to_string(run.options.solver) + ")", time,
+        {{"planned", planned_q}, {"integrated", integrated_q}}, make_joint_labels(run.robot, "q"),
         make_joint_units(run.robot, JointQuantity::Position)));
-    written.push_back(write_joint_plots(folder, "tracking_error", "Tracking error, integrated - planned",
-                                        time, error, make_joint_labels(run.robot, "e"),
-                                        make_joint_units(run.robot, JointQuantity::Position)));
+    written.push_back(write_joint_plots(
+        folder, "tracking_error", "Tracking error, integrated - planned", time, error,
+        make_joint_labels(run.robot, "e"), make_joint_units(run.robot, JointQuantity::Position)));
     for (const FigureFiles& files : written) {
         for (const std::string& path : files.written()) {
             std::cout << "  " << path << '\n';
@@ -223,16 +238,17 @@ void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_l
 }
 
 // The animation: frames at --fps read from the integrated motion between its samples.
-nlohmann::json write_animation(const MotionRun& run, const IntegratedMotion& open_loop, const std::string& folder,
-                               double fps, const Eigen::Vector2i& frame_size) {
+nlohmann::json write_animation(const MotionRun& run, const IntegratedMotion& open_loop,
+                               const std::string& folder, double fps,
+                               const Eigen::Vector2i& frame_size) {
     AnimationOptions animation_options;
     animation_options.fps = fps;
     animation_options.render.width = frame_size.x();
     animation_options.render.height = frame_size.y();
     const AnimationResult animation = write_motion_animation(
         run.robot, open_loop.t, open_loop.Q, open_loop.Qd,
-        "Lesson 7: the integrated motion (" + to_string(run.options.solver) + ", open loop)", folder,
-        animation_options);
+        "Lesson 7: the integrated motion (" + to_string(run.options.solver) + ", open loop)",
+        folder, animation_options);
     const VideoFiles& videos = animation.videos;
     std::cout << fmt::format(
         "  animation: {} frames of {}x{} at {:g} fps over {:.3f} s, rendered at {:.1f} frames "
@@ -267,8 +283,8 @@ struct Findings {
     nlohmann::json figures = nlohmann::json::array(), animation, mesh_masses;
 };
 
-nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed, const Findings& found,
-                                const CrossCheckTable& checks) {
+nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
+                                const Findings& found, const CrossCheckTable& checks) {
     nlohmann::json json = {
         {"lesson", "lesson07_forward_dynamics"},
         {"robot", run.robot.name},
@@ -280,7 +296,8 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"q_initial", to_json_array(run.motion.q_initial)},
         {"q_final", to_json_array(run.motion.q_final)},
         {"q_final_origin", run.motion.q_final_origin},
-        {"goal_pose", typed.goal_pose ? to_json_rows(Eigen::MatrixXd(*typed.goal_pose)) : nlohmann::json(nullptr)},
+        {"goal_pose", typed.goal_pose ? to_json_rows(Eigen::MatrixXd(*typed.goal_pose))
+                                      : nlohmann::json(nullptr)},
         {"T", run.T()},
         {"steps", found.open_loop.integrated.steps},
         {"tracking_error_max", to_json_array(found.open_loop.error)},
@@ -293,29 +310,34 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"mass_from_meshes", found.mesh_masses},
         {"cross_checks", checks.to_json()},
         {"all_passed", checks.all_passed()}};
-    if (found.feedback_error) json["feedback_tracking_error_max"] = to_json_array(*found.feedback_error);
+    if (found.feedback_error)
+        json["feedback_tracking_error_max"] = to_json_array(*found.feedback_error);
     return json;
 }
 
 // ---- the lesson ------------------------------------------------------------------------------
 
-int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, const std::string& solver_name,
-        double step_ratio, bool feedback, double fps, const Eigen::Vector2i& frame_size) {
-    const IntegrationOptions options = make_integration_options(solver_name, step_ratio, typed.frames);
+int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
+        const std::string& solver_name, double step_ratio, bool feedback, double fps,
+        const Eigen::Vector2i& frame_size) {
+    const IntegrationOptions options =
+        make_integration_options(solver_name, step_ratio, typed.frames);
     const Robot robot = make_lesson_robot(robot_file, typed);
     const LessonMotion motion = plan_lesson_motion(robot, typed);
-    if (cli.figures_enabled()) check_animation_budget(frame_size.x(), frame_size.y(), fps, motion.plan.T);
+    if (cli.figures_enabled())
+        check_animation_budget(frame_size.x(), frame_size.y(), fps, motion.plan.T);
     InverseDynamicsOptions dynamics;
     dynamics.armature = typed.motors;
     const SynchronisedPlan& plan = motion.plan;
-    const MotionRun lesson{robot, motion, [&plan](double t) { return evaluate_plan(plan, t); },
+    const MotionRun lesson{robot,   motion,   [&plan](double t) { return evaluate_plan(plan, t); },
                            options, dynamics, typed.profile};
 
-    Chapter chapter("Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
-                    fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames", robot.name,
-                                robot.dof(), to_string(options.solver),
-                                options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
-                                step_ratio, typed.frames));
+    Chapter chapter(
+        "Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
+        fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames", robot.name,
+                    robot.dof(), to_string(options.solver),
+                    options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
+                    step_ratio, typed.frames));
     Findings found;
     found.mesh_masses = describe_mass_from_meshes(robot, typed.mesh_density);
     CrossCheckTable checks;
@@ -334,8 +356,10 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, cons
     checks.print("");
     if (cli.figures_enabled()) {
         chapter.step("Figures and the animation");
-        write_tracking_figures(lesson, found.open_loop.integrated, cli.output_folder(), found.figures);
-        found.animation = write_animation(lesson, found.open_loop.integrated, cli.output_folder(), fps, frame_size);
+        write_tracking_figures(lesson, found.open_loop.integrated, cli.output_folder(),
+                               found.figures);
+        found.animation = write_animation(lesson, found.open_loop.integrated, cli.output_folder(),
+                                          fps, frame_size);
     }
     cli.write_json(make_lesson_json(lesson, typed, found, checks));
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
@@ -344,9 +368,10 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed, cons
 }  // namespace
 
 int main(int argc, char** argv) {
-    LessonCli cli("lesson07_forward_dynamics",
-                  "Lesson 7: forward dynamics M(q) q̈ = F + φ integrated with Boost.Odeint, open loop "
-                  "along the worked example, checked against the plan, energy and Simbody's integrator.");
+    LessonCli cli(
+        "lesson07_forward_dynamics",
+        "Lesson 7: forward dynamics M(q) q̈ = F + φ integrated with Boost.Odeint, open loop "
+        "along the worked example, checked against the plan, energy and Simbody's integrator.");
     std::string solver = "dopri5";
     double step_ratio = 0.01;
     bool feedback = false;
@@ -362,18 +387,24 @@ int main(int argc, char** argv) {
     choice.motors = true;
     choice.mass_from_meshes = true;
     const MotionOptions motion_options(cli, choice);
-    cli.app().add_option("--solver", solver,
-                         "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
+    cli.app()
+        .add_option("--solver", solver,
+                    "dopri5 (ode45), rkck54 (for ode23), rkf78, abm (ode113), rk4 or euler")
         ->capture_default_str();
-    cli.app().add_option("--step-ratio", step_ratio, "Maximum step as a ratio of the motion's duration, in [1e-4, 1]")
+    cli.app()
+        .add_option("--step-ratio", step_ratio,
+                    "Maximum step as a ratio of the motion's duration, in [1e-4, 1]")
         ->capture_default_str();
     cli.app().add_flag("--feedback", feedback, "Also run the plan with a computed-torque PD loop");
-    cli.app().add_option("--fps", fps_text,
-                         fmt::format("Animation frames per second, in [{:g}, {:g}]", kMinFrameRate, kMaxFrameRate))
+    cli.app()
+        .add_option("--fps", fps_text,
+                    fmt::format("Animation frames per second, in [{:g}, {:g}]", kMinFrameRate,
+                                kMaxFrameRate))
         ->capture_default_str();
-    cli.app().add_option("--frame-size", frame_size_text,
-                         fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",
-                                     kMinFrameSide, kMaxFrameSide))
+    cli.app()
+        .add_option("--frame-size", frame_size_text,
+                    fmt::format("Animation frame size WIDTHxHEIGHT in pixels, each {} to {}",
+                                kMinFrameSide, kMaxFrameSide))
         ->capture_default_str();
     return cli.run(argc, argv, [&](const Robot& robot) {
         const double fps = parse_frame_rate(fps_text, "--fps");

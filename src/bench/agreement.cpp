@@ -24,12 +24,10 @@ Agreement compare_results(const std::string& engine, const std::vector<EngineRes
                           const std::vector<EngineResults>& results) {
     Agreement agreement;
     agreement.engine = engine;
-    agreement.comparisons = {{"pose", 0.0, kBenchKinematicsTol},
-                             {"jacobian", 0.0, kBenchKinematicsTol},
-                             {"phi", 0.0, kBenchDynamicsTol},
-                             {"M", 0.0, kBenchDynamicsTol},
-                             {"qdd", 0.0, kBenchDynamicsTol},
-                             {"energy", 0.0, kBenchDynamicsTol}};
+    agreement.comparisons = {
+        {"pose", 0.0, kBenchKinematicsTol}, {"jacobian", 0.0, kBenchKinematicsTol},
+        {"phi", 0.0, kBenchDynamicsTol},    {"M", 0.0, kBenchDynamicsTol},
+        {"qdd", 0.0, kBenchDynamicsTol},    {"energy", 0.0, kBenchDynamicsTol}};
     for (std::size_t k = 0; k < reference.size(); ++k) {
         const EngineResults& a = results[k];
         const EngineResults& b = reference[k];
@@ -52,9 +50,9 @@ Comparison check_round_trip(const std::vector<BenchState>& states,
                             const std::vector<EngineResults>& reference) {
     Comparison comparison{"qdd = FD(ID(qdd))", 0.0, kBenchDynamicsTol};
     for (std::size_t k = 0; k < reference.size(); ++k)
-        comparison.largest_difference = std::max(
-            comparison.largest_difference,
-            relative_difference(reference[k].qdd, states[k].qdd, false));
+        comparison.largest_difference =
+            std::max(comparison.largest_difference,
+                     relative_difference(reference[k].qdd, states[k].qdd, false));
     return comparison;
 }
 

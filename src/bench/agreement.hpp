@@ -17,7 +17,7 @@ constexpr double kBenchDynamicsTol = 1e-9;
 constexpr double kBenchKinematicsTol = 1e-12;
 
 struct Comparison {
-    std::string quantity;  // "M", "phi", "qdd", "energy", "pose", "jacobian"
+    std::string quantity;             // "M", "phi", "qdd", "energy", "pose", "jacobian"
     double largest_difference = 0.0;  // relative, over the states compared
     double tolerance = 0.0;
     bool passed() const { return largest_difference <= tolerance; }

@@ -64,7 +64,7 @@ RobotReport benchmark_robot(const std::string& label, const Robot& robot,
     for (const auto& engine : engines) report.engines.push_back(engine->name());
     for (const Operation operation : all_operations()) {
         if (!engines[0]->supports(operation)) continue;
-        std::vector<Engine*> timed;  // robomech first: it is the reference, and always agrees
+        std::vector<Engine*> timed;      // robomech first: it is the reference, and always agrees
         for (Engine* engine : agreeing)  // with itself (its own round trip is reported above)
             if (engine->supports(operation)) timed.push_back(engine);
         report.operations.push_back(
@@ -92,15 +92,17 @@ int run(int argc, char** argv) {
         ->check(CLI::Range(0.001, 1.0));
     app.add_option("--sizes", sizes, "Joints of the random revolute chains (default 6 12 24 48)")
         ->check(CLI::Range(1, 50));
-    app.footer("Exit codes: 0 all engines agree, 1 an engine disagreed (no time reported for "
-               "it), 2 bad arguments.");
+    app.footer(
+        "Exit codes: 0 all engines agree, 1 an engine disagreed (no time reported for "
+        "it), 2 bad arguments.");
     require_strict_numbers(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "robomech_bench: error: " << e.what() << "\nRun with --help for the options.\n";
+        std::cerr << "robomech_bench: error: " << e.what()
+                  << "\nRun with --help for the options.\n";
         return 2;
     }
     try {

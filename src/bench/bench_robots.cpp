@@ -12,7 +12,6 @@
 namespace robomech::bench {
 namespace {
 
-
 Eigen::Matrix3d random_rotation(std::mt19937_64& engine) {
     std::normal_distribution<double> gauss;
     Eigen::Quaterniond quaternion(gauss(engine), gauss(engine), gauss(engine), gauss(engine));
@@ -32,22 +31,22 @@ Robot make_random_revolute_chain(int n, std::uint64_t seed) {
     for (int i = 0; i < n; ++i) {
         Joint joint;
         joint.name = "joint " + std::to_string(i + 1);
-        joint.dh = {JointType::Revolute, uniform(-kPi, kPi), uniform(-0.2, 0.2),
-                    uniform(-0.2, 0.2), uniform(-kPi, kPi)};
+        joint.dh = {JointType::Revolute, uniform(-kPi, kPi), uniform(-0.2, 0.2), uniform(-0.2, 0.2),
+                    uniform(-kPi, kPi)};
         joint.limits = {-kPi, kPi, 2.0, 4.0, 4.0};
         robot.joints.push_back(joint);
         Link link;
         link.name = "link " + std::to_string(i + 1);
         link.inertia.mass = uniform(0.5, 5.0);
-        link.inertia.com_in_link = Eigen::Vector3d(uniform(-0.1, 0.1), uniform(-0.1, 0.1),
-                                                   uniform(-0.1, 0.1));
+        link.inertia.com_in_link =
+            Eigen::Vector3d(uniform(-0.1, 0.1), uniform(-0.1, 0.1), uniform(-0.1, 0.1));
         // Principal moments of a solid box (so the triangle inequality holds), turned at random.
         const Eigen::Vector3d box(uniform(0.05, 0.3), uniform(0.05, 0.3), uniform(0.05, 0.3));
         const Eigen::Vector3d squares = box.cwiseProduct(box);
-        const Eigen::Vector3d principal = link.inertia.mass / 12.0 *
-                                          Eigen::Vector3d(squares.y() + squares.z(),
-                                                          squares.x() + squares.z(),
-                                                          squares.x() + squares.y());
+        const Eigen::Vector3d principal =
+            link.inertia.mass / 12.0 *
+            Eigen::Vector3d(squares.y() + squares.z(), squares.x() + squares.z(),
+                            squares.x() + squares.y());
         const Eigen::Matrix3d R = random_rotation(engine);
         link.inertia.inertia_about_com = R * principal.asDiagonal() * R.transpose();
         robot.links.push_back(link);

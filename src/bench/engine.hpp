@@ -15,14 +15,14 @@
 namespace robomech::bench {
 
 enum class Operation {
-    ForwardKinematics,   // every frame M0i and the tool frame from q
-    ToolJacobian,        // the 6 x n Jacobian at the TCP from q
-    InverseDynamics,     // φ from (q, q̇, q̈) under gravity
-    MassMatrix,          // M(q)
-    ForwardDynamics,     // q̈ from (q, q̇, φ) under gravity
-    KineticEnergy,       // ½ q̇ᵀ M q̇ from (q, q̇)
-    InverseKinematics,   // closed form, every solution, from a tool pose (course robot only)
-    TrajectoryPoint,     // one synchronised point (q, q̇, q̈ of every joint) at a time t
+    ForwardKinematics,  // every frame M0i and the tool frame from q
+    ToolJacobian,       // the 6 x n Jacobian at the TCP from q
+    InverseDynamics,    // φ from (q, q̇, q̈) under gravity
+    MassMatrix,         // M(q)
+    ForwardDynamics,    // q̈ from (q, q̇, φ) under gravity
+    KineticEnergy,      // ½ q̇ᵀ M q̇ from (q, q̇)
+    InverseKinematics,  // closed form, every solution, from a tool pose (course robot only)
+    TrajectoryPoint,    // one synchronised point (q, q̇, q̈ of every joint) at a time t
 };
 
 const std::vector<Operation>& all_operations();

@@ -49,7 +49,8 @@ KDL::Chain make_kdl_chain(const Robot& robot) {
                                       make_joint(robot, i, M_prev_at_zero), to_kdl(M_prev_at_zero),
                                       to_kdl(make_link_inertia(robot, i))));
     }
-    chain.addSegment(KDL::Segment("tool", KDL::Joint(KDL::Joint::Fixed), to_kdl(robot.M_n_t.to_matrix())));
+    chain.addSegment(
+        KDL::Segment("tool", KDL::Joint(KDL::Joint::Fixed), to_kdl(robot.M_n_t.to_matrix())));
     return chain;
 }
 

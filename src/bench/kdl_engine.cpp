@@ -28,7 +28,11 @@ public:
           dynamics_(chain_, to_kdl(robot.gravity_in_0)),
           fd_(chain_, to_kdl(robot.gravity_in_0)),
           n_(robot.dof()),
-          q_(n_), qd_(n_), qdd_(n_), tau_(n_), out_(n_),
+          q_(n_),
+          qd_(n_),
+          qdd_(n_),
+          tau_(n_),
+          out_(n_),
           frames_(chain_.getNrOfSegments()),
           wrenches_(chain_.getNrOfSegments(), KDL::Wrench::Zero()),
           jacobian_(n_),
@@ -37,8 +41,7 @@ public:
     std::string name() const override { return "kdl"; }
 
     bool supports(Operation operation) const override {
-        return operation != Operation::InverseKinematics &&
-               operation != Operation::TrajectoryPoint;
+        return operation != Operation::InverseKinematics && operation != Operation::TrajectoryPoint;
     }
 
     EngineResults evaluate(const BenchState& s) override {

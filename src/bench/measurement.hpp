@@ -20,9 +20,9 @@ struct TimingSettings {
 
 struct Timing {
     std::string engine;
-    int calls = 0;                 // calls per repetition
+    int calls = 0;                    // calls per repetition
     std::vector<double> ns_per_call;  // one per repetition
-    double checksum = 0.0;         // every result of every call, folded
+    double checksum = 0.0;            // every result of every call, folded
     double median() const;
     double min() const;
     double max() const;

@@ -51,16 +51,20 @@ std::string make_mjcf(const Robot& robot) {
     const int n = robot.dof();
     const bool standard = robot.convention == DhConvention::Standard;
     const Eigen::Vector3d& g = robot.gravity_in_0;
-    std::string xml = "<mujoco model=\"robomech\">\n"
-                      "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-                      "  <option gravity=\"" + numbers({g.x(), g.y(), g.z()}) + "\">\n"
-                      "    <flag contact=\"disable\" limit=\"disable\" energy=\"enable\"/>\n"
-                      "  </option>\n"
-                      "  <worldbody>\n";
+    std::string xml =
+        "<mujoco model=\"robomech\">\n"
+        "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+        "  <option gravity=\"" +
+        numbers({g.x(), g.y(), g.z()}) +
+        "\">\n"
+        "    <flag contact=\"disable\" limit=\"disable\" energy=\"enable\"/>\n"
+        "  </option>\n"
+        "  <worldbody>\n";
     Eigen::Matrix4d M_prev_at_zero = Eigen::Matrix4d::Identity();  // M(i-2,i-1)(0), standard
     for (int i = 1; i <= n; ++i) {
         const Joint& joint = robot.joints[i - 1];
-        const Eigen::Matrix4d M_at_zero = make_dh_transform(robot.convention, joint.dh, 0.0).to_matrix();
+        const Eigen::Matrix4d M_at_zero =
+            make_dh_transform(robot.convention, joint.dh, 0.0).to_matrix();
         const std::string indent(2 * i + 2, ' ');
         xml += indent + "<body name=\"link" + std::to_string(i) + "\" " +
                placement(standard ? M_prev_at_zero : M_at_zero) + ">\n";

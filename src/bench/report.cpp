@@ -51,13 +51,14 @@ std::vector<Target> evaluate_targets(const std::vector<RobotReport>& reports) {
                                                Operation::ForwardKinematics};
     for (const RobotReport& report : reports) {
         if (report.n != 6 && report.n != 48) continue;
-        const std::string where = report.robot == "course" ? "course robot" : fmt::format("n = {}", report.n);
+        const std::string where =
+            report.robot == "course" ? "course robot" : fmt::format("n = {}", report.n);
         const auto add = [&](Operation operation, const std::string& peer, double limit) {
             const double value = ratio(report, operation, peer);
             if (std::isnan(value)) return;
-            targets.push_back({fmt::format("{}: {} <= {}x {}", where, operation_name(operation),
-                                           limit, peer),
-                               value, limit});
+            targets.push_back(
+                {fmt::format("{}: {} <= {}x {}", where, operation_name(operation), limit, peer),
+                 value, limit});
         };
         for (const Operation operation : kinematic_and_dynamic) {
             add(operation, "kdl", 0.7);
@@ -108,9 +109,10 @@ std::string format_agreement(const RobotReport& report) {
 
 std::string format_table(const RobotReport& report) {
     const std::vector<std::string>& engines = report.engines;
-    std::string text = fmt::format("{}: ns per call, median ±spread ((max-min)/median) of the "
-                                   "repetitions; ratio = robomech / peer\n",
-                                   robot_label(report));
+    std::string text = fmt::format(
+        "{}: ns per call, median ±spread ((max-min)/median) of the "
+        "repetitions; ratio = robomech / peer\n",
+        robot_label(report));
     text += fmt::format("  {:<18}", "operation");
     for (const std::string& engine : engines) text += fmt::format(" {:>16}", engine);
     for (const std::string& engine : engines)
@@ -161,7 +163,8 @@ std::string describe_machine() {
                        std::thread::hardware_concurrency(), __VERSION__);
 }
 
-nlohmann::json to_json(const std::vector<RobotReport>& reports, const std::vector<Target>& targets) {
+nlohmann::json to_json(const std::vector<RobotReport>& reports,
+                       const std::vector<Target>& targets) {
     nlohmann::json document;
     document["machine"] = describe_machine();
     document["results"] = nlohmann::json::array();
@@ -182,7 +185,8 @@ nlohmann::json to_json(const std::vector<RobotReport>& reports, const std::vecto
                                     {"n", report.n},
                                     {"engine", agreement.engine},
                                     {"agrees", agreement.passed()}};
-            for (const Comparison& c : agreement.comparisons) entry[c.quantity] = c.largest_difference;
+            for (const Comparison& c : agreement.comparisons)
+                entry[c.quantity] = c.largest_difference;
             document["agreement"].push_back(entry);
         }
     }

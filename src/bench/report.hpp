@@ -23,7 +23,7 @@ struct OperationTimings {
 struct RobotReport {
     std::string robot;  // "course" or "random"
     int n = 0;
-    std::vector<std::string> engines;   // every engine built, robomech first
+    std::vector<std::string> engines;  // every engine built, robomech first
     Comparison round_trip;
     std::vector<Agreement> agreements;  // one per peer
     std::vector<std::string> refused;   // peers that disagreed: no time reported

@@ -16,8 +16,7 @@ public:
     std::string name() const override { return "simbody"; }
 
     bool supports(Operation operation) const override {
-        return operation != Operation::InverseKinematics &&
-               operation != Operation::TrajectoryPoint;
+        return operation != Operation::InverseKinematics && operation != Operation::TrajectoryPoint;
     }
 
     EngineResults evaluate(const BenchState& s) override {

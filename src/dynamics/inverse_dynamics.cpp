@@ -23,9 +23,8 @@ void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
         static_cast<int>(accelerations.H_0.size()) != n + 1 ||
         static_cast<int>(screws.L_0.size()) != n + 1 || qdd.size() != n)
         throw std::invalid_argument("compute_inverse_dynamics: arguments sized for another robot");
-    const AccelerationMatrix H_g =
-        make_gravity_acceleration_matrix(options.gravity ? robot.gravity_in_0
-                                                         : Eigen::Vector3d::Zero());
+    const AccelerationMatrix H_g = make_gravity_acceleration_matrix(
+        options.gravity ? robot.gravity_in_0 : Eigen::Vector3d::Zero());
     actions.phi.resize(n);
     actions.Phi_star_0.resize(n + 1);
     actions.Phi_star_0[0] = ActionMatrix();

@@ -38,7 +38,7 @@ struct InverseDynamicsOptions {
 };
 
 struct JointActions {
-    Eigen::VectorXd phi;                  // φ1..φn (N m or N)
+    Eigen::VectorXd phi;                   // φ1..φn (N m or N)
     std::vector<ActionMatrix> Phi_star_0;  // Φ*i for i = 1..n in frame 0 (index 0 unused)
 };
 

@@ -115,7 +115,8 @@ Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::Vector
     compute_joint_space_dynamics(robot, q, qd, options, data);
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(data.M);
     if (cholesky.info() != Eigen::Success)
-        throw std::runtime_error("compute_forward_dynamics: the mass matrix is not positive definite");
+        throw std::runtime_error(
+            "compute_forward_dynamics: the mass matrix is not positive definite");
     Eigen::VectorXd qdd = data.F + phi;
     cholesky.solveInPlace(qdd);
     return qdd;

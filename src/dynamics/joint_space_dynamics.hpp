@@ -41,8 +41,8 @@ struct ChainDynamicsData {
     ChainScrews screws;
     ChainVelocities velocities;
     ChainAccelerations accelerations;
-    std::vector<PseudoInertiaMatrix> J_0;    // J0i
-    CompositePseudoInertias composites;      // Ĵh, after a mass matrix
+    std::vector<PseudoInertiaMatrix> J_0;  // J0i
+    CompositePseudoInertias composites;    // Ĵh, after a mass matrix
     JointActions actions;
     Eigen::MatrixXd M;
     Eigen::VectorXd F;

@@ -44,8 +44,7 @@ void compute_mass_matrix(const Robot& robot, const ChainScrews& screws,
 }
 
 Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const ChainScrews& screws,
-                                    const CompositePseudoInertias& composites,
-                                    bool with_armature) {
+                                    const CompositePseudoInertias& composites, bool with_armature) {
     Eigen::MatrixXd M;
     compute_mass_matrix(robot, screws, composites, with_armature, M);
     return M;

@@ -12,8 +12,8 @@
 
 namespace robomech {
 
-double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& qd, bool with_armature) {
+double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            bool with_armature) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
     const ChainEnergy energy =

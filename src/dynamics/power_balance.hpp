@@ -26,8 +26,8 @@ using JointMotion = std::function<JointMotionState(double t)>;
 
 // E + U (J) at (q, q̇): the links' kinetic and potential energy (U zero at frame 0's origin),
 // plus the rotors' ½ Σ armature_i q̇i² when `with_armature`.
-double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q,
-                            const Eigen::VectorXd& qd, bool with_armature = false);
+double compute_total_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            bool with_armature = false);
 
 struct PowerBalance {
     double joint_power = 0.0;   // Σ φi q̇i (W), φ from the inverse dynamics with the wrench

@@ -46,8 +46,9 @@ ToolWrenchShare compute_tool_wrench_share(const Robot& robot, const Eigen::Vecto
     const InverseDynamicsOptions with_wrench =
         make_tool_wrench_options(compute_forward_kinematics(robot, q), wrench);
     ToolWrenchShare share;
-    share.through_inverse_dynamics = compute_joint_actions(robot, q, qd, qdd, with_wrench) -
-                                     compute_joint_actions(robot, q, qd, qdd, InverseDynamicsOptions{});
+    share.through_inverse_dynamics =
+        compute_joint_actions(robot, q, qd, qdd, with_wrench) -
+        compute_joint_actions(robot, q, qd, qdd, InverseDynamicsOptions{});
     share.by_virtual_work = compute_tool_wrench_joint_actions(robot, q, wrench);
     return share;
 }

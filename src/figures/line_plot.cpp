@@ -8,8 +8,8 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "io/external_program.hpp"
 #include "io/atomic_file.hpp"
+#include "io/external_program.hpp"
 #include "io/output_staging.hpp"
 #include "math/input_error.hpp"
 

@@ -126,10 +126,9 @@ std::string folder_of_path(const std::string& path) {
 
 std::string make_temporary_path(const std::string& folder) {
     const unsigned long n = temporary_counter.fetch_add(1);
-    const std::string path =
-        (fs::path(folder) /
-         (".robomech-" + std::to_string(::getpid()) + "-" + std::to_string(n) + ".tmp"))
-            .string();
+    const std::string path = (fs::path(folder) / (".robomech-" + std::to_string(::getpid()) + "-" +
+                                                  std::to_string(n) + ".tmp"))
+                                 .string();
     remember_temporary(path, n);
     return path;
 }
@@ -142,9 +141,10 @@ void remove_temporaries_of_this_process() {
 void check_output_path(const std::string& path, const std::string& what) {
     if (path.empty()) throw InputError(what + ": the output path is empty; give a file name");
     if (path == "-")
-        throw InputError(what + ": '-' (standard output) is not an output file here: the "
-                                "narration goes to standard output; give a file name (./- for "
-                                "a file named '-')");
+        throw InputError(what +
+                         ": '-' (standard output) is not an output file here: the "
+                         "narration goes to standard output; give a file name (./- for "
+                         "a file named '-')");
     const fs::path folder = folder_of_path(path);
     std::error_code ec;
     if (!fs::exists(folder, ec))
@@ -162,7 +162,8 @@ void check_output_folder(const std::string& folder, const std::string& what) {
     if (ec) throw InputError(what + ": cannot resolve '" + folder + "': " + ec.message());
     fs::path existing = wanted;
     // The folder itself, or the nearest parent that exists: the one a new folder goes into.
-    while (!fs::exists(existing, ec) && existing.has_relative_path()) existing = existing.parent_path();
+    while (!fs::exists(existing, ec) && existing.has_relative_path())
+        existing = existing.parent_path();
     const std::string context =
         existing == wanted ? "" : " (the existing part of '" + folder + "')";
     if (fs::is_directory(existing, ec)) check_name_lengths(wanted, existing, what);

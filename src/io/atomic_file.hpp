@@ -5,7 +5,8 @@
 // target only once it is complete. Only a regular file, or a name that does not exist yet, is
 // ever replaced: a device (/dev/null, /dev/full, one made with mknod), a FIFO, a socket or a
 // folder is refused before any work. A symbolic link is followed: the file it names is
-// replaced. Tested in tests/hardening/output_integrity_test.cpp and tests/hardening/round_two_catalogue_test.cpp.
+// replaced. Tested in tests/hardening/output_integrity_test.cpp and
+// tests/hardening/round_two_catalogue_test.cpp.
 #pragma once
 
 #include <string>

@@ -6,9 +6,9 @@
 // line links CLI11 already.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <string>
 
 #include "io/number_text.hpp"

@@ -7,14 +7,13 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "model/dh.hpp"
 #include "io/number_text.hpp"
 #include "math/input_error.hpp"
 #include "math/units.hpp"
+#include "model/dh.hpp"
 
 namespace robomech {
-namespace {
-}
+namespace {}
 
 double to_course_units(JointType type, double si_value) {
     return type == JointType::Revolute ? si_value * kDegreesPerRadian : si_value;
@@ -59,8 +58,8 @@ double parse_positive_number(const std::string& text, const std::string& what) {
 Eigen::Vector3d parse_vector3(const std::vector<std::string>& values, const std::string& option,
                               const PhysicalRange& range) {
     if (values.size() != 3)
-        throw InputError(fmt::format("{}: expected 3 values (x y z in frame 0), got {}", option,
-                                     values.size()));
+        throw InputError(
+            fmt::format("{}: expected 3 values (x y z in frame 0), got {}", option, values.size()));
     Eigen::Vector3d v;
     for (int k = 0; k < 3; ++k)
         v[k] = parse_number_in(values[k], fmt::format("{} value {}", option, k + 1), range);
@@ -89,7 +88,8 @@ Eigen::VectorXd parse_joint_values(const Robot& robot, const std::vector<std::st
                                          i + 1, to_string(joint.dh.type), range));
         }
         q[i] = from_course_units(joint.dh.type, typed);
-        const bool inside = q[i] >= joint.limits.q_min - 1e-12 && q[i] <= joint.limits.q_max + 1e-12;
+        const bool inside =
+            q[i] >= joint.limits.q_min - 1e-12 && q[i] <= joint.limits.q_max + 1e-12;
         if (range_policy == RangePolicy::Reject && !inside)
             throw InputError(fmt::format("{}: joint {} ({}) value {:g}{} is outside its range {}",
                                          option, i + 1, to_string(joint.dh.type), typed,

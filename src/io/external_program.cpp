@@ -2,11 +2,10 @@
 #include "io/external_program.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <signal.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -45,7 +44,8 @@ std::string find_program(const std::string& program) {
     return "";
 }
 
-ProgramRun run_external_program(const std::string& program, const std::vector<std::string>& arguments) {
+ProgramRun run_external_program(const std::string& program,
+                                const std::vector<std::string>& arguments) {
     ProgramRun result;
     // The output goes to a temporary file rather than a pipe, so a chatty program can never
     // block on a full pipe while we wait for it.
@@ -59,7 +59,8 @@ ProgramRun run_external_program(const std::string& program, const std::vector<st
     posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     std::vector<char*> argv = {const_cast<char*>(program.c_str())};
-    for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+    for (const std::string& argument : arguments)
+        argv.push_back(const_cast<char*>(argument.c_str()));
     argv.push_back(nullptr);
     pid_t pid = 0;
     const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);

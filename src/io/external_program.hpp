@@ -19,7 +19,8 @@ struct ProgramRun {
 };
 
 // Runs `program arguments...` and waits for it to finish.
-ProgramRun run_external_program(const std::string& program, const std::vector<std::string>& arguments);
+ProgramRun run_external_program(const std::string& program,
+                                const std::vector<std::string>& arguments);
 
 // For a SIGINT or SIGTERM handler (async-signal-safe): kills the program run_external_program
 // is waiting for, waits for it, and removes its output log, so that a gnuplot or ffmpeg cannot

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "io/course_units.hpp"
-#include "model/dh.hpp"
 #include "math/input_error.hpp"
+#include "model/dh.hpp"
 
 namespace robomech {
 namespace {

@@ -34,7 +34,7 @@ struct StagedEntry {
     fs::path target;      // what the swap replaces: final_path, or the folder a link names
     fs::path staged;      // its copy in the staging folder
     OutputKind kind = OutputKind::Folder;
-    bool ours = true;     // false: the caller that staged this run swaps it in
+    bool ours = true;  // false: the caller that staged this run swaps it in
 };
 
 struct StagingFolder {
@@ -71,7 +71,8 @@ long pid_in_output_name(const std::string& name) {
     std::size_t at = prefix.size();
     long pid = 0;
     const std::size_t pid_start = at;
-    while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at])) && at - pid_start < 10)
+    while (at < name.size() && std::isdigit(static_cast<unsigned char>(name[at])) &&
+           at - pid_start < 10)
         pid = pid * 10 + (name[at++] - '0');
     if (at == pid_start || at >= name.size() || name[at] != '-') return 0;
     const std::size_t n_start = ++at;
@@ -150,9 +151,8 @@ fs::path make_staging_folder_in(const fs::path& parent) {
     for (const StagingFolder& staging : staging_folders)
         if (staging.parent == parent) return staging.path;
     remove_stale_outputs_in(parent.string());
-    const fs::path path =
-        parent / (".robomech-" + std::to_string(::getpid()) + "-" +
-                  std::to_string(staging_counter.fetch_add(1)) + ".staging");
+    const fs::path path = parent / (".robomech-" + std::to_string(::getpid()) + "-" +
+                                    std::to_string(staging_counter.fetch_add(1)) + ".staging");
     remember_staging_folder(path.string());
     if (::mkdir(path.c_str(), 0777) != 0) {
         const std::string why = std::strerror(errno);
@@ -207,8 +207,7 @@ int move_replacing(const fs::path& from, const fs::path& to) {
 
 [[noreturn]] void fail_swap(const StagedEntry& entry, const std::string& why) {
     throw InputError("could not swap the new '" + entry.final_path.string() + "' in (from '" +
-                     entry.staged.string() + "'): " + why +
-                     "; the previous one is unchanged");
+                     entry.staged.string() + "'): " + why + "; the previous one is unchanged");
 }
 
 void swap_in(const StagedEntry& entry) {
@@ -359,7 +358,8 @@ void stage_output(const std::string& final_path, OutputKind kind, const std::str
     entry.target = entry.final_path;
     std::error_code ec;
     if (fs::is_symlink(fs::symlink_status(entry.final_path, ec)))
-        entry.target = fs::weakly_canonical(entry.final_path, ec);  // the swap replaces what it names
+        entry.target =
+            fs::weakly_canonical(entry.final_path, ec);  // the swap replaces what it names
     const fs::path parent = entry.target.parent_path();
     fs::create_directories(parent, ec);
     if (ec || !fs::is_directory(parent))

@@ -15,8 +15,8 @@ namespace robomech {
 struct PhysicalRange {
     double min;
     double max;
-    const char* unit;   // SI unit as printed after the numbers: "m", "kg", "rad/s"
-    const char* what;   // "a length", "a mass"
+    const char* unit;  // SI unit as printed after the numbers: "m", "kg", "rad/s"
+    const char* what;  // "a length", "a mass"
 };
 
 namespace physical {

@@ -44,8 +44,11 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
     const std::vector<double> v =
         parse_numbers(values, 6, option, "x y z in m, then three Euler angles in degrees");
     for (std::size_t k = 0; k < 6; ++k) {
-        if (k < 3) check_value_range(v[k], values[k], option, k, physical::kLength, 1.0, "");
-        else check_value_range(v[k], values[k], option, k, physical::kAngle, 1.0 / kRadiansPerDegree, "°");
+        if (k < 3)
+            check_value_range(v[k], values[k], option, k, physical::kLength, 1.0, "");
+        else
+            check_value_range(v[k], values[k], option, k, physical::kAngle, 1.0 / kRadiansPerDegree,
+                              "°");
     }
     EulerConvention euler = EulerConvention::XYZ;
     try {
@@ -55,10 +58,12 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
     }
     const Eigen::Vector3d angles(v[3] * kRadiansPerDegree, v[4] * kRadiansPerDegree,
                                  v[5] * kRadiansPerDegree);
-    return make_homogeneous(make_rotation_from_euler(euler, angles), Eigen::Vector3d(v[0], v[1], v[2]));
+    return make_homogeneous(make_rotation_from_euler(euler, angles),
+                            Eigen::Vector3d(v[0], v[1], v[2]));
 }
 
-Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values, const std::string& option) {
+Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values,
+                                  const std::string& option) {
     const std::vector<double> v = parse_numbers(values, 16, option, "a 4x4 matrix, row by row");
     for (std::size_t k = 0; k < 16; ++k)  // a rotation's entries are within 1, a position's 1 km
         check_value_range(v[k], values[k], option, k, physical::kLength, 1.0, "");

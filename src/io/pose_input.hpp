@@ -18,6 +18,7 @@ Eigen::Matrix4d parse_pose_with_euler_angles(const std::vector<std::string>& val
 
 // --matrix m11 m12 ... m44: 16 numbers, row-major; the rotation must be orthonormal with
 // det +1 and the last row 0 0 0 1 (InputError otherwise).
-Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values, const std::string& option);
+Eigen::Matrix4d parse_pose_matrix(const std::vector<std::string>& values,
+                                  const std::string& option);
 
 }  // namespace robomech

@@ -2,15 +2,11 @@
 // Robot description files (docs/robot-file.md): read, check every value, convert to SI.
 #include "io/robot_file.hpp"
 
-#include "io/embedded_robot.hpp"
-#include "io/yaml_fields.hpp"
-#include "math/input_error.hpp"
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -19,6 +15,10 @@
 #include <fstream>
 #include <optional>
 #include <vector>
+
+#include "io/embedded_robot.hpp"
+#include "io/yaml_fields.hpp"
+#include "math/input_error.hpp"
 #include "math/units.hpp"
 
 namespace robomech {
@@ -30,10 +30,10 @@ using yaml_fields::FieldMap;
 using yaml_fields::format_number;
 using yaml_fields::NumberRule;
 using yaml_fields::read_number;
-using yaml_fields::read_numbers;
-using yaml_fields::read_string;
 using yaml_fields::read_number_in;
+using yaml_fields::read_numbers;
 using yaml_fields::read_numbers_in;
+using yaml_fields::read_string;
 using yaml_fields::read_vector3;
 using yaml_fields::read_vector3_in;
 using yaml_fields::TypedUnit;
@@ -152,7 +152,7 @@ Eigen::Matrix4d read_placement(const FieldMap& map, const Context& context) {
 // The mesh formats the renderer reads (assimp) that robot files use; anything else (a .yaml,
 // a .png, a file without extension) is a slip, caught here with the line that names it. The
 // content is read when the robot is drawn.
-const char* const kMeshExtensions[] = {".obj", ".stl", ".ply", ".off", ".dae",
+const char* const kMeshExtensions[] = {".obj",  ".stl", ".ply", ".off", ".dae",
                                        ".gltf", ".glb", ".fbx", ".3ds"};
 const char* const kMeshExtensionsText = ".obj, .stl, .ply, .off, .dae, .gltf, .glb, .fbx, .3ds";
 
@@ -172,8 +172,8 @@ std::string read_mesh_path(const Field& field, const Context& context) {
     std::error_code error;
     const fs::file_status status = fs::status(path, error);
     if (error && status.type() != fs::file_type::not_found)  // a symbolic-link loop, no access
-        field.fail(fmt::format("mesh file '{}' cannot be opened: {}", path.string(),
-                               error.message()));
+        field.fail(
+            fmt::format("mesh file '{}' cannot be opened: {}", path.string(), error.message()));
     if (status.type() == fs::file_type::not_found || (error && !fs::exists(status))) {
         std::string hint;
         if (relative) {
@@ -258,7 +258,8 @@ void read_joint(const Field& field, int number, const Context& context, Joint* j
         yaml_fields::read_choice(map.required("type"), {"revolute", "prismatic"}) == "revolute";
     joint->dh.type = revolute ? JointType::Revolute : JointType::Prismatic;
     const TypedUnit angle = context.angle_unit();
-    joint->dh.theta = context.to_si_angle(read_number_in(map.required("theta"), physical::kAngle, angle));
+    joint->dh.theta =
+        context.to_si_angle(read_number_in(map.required("theta"), physical::kAngle, angle));
     joint->dh.d = read_number_in(map.required("d"), physical::kLength);
     joint->dh.a = read_number_in(map.required("a"), physical::kLength);
     joint->dh.set_alpha(
@@ -269,9 +270,9 @@ void read_joint(const Field& field, int number, const Context& context, Joint* j
         return revolute ? context.to_si_angle(value) : value;
     };
     const Field range = map.required("range");
-    const std::vector<double> bounds =
-        revolute ? read_numbers_in(range, 2, 2, physical::kAngle, angle)
-                 : read_numbers_in(range, 2, 2, physical::kLength);
+    const std::vector<double> bounds = revolute
+                                           ? read_numbers_in(range, 2, 2, physical::kAngle, angle)
+                                           : read_numbers_in(range, 2, 2, physical::kLength);
     if (bounds[0] > bounds[1]) {
         range.fail(fmt::format("expected [min, max] with min <= max, got [{}, {}]",
                                format_number(bounds[0]), format_number(bounds[1])));
@@ -285,8 +286,8 @@ void read_joint(const Field& field, int number, const Context& context, Joint* j
         return to_si_joint(revolute ? read_number_in(field, revolute_range, context.angle_unit(per))
                                     : read_number_in(field, prismatic_range));
     };
-    limits.v_max = read_rate(map.required("v_max"), physical::kRevoluteSpeed,
-                             physical::kPrismaticSpeed, "/s");
+    limits.v_max =
+        read_rate(map.required("v_max"), physical::kRevoluteSpeed, physical::kPrismaticSpeed, "/s");
     limits.a_max = read_rate(map.required("a_max"), physical::kRevoluteAcceleration,
                              physical::kPrismaticAcceleration, "/s²");
     const std::optional<Field> d_max = map.optional("d_max");
@@ -397,12 +398,13 @@ Robot load_robot_from_text(const std::string& yaml_text, const std::string& sour
         throw InputError(fmt::format("{}: the text is {} bytes; a robot description may hold {}",
                                      source_name, yaml_text.size(), size_limit_text()));
     }
-    const YAML::Node document = yaml_fields::load_one_document(yaml_text, source_name, "a robot file");
+    const YAML::Node document =
+        yaml_fields::load_one_document(yaml_text, source_name, "a robot file");
     if (document.IsNull()) {
-        throw InputError(fmt::format(
-            "{}:1: the file is empty; expected a robot description: a map with name, "
-            "dh_convention, angle_unit and joints",
-            source_name));
+        throw InputError(
+            fmt::format("{}:1: the file is empty; expected a robot description: a map with name, "
+                        "dh_convention, angle_unit and joints",
+                        source_name));
     }
     fs::path base;
     try {

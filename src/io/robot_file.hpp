@@ -6,10 +6,10 @@
 // Tested in tests/io/robot_file_test.cpp and tests/io/robot_file_errors_test.cpp.
 #pragma once
 
-#include "model/robot.hpp"
-
 #include <cstdint>
 #include <string>
+
+#include "model/robot.hpp"
 
 namespace robomech {
 

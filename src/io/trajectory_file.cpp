@@ -122,8 +122,8 @@ void write_trajectory_mat(const std::string& path, const SampledTrajectory& samp
     const bool closed = Mat_Close(file) == 0;
     if (!written || !closed || !mat_file_reads_back(temporary, samples)) {
         std::remove(temporary.c_str());
-        throw InputError(what + ": could not write '" + path + "' (through '" +
-                         temporary.string() + "'); the previous file, if any, is unchanged");
+        throw InputError(what + ": could not write '" + path + "' (through '" + temporary.string() +
+                         "'); the previous file, if any, is unchanged");
     }
     if (std::rename(temporary.c_str(), target.c_str()) != 0) {
         const std::string reason = std::strerror(errno);

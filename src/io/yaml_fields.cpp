@@ -2,24 +2,24 @@
 // Checked reading of YAML values with file, line and field path in every message.
 #include "io/yaml_fields.hpp"
 
-#include "io/number_text.hpp"
-#include "math/input_error.hpp"
-
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <system_error>
 #include <utility>
+
+#include "io/number_text.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech::yaml_fields {
 namespace {
@@ -167,16 +167,18 @@ private:
     void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
         add(mark, 1);
         if (static_cast<int>(stack_.size()) >= kMaxYamlDepth)
-            throw InputError(fmt::format("{}:{}: lists and maps nested more than {} deep; {} "
-                                         "needs a few levels",
-                                         source_, mark.line + 1, kMaxYamlDepth, kind_));
+            throw InputError(
+                fmt::format("{}:{}: lists and maps nested more than {} deep; {} "
+                            "needs a few levels",
+                            source_, mark.line + 1, kMaxYamlDepth, kind_));
         stack_.push_back({anchor, count_ - 1});
     }
     void close() {
         if (stack_.empty()) return;
         const Open done = stack_.back();
         stack_.pop_back();
-        if (done.anchor != YAML::NullAnchor) anchor_sizes_[done.anchor] = count_ - done.count_before;
+        if (done.anchor != YAML::NullAnchor)
+            anchor_sizes_[done.anchor] = count_ - done.count_before;
     }
 
     std::string source_, kind_;
@@ -211,9 +213,10 @@ YAML::Node load_one_document(const std::string& text, const std::string& source,
                     "{}:{}: not valid YAML: a ',' outside a list [ ] or a map {{ }} (column {})",
                     source, second.line + 1, second.column + 1));
             }
-            throw InputError(fmt::format("{}:{}: a second YAML document starts here; {} holds "
-                                         "exactly one",
-                                         source, second.line + 1, kind));
+            throw InputError(
+                fmt::format("{}:{}: a second YAML document starts here; {} holds "
+                            "exactly one",
+                            source, second.line + 1, kind));
         }
         if (documents == 0) return YAML::Node(YAML::NodeType::Null);
         return YAML::Load(text);
@@ -230,9 +233,10 @@ void check_text_encoding(const std::string& text, const std::string& source) {
     for (std::size_t k = 0; k < text.size();) {
         const unsigned char c = static_cast<unsigned char>(text[k]);
         const auto refuse = [&](const std::string& what) {
-            throw InputError(fmt::format("{}:{}: the file is not valid UTF-8 text ({} at column "
-                                         "{}); save it as UTF-8",
-                                         source, line, what, k - line_start + 1));
+            throw InputError(
+                fmt::format("{}:{}: the file is not valid UTF-8 text ({} at column "
+                            "{}); save it as UTF-8",
+                            source, line, what, k - line_start + 1));
         };
         if (c == 0) refuse("a NUL byte");
         if (c == '\n') {
@@ -245,7 +249,10 @@ void check_text_encoding(const std::string& text, const std::string& source) {
         }
         // The length of the sequence from its first byte, and the smallest code point it may
         // encode (a longer form than needed is not UTF-8).
-        const int length = (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 0;
+        const int length = (c & 0xe0) == 0xc0   ? 2
+                           : (c & 0xf0) == 0xe0 ? 3
+                           : (c & 0xf8) == 0xf0 ? 4
+                                                : 0;
         if (length == 0 || k + length > text.size()) refuse(fmt::format("byte 0x{:02x}", c));
         unsigned code = c & (0x7f >> length);
         for (int j = 1; j < length; ++j) {
@@ -273,7 +280,8 @@ Field::Field(std::string source, YAML::Node node, std::string path, int line)
     : source_(std::move(source)), node_(std::move(node)), path_(std::move(path)), line_(line) {}
 
 std::string Field::where() const {
-    return fmt::format("{}:{}: {}", source_, line_, path_.empty() ? "top level" : "field '" + path_ + "'");
+    return fmt::format("{}:{}: {}", source_, line_,
+                       path_.empty() ? "top level" : "field '" + path_ + "'");
 }
 
 void Field::fail(const std::string& message) const { throw InputError(where() + ": " + message); }
@@ -385,8 +393,8 @@ double read_number_in(const Field& field, const PhysicalRange& range, const Type
         case Parsed::NotNumber:
             field.fail(fmt::format("expected {}, got {}", wanted, field.describe()));
         case Parsed::NotFinite:
-            field.fail(fmt::format("expected {}, got {} (NaN and infinity are not allowed)",
-                                   wanted, field.describe()));
+            field.fail(fmt::format("expected {}, got {} (NaN and infinity are not allowed)", wanted,
+                                   field.describe()));
         case Parsed::TooSmall:
             field.fail(fmt::format("expected {}, got {}, which {}", wanted, field.describe(),
                                    describe_number_problem(NumberTextKind::TooSmall)));
@@ -427,9 +435,10 @@ std::string read_checked_text(const Field& field, bool line_breaks_allowed) {
         const unsigned char c = static_cast<unsigned char>(text[k]);
         const bool allowed_break = line_breaks_allowed && (c == '\n' || c == '\t');
         if ((c < 0x20 || c == 0x7f) && !allowed_break)
-            field.fail(fmt::format("the text holds a control character (0x{:02x}) at position "
-                                   "{}; names and paths must be printable",
-                                   c, k + 1));
+            field.fail(
+                fmt::format("the text holds a control character (0x{:02x}) at position "
+                            "{}; names and paths must be printable",
+                            c, k + 1));
     }
     return text;
 }

@@ -5,9 +5,9 @@
 // Internal to src/io: yaml-cpp stays out of the public headers. Format: docs/robot-file.md.
 #pragma once
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 #include <string>

@@ -24,7 +24,8 @@ void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, Ch
         const double theta = joint_theta(row, q[i - 1]), d = joint_d(row, q[i - 1]);
         const double ct = std::cos(theta), st = std::sin(theta);  // once for both products
         poses.M_im1_i[i] = make_dh_transform(robot.convention, row, ct, st, d);
-        poses.M_0[i] = compose_with_dh_transform(poses.M_0[i - 1], robot.convention, row, ct, st, d);
+        poses.M_0[i] =
+            compose_with_dh_transform(poses.M_0[i - 1], robot.convention, row, ct, st, d);
     }
     poses.M_0_t = poses.M_0[n] * robot.M_n_t;
 }

@@ -36,7 +36,8 @@ Eigen::VectorXd wrap_into_ranges(const Robot& robot, const Eigen::VectorXd& q) {
         const JointLimits& limits = robot.joints[i].limits;
         for (const double shift : {0.0, 2 * kPi, -2 * kPi, 4 * kPi, -4 * kPi}) {
             const double candidate = q[i] + shift;
-            if (candidate >= limits.q_min - kRangeMargin && candidate <= limits.q_max + kRangeMargin) {
+            if (candidate >= limits.q_min - kRangeMargin &&
+                candidate <= limits.q_max + kRangeMargin) {
                 wrapped[i] = candidate;
                 break;
             }
@@ -74,7 +75,8 @@ int choose_nearest_admissible(const Robot& robot, const std::vector<IkSolution>&
         for (int i = 0; i < robot.dof(); ++i)
             time = std::max(time, std::abs(delta[i]) / robot.joints[i].limits.v_max);
         const double distance = delta.norm();
-        if (time < best_time - 1e-12 || (std::abs(time - best_time) <= 1e-12 && distance < best_distance)) {
+        if (time < best_time - 1e-12 ||
+            (std::abs(time - best_time) <= 1e-12 && distance < best_distance)) {
             best = static_cast<int>(k);
             best_time = time;
             best_distance = distance;
@@ -99,8 +101,8 @@ void check_goal_pose(const Eigen::Matrix4d& M, const std::string& what) {
     const double error = measure_rigidity_error(M);
     if (error > kRigidityLimit) {
         std::ostringstream text;
-        text << what << ": the rotation is not orthonormal with det +1 (largest deviation "
-             << error << ", allowed " << kRigidityLimit << ")";
+        text << what << ": the rotation is not orthonormal with det +1 (largest deviation " << error
+             << ", allowed " << kRigidityLimit << ")";
         throw InputError(text.str());
     }
 }

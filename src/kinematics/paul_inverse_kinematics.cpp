@@ -5,9 +5,9 @@
 
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
-#include "model/dh.hpp"
 #include "math/input_error.hpp"
 #include "math/units.hpp"
+#include "model/dh.hpp"
 
 namespace robomech {
 namespace {
@@ -24,9 +24,10 @@ Eigen::Matrix3d rotation_of(const Eigen::Matrix4d& M) { return M.topLeftCorner<3
 std::string describe_paul_family_mismatch(const Robot& robot) {
     if (robot.convention != DhConvention::Standard)
         return "the closed form is written for the standard DH convention";
-    if (robot.dof() != 6) return "the family has 6 joints, this robot has " + std::to_string(robot.dof());
+    if (robot.dof() != 6)
+        return "the family has 6 joints, this robot has " + std::to_string(robot.dof());
     const JointType expected[6] = {JointType::Revolute, JointType::Prismatic, JointType::Prismatic,
-                                   JointType::Revolute, JointType::Revolute, JointType::Revolute};
+                                   JointType::Revolute, JointType::Revolute,  JointType::Revolute};
     for (int i = 0; i < 6; ++i)
         if (robot.joints[i].dh.type != expected[i])
             return "joint " + std::to_string(i + 1) + " is " + to_string(robot.joints[i].dh.type) +
@@ -34,9 +35,12 @@ std::string describe_paul_family_mismatch(const Robot& robot) {
     const auto& j = robot.joints;
     for (int i = 0; i < 6; ++i)
         if (!is_zero(j[i].dh.a)) return "a" + std::to_string(i + 1) + " is not 0";
-    if (!is_zero(std::sin(j[0].dh.alpha()))) return "joint 2 is not parallel to joint 1 (α1 ≠ 0, 180°)";
-    if (!is_unit(std::sin(j[1].dh.alpha()))) return "joint 3 is not perpendicular to joint 2 (α2 ≠ ±90°)";
-    if (!is_zero(j[3].dh.d) || !is_zero(j[4].dh.d)) return "the wrist is not spherical (d4 or d5 ≠ 0)";
+    if (!is_zero(std::sin(j[0].dh.alpha())))
+        return "joint 2 is not parallel to joint 1 (α1 ≠ 0, 180°)";
+    if (!is_unit(std::sin(j[1].dh.alpha())))
+        return "joint 3 is not perpendicular to joint 2 (α2 ≠ ±90°)";
+    if (!is_zero(j[3].dh.d) || !is_zero(j[4].dh.d))
+        return "the wrist is not spherical (d4 or d5 ≠ 0)";
     if (!is_unit(std::sin(j[3].dh.alpha())) || !is_unit(std::sin(j[4].dh.alpha())))
         return "the wrist is not spherical (α4 or α5 ≠ ±90°)";
     return "";
@@ -68,8 +72,8 @@ PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Eigen::Matr
 
     // Step 2: q1, q2, q3. With the arm at q = 0 the carriage sits at height z_at_zero on Z0 and
     // joint 3 slides along the horizontal direction of azimuth azimuth_at_zero; joint 1 turns it.
-    const RigidTransform M_0_2_at_zero =
-        make_dh_transform(standard, joints[0].dh, 0.0) * make_dh_transform(standard, joints[1].dh, 0.0);
+    const RigidTransform M_0_2_at_zero = make_dh_transform(standard, joints[0].dh, 0.0) *
+                                         make_dh_transform(standard, joints[1].dh, 0.0);
     const double z_at_zero = M_0_2_at_zero.p.z();
     const double lift_direction = joints[0].dh.cos_alpha();  // Z1 = ±Z0
     const double azimuth_at_zero = std::atan2(M_0_2_at_zero.R(1, 2), M_0_2_at_zero.R(0, 2));

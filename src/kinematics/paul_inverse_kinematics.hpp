@@ -24,18 +24,18 @@ std::string describe_paul_family_mismatch(const Robot& robot);
 
 // The intermediate results of the method, for a lesson to print.
 struct PaulArmBranch {
-    double radius_sign = 1.0;            // +1: d3 = +r; -1: d3 = -r, base turned by 180°
-    Eigen::Vector3d q_arm;               // q1 (rad), q2 (m), q3 (m)
-    Eigen::Matrix3d R_0_3;               // from the solved q1..q3
-    Eigen::Matrix3d R_3_6;               // R03⁻¹ R06 = R03ᵀ R06
+    double radius_sign = 1.0;  // +1: d3 = +r; -1: d3 = -r, base turned by 180°
+    Eigen::Vector3d q_arm;     // q1 (rad), q2 (m), q3 (m)
+    Eigen::Matrix3d R_0_3;     // from the solved q1..q3
+    Eigen::Matrix3d R_3_6;     // R03⁻¹ R06 = R03ᵀ R06
 };
 
 struct PaulSteps {
-    Eigen::Matrix4d M_0_t;               // the goal
-    Eigen::Matrix4d M_0_n;               // the goal of the last frame: M0t · Mnt⁻¹
-    Eigen::Vector3d wrist_centre;        // in frame 0, m
-    double radius = 0.0;                 // horizontal distance of the wrist centre from Z0, m
-    double height = 0.0;                 // its height, m
+    Eigen::Matrix4d M_0_t;         // the goal
+    Eigen::Matrix4d M_0_n;         // the goal of the last frame: M0t · Mnt⁻¹
+    Eigen::Vector3d wrist_centre;  // in frame 0, m
+    double radius = 0.0;           // horizontal distance of the wrist centre from Z0, m
+    double height = 0.0;           // its height, m
     std::array<PaulArmBranch, 2> arm;
 };
 

@@ -18,7 +18,6 @@
 namespace robomech {
 namespace {
 
-
 Eigen::Matrix4d rows(std::initializer_list<double> values) {
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
     int k = 0;
@@ -70,18 +69,23 @@ Eigen::Matrix4d worked_example_goal_pose() {
 
 Eigen::VectorXd default_lesson_velocities(const Robot& robot) {
     constexpr double deg = kRadiansPerDegree;
-    if (is_course_robot(robot)) return (Eigen::VectorXd(6) << 30 * deg, 0.20, -0.10, 45 * deg, -60 * deg, 90 * deg).finished();
+    if (is_course_robot(robot))
+        return (Eigen::VectorXd(6) << 30 * deg, 0.20, -0.10, 45 * deg, -60 * deg, 90 * deg)
+            .finished();
     Eigen::VectorXd qd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
+    for (int i = 0; i < robot.dof(); ++i)
+        qd[i] = (i % 2 ? -0.5 : 0.5) * robot.joints[i].limits.v_max;
     return qd;
 }
 
 Eigen::VectorXd default_lesson_accelerations(const Robot& robot) {
     constexpr double deg = kRadiansPerDegree;
     if (is_course_robot(robot))
-        return (Eigen::VectorXd(6) << 60 * deg, 0.30, -0.20, 90 * deg, -120 * deg, 150 * deg).finished();
+        return (Eigen::VectorXd(6) << 60 * deg, 0.30, -0.20, 90 * deg, -120 * deg, 150 * deg)
+            .finished();
     Eigen::VectorXd qdd(robot.dof());
-    for (int i = 0; i < robot.dof(); ++i) qdd[i] = (i % 2 ? 0.5 : -0.5) * robot.joints[i].limits.a_max;
+    for (int i = 0; i < robot.dof(); ++i)
+        qdd[i] = (i % 2 ? 0.5 : -0.5) * robot.joints[i].limits.a_max;
     return qdd;
 }
 
@@ -152,9 +156,9 @@ std::string compare_with_library(const Robot& robot, const PaulIkResult& paul,
     for (int i = 0; i < robot.dof(); ++i) {
         const double right = paul.solutions[closest].q[i];
         if (std::abs(joint_gap(i, right, printed[i])) <= 1e-9) continue;
-        differences += fmt::format("{}q{} = {} instead of {}", differences.empty() ? "" : ", ", i + 1,
-                                   show_joint_value(robot, i, printed[i]),
-                                   show_joint_value(robot, i, right));
+        differences +=
+            fmt::format("{}q{} = {} instead of {}", differences.empty() ? "" : ", ", i + 1,
+                        show_joint_value(robot, i, printed[i]), show_joint_value(robot, i, right));
     }
     return fmt::format("{} (correct: NS{})", differences, closest + 1);
 }
@@ -174,14 +178,17 @@ const CourseNotesLayout kPart2Layout{2, false, SlipLineDetail::JointsAndToolMiss
 
 }  // namespace
 
-std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(const Robot& course_robot) {
+std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(
+    const Robot& course_robot) {
     std::vector<CourseNotesFormula<PaulIkResult>> columns;
     for (std::size_t k = 0; k < 4; ++k) {
         const bool positive_radius = k % 2 == 0;  // NS3 repeats NS1's formulas, NS4 NS2's
         const std::string slip =
             positive_radius ? std::string(kPart2WristSlip)
-                            : std::string("the table keeps q1 for a negative radius, where the base "
-                                          "must turn by 180°; ") + kPart2WristSlip;
+                            : std::string(
+                                  "the table keeps q1 for a negative radius, where the base "
+                                  "must turn by 180°; ") +
+                                  kPart2WristSlip;
         columns.push_back(
             {fmt::format("NS{}", k + 1),
              positive_radius ? kPart2PrintedPositiveRadius : kPart2PrintedNegativeRadius,
@@ -225,14 +232,16 @@ std::function<Eigen::MatrixXd(const Part1State&)> printed_pose(
     return [of_q](const Part1State& s) -> Eigen::MatrixXd { return of_q(s.q); };
 }
 
-// M01 ... M56, one joint each. Every entry below is copied from the notes' Part 1, symbol by symbol.
+// M01 ... M56, one joint each. Every entry below is copied from the notes' Part 1, symbol by
+// symbol.
 std::vector<Part1Formula> part1_joint_frames(double w0) {
     std::vector<Part1Formula> frames;
     frames.push_back({"M01", "[C1 -S1 0 0; S1 C1 0 0; 0 0 1 0; 0 0 0 1]", "the same", "",
                       printed_pose([](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
                           return rows({C1, -S1, 0, 0, S1, C1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-                      }), library_pose(0, 1)});
+                      }),
+                      library_pose(0, 1)});
     frames.push_back({"M12", "[0 0 1 0; 1 0 0 0; 0 1 0 w; 0 0 0 1]",
                       "[0 0 1 0; 1 0 0 0; 0 1 0 h; 0 0 0 1]",
                       "printed with the arm length w as its z translation; joint 2 moves the "
@@ -240,12 +249,14 @@ std::vector<Part1Formula> part1_joint_frames(double w0) {
                       printed_pose([w0](const Eigen::VectorXd& q) {
                           const double w = q[2] + w0;
                           return rows({0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, w, 0, 0, 0, 1});
-                      }), library_pose(1, 2)});
+                      }),
+                      library_pose(1, 2)});
     frames.push_back({"M23", "[1 0 0 0; 0 1 0 0; 0 0 1 w; 0 0 0 1]", "the same", "",
                       printed_pose([w0](const Eigen::VectorXd& q) {
                           const double w = q[2] + w0;
                           return rows({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, w, 0, 0, 0, 1});
-                      }), library_pose(2, 3)});
+                      }),
+                      library_pose(2, 3)});
     frames.push_back({"M34", "[C4 0 S4 0; S4 0 -C4 0; 0 1 0 0; 0 0 0 1]",
                       "[S4 0 -C4 0; -C4 0 -S4 0; 0 1 0 0; 0 0 0 1]",
                       "printed for θ4 = q4, but the DH table has θ4 = q4 + 270°, so cos θ4 = S4 "
@@ -253,7 +264,8 @@ std::vector<Part1Formula> part1_joint_frames(double w0) {
                       printed_pose([](const Eigen::VectorXd& q) {
                           const double C4 = std::cos(q[3]), S4 = std::sin(q[3]);
                           return rows({C4, 0, S4, 0, S4, 0, -C4, 0, 0, 1, 0, 0, 0, 0, 0, 1});
-                      }), library_pose(3, 4)});
+                      }),
+                      library_pose(3, 4)});
     frames.push_back({"M45", "[C5 0 S5 0; S5 0 -C5 0; 0 1 0 0; 0 0 0 1]",
                       "[-S5 0 C5 0; C5 0 S5 0; 0 1 0 0; 0 0 0 1]",
                       "printed for θ5 = q5, but the DH table has θ5 = q5 + 90°, so cos θ5 = -S5 "
@@ -261,12 +273,14 @@ std::vector<Part1Formula> part1_joint_frames(double w0) {
                       printed_pose([](const Eigen::VectorXd& q) {
                           const double C5 = std::cos(q[4]), S5 = std::sin(q[4]);
                           return rows({C5, 0, S5, 0, S5, 0, -C5, 0, 0, 1, 0, 0, 0, 0, 0, 1});
-                      }), library_pose(4, 5)});
+                      }),
+                      library_pose(4, 5)});
     frames.push_back({"M56", "[C6 -S6 0 0; S6 C6 0 0; 0 0 1 0; 0 0 0 1]", "the same", "",
                       printed_pose([](const Eigen::VectorXd& q) {
                           const double C6 = std::cos(q[5]), S6 = std::sin(q[5]);
                           return rows({C6, -S6, 0, 0, S6, C6, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-                      }), library_pose(5, 6)});
+                      }),
+                      library_pose(5, 6)});
     return frames;
 }
 
@@ -279,14 +293,17 @@ std::vector<Part1Formula> part1_arm_frames(double h0, double w0) {
                       printed_pose([h0](const Eigen::VectorXd& q) {
                           const double C1 = std::cos(q[0]), S1 = std::sin(q[0]), h = q[1] + h0;
                           return rows({S1, 0, C1, 0, C1, 0, S1, 0, 0, 1, 0, h, 0, 0, 0, 1});
-                      }), library_pose(0, 2)});
+                      }),
+                      library_pose(0, 2)});
     // The notes print "Cθ" for the (2,1) entry: read as C1.
-    frames.push_back({"M03", "[-S1 0 C1 C1·w; C1 0 S1 S1·w; 0 1 0 h; 0 0 0 1]", "the same", "",
-                      printed_pose([h0, w0](const Eigen::VectorXd& q) {
-                          const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
-                          const double h = q[1] + h0, w = q[2] + w0;
-                          return rows({-S1, 0, C1, C1 * w, C1, 0, S1, S1 * w, 0, 1, 0, h, 0, 0, 0, 1});
-                      }), library_pose(0, 3)});
+    frames.push_back(
+        {"M03", "[-S1 0 C1 C1·w; C1 0 S1 S1·w; 0 1 0 h; 0 0 0 1]", "the same", "",
+         printed_pose([h0, w0](const Eigen::VectorXd& q) {
+             const double C1 = std::cos(q[0]), S1 = std::sin(q[0]);
+             const double h = q[1] + h0, w = q[2] + w0;
+             return rows({-S1, 0, C1, C1 * w, C1, 0, S1, S1 * w, 0, 1, 0, h, 0, 0, 0, 1});
+         }),
+         library_pose(0, 3)});
     return frames;
 }
 
@@ -302,7 +319,8 @@ std::vector<Part1Formula> part1_wrist_frames(double h0, double w0) {
                           const double h = q[1] + h0, w = q[2] + w0;
                           return rows({-S1 * C4, C1, -S1 * S4, C1 * w, C1 * C4, S1, C1 * S4, S1 * w,
                                        S4, 0, -C4, h, 0, 0, 0, 1});
-                      }), library_pose(0, 4)});
+                      }),
+                      library_pose(0, 4)});
     frames.push_back({"M05",
                       "[-S1C4C5+C1S5 -S1S4 -S1C4S5-C1C5 C1·w; C1C4C5+S1S5 C1S4 C1C4S5-S1C5 S1·w; "
                       "S4C5 -C4 S4S5 h; 0 0 0 1]",
@@ -315,10 +333,12 @@ std::vector<Part1Formula> part1_wrist_frames(double h0, double w0) {
                           const double h = q[1] + h0, w = q[2] + w0;
                           return rows({-S1 * C4 * C5 + C1 * S5, -S1 * S4, -S1 * C4 * S5 - C1 * C5,
                                        C1 * w, C1 * C4 * C5 + S1 * S5, C1 * S4,
-                                       C1 * C4 * S5 - S1 * C5, S1 * w, S4 * C5, -C4, S4 * S5, h,
-                                       0, 0, 0, 1});
-                      }), library_pose(0, 5)});
-    frames.push_back({"M06", "M05 · M56 multiplied out, a = -S1C4C5+C1S5, b = C1C4C5+S1S5: "
+                                       C1 * C4 * S5 - S1 * C5, S1 * w, S4 * C5, -C4, S4 * S5, h, 0,
+                                       0, 0, 1});
+                      }),
+                      library_pose(0, 5)});
+    frames.push_back({"M06",
+                      "M05 · M56 multiplied out, a = -S1C4C5+C1S5, b = C1C4C5+S1S5: "
                       "[aC6-S1S4S6 -aS6-S1S4C6 -S1C4S5-C1C5 C1·w; bC6+C1S4S6 -bS6+C1S4C6 "
                       "C1C4S5-S1C5 S1·w; S4C5C6-C4S6 -S4C5S6-C4C6 S4S5 h; 0 0 1]",
                       "M05 · M56 with θ4 = q4 + 270°, θ5 = q5 + 90°",
@@ -331,12 +351,12 @@ std::vector<Part1Formula> part1_wrist_frames(double h0, double w0) {
                           const double h = q[1] + h0, w = q[2] + w0;
                           const double a = -S1 * C4 * C5 + C1 * S5, b = C1 * C4 * C5 + S1 * S5;
                           return rows({a * C6 - S1 * S4 * S6, a * (-S6) - S1 * S4 * C6,
-                                       -S1 * C4 * S5 - C1 * C5, C1 * w,
-                                       b * C6 + C1 * S4 * S6, b * (-S6) + C1 * S4 * C6,
-                                       C1 * C4 * S5 - S1 * C5, S1 * w,
+                                       -S1 * C4 * S5 - C1 * C5, C1 * w, b * C6 + C1 * S4 * S6,
+                                       b * (-S6) + C1 * S4 * C6, C1 * C4 * S5 - S1 * C5, S1 * w,
                                        S4 * C5 * C6 - C4 * S6, -S4 * C5 * S6 - C4 * C6, S4 * S5, h,
                                        0, 0, 0, 1});
-                      }), library_pose(0, 6)});
+                      }),
+                      library_pose(0, 6)});
     return frames;
 }
 
@@ -356,8 +376,8 @@ std::vector<CourseNotesFormula<Part1State>> course_notes_part1_frames(const Robo
 }
 
 nlohmann::json print_course_notes_part1(const Robot& course_robot, const Part1State& state) {
-    return print_course_notes(kPart1Layout,
-                              evaluate_course_notes(course_notes_part1_frames(course_robot), state));
+    return print_course_notes(
+        kPart1Layout, evaluate_course_notes(course_notes_part1_frames(course_robot), state));
 }
 
 }  // namespace robomech
@@ -371,27 +391,28 @@ namespace {
 // Screw matrices, a screw in another frame and the velocity matrix of the hand.
 std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
     std::vector<CourseNotesFormula<Part3State>> formulas;
-    formulas.push_back(
-        {"screw matrices in frame 0", "L0i = M0,i-1 · Li · M(i-1,0)", "the same", "",
-         [](const Part3State& s) {
-             Eigen::MatrixXd stacked(24, 4);
-             for (int i = 1; i <= 6; ++i)
-                 stacked.middleRows<4>(4 * (i - 1)) =
-                     s.poses.M_0[i - 1].to_matrix() * make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() *
-                     invert_homogeneous(s.poses.M_0[i - 1].to_matrix());
-             return stacked;
-         },
-         [](const Part3State& s) {
-             Eigen::MatrixXd stacked(24, 4);
-             for (int i = 1; i <= 6; ++i) stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_0[i].to_matrix();
-             return stacked;
-         }});
+    formulas.push_back({"screw matrices in frame 0", "L0i = M0,i-1 · Li · M(i-1,0)", "the same", "",
+                        [](const Part3State& s) {
+                            Eigen::MatrixXd stacked(24, 4);
+                            for (int i = 1; i <= 6; ++i)
+                                stacked.middleRows<4>(4 * (i - 1)) =
+                                    s.poses.M_0[i - 1].to_matrix() *
+                                    make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() *
+                                    invert_homogeneous(s.poses.M_0[i - 1].to_matrix());
+                            return stacked;
+                        },
+                        [](const Part3State& s) {
+                            Eigen::MatrixXd stacked(24, 4);
+                            for (int i = 1; i <= 6; ++i)
+                                stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_0[i].to_matrix();
+                            return stacked;
+                        }});
     formulas.push_back(
         {"a screw seen from another frame", "L(2) = M21 · L(1) · M12", "the same", "",
          // The screw of joint 6 seen from frame 1, carried to frame 2 by the printed rule.
          [](const Part3State& s) -> Eigen::MatrixXd {
-             const Eigen::Matrix4d L_in_1 =
-                 change_frame(invert_homogeneous(s.poses.M_0[1].to_matrix()), s.screws.L_0[6].to_matrix());
+             const Eigen::Matrix4d L_in_1 = change_frame(
+                 invert_homogeneous(s.poses.M_0[1].to_matrix()), s.screws.L_0[6].to_matrix());
              const Eigen::Matrix4d M_2_1 = invert_homogeneous(s.poses.M_im1_i[2].to_matrix());
              return M_2_1 * L_in_1 * invert_homogeneous(M_2_1);
          },
@@ -416,7 +437,8 @@ std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
 }
 
 // The velocities of points (the wrist centre, the TCP), the Jacobian and its inverse.
-std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(const Robot& course_robot) {
+std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
+    const Robot& course_robot) {
     const Eigen::Matrix4d M_6_t = course_robot.M_n_t.to_matrix();  // the TCP, 0.10 m along Z6
     const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
     std::vector<CourseNotesFormula<Part3State>> formulas;
@@ -431,15 +453,14 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(const 
          [](const Part3State& s) -> Eigen::MatrixXd {
              return s.velocities.W_0[6].apply(s.poses.M_0[6].p);
          }});
-    formulas.push_back(
-        {"position of the TCP", "P(0) = W0i · P(i)", "P(0) = M0i · P(i)",
-         "W0i gives the velocity of a point, not its position: P(0) = M06 · P(6)",
-         [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.velocities.W_0[6].to_matrix() * tcp_in_6()).head<3>();
-         },
-         [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.poses.M_0[6].to_matrix() * tcp_in_6()).head<3>();
-         }});
+    formulas.push_back({"position of the TCP", "P(0) = W0i · P(i)", "P(0) = M0i · P(i)",
+                        "W0i gives the velocity of a point, not its position: P(0) = M06 · P(6)",
+                        [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
+                            return (s.velocities.W_0[6].to_matrix() * tcp_in_6()).head<3>();
+                        },
+                        [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
+                            return (s.poses.M_0[6].to_matrix() * tcp_in_6()).head<3>();
+                        }});
     formulas.push_back(
         {"velocity of the TCP", "Ṗ(0) = W06 · P(0)", "the same", "",
          [](const Part3State& s) -> Eigen::MatrixXd {
@@ -448,15 +469,20 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(const 
          [](const Part3State& s) -> Eigen::MatrixXd {
              return s.velocities.W_0.back().apply(s.poses.M_0_t.p);
          }});
-    formulas.push_back({"size of the Jacobian", "\"number of joint x number of joint\"", "6 × n",
+    formulas.push_back({"size of the Jacobian",
+                        "\"number of joint x number of joint\"",
+                        "6 × n",
                         "J has 6 rows (3 angular, 3 linear) and one column per joint: 6 × n, "
                         "square here only because this robot has 6 joints",
-                        {}, {}});
-    formulas.push_back({"inverse velocity", "det J < tiny: J⁻¹; det J > tiny: \"divide by J\"",
+                        {},
+                        {}});
+    formulas.push_back({"inverse velocity",
+                        "det J < tiny: J⁻¹; det J > tiny: \"divide by J\"",
                         "|det J| ≥ tiny: q̇ = J⁻¹ v; below: damped least squares",
                         "the test is reversed, and 'divide by J' (MATLAB's J\\v) is J⁻¹ v "
                         "again: below tiny J⁻¹ must not be used at all",
-                        {}, {}});
+                        {},
+                        {}});
     return formulas;
 }
 
@@ -470,9 +496,10 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_velocity(const Ro
     return formulas;
 }
 
-nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot, const Part3State& state) {
-    return print_course_notes(kPart3Layout,
-                              evaluate_course_notes(course_notes_part3_velocity(course_robot), state));
+nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot,
+                                                 const Part3State& state) {
+    return print_course_notes(
+        kPart3Layout, evaluate_course_notes(course_notes_part3_velocity(course_robot), state));
 }
 
 nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
@@ -481,17 +508,20 @@ nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
         kPart3Layout, evaluate_course_notes(course_notes_part3_acceleration(course_robot), state));
 }
 
-std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(const Robot& course_robot) {
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
+    const Robot& course_robot) {
     std::vector<CourseNotesFormula<Part3State>> formulas;
-    formulas.push_back(
-        {"acceleration matrices", "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
-         "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",
-         [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
-             const DhDerivativeRoute route =
-                 compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
-             return route.accelerations.H_0[6].to_matrix();
-         },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[6].to_matrix(); }});
+    formulas.push_back({"acceleration matrices",
+                        "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
+                        "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",
+                        [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
+                            const DhDerivativeRoute route =
+                                compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
+                            return route.accelerations.H_0[6].to_matrix();
+                        },
+                        [](const Part3State& s) -> Eigen::MatrixXd {
+                            return s.accelerations.H_0[6].to_matrix();
+                        }});
     formulas.push_back(
         {"acceleration matrix of link 1", "H01 = d²M01/dt²", "H01 = (d²M01/dt²) · M(1,0)",
          "the general formula with M00 = I gives H01 = M̈01 · M10; M̈01 alone equals it only at "
@@ -502,31 +532,35 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(cons
                         s.qd[0] +
                     make_dh_transform_derivative(robot.convention, row, s.q[0]) * s.qdd[0];
          },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[1].to_matrix(); }});
-    formulas.push_back(
-        {"second derivative of M(i-1,i)",
-         "d²M/dt² = (d²(dM(i-1,i))/d²t)·(dQ/dt)² + (dM(i-1,i)/dt)·(d²Q/dt²)",
-         "M̈ = (∂²M/∂q²)·q̇² + (∂M/∂q)·q̈",
-         "the derivatives of M in the chain rule are taken with respect to q, not t",
-         {}, {}});
-    formulas.push_back(
-        {"angular acceleration of the hand", "H0i - W0i² = [ω̇ ...]", "α = axial(H06 - W06²)", "",
          [](const Part3State& s) -> Eigen::MatrixXd {
-             const Eigen::Matrix4d D =
-                 s.accelerations.H_0[6].to_matrix() - s.velocities.W_0[6].to_matrix() * s.velocities.W_0[6].to_matrix();
-             return Eigen::Vector3d(D(2, 1), D(0, 2), D(1, 0));
-         },
-         [](const Part3State& s) -> Eigen::MatrixXd {
-             return make_angular_acceleration(s.accelerations.H_0[6]);
+             return s.accelerations.H_0[1].to_matrix();
          }});
-    formulas.push_back(
-        {"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
-         [](const Part3State& s) -> Eigen::MatrixXd {
-             return (s.accelerations.H_0[6].to_matrix() * s.poses.M_0_t.to_matrix().col(3)).head<3>();
-         },
-         [](const Part3State& s) -> Eigen::MatrixXd {
-             return s.accelerations.H_0.back().apply(s.poses.M_0_t.p);
-         }});
+    formulas.push_back({"second derivative of M(i-1,i)",
+                        "d²M/dt² = (d²(dM(i-1,i))/d²t)·(dQ/dt)² + (dM(i-1,i)/dt)·(d²Q/dt²)",
+                        "M̈ = (∂²M/∂q²)·q̇² + (∂M/∂q)·q̈",
+                        "the derivatives of M in the chain rule are taken with respect to q, not t",
+                        {},
+                        {}});
+    formulas.push_back({"angular acceleration of the hand", "H0i - W0i² = [ω̇ ...]",
+                        "α = axial(H06 - W06²)", "",
+                        [](const Part3State& s) -> Eigen::MatrixXd {
+                            const Eigen::Matrix4d D =
+                                s.accelerations.H_0[6].to_matrix() -
+                                s.velocities.W_0[6].to_matrix() * s.velocities.W_0[6].to_matrix();
+                            return Eigen::Vector3d(D(2, 1), D(0, 2), D(1, 0));
+                        },
+                        [](const Part3State& s) -> Eigen::MatrixXd {
+                            return make_angular_acceleration(s.accelerations.H_0[6]);
+                        }});
+    formulas.push_back({"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
+                        [](const Part3State& s) -> Eigen::MatrixXd {
+                            return (s.accelerations.H_0[6].to_matrix() *
+                                    s.poses.M_0_t.to_matrix().col(3))
+                                .head<3>();
+                        },
+                        [](const Part3State& s) -> Eigen::MatrixXd {
+                            return s.accelerations.H_0.back().apply(s.poses.M_0_t.p);
+                        }});
     return formulas;
 }
 

@@ -54,7 +54,8 @@ std::vector<Eigen::VectorXd> course_notes_part2_solutions(const Robot& course_ro
 // Part 2's hand table as formulas: one per column NS1..NS4, evaluated at the library's inverse
 // kinematics of a goal (solve_paul_inverse_kinematics). The printed value is the tool pose the
 // printed column reaches, the correct value is the goal itself.
-std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(const Robot& course_robot);
+std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(
+    const Robot& course_robot);
 
 // Prints, for each column that misses the goal, the joints in which it differs from the
 // library's solution of the same arm and by how much its tool pose misses; returns the columns as
@@ -84,11 +85,13 @@ struct Part3State {
 // Part 3, screw and velocity matrices, the TCP's velocity, the Jacobian and its inverse.
 std::vector<CourseNotesFormula<Part3State>> course_notes_part3_velocity(const Robot& course_robot);
 // Part 3, acceleration matrices and the TCP's acceleration.
-std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(const Robot& course_robot);
+std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
+    const Robot& course_robot);
 
 // Print the Part 3 table at the state and the slips that show there (print_course_notes); return
 // the formulas as JSON. The acceleration formulas need `state.accelerations`.
-nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot, const Part3State& state);
+nlohmann::json print_course_notes_part3_velocity(const Robot& course_robot,
+                                                 const Part3State& state);
 nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
                                                      const Part3State& state);
 

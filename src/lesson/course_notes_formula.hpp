@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // One formula of the course notes: as printed, as it should read, the slip in one line, and an
-// evaluator for each at a state. Every Part (course_notes.hpp for Parts 1-3, course_notes_part4.hpp,
-// course_notes_part5.hpp) gives its formulas as a table of these, and one printer
-// (course_notes_report.hpp) judges and prints any Part's table at a state.
+// evaluator for each at a state. Every Part (course_notes.hpp for Parts 1-3,
+// course_notes_part4.hpp, course_notes_part5.hpp) gives its formulas as a table of these, and one
+// printer (course_notes_report.hpp) judges and prints any Part's table at a state.
 #pragma once
 
 #include <Eigen/Core>

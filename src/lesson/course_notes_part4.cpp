@@ -58,15 +58,15 @@ void add(std::vector<Part4Formula>& formulas, std::string name, Part4Quantity qu
 // S_lim and the minimum time T_i of the trapezoid's three cases.
 std::vector<Part4Formula> trapezoid_time_formulas() {
     std::vector<Part4Formula> formulas;
-    add(formulas,
-        "limiting displacement S_lim", Part4Quantity::LimitingDisplacement,
+    add(
+        formulas, "limiting displacement S_lim", Part4Quantity::LimitingDisplacement,
         "S_lim = v_max²/a_max  (\"from S = ½at², v = at\")", "S_lim = v_max²/2·(1/a + 1/d)",
         "ignores d: each ramp covers v²/(2·its rate), so S = ½at² with v = at gives v²/(2a) per "
         "ramp; v²/a is right only when a = d",
         unequal_rates(0.0), [](const Example& e) { return e.v_max * e.v_max / e.a_max; },
         [](const Example& e) { return 0.5 * e.v_max * e.v_max * (1.0 / e.a_max + 1.0 / e.d_max); });
-    add(formulas,
-        "case 1 time (v_max reached)", Part4Quantity::CruiseTime,
+    add(
+        formulas, "case 1 time (v_max reached)", Part4Quantity::CruiseTime,
         "T = S/v_max + ½·v_max·(1/a + 1/d)", "T = S/v_max + ½·v_max·(1/a + 1/d)", "",
         unequal_rates(1.0),
         [](const Example& e) {
@@ -77,15 +77,15 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
             const double cruise = (e.S - 0.5 * e.v_max * (t_a + t_d)) / e.v_max;
             return t_a + cruise + t_d;
         });
-    add(formulas,
-        "case 1 time, a = d", Part4Quantity::CruiseTimeEqualRates, "T = S/v_max + v_max/a_max",
-        "T = S/v_max + v_max/a_max", "", equal_rates(1.0),
+    add(
+        formulas, "case 1 time, a = d", Part4Quantity::CruiseTimeEqualRates,
+        "T = S/v_max + v_max/a_max", "T = S/v_max + v_max/a_max", "", equal_rates(1.0),
         [](const Example& e) { return e.S / e.v_max + e.v_max / e.a_max; },
         [](const Example& e) {
             return 2.0 * e.v_max / e.a_max + (e.S - e.v_max * e.v_max / e.a_max) / e.v_max;
         });
-    add(formulas,
-        "case 2 time (triangular)", Part4Quantity::TriangularTime,
+    add(
+        formulas, "case 2 time (triangular)", Part4Quantity::TriangularTime,
         "T = sqrt(a/d + d/a)·sqrt(2S/(a + d))",
         "T = sqrt(2S·(1/a + 1/d))  (= 2·sqrt(S/a) at a = d)",
         "(a² + d²) stands where (a + d)² belongs: at a = d it gives sqrt(2S/a), not the notes' own "
@@ -99,19 +99,19 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
             const double V = std::sqrt(2.0 * e.S / (1.0 / e.a_max + 1.0 / e.d_max));
             return V / e.a_max + V / e.d_max;
         });
-    add(formulas,
-        "case 2 time, a = d", Part4Quantity::TriangularTimeEqualRates, "T = 2·sqrt(S/a_max)",
-        "T = 2·sqrt(S/a_max)", "", equal_rates(0.2),
+    add(
+        formulas, "case 2 time, a = d", Part4Quantity::TriangularTimeEqualRates,
+        "T = 2·sqrt(S/a_max)", "T = 2·sqrt(S/a_max)", "", equal_rates(0.2),
         [](const Example& e) { return 2.0 * std::sqrt(e.S / e.a_max); },
         [](const Example& e) { return 2.0 * std::sqrt(e.S * e.a_max) / e.a_max; });
-    add(formulas,
-        "case 3 time (borderline)", Part4Quantity::BorderlineTime, "T = V_max·(1/A_a + 1/A_d)",
-        "T = V_max·(1/A_a + 1/A_d)", "", unequal_rates(0.1875),
+    add(
+        formulas, "case 3 time (borderline)", Part4Quantity::BorderlineTime,
+        "T = V_max·(1/A_a + 1/A_d)", "T = V_max·(1/A_a + 1/A_d)", "", unequal_rates(0.1875),
         [](const Example& e) { return e.v_max * (1.0 / e.a_max + 1.0 / e.d_max); },
         [](const Example& e) { return e.v_max / e.a_max + e.v_max / e.d_max; });
-    add(formulas,
-        "case 3 time, a = d", Part4Quantity::BorderlineTimeEqualRates, "T = V_max·(2/A_max)",
-        "T = V_max·(2/A_max)", "", equal_rates(0.25),
+    add(
+        formulas, "case 3 time, a = d", Part4Quantity::BorderlineTimeEqualRates,
+        "T = V_max·(2/A_max)", "T = V_max·(2/A_max)", "", equal_rates(0.25),
         [](const Example& e) { return e.v_max * 2.0 / e.a_max; },
         [](const Example& e) { return e.v_max / e.a_max + e.v_max / e.a_max; });
     return formulas;
@@ -121,15 +121,15 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
 std::vector<Part4Formula> triangle_peak_formulas() {
     std::vector<Part4Formula> formulas;
     const double T_triangle = 2.0 * std::sqrt(0.2);  // case 2 minimum time of S = 0.2 m, a = d = 1
-    add(formulas,
-        "case 2 reached acceleration A_r", Part4Quantity::TriangularAcceleration, "A_r = 2·DQ/T_i²",
-        "A_r = 4·DQ/T_i²  (= a_max at T_i)",
+    add(
+        formulas, "case 2 reached acceleration A_r", Part4Quantity::TriangularAcceleration,
+        "A_r = 2·DQ/T_i²", "A_r = 4·DQ/T_i²  (= a_max at T_i)",
         "a triangle of duration T covers S = A·(T/2)², so A = 4S/T²; the printed value is half "
         "of a_max",
         equal_rates(0.2, T_triangle), [](const Example& e) { return 2.0 * e.S / (e.T * e.T); },
         [](const Example& e) { return 4.0 * e.S / (e.T * e.T); });
-    add(formulas,
-        "case 2 reached velocity V_r", Part4Quantity::TriangularVelocity,
+    add(
+        formulas, "case 2 reached velocity V_r", Part4Quantity::TriangularVelocity,
         "V_r = A_r·T_i/2  (with the printed A_r = 2·DQ/T_i²)", "V_r = A_r·T_i/2 = 2·DQ/T_i",
         "V_r = A_r·T_i/2 is right but inherits the printed A_r's missing factor 2",
         equal_rates(0.2, T_triangle),
@@ -142,14 +142,14 @@ std::vector<Part4Formula> triangle_peak_formulas() {
 // The quintic: the instant of its acceleration peak, its minimum times, q̇, q̈ and the jerk.
 std::vector<Part4Formula> quintic_formulas() {
     std::vector<Part4Formula> formulas;
-    add(formulas,
-        "quintic acceleration peak instant W", Part4Quantity::QuinticAccelerationInstant,
+    add(
+        formulas, "quintic acceleration peak instant W", Part4Quantity::QuinticAccelerationInstant,
         "W = (360 − √43200)/760", "W = (360 − √43200)/720 = (3 − √3)/6",
         "the roots of 360W² − 360W + 60 = 0 are (360 ± √43200)/(2·360): 720, not 760",
         equal_rates(1.0), [](const Example&) { return quintic_w_printed(); },
         [](const Example&) { return quintic_w_correct(); });
-    add(formulas,
-        "quintic T_ia", Part4Quantity::QuinticAccelerationTime,
+    add(
+        formulas, "quintic T_ia", Part4Quantity::QuinticAccelerationTime,
         "T_ia = sqrt(DQ/A_max·(60W − 180W² + 120W³)), W = (360 − √43200)/760",
         "T_ia = sqrt(10/√3·DQ/A_max)",
         "with the printed W the time is 0.11 % short, so q̈ peaks 0.23 % above a_max",
@@ -158,13 +158,13 @@ std::vector<Part4Formula> quintic_formulas() {
             return std::sqrt(e.S / e.a_max * quintic_acceleration_factor(quintic_w_printed()));
         },
         [](const Example& e) { return std::sqrt(10.0 / std::sqrt(3.0) * e.S / e.a_max); });
-    add(formulas,
-        "quintic T_iv", Part4Quantity::QuinticVelocityTime, "T_iv = 30·DQ/(16·V_max)",
+    add(
+        formulas, "quintic T_iv", Part4Quantity::QuinticVelocityTime, "T_iv = 30·DQ/(16·V_max)",
         "T_iv = 15/8·DQ/V_max", "", equal_rates(1.0),
         [](const Example& e) { return 30.0 * e.S / (16.0 * e.v_max); },
         [](const Example& e) { return 1.875 * e.S / e.v_max; });
-    add(formulas,
-        "quintic q̇(t), (1)", Part4Quantity::QuinticVelocity,
+    add(
+        formulas, "quintic q̇(t), (1)", Part4Quantity::QuinticVelocity,
         "q̇ = DQ/T³·(30t² − 60/T·t³ + 30/T²·t⁴)", "q̇ = DQ/T·30τ²(1 − τ)²", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -176,8 +176,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / e.T * 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
         });
-    add(formulas,
-        "quintic q̈(t), (2)", Part4Quantity::QuinticAcceleration,
+    add(
+        formulas, "quintic q̈(t), (2)", Part4Quantity::QuinticAcceleration,
         "q̈ = DQ/T³·(60t − 180/T·t² + 120/T²·t³)", "q̈ = DQ/T²·60τ(1 − τ)(1 − 2τ)", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -188,8 +188,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / (e.T * e.T) * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau);
         });
-    add(formulas,
-        "quintic jerk(t), (3)", Part4Quantity::QuinticJerk,
+    add(
+        formulas, "quintic jerk(t), (3)", Part4Quantity::QuinticJerk,
         "jerk = DQ/T³·(60 − 360/T·t + 360/T²·t²)", "jerk = DQ/T³·60(1 − 6τ + 6τ²)", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -207,13 +207,14 @@ std::vector<Part4Formula> quintic_formulas() {
 // The asymmetric law (fast start, gentle stop): the same quantities as the quintic's.
 std::vector<Part4Formula> asymmetric_formulas() {
     std::vector<Part4Formula> formulas;
-    add(formulas,
-        "asymmetric acceleration peak W_a = √τ_a", Part4Quantity::AsymmetricAccelerationInstant,
-        "W_a = (630 − √58212)/1008", "√τ_a = (15 − √33)/24", "", equal_rates(1.0),
+    add(
+        formulas, "asymmetric acceleration peak W_a = √τ_a",
+        Part4Quantity::AsymmetricAccelerationInstant, "W_a = (630 − √58212)/1008",
+        "√τ_a = (15 − √33)/24", "", equal_rates(1.0),
         [](const Example&) { return asymmetric_w_a(); },
         [](const Example&) { return (15.0 - std::sqrt(33.0)) / 24.0; });
-    add(formulas,
-        "asymmetric T_ia", Part4Quantity::AsymmetricAccelerationTime,
+    add(
+        formulas, "asymmetric T_ia", Part4Quantity::AsymmetricAccelerationTime,
         "T_ia = sqrt(DQ/A_max·(168W_a² − 420W_a³ + 252W_a⁴))",
         "T_ia = sqrt(84r²(1 − r)(2 − 3r)·DQ/A_max), r = (15 − √33)/24", "", equal_rates(1.0),
         [](const Example& e) {
@@ -223,14 +224,14 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double r = (15.0 - std::sqrt(33.0)) / 24.0;
             return std::sqrt(84.0 * r * r * (1.0 - r) * (2.0 - 3.0 * r) * e.S / e.a_max);
         });
-    add(formulas,
-        "asymmetric T_iv", Part4Quantity::AsymmetricVelocityTime,
+    add(
+        formulas, "asymmetric T_iv", Part4Quantity::AsymmetricVelocityTime,
         "T_iv = DQ/V_max·(84W_i⁴ − 168W_i⁵ + 84W_i⁶)  (W_i not defined; it must be √τ_v = 2/3)",
         "T_iv = 1344/729·DQ/V_max  (peak at τ = 4/9)", "", equal_rates(1.0),
         [](const Example& e) { return e.S / e.v_max * asymmetric_velocity_factor(2.0 / 3.0); },
         [](const Example& e) { return 1344.0 / 729.0 * e.S / e.v_max; });
-    add(formulas,
-        "asymmetric q̇(t), (1)", Part4Quantity::AsymmetricVelocity,
+    add(
+        formulas, "asymmetric q̇(t), (1)", Part4Quantity::AsymmetricVelocity,
         "q̇ = DQ/T³·(84t² − 168/√T·t^(5/2) + 84/T·t³)", "q̇ = DQ/T·84τ²(1 − √τ)²", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -242,8 +243,8 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / e.T * 84.0 * tau * tau * (1.0 - r) * (1.0 - r);
         });
-    add(formulas,
-        "asymmetric q̈(t), (2)", Part4Quantity::AsymmetricAcceleration,
+    add(
+        formulas, "asymmetric q̈(t), (2)", Part4Quantity::AsymmetricAcceleration,
         "q̈ = DQ/T³·(168t − 420/√T·t^(3/2) + 252/T·t²)", "q̈ = DQ/T²·84τ(1 − √τ)(2 − 3√τ)", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -255,8 +256,8 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / (e.T * e.T) * 84.0 * tau * (1.0 - r) * (2.0 - 3.0 * r);
         });
-    add(formulas,
-        "asymmetric jerk(t), (3)", Part4Quantity::AsymmetricJerk,
+    add(
+        formulas, "asymmetric jerk(t), (3)", Part4Quantity::AsymmetricJerk,
         "jerk = DQ/T³·(168 − 630/√T·t^(1/2) + 504/T·t)", "jerk = DQ/T³·42(4 − 15√τ + 12τ)", "",
         equal_rates(1.0, 4.0, 1.3),
         [](const Example& e) {
@@ -275,8 +276,8 @@ std::vector<Part4Formula> asymmetric_formulas() {
 
 std::vector<Part4Formula> course_notes_part4_formulas() {
     std::vector<Part4Formula> formulas;
-    for (auto topic : {trapezoid_time_formulas, triangle_peak_formulas, quintic_formulas,
-                       asymmetric_formulas})
+    for (auto topic :
+         {trapezoid_time_formulas, triangle_peak_formulas, quintic_formulas, asymmetric_formulas})
         for (Part4Formula& f : topic()) formulas.push_back(std::move(f));
     return formulas;
 }

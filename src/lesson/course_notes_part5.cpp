@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/course_notes_part5.hpp"
 
+#include "dynamics/energy.hpp"
 #include "dynamics/equivalent_inertia.hpp"
+#include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
 #include "dynamics/mass_matrix.hpp"
 #include "dynamics/pseudo_inertia.hpp"
-#include "dynamics/energy.hpp"
-#include "dynamics/inverse_dynamics.hpp"
 #include "lesson/course_notes_report.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
@@ -60,10 +60,12 @@ std::vector<Eigen::Matrix4d> printed_velocity_product_accelerations(const Part5S
     for (int j = 1; j <= n; ++j) {
         Eigen::Matrix4d sum = Eigen::Matrix4d::Zero();
         for (int h = 1; h <= j; ++h)
-            sum += s.screws.L_0[h].to_matrix() * s.screws.L_0[h].to_matrix() * s.qd[h - 1] * s.qd[h - 1];
+            sum += s.screws.L_0[h].to_matrix() * s.screws.L_0[h].to_matrix() * s.qd[h - 1] *
+                   s.qd[h - 1];
         for (int r = 2; r <= j; ++r)
             for (int k = 1; k < r; ++k)
-                sum += 2.0 * s.screws.L_0[k].to_matrix() * s.screws.L_0[r].to_matrix() * s.qd[k - 1] * s.qd[r - 1];
+                sum += 2.0 * s.screws.L_0[k].to_matrix() * s.screws.L_0[r].to_matrix() *
+                       s.qd[k - 1] * s.qd[r - 1];
         H_star[j] = sum;
     }
     return H_star;
@@ -73,7 +75,8 @@ std::vector<Eigen::Matrix4d> printed_velocity_product_accelerations(const Part5S
 // φi = -Φ*i • L0i. No external action, the motors' φ = 0.
 Eigen::MatrixXd f_vector(const Robot& robot, const Part5State& s, double sign_of_velocity_terms) {
     const int n = robot.dof();
-    const std::vector<Eigen::Matrix4d> J_hat = to_matrices(compute_composite_pseudo_inertias(s.J_0).J_hat);
+    const std::vector<Eigen::Matrix4d> J_hat =
+        to_matrices(compute_composite_pseudo_inertias(s.J_0).J_hat);
     const std::vector<Eigen::Matrix4d> H_star = velocity_product_accelerations(s);
     const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
     Eigen::VectorXd F(n);
@@ -97,7 +100,8 @@ std::vector<Eigen::Matrix4d> action_matrices(const Robot& robot, const Part5Stat
     Eigen::Matrix4d next = Eigen::Matrix4d::Zero();
     for (int i = n; i >= 1; --i) {
         const Eigen::Matrix4d& J = s.J_in_0[i];
-        Phi_star[i] = -skew(s.accelerations.H_0[i].to_matrix() * J) + sign_of_weight * skew(Hg * J) + next;
+        Phi_star[i] =
+            -skew(s.accelerations.H_0[i].to_matrix() * J) + sign_of_weight * skew(Hg * J) + next;
         next = Phi_star[i];
     }
     return Phi_star;
@@ -108,7 +112,6 @@ std::vector<Eigen::Matrix4d> library_action_matrices(const Robot& robot, const P
     return to_matrices(
         compute_inverse_dynamics(robot, s.screws, s.J_0, s.accelerations, s.qdd).Phi_star_0);
 }
-
 
 // Pseudo-inertias, the equation of motion and the mass matrix.
 std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& robot) {
@@ -123,28 +126,33 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
          "and Ixz = -Jzz should read Ixz = -Jxz",
          [robot, n](const Part5State&) -> Eigen::MatrixXd {
              std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
-             for (int i = 1; i <= n; ++i) printed[i] = printed_pseudo_inertia(make_link_inertia(robot, i));
+             for (int i = 1; i <= n; ++i)
+                 printed[i] = printed_pseudo_inertia(make_link_inertia(robot, i));
              return stack(printed, 1);
          },
          [robot, n](const Part5State&) -> Eigen::MatrixXd {
              std::vector<Eigen::Matrix4d> library(n + 1, Eigen::Matrix4d::Zero());
-             for (int i = 1; i <= n; ++i) library[i] = to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
+             for (int i = 1; i <= n; ++i)
+                 library[i] = to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
              return stack(library, 1);
          }});
+    formulas.push_back({"pseudo-inertias in frame 0", "Ii(0) = M0i · Ii(i) · M0iᵀ", "the same", "",
+                        [robot, n](const Part5State& s) -> Eigen::MatrixXd {
+                            std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
+                            for (int i = 1; i <= n; ++i)
+                                printed[i] =
+                                    s.poses.M_0[i].to_matrix() *
+                                    to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
+                                    s.poses.M_0[i].to_matrix().transpose();
+                            return stack(printed, 1);
+                        },
+                        [](const Part5State& s) -> Eigen::MatrixXd { return stack(s.J_in_0, 1); }});
     formulas.push_back(
-        {"pseudo-inertias in frame 0", "Ii(0) = M0i · Ii(i) · M0iᵀ", "the same", "",
-         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
-             std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
-             for (int i = 1; i <= n; ++i)
-                 printed[i] = s.poses.M_0[i].to_matrix() *
-                              to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
-                              s.poses.M_0[i].to_matrix().transpose();
-             return stack(printed, 1);
-         },
-         [](const Part5State& s) -> Eigen::MatrixXd { return stack(s.J_in_0, 1); }});
-    formulas.push_back(
-        {"the equation of motion", "M = Q̈ F", "M(Q) Q̈ = F",
-         "the first printing reads M = Q̈ F; the equation is M Q̈ = F, as printed further down", {},
+        {"the equation of motion",
+         "M = Q̈ F",
+         "M(Q) Q̈ = F",
+         "the first printing reads M = Q̈ F; the equation is M Q̈ = F, as printed further down",
+         {},
          {}});
     formulas.push_back(
         {"mass matrix (first printing)", "mij = trace{Li Îh Liᵀ}, h = max(i, j)",
@@ -172,8 +180,8 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
                  for (int j = 1; j <= n; ++j) {
                      Eigen::Matrix4d I_hat = Eigen::Matrix4d::Zero();
                      for (int k = std::max(i, j); k <= n; ++k) I_hat += s.J_in_0[k];
-                     M(i - 1, j - 1) =
-                         trace(s.screws.L_0[i].to_matrix() * I_hat * s.screws.L_0[j].to_matrix().transpose());
+                     M(i - 1, j - 1) = trace(s.screws.L_0[i].to_matrix() * I_hat *
+                                             s.screws.L_0[j].to_matrix().transpose());
                  }
              return M;
          },
@@ -187,15 +195,14 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
 std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& robot) {
     const int n = robot.dof();
     std::vector<CourseNotesFormula<Part5State>> formulas;
-    formulas.push_back(
-        {"velocity-product accelerations", "H*j = Σ_{h≤j} L²h q̇h² + 2 Σ_{r≤j} Σ_{s<r} Ls Lr q̇s q̇r",
-         "H0j at q̈ = 0", "",
-         [](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(printed_velocity_product_accelerations(s), 1);
-         },
-         [](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(velocity_product_accelerations(s), 1);
-         }});
+    formulas.push_back({"velocity-product accelerations",
+                        "H*j = Σ_{h≤j} L²h q̇h² + 2 Σ_{r≤j} Σ_{s<r} Ls Lr q̇s q̇r", "H0j at q̈ = 0", "",
+                        [](const Part5State& s) -> Eigen::MatrixXd {
+                            return stack(printed_velocity_product_accelerations(s), 1);
+                        },
+                        [](const Part5State& s) -> Eigen::MatrixXd {
+                            return stack(velocity_product_accelerations(s), 1);
+                        }});
     formulas.push_back(
         {"the F vector", "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} + Σ_{j≥i} trace{Li Ij H*jᵀ}",
          "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} - Σ_{j≥i} trace{Li Ij H*jᵀ}",
@@ -205,15 +212,15 @@ std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& r
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_joint_space_dynamics(robot, s.q, s.qd).F;
          }});
-    formulas.push_back(
-        {"action matrices", "Φ*i = -skew{H0i Ii} + skew{Hg Ii} + Φ*i+1 + Φ̃i, from i = 6 down",
-         "the same", "",
-         [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(action_matrices(robot, s, +1.0), 1);
-         },
-         [robot](const Part5State& s) -> Eigen::MatrixXd {
-             return stack(library_action_matrices(robot, s), 1);
-         }});
+    formulas.push_back({"action matrices",
+                        "Φ*i = -skew{H0i Ii} + skew{Hg Ii} + Φ*i+1 + Φ̃i, from i = 6 down",
+                        "the same", "",
+                        [robot](const Part5State& s) -> Eigen::MatrixXd {
+                            return stack(action_matrices(robot, s, +1.0), 1);
+                        },
+                        [robot](const Part5State& s) -> Eigen::MatrixXd {
+                            return stack(library_action_matrices(robot, s), 1);
+                        }});
     formulas.push_back(
         {"the weight in the summary", "\"-skew(Hg·Ii)\"", "+skew{Hg Ii}",
          "the summary gives the weight as -skew(Hg Ii); the equilibrium above adds +skew{Hg Ii}",
@@ -250,7 +257,8 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
              Eigen::VectorXd E(n);
              for (int i = 1; i <= n; ++i) {
                  const Eigen::Matrix4d W_i_0 = -s.velocities.W_0[i].to_matrix();
-                 E[i - 1] = 0.5 * trace(s.velocities.W_0[i].to_matrix() * s.J_in_0[i] * W_i_0.transpose());
+                 E[i - 1] =
+                     0.5 * trace(s.velocities.W_0[i].to_matrix() * s.J_in_0[i] * W_i_0.transpose());
              }
              return E;
          },
@@ -258,12 +266,14 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
              return compute_energy(robot, s.velocities, s.J_0).kinetic;
          }});
     formulas.push_back(
-        {"gravity's acceleration matrix", "\"Ii(0) = M0i · Hi(i) · M0iᵗ\"", "Hg(0) = M0i · Hg(i) · M(i,0)",
+        {"gravity's acceleration matrix", "\"Ii(0) = M0i · Hi(i) · M0iᵗ\"",
+         "Hg(0) = M0i · Hg(i) · M(i,0)",
          "an acceleration matrix changes frame as M0i · H · M0i⁻¹ (the pseudo-inertia's M · I · Mᵀ "
          "is printed, with I for H); Hg is given in frame 0 and needs no change at all",
          // Gravity seen from link 6, carried back to frame 0 by the printed rule.
          [robot](const Part5State& s) -> Eigen::MatrixXd {
-             const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
+             const Eigen::Matrix4d Hg =
+                 make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
              const Eigen::Matrix4d M_0_6 = s.poses.M_0[6].to_matrix();
              const Eigen::Matrix4d Hg_in_6 = change_frame(invert_homogeneous(M_0_6), Hg);
              return M_0_6 * Hg_in_6 * M_0_6.transpose();
@@ -317,15 +327,15 @@ Part5State make_part5_state(const Robot& robot, const Eigen::VectorXd& q, const 
 
 std::vector<CourseNotesFormula<Part5State>> course_notes_part5_dynamics(const Robot& course_robot) {
     std::vector<CourseNotesFormula<Part5State>> formulas;
-    for (auto topic : {part5_inertia_formulas, part5_action_formulas,
-                       part5_energy_and_inertia_formulas})
+    for (auto topic :
+         {part5_inertia_formulas, part5_action_formulas, part5_energy_and_inertia_formulas})
         for (auto& f : topic(course_robot)) formulas.push_back(std::move(f));
     return formulas;
 }
 
 nlohmann::json print_course_notes_part5(const Robot& course_robot, const Part5State& state) {
-    return print_course_notes(kPart5Layout,
-                              evaluate_course_notes(course_notes_part5_dynamics(course_robot), state));
+    return print_course_notes(
+        kPart5Layout, evaluate_course_notes(course_notes_part5_dynamics(course_robot), state));
 }
 
 }  // namespace robomech

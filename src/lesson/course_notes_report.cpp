@@ -33,25 +33,29 @@ std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormu
     if (!slip_shows(f)) return "";
     const std::string head = fmt::format("Course notes, Part {}, {}: ", layout.part, f.name);
     if (f.slip.empty())
-        return head + fmt::format("marked right, but its two readings differ here by {:.4g} (a "
-                                  "transcription error).",
-                                  f.difference);
+        return head + fmt::format(
+                          "marked right, but its two readings differ here by {:.4g} (a "
+                          "transcription error).",
+                          f.difference);
     switch (layout.detail) {
         case SlipLineDetail::LargestEntry:
-            return head + fmt::format("{} (largest entry off by {:.4f}; the correct {} is printed "
-                                      "above).",
-                                      f.slip, f.difference, f.name);
+            return head + fmt::format(
+                              "{} (largest entry off by {:.4f}; the correct {} is printed "
+                              "above).",
+                              f.slip, f.difference, f.name);
         case SlipLineDetail::BothValues:
             if (f.evaluated && f.printed_value.size() == 1)
-                return head + fmt::format("printed {} gives {:.6f}{}, right {} gives {:.6f}{} (at "
-                                          "{}) — {}.",
-                                          f.printed, f.printed_value(0, 0), f.unit, f.correct,
-                                          f.correct_value(0, 0), f.unit, f.where, f.slip);
+                return head + fmt::format(
+                                  "printed {} gives {:.6f}{}, right {} gives {:.6f}{} (at "
+                                  "{}) — {}.",
+                                  f.printed, f.printed_value(0, 0), f.unit, f.correct,
+                                  f.correct_value(0, 0), f.unit, f.where, f.slip);
             return head + f.slip + ".";
         case SlipLineDetail::JointsAndToolMiss:
-            return head + fmt::format("the printed formulas give {}; its tool pose misses the goal "
-                                      "by {:.3f} in M0t's largest entry, because {}.",
-                                      f.where, f.difference, f.slip);
+            return head + fmt::format(
+                              "the printed formulas give {}; its tool pose misses the goal "
+                              "by {:.3f} in M0t's largest entry, because {}.",
+                              f.where, f.difference, f.slip);
         case SlipLineDetail::SlipOnly:
             break;
     }

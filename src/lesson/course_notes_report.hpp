@@ -30,7 +30,8 @@ struct CourseNotesLayout {
     bool overview_table = false;  // "quantity | as printed | here" (agrees, off by, wording) first
     SlipLineDetail detail = SlipLineDetail::SlipOnly;
     std::string when_none_shows;  // printed when no slip shows at this state; "" prints nothing
-    std::string right_ones_intro;  // when given, one paragraph "<intro>: <names of the right ones>."
+    std::string
+        right_ones_intro;  // when given, one paragraph "<intro>: <names of the right ones>."
 };
 
 // A slip is reported when it shows at this state: a slip of wording always, an evaluated one when

@@ -41,8 +41,10 @@ LessonCli::LessonCli(std::string program, std::string description)
 
 void LessonCli::add_joint_values_option(const std::string& name, std::vector<std::string>& texts,
                                         const std::string& description) {
-    app_.add_option(name, texts, description + " (one value per joint: degrees for revolute, "
-                                               "metres for prismatic)")
+    app_.add_option(name, texts,
+                    description +
+                        " (one value per joint: degrees for revolute, "
+                        "metres for prismatic)")
         ->expected(1, 50)
         ->allow_extra_args();
 }
@@ -53,10 +55,11 @@ std::string LessonCli::describe_option_in(const std::string& message) const {
         for (const std::string& name : option->get_lnames()) {
             const std::string flag = "--" + name;
             const std::size_t at = message.find(flag);
-            const bool whole = at != std::string::npos &&
-                               (at + flag.size() == message.size() ||
-                                !(std::isalnum(static_cast<unsigned char>(message[at + flag.size()])) ||
-                                  message[at + flag.size()] == '-'));
+            const bool whole =
+                at != std::string::npos &&
+                (at + flag.size() == message.size() ||
+                 !(std::isalnum(static_cast<unsigned char>(message[at + flag.size()])) ||
+                   message[at + flag.size()] == '-'));
             if (whole) named = option;
         }
     }
@@ -65,7 +68,8 @@ std::string LessonCli::describe_option_in(const std::string& message) const {
     const std::string takes = type == "INT"     ? "a whole number"
                               : type == "FLOAT" ? "a number"
                                                 : "a value";
-    return "\n" + named->get_name(false, true) + " takes " + takes + ": " + named->get_description();
+    return "\n" + named->get_name(false, true) + " takes " + takes + ": " +
+           named->get_description();
 }
 
 int LessonCli::run(int argc, char** argv, const std::function<int(const Robot&)>& body) {

@@ -17,7 +17,8 @@
 
 namespace robomech {
 
-LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind, const Eigen::VectorXd& q_initial,
+LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind,
+                                const Eigen::VectorXd& q_initial,
                                 const std::optional<Eigen::Matrix4d>& goal,
                                 const std::optional<Eigen::VectorXd>& q_final) {
     LessonMotion motion;
@@ -27,8 +28,10 @@ LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind, const Eige
         motion.q_final_origin = "given with --q-final";
     } else {
         if (!goal && !is_course_robot(robot))
-            throw InputError("--q-final or --pose: the worked example's goal is for the course "
-                             "robot; give the goal of '" + robot.name + "'");
+            throw InputError(
+                "--q-final or --pose: the worked example's goal is for the course "
+                "robot; give the goal of '" +
+                robot.name + "'");
         const Eigen::Matrix4d M_0_t_goal = goal ? *goal : worked_example_goal_pose();
         if (describe_paul_family_mismatch(robot).empty()) {
             const PaulIkResult ik = solve_paul_inverse_kinematics(robot, M_0_t_goal, q_initial);
@@ -37,16 +40,20 @@ LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind, const Eige
                 std::string reasons;
                 for (const JointViolation& v : ik.solutions[0].violations)
                     reasons += "\n  " + describe_violation(robot, v);
-                throw InputError("the goal pose cannot be reached inside the joint ranges:" + reasons);
+                throw InputError("the goal pose cannot be reached inside the joint ranges:" +
+                                 reasons);
             }
             motion.q_final = ik.solutions[nearest].q;
             motion.q_final_origin = "NS" + std::to_string(nearest + 1) +
                                     " of Paul's method, the admissible solution reached first";
         } else {
-            const NumericalIkResult ik = solve_numerical_inverse_kinematics(robot, M_0_t_goal, q_initial);
+            const NumericalIkResult ik =
+                solve_numerical_inverse_kinematics(robot, M_0_t_goal, q_initial);
             if (!ik.converged || !ik.solution.admissible)
-                throw InputError("the numerical inverse kinematics found no admissible configuration "
-                                 "for the goal pose (" + ik.reason + ")");
+                throw InputError(
+                    "the numerical inverse kinematics found no admissible configuration "
+                    "for the goal pose (" +
+                    ik.reason + ")");
             motion.q_final = ik.solution.q;
             motion.q_final_origin = "numerical inverse kinematics from the initial configuration";
         }
@@ -77,11 +84,13 @@ TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& t
         const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
         const TcpVelocity tcp = make_tcp_velocity(poses, velocities);
         const TwinMotion twin_motion = twin.calc_motion(q, qd, samples.Qdd.col(k));
-        gaps.position = std::max(
-            gaps.position, (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
+        gaps.position =
+            std::max(gaps.position,
+                     (twin_motion.X_GT.topRightCorner<3, 1>() - tcp.P_0).cwiseAbs().maxCoeff());
         gaps.frame = std::max(gaps.frame,
                               (twin_motion.X_GT - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff());
-        gaps.velocity = std::max(gaps.velocity, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
+        gaps.velocity =
+            std::max(gaps.velocity, (twin_motion.v_GT - tcp.P_dot_0).cwiseAbs().maxCoeff());
         gaps.angular_velocity =
             std::max(gaps.angular_velocity,
                      (twin_motion.bodies[n].w_GB - tcp.omega_0).cwiseAbs().maxCoeff());
@@ -89,14 +98,16 @@ TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& t
     return gaps;
 }
 
-Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan, const IntegratedMotion& motion) {
+Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan,
+                                       const IntegratedMotion& motion) {
     Eigen::VectorXd error = Eigen::VectorXd::Zero(motion.Q.rows());
     for (int k = 0; k < motion.t.size(); ++k)
         error = error.cwiseMax((motion.Q.col(k) - evaluate_plan(plan, motion.t[k]).q).cwiseAbs());
     return error;
 }
 
-EnergyDrift compute_energy_drift(const Robot& robot, const IntegratedMotion& motion, bool with_rotors) {
+EnergyDrift compute_energy_drift(const Robot& robot, const IntegratedMotion& motion,
+                                 bool with_rotors) {
     EnergyDrift drift;
     if (motion.t.size() == 0) return drift;
     drift.E0 = compute_total_energy(robot, motion.Q.col(0), motion.Qd.col(0), with_rotors);

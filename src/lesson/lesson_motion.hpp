@@ -28,7 +28,8 @@ struct LessonMotion {
 // goal: the tool pose to reach (its nearest admissible IK solution is q_final); q_final: the
 // goal configuration directly. With neither, the worked example's goal on the course robot.
 // Throws InputError when no admissible solution exists or nothing defines the goal.
-LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind, const Eigen::VectorXd& q_initial,
+LessonMotion plan_lesson_motion(const Robot& robot, ProfileKind kind,
+                                const Eigen::VectorXd& q_initial,
                                 const std::optional<Eigen::Matrix4d>& goal,
                                 const std::optional<Eigen::VectorXd>& q_final);
 
@@ -52,13 +53,15 @@ TwinMotionGaps compare_motion_with_twin(const Robot& robot, const SimbodyTwin& t
 // The total energy of a frame is compute_total_energy (dynamics/power_balance.hpp).
 
 // Each joint's largest |q_integrated - q_planned| over the integrated frames (rad or m).
-Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan, const IntegratedMotion& motion);
+Eigen::VectorXd compute_tracking_error(const SynchronisedPlan& plan,
+                                       const IntegratedMotion& motion);
 
 // The energy at the first frame E0 and the largest |E(t_k) - E0| over the frames, relative to E0.
 struct EnergyDrift {
     double E0 = 0.0;
     double relative_drift = 0.0;
 };
-EnergyDrift compute_energy_drift(const Robot& robot, const IntegratedMotion& motion, bool with_rotors);
+EnergyDrift compute_energy_drift(const Robot& robot, const IntegratedMotion& motion,
+                                 bool with_rotors);
 
 }  // namespace robomech

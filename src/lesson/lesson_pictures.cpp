@@ -9,9 +9,9 @@
 #include <cstdlib>
 
 #include "io/course_units.hpp"
+#include "io/number_text.hpp"
 #include "io/progress_bar.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "io/number_text.hpp"
 #include "math/input_error.hpp"
 #include "render/animation_timing.hpp"
 #include "render/arrow_scale.hpp"
@@ -121,7 +121,8 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
         const ChainPoses poses = compute_forward_kinematics(robot, solution.q);
         const Eigen::Vector3d wrist = poses.M_0[std::min(4, n)].p;
         const double reach = (poses.M_0_t.p - wrist).norm();
-        shown.frame_axis_length = std::max(0.05, 1.2 * reach);  // m: out of the meshes, in the inset
+        shown.frame_axis_length =
+            std::max(0.05, 1.2 * reach);  // m: out of the meshes, in the inset
         scene.detail = SceneDetail{wrist, 1.8 * std::max(reach, shown.frame_axis_length),
                                    "the wrist: frames 4, 5 and t"};
         scenes.push_back(scene);
@@ -151,18 +152,18 @@ void write_numerical_ik_picture(const Robot& robot, const Eigen::VectorXd& q_sta
         const Eigen::Vector3d origin = goal.topRightCorner<3, 1>();
         const Eigen::Vector3d colours[3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
         for (int k = 0; k < 3; ++k)
-            scene.add_arrow(origin, axis * goal.block<3, 1>(0, k), colours[k]).shaft_radius =
-                0.004;
+            scene.add_arrow(origin, axis * goal.block<3, 1>(0, k), colours[k]).shaft_radius = 0.004;
         scene.add_text(origin + Eigen::Vector3d(0, 0, 0.3 * axis), "goal");
         return scene;
     };
     const std::vector<Scene> scenes = {
         tile_of("start of the search (the current q)", q_start, true),
-        tile_of(search.converged
-                    ? "numerical solution: " + describe_admissibility(found)
-                    : fmt::format("where the search stopped: the goal not reached (pose error {:.3g})",
-                                  found.pose_error),
-                found.q, !found.admissible)};
+        tile_of(
+            search.converged
+                ? "numerical solution: " + describe_admissibility(found)
+                : fmt::format("where the search stopped: the goal not reached (pose error {:.3g})",
+                              found.pose_error),
+            found.q, !found.admissible)};
     write_png(path, renderer.render_tiled(scenes, 2, tile));
 }
 
@@ -198,9 +199,10 @@ std::vector<double> write_tcp_arrows_picture(const Robot& robot, const Eigen::Ve
     view.camera.azimuth_deg = choose_azimuth_showing_arrows(renderer, scene, view);
     legend += "\nat q = " + format_short_joint_values(robot, q);
     if (view.camera.azimuth_deg != options.camera.azimuth_deg)
-        legend += fmt::format("\nseen from azimuth {:g}°: from the course's {:g}° an arrow "
-                              "would be hard to see",
-                              view.camera.azimuth_deg, options.camera.azimuth_deg);
+        legend += fmt::format(
+            "\nseen from azimuth {:g}°: from the course's {:g}° an arrow "
+            "would be hard to see",
+            view.camera.azimuth_deg, options.camera.azimuth_deg);
     scene.title = legend;
     renderer.render(scene, view).write_png(path);
     return scales;
@@ -227,8 +229,8 @@ void write_tcp_path_picture(const Robot& robot, const Eigen::MatrixXd& Q, const 
 }
 
 double parse_frame_rate(const std::string& text, const std::string& option) {
-    const std::string allowed = fmt::format("expected a frame rate in [{:g}, {:g}] frames per second",
-                                            kMinFrameRate, kMaxFrameRate);
+    const std::string allowed = fmt::format(
+        "expected a frame rate in [{:g}, {:g}] frames per second", kMinFrameRate, kMaxFrameRate);
     const NumberText fps = read_number_text(text);
     if (fps.kind != NumberTextKind::Number || !is_within(fps.value, kMinFrameRate, kMaxFrameRate))
         throw InputError(fmt::format("{}: {}, got '{}'", option, allowed, text));
@@ -266,7 +268,8 @@ AnimationResult write_motion_animation(const Robot& robot, const Eigen::VectorXd
     const std::vector<double> times = make_frame_times(t_end - t[0], options.fps);
     // The TCP's path at every frame time, drawn up to the frame's time.
     std::vector<Eigen::Vector3d> tcp_path;
-    for (const double time : times) tcp_path.push_back(tcp_of(robot, interpolate_motion(t, Q, Qd, t[0] + time)));
+    for (const double time : times)
+        tcp_path.push_back(tcp_of(robot, interpolate_motion(t, Q, Qd, t[0] + time)));
     const auto scene_at = [&](double time) {
         Scene scene;
         scene.title = fmt::format("{}\nt = {:.2f} s of {:.2f} s", title, time, t_end - t[0]);
@@ -275,8 +278,10 @@ AnimationResult write_motion_animation(const Robot& robot, const Eigen::VectorXd
         const std::size_t upto = static_cast<std::size_t>(
             std::lower_bound(times.begin(), times.end(), time) - times.begin());
         if (upto >= 1)
-            scene.add_polyline({tcp_path.begin(), tcp_path.begin() + std::min(upto + 1, tcp_path.size())},
-                               Eigen::Vector3d(0.1, 0.3, 0.9))
+            scene
+                .add_polyline(
+                    {tcp_path.begin(), tcp_path.begin() + std::min(upto + 1, tcp_path.size())},
+                    Eigen::Vector3d(0.1, 0.3, 0.9))
                 .width_px = 2.0;
         return scene;
     };

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "kinematics/ik_solution.hpp"
-#include "velocity/numerical_inverse_kinematics.hpp"
 #include "model/robot.hpp"
 #include "render/animation.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 
 namespace robomech {
 

@@ -10,7 +10,8 @@
 namespace robomech {
 
 void add_lesson_state_options(LessonCli& cli, LessonStateTexts& texts, bool with_accelerations) {
-    cli.add_joint_values_option("--q", texts.q, "Configuration (default: the worked example's Qin)");
+    cli.add_joint_values_option("--q", texts.q,
+                                "Configuration (default: the worked example's Qin)");
     cli.app()
         .add_option("--qd", texts.qd,
                     "Joint velocities (one value per joint: °/s for revolute, m/s for prismatic; "

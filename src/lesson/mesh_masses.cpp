@@ -34,9 +34,10 @@ nlohmann::json describe_mass_from_meshes(const Robot& robot, double density) {
         masses += fmt::format("{}m{} = {:.3f} kg", i > 1 ? ", " : "", i, mass);
         link_masses.push_back(mass);
     }
-    std::cout << fmt::format("--mass-from-meshes: each link's mass, centre of mass and inertia from "
-                             "its meshes at ρ = {:g} kg/m³ (divergence theorem): {}\n",
-                             density, masses);
+    std::cout << fmt::format(
+        "--mass-from-meshes: each link's mass, centre of mass and inertia from "
+        "its meshes at ρ = {:g} kg/m³ (divergence theorem): {}\n",
+        density, masses);
     return {{"density", density}, {"link_masses", link_masses}};
 }
 

@@ -18,7 +18,9 @@ std::string describe_profile_names() {
     const std::vector<ProfileKind>& kinds = all_profile_kinds();
     std::string names;
     for (std::size_t k = 0; k < kinds.size(); ++k)
-        names += (k == 0 ? "" : k + 1 == kinds.size() ? " or " : ", ") +
+        names += (k == 0                  ? ""
+                  : k + 1 == kinds.size() ? " or "
+                                          : ", ") +
                  std::string(profile_kind_name(kinds[k]));
     return names;
 }
@@ -95,8 +97,8 @@ Robot make_lesson_robot(const Robot& robot_file, const MotionValues& values) {
 }
 
 LessonMotion plan_lesson_motion(const Robot& robot, const MotionValues& values) {
-    const LessonMotion motion =
-        plan_lesson_motion(robot, values.profile, values.q_initial, values.goal_pose, values.q_final);
+    const LessonMotion motion = plan_lesson_motion(robot, values.profile, values.q_initial,
+                                                   values.goal_pose, values.q_final);
     check_motion_has_length(robot, motion.q_initial, motion.q_final, values.goal_option());
     return motion;
 }

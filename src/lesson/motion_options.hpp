@@ -26,11 +26,11 @@ constexpr int kMinLessonFrames = 3;
 // Which motion options a lesson offers, and the words that are its own. --q is always offered.
 struct MotionOptionChoice {
     std::string q_help = "Initial configuration (default: Qin)";
-    bool q_final = false;           // --q-final V1..Vn
-    bool pose = false;              // --pose x y z a b c and --euler
+    bool q_final = false;  // --q-final V1..Vn
+    bool pose = false;     // --pose x y z a b c and --euler
     std::string pose_help = "Goal of the tool: x y z (m) and Euler angles (degrees)";
-    bool profile = false;           // --profile NAME
-    bool frames = false;            // --frames N
+    bool profile = false;  // --profile NAME
+    bool frames = false;   // --frames N
     int default_frames = 201;
     std::string frames_help = "Samples along the motion";
     bool payload = false;           // --payload p
@@ -40,14 +40,14 @@ struct MotionOptionChoice {
 
 // The typed values, SI units. What a lesson did not offer keeps its default.
 struct MotionValues {
-    Eigen::VectorXd q_initial;                // --q, default default_lesson_configuration(robot)
-    std::optional<Eigen::Matrix4d> goal_pose; // --pose with --euler
-    std::optional<Eigen::VectorXd> q_final;   // --q-final
+    Eigen::VectorXd q_initial;                 // --q, default default_lesson_configuration(robot)
+    std::optional<Eigen::Matrix4d> goal_pose;  // --pose with --euler
+    std::optional<Eigen::VectorXd> q_final;    // --q-final
     ProfileKind profile = ProfileKind::Quintic;
     int frames = 201;
-    double payload = 1.0;      // the payload ratio p in [0, 1]
-    bool motors = true;        // false with --no-motors
-    double mesh_density = 0.0; // kg/m³, 0 without --mass-from-meshes
+    double payload = 1.0;       // the payload ratio p in [0, 1]
+    bool motors = true;         // false with --no-motors
+    double mesh_density = 0.0;  // kg/m³, 0 without --mass-from-meshes
 
     // The option that defines the goal, for messages: "--pose", "--q-final" or "--q".
     std::string goal_option() const;

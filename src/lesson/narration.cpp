@@ -90,7 +90,8 @@ std::string format_matrix(const std::string& name, const Eigen::MatrixXd& M, int
     for (int r = 0; r < M.rows(); ++r) {
         text += (r == M.rows() / 2 ? prefix : indent) + "[ ";
         for (int c = 0; c < M.cols(); ++c)
-            text += fmt::format("{:>{}}  ", cells[static_cast<std::size_t>(r * M.cols() + c)], width);
+            text +=
+                fmt::format("{:>{}}  ", cells[static_cast<std::size_t>(r * M.cols() + c)], width);
         text += "]\n";
     }
     return text;
@@ -110,7 +111,8 @@ void print_table(const std::vector<std::string>& header,
     const auto print_row = [&](const std::vector<std::string>& row) {
         std::string line;
         for (std::size_t c = 0; c < widths.size(); ++c)
-            line += pad(c < row.size() ? row[c] : "", widths[c]) + (c + 1 < widths.size() ? "  " : "");
+            line +=
+                pad(c < row.size() ? row[c] : "", widths[c]) + (c + 1 < widths.size() ? "  " : "");
         while (!line.empty() && line.back() == ' ') line.pop_back();
         std::cout << line << '\n';
     };

@@ -60,8 +60,7 @@ inline ActionMatrix skew_product(const AccelerationMatrix& H, const PseudoInerti
 inline ActionMatrix skew_product(const MotionMatrix& W, const PseudoInertiaMatrix& J) {
     // X = [ω]× S + v hᵀ, and for a symmetric S: [ω]× S + S [ω]× = [(tr S 1 - S) ω]×,
     // v hᵀ - h vᵀ = [h × v]×.
-    return {J.S.trace() * W.omega - J.S * W.omega + J.h.cross(W.v),
-            W.omega.cross(J.h) + J.m * W.v};
+    return {J.S.trace() * W.omega - J.S * W.omega + J.h.cross(W.v), W.omega.cross(J.h) + J.m * W.v};
 }
 
 // Φ•L, the course's pseudo-scalar product with a velocity-type matrix.

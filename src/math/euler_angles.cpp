@@ -12,28 +12,36 @@
 namespace robomech {
 namespace {
 
-
 Eigen::Matrix3d rotation_about(char axis, double angle) {
     switch (axis) {
-        case 'X': return make_Rx(angle).topLeftCorner<3, 3>();
-        case 'Y': return make_Ry(angle).topLeftCorner<3, 3>();
-        default: return make_Rz(angle).topLeftCorner<3, 3>();
+        case 'X':
+            return make_Rx(angle).topLeftCorner<3, 3>();
+        case 'Y':
+            return make_Ry(angle).topLeftCorner<3, 3>();
+        default:
+            return make_Rz(angle).topLeftCorner<3, 3>();
     }
 }
 
 std::array<char, 3> axes_of(EulerConvention convention) {
     switch (convention) {
-        case EulerConvention::XYZ: return {'X', 'Y', 'Z'};
-        case EulerConvention::ZXZ: return {'Z', 'X', 'Z'};
-        default: return {'Z', 'Y', 'Z'};
+        case EulerConvention::XYZ:
+            return {'X', 'Y', 'Z'};
+        case EulerConvention::ZXZ:
+            return {'Z', 'X', 'Z'};
+        default:
+            return {'Z', 'Y', 'Z'};
     }
 }
 
 Eigen::Vector3d unit_axis(char axis) {
     switch (axis) {
-        case 'X': return Eigen::Vector3d::UnitX();
-        case 'Y': return Eigen::Vector3d::UnitY();
-        default: return Eigen::Vector3d::UnitZ();
+        case 'X':
+            return Eigen::Vector3d::UnitX();
+        case 'Y':
+            return Eigen::Vector3d::UnitY();
+        default:
+            return Eigen::Vector3d::UnitZ();
     }
 }
 

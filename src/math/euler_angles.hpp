@@ -33,7 +33,7 @@ Eigen::Matrix3d make_rotation_from_euler(EulerConvention convention, const Eigen
 struct EulerAngles {
     Eigen::Vector3d branch_1;  // (φ, θ, ψ), rad, each in (-π, π]
     Eigen::Vector3d branch_2;
-    bool singular = false;      // θ at the convention's singularity (within the tolerance)
+    bool singular = false;              // θ at the convention's singularity (within the tolerance)
     double singularity_distance = 0.0;  // |cos θ| (XYZ) or |sin θ| (ZXZ, ZYZ)
 };
 

@@ -1,41 +1,32 @@
 // SPDX-License-Identifier: MIT
 #include "math/homogeneous.hpp"
 
-#include "math/rigid_transform.hpp"
-
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+
+#include "math/rigid_transform.hpp"
 
 namespace robomech {
 
 Eigen::Matrix4d make_Rx(double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     Eigen::Matrix4d M;
-    M << 1, 0, 0, 0,
-         0, c, -s, 0,
-         0, s, c, 0,
-         0, 0, 0, 1;
+    M << 1, 0, 0, 0, 0, c, -s, 0, 0, s, c, 0, 0, 0, 0, 1;
     return M;
 }
 
 Eigen::Matrix4d make_Ry(double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     Eigen::Matrix4d M;
-    M << c, 0, s, 0,
-         0, 1, 0, 0,
-         -s, 0, c, 0,
-         0, 0, 0, 1;
+    M << c, 0, s, 0, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1;
     return M;
 }
 
 Eigen::Matrix4d make_Rz(double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     Eigen::Matrix4d M;
-    M << c, -s, 0, 0,
-         s, c, 0, 0,
-         0, 0, 1, 0,
-         0, 0, 0, 1;
+    M << c, -s, 0, 0, s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
     return M;
 }
 
@@ -73,8 +64,7 @@ double measure_rigidity_error(const Eigen::Matrix4d& M) {
     const double orthonormality =
         (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     const double determinant = std::abs(R.determinant() - 1.0);
-    const double bottom_row =
-        (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
+    const double bottom_row = (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
     return std::max({orthonormality, determinant, bottom_row});
 }
 

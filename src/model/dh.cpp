@@ -23,8 +23,8 @@ RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, doub
             0.0, sa, ca;
         M.p << a * ct, a * st, d;
     } else {
-        M.R << ct, -st, 0.0,         //
-            st * ca, ct * ca, -sa,   //
+        M.R << ct, -st, 0.0,        //
+            st * ca, ct * ca, -sa,  //
             st * sa, ct * sa, ca;
         M.p << a, -d * sa, d * ca;
     }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The Denavit-Hartenberg matrix of one joint, M(i-1,i)(q_i): the pose of frame i in frame i-1.
 // Course notes Part 1. Standard (distal, the course's):
-//   M(i-1,i) = Rz(θi) Tz(di) Tx(ai) Rx(αi) = [cθ -sθcα sθsα a·cθ; sθ cθcα -cθsα a·sθ; 0 sα cα d; 0 0 0 1]
+//   M(i-1,i) = Rz(θi) Tz(di) Tx(ai) Rx(αi) = [cθ -sθcα sθsα a·cθ; sθ cθcα -cθsα a·sθ; 0 sα cα d; 0
+//   0 0 1]
 // Modified (Craig's, proximal):
-//   M(i-1,i) = Rx(αi-1) Tx(ai-1) Rz(θi) Tz(di) = [cθ -sθ 0 a; sθcα cθcα -sα -d·sα; sθsα cθsα cα d·cα; 0 0 0 1]
+//   M(i-1,i) = Rx(αi-1) Tx(ai-1) Rz(θi) Tz(di) = [cθ -sθ 0 a; sθcα cθcα -sα -d·sα; sθsα cθsα cα
+//   d·cα; 0 0 0 1]
 // with θi = q_i + θ (revolute) or di = q_i + d (prismatic). The one place the closed form is
 // written: forward kinematics composes it (kinematics/forward_kinematics.cpp), the tests check it
 // against the product of the elementary matrices (tests/model/dh_test.cpp).

@@ -18,9 +18,9 @@ MeshMassProperties compute_mesh_mass_properties(const std::vector<Eigen::Vector3
     // Sums about the mesh's own origin; a mesh far from it loses a few digits to cancellation,
     // so every vertex is taken relative to the first one (the result does not depend on it).
     const Eigen::Vector3d origin = vertices.empty() ? Eigen::Vector3d::Zero() : vertices.front();
-    double six_volume = 0.0;                                // Σ det
+    double six_volume = 0.0;                                 // Σ det
     Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // Σ det · s   (= 24 ∫ p dV)
-    Eigen::Matrix3d second_moment = Eigen::Matrix3d::Zero(); // Σ det (Σ v vᵀ + s sᵀ) (= 120 S)
+    Eigen::Matrix3d second_moment = Eigen::Matrix3d::Zero();  // Σ det (Σ v vᵀ + s sᵀ) (= 120 S)
     const int count = static_cast<int>(vertices.size());
     for (const std::array<int, 3>& t : triangles) {
         for (const int index : t)
@@ -33,14 +33,15 @@ MeshMassProperties compute_mesh_mass_properties(const std::vector<Eigen::Vector3
         const Eigen::Vector3d s = a + b + c;
         six_volume += det;
         first_moment += det * s;
-        second_moment += det * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                                s * s.transpose());
+        second_moment +=
+            det * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
     }
     MeshMassProperties out;
     out.volume = six_volume / 6.0;
     if (!(out.volume > 0.0))
-        throw InputError("mesh mass properties: the mesh encloses no positive volume (is it "
-                         "closed, with its triangles counter-clockwise seen from outside?)");
+        throw InputError(
+            "mesh mass properties: the mesh encloses no positive volume (is it "
+            "closed, with its triangles counter-clockwise seen from outside?)");
     out.mass = density * out.volume;
     const Eigen::Vector3d com_from_origin = first_moment / (24.0 * out.volume);
     const Eigen::Matrix3d S = density * second_moment / 120.0;  // ∫ ρ p pᵀ dV about `origin`

@@ -16,9 +16,9 @@
 namespace robomech {
 
 struct MeshMassProperties {
-    double volume = 0.0;                                       // m³
-    double mass = 0.0;                                         // kg
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();             // m, in the mesh's frame
+    double volume = 0.0;                                          // m³
+    double mass = 0.0;                                            // kg
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();                // m, in the mesh's frame
     Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero();  // kg m², the mesh's axes
 };
 

@@ -18,9 +18,9 @@ LinkInertia combine(const LinkInertia& a, const LinkInertia& b) {
     sum.com_in_link = (a.mass * a.com_in_link + b.mass * b.com_in_link) / mass;
     const auto shifted = [&](const LinkInertia& part) {
         const Eigen::Vector3d r = part.com_in_link - sum.com_in_link;
-        return Eigen::Matrix3d(part.inertia_about_com +
-                               part.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                            r * r.transpose()));
+        return Eigen::Matrix3d(
+            part.inertia_about_com +
+            part.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
     };
     sum.inertia_about_com = shifted(a) + shifted(b);
     return sum;

@@ -66,18 +66,18 @@ struct Joint {
 
 // Mass properties of a rigid body in the frame of its link.
 struct LinkInertia {
-    double mass = 0.0;                                          // kg
-    Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();      // m, in the link frame
-    Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero(); // kg m^2, axes of the link
-                                                                 // frame; off-diagonals are the
-                                                                 // tensor's (Ixy = -∫xy dm)
+    double mass = 0.0;                                            // kg
+    Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();        // m, in the link frame
+    Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero();  // kg m^2, axes of the link
+                                                                  // frame; off-diagonals are the
+                                                                  // tensor's (Ixy = -∫xy dm)
 };
 
 struct VisualMesh {
-    std::string file;                                        // absolute path, checked to exist
+    std::string file;  // absolute path, checked to exist
     Eigen::Matrix4d placement_in_link = Eigen::Matrix4d::Identity();  // mesh -> link frame
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-    Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);     // RGBA in [0, 1]
+    Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);  // RGBA in [0, 1]
     // Where the robot file names it ("robots/arm.yaml:16: field 'joints[0].link.visual[0].mesh'"),
     // for a message about the mesh's content, which is read only when the robot is drawn; empty
     // for a robot built in code.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "render/animation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,8 +11,6 @@
 
 #include "io/output_staging.hpp"
 #include "math/input_error.hpp"
-#include <fmt/format.h>
-
 
 namespace robomech {
 
@@ -88,7 +88,8 @@ AnimationResult write_animation(const RobotRenderer& renderer, const std::vector
         frame.write_png(path);
         result.frame_files.push_back(path);
         if (k == 0) result.camera = frame.camera;
-        if (options.on_frame) options.on_frame(static_cast<int>(k) + 1, static_cast<int>(scenes.size()));
+        if (options.on_frame)
+            options.on_frame(static_cast<int>(k) + 1, static_cast<int>(scenes.size()));
     }
     result.render_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -22,9 +22,9 @@ namespace robomech {
 RenderOptions make_default_frame_options();
 
 struct AnimationOptions {
-    double fps = 25.0;       // frames per second the video plays at (and the frames are taken at)
+    double fps = 25.0;  // frames per second the video plays at (and the frames are taken at)
     RenderOptions render = make_default_frame_options();  // size, anti-aliasing, camera
-    std::string ffmpeg = "ffmpeg";   // program name or path; empty: keep the frames, no video
+    std::string ffmpeg = "ffmpeg";         // program name or path; empty: keep the frames, no video
     std::string video_stem = "animation";  // OUTPUT/animation.mp4 and OUTPUT/animation.gif
     bool gif = true;
     // Called after each frame is written with (frames written, frames in all): a progress bar.
@@ -32,13 +32,13 @@ struct AnimationOptions {
 };
 
 struct AnimationResult {
-    std::vector<double> times;   // s, one per frame
-    std::string frames_folder;   // OUTPUT/frames
+    std::vector<double> times;  // s, one per frame
+    std::string frames_folder;  // OUTPUT/frames
     std::vector<std::string> frame_files;
     double render_seconds = 0.0;  // wall time for drawing and writing the frames (not ffmpeg)
     double render_fps = 0.0;      // frames drawn and written per second of that
     VideoFiles videos;
-    CameraView camera;            // the one camera every frame was seen through
+    CameraView camera;  // the one camera every frame was seen through
 };
 
 // The most pixels an animation may draw, width x height x frames (before supersampling):

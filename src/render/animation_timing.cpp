@@ -27,7 +27,8 @@ std::vector<double> make_frame_times(double duration, double fps) {
 Eigen::VectorXd interpolate_motion(const Eigen::VectorXd& t, const Eigen::MatrixXd& Q,
                                    const Eigen::MatrixXd& Qd, double time) {
     if (t.size() == 0 || Q.cols() != t.size() || Qd.cols() != t.size() || Qd.rows() != Q.rows())
-        throw std::invalid_argument("interpolate_motion: t, Q and Qd must have one column per sample");
+        throw std::invalid_argument(
+            "interpolate_motion: t, Q and Qd must have one column per sample");
     if (!(time > t[0])) return Q.col(0);
     if (!(time < t[t.size() - 1])) return Q.col(t.size() - 1);
     // The sample interval [t_a, t_b] holding `time`.

@@ -9,7 +9,8 @@ namespace robomech {
 double choose_arrow_scale(double magnitude, double target_length) {
     if (!(std::isfinite(target_length) && target_length > 0.0))
         throw std::invalid_argument("choose_arrow_scale: the target length must be a number > 0");
-    if (!std::isfinite(magnitude)) throw std::invalid_argument("choose_arrow_scale: magnitude not finite");
+    if (!std::isfinite(magnitude))
+        throw std::invalid_argument("choose_arrow_scale: magnitude not finite");
     if (magnitude <= 0.0) return 0.0;
     const double wanted = target_length / magnitude;
     const double decade = std::pow(10.0, std::floor(std::log10(wanted)));

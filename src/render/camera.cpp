@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "render/camera.hpp"
-#include "math/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -8,10 +7,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "math/units.hpp"
+
 namespace robomech {
 
 namespace {
-
 
 // Rows: the eye's x (right), y (up) and z (towards the viewer) axes in frame 0.
 Eigen::Matrix3d make_eye_rotation(double azimuth_deg, double elevation_deg) {

@@ -37,7 +37,8 @@ struct Camera {
     double field_of_view_deg = 30.0;  // vertical, (0, 120)
     double margin = 0.05;             // fraction of each image half-size kept free when fitting
     // Fraction of the image height at the top kept free when fitting, [0, 0.5): a picture's title
-    // lines are written there, so the fitted scene goes below them (the margin applies to the rest).
+    // lines are written there, so the fitted scene goes below them (the margin applies to the
+    // rest).
     double top_reserved = 0.0;
     // distance <= 0: the target and the distance are fitted to the scene's bounding box.
     Eigen::Vector3d target_in_0 = Eigen::Vector3d::Zero();  // m

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "render/decoration_tessellator.hpp"
-#include "math/units.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+
+#include "math/units.hpp"
 
 namespace robomech::render {
 
@@ -124,7 +125,7 @@ void DecorationTessellator::emit_triangle(const Eigen::Vector3d p[3], const Eige
         }
         return;
     }
-    std::vector<DrawVertex>& target = colour.w() < 1.0f ? out_.transparent_triangles
+    std::vector<DrawVertex>& target = colour.w() < 1.0f   ? out_.transparent_triangles
                                       : placement_.xray   ? out_.xray_triangles
                                       : placement_.greyed ? out_.greyed_triangles
                                                           : out_.triangles;

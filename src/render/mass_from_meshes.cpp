@@ -26,7 +26,8 @@ Robot with_mass_from_meshes(const Robot& robot, double density) {
             const Eigen::Vector3d p = visual.placement_in_link.topRightCorner<3, 1>();
             for (Eigen::Vector3d& v : mesh.vertices) v = R * visual.scale.cwiseProduct(v) + p;
             try {
-                parts.push_back(compute_mesh_mass_properties(mesh.vertices, mesh.triangles, density));
+                parts.push_back(
+                    compute_mesh_mass_properties(mesh.vertices, mesh.triangles, density));
             } catch (const InputError& e) {
                 throw InputError("--mass-from-meshes: " +
                                  (visual.declared_at.empty() ? "" : visual.declared_at + ": ") +

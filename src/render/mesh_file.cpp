@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "render/mesh_file.hpp"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-
-#include <assimp/DefaultIOSystem.h>
 #include <sys/stat.h>
 
 #include <assimp/Importer.hpp>

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render/stroke_font.hpp"
 #include "math/units.hpp"
+#include "render/stroke_font.hpp"
 
 namespace robomech::render {
 

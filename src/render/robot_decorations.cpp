@@ -53,8 +53,7 @@ std::map<const void*, ShadedMesh> add_visual_meshes(SimbodyTwin& twin, const Rob
     const auto add = [&](int body, const VisualMesh& visual) {
         auto found = loaded.find(visual.file);
         if (found == loaded.end()) {
-            found =
-                loaded.emplace(visual.file, to_polygonal_mesh(load_visual_mesh(visual))).first;
+            found = loaded.emplace(visual.file, to_polygonal_mesh(load_visual_mesh(visual))).first;
             shaded.emplace(&found->second.getImpl(), make_shaded_mesh(found->second));
         }
         SimTK::DecorativeMesh mesh(found->second);

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "math/input_error.hpp"
+#include "math/units.hpp"
 #include "render/decoration_tessellator.hpp"
 #include "render/offscreen_gl.hpp"
 #include "render/robot_decorations.hpp"
 #include "simbody/conversions.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simbody/twin_internals.hpp"
-#include "math/units.hpp"
 
 namespace robomech {
 
@@ -425,8 +425,7 @@ CameraView make_detail_view(const Camera& main_camera, const SceneDetail& detail
     all.add(list.other_bounds);
     CameraView inset = make_camera_view(camera, region, all, w, h);
     inset.set_clipping_planes(
-        std::max(camera.distance - 1.5 * detail.radius, 1e-3 * inset.far_plane),
-        inset.far_plane);
+        std::max(camera.distance - 1.5 * detail.radius, 1e-3 * inset.far_plane), inset.far_plane);
     return inset;
 }
 
@@ -438,7 +437,8 @@ void paste_with_border(const Image& small, int x0, int y0, int border, Image& im
             const int X = x0 + c, Y = y0 + r;
             if (X < 0 || Y < 0 || X >= image.width || Y >= image.height) continue;
             const bool edge = r < 0 || c < 0 || r >= h || c >= w;
-            image.set_pixel(X, Y, edge ? std::array<std::uint8_t, 3>{90, 90, 96} : small.pixel(c, r));
+            image.set_pixel(X, Y,
+                            edge ? std::array<std::uint8_t, 3>{90, 90, 96} : small.pixel(c, r));
         }
 }
 
@@ -477,15 +477,15 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
     }
     DecorationTessellator tessellator(list);
     if (scene.floor_grid)
-        add_floor_grid(tessellator, scene.floor_under.empty() ? list.fit_bounds : scene.floor_under);
+        add_floor_grid(tessellator,
+                       scene.floor_under.empty() ? list.fit_bounds : scene.floor_under);
     const double px = options.height / kReferenceRows;
     const double title_bottom = add_title(tessellator, list, scene.title, px);
 
     RenderedImage out;
     Camera camera = options.camera;  // a fitted camera leaves the title's band free
     if (camera.distance <= 0.0)
-        camera.top_reserved =
-            std::max(camera.top_reserved, title_band_fraction(scene.title));
+        camera.top_reserved = std::max(camera.top_reserved, title_band_fraction(scene.title));
     out.camera =
         make_camera_view(camera, list.fit_bounds, list.other_bounds, options.width, options.height);
     if (std::max(options.width, options.height) > impl_->max_buffer_size)
@@ -496,7 +496,8 @@ RenderedImage RobotRenderer::render(const Scene& scene, const RenderOptions& opt
     settings.background = options.background;
     settings.label_scale = px;
     out.image = impl_->gl.draw(list, out.camera, settings);
-    if (detail) draw_detail_inset(impl_->gl, list, *detail, options, settings, px, title_bottom, out);
+    if (detail)
+        draw_detail_inset(impl_->gl, list, *detail, options, settings, px, title_bottom, out);
     return out;
 }
 

@@ -2,6 +2,7 @@
 #include "render/scene.hpp"
 
 #include <cmath>
+
 #include "math/units.hpp"
 
 namespace robomech {

@@ -72,21 +72,30 @@ VideoFiles join_frames_into_videos(const std::string& frames_folder, double fps,
     if (!videos.ffmpeg_found) {
         videos.message = "no video: '" + ffmpeg +
                          "' was not found in PATH (install ffmpeg: apt-get install ffmpeg); the "
-                         "PNG frames are in " + frames_folder;
+                         "PNG frames are in " +
+                         frames_folder;
         return videos;
     }
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.6g", fps);
-    const std::vector<std::string> input = {"-nostdin",     "-y",   "-hide_banner", "-loglevel",
-                                            "error",        "-framerate", rate,     "-start_number",
-                                            "0",            "-i",   make_frame_pattern(staged_path(frames_folder))};
+    const std::vector<std::string> input = {"-nostdin",
+                                            "-y",
+                                            "-hide_banner",
+                                            "-loglevel",
+                                            "error",
+                                            "-framerate",
+                                            rate,
+                                            "-start_number",
+                                            "0",
+                                            "-i",
+                                            make_frame_pattern(staged_path(frames_folder))};
     std::vector<std::string> problems;
     if (!mp4_path.empty()) {
         // H.264 wants even sizes and 4:2:0 chroma for players to accept it.
         std::vector<std::string> h264 = input;
-        h264.insert(h264.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-                                 "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p",
-                                 "-movflags", "+faststart"});
+        h264.insert(h264.end(),
+                    {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-preset",
+                     "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart"});
         std::string problem = encode(program, h264, "mp4", mp4_path);
         videos.mp4_codec = "libx264";
         if (!problem.empty()) {  // no libx264 in this ffmpeg: MPEG-4 part 2, everywhere built in

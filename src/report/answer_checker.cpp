@@ -12,12 +12,12 @@
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/course_units.hpp"
 #include "kinematics/forward_kinematics.hpp"
-#include "velocity/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/input_error.hpp"
 #include "trajectory/profile.hpp"
 #include "trajectory/synchronise.hpp"
 #include "velocity/acceleration.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
@@ -69,7 +69,8 @@ std::vector<int> joint_groups(const Robot& robot) {
     return groups;
 }
 
-void require_joint_count(const Robot& robot, const LocatedNumbers& values, const std::string& what) {
+void require_joint_count(const Robot& robot, const LocatedNumbers& values,
+                         const std::string& what) {
     if (values.values.size() != static_cast<std::size_t>(robot.dof()))
         fail_at(values.where, fmt::format("expected {} values ({}, one per joint of robot '{}'), "
                                           "got {}",
@@ -86,14 +87,15 @@ Eigen::VectorXd to_si_joint_values(const Robot& robot, const LocatedNumbers& val
         const Joint& joint = robot.joints[i];
         si[i] = from_course_units(joint.dh.type, values.values[i]);
         const JointLimits& limits = joint.limits;
-        if (check_range && (si[i] < limits.q_min - kRangeMargin || si[i] > limits.q_max + kRangeMargin)) {
-            fail_at(values.where,
-                    fmt::format("joint {} ({}): {} {} lies outside its range [{}, {}] {}", i + 1,
-                                joint.name, format_value(values.values[i]),
-                                course_unit(joint.dh.type),
-                                format_value(to_course_units(joint.dh.type, limits.q_min)),
-                                format_value(to_course_units(joint.dh.type, limits.q_max)),
-                                course_unit(joint.dh.type)));
+        if (check_range &&
+            (si[i] < limits.q_min - kRangeMargin || si[i] > limits.q_max + kRangeMargin)) {
+            fail_at(
+                values.where,
+                fmt::format("joint {} ({}): {} {} lies outside its range [{}, {}] {}", i + 1,
+                            joint.name, format_value(values.values[i]), course_unit(joint.dh.type),
+                            format_value(to_course_units(joint.dh.type, limits.q_min)),
+                            format_value(to_course_units(joint.dh.type, limits.q_max)),
+                            course_unit(joint.dh.type)));
         }
     }
     return si;
@@ -113,8 +115,9 @@ CheckedQuantity judge_scalar(std::string quantity, double given, double correct,
 }
 
 std::string frame_name(const Robot& robot, int frame) {
-    return frame == kToolFrame ? "M0t" : robot.dof() < 10 ? fmt::format("M0{}", frame)
-                                                          : fmt::format("M0,{}", frame);
+    return frame == kToolFrame ? "M0t"
+           : robot.dof() < 10  ? fmt::format("M0{}", frame)
+                               : fmt::format("M0,{}", frame);
 }
 
 void check_pose(const Robot& robot, const PoseAnswer& answer, CheckedAnswer* out) {
@@ -124,7 +127,8 @@ void check_pose(const Robot& robot, const PoseAnswer& answer, CheckedAnswer* out
     const Eigen::VectorXd q = to_si_joint_values(robot, answer.q, "", true);
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const Eigen::Matrix4d correct =
-        answer.frame == kToolFrame ? poses.M_0_t.to_matrix() : poses.M_0[static_cast<std::size_t>(answer.frame)].to_matrix();
+        answer.frame == kToolFrame ? poses.M_0_t.to_matrix()
+                                   : poses.M_0[static_cast<std::size_t>(answer.frame)].to_matrix();
     const double error = measure_relative_error(to_list(answer.M), to_list(correct),
                                                 std::vector<int>(16, 0), {false});
     out->quantities.push_back(judge(frame_name(robot, answer.frame), format_matrix(answer.M),
@@ -133,24 +137,28 @@ void check_pose(const Robot& robot, const PoseAnswer& answer, CheckedAnswer* out
 
 void check_inverse_kinematics(const Robot& robot, const InverseKinematicsAnswer& answer,
                               CheckedAnswer* out) {
-    const Eigen::VectorXd q_current =
-        answer.q_current ? to_si_joint_values(robot, *answer.q_current, "", true)
-                         : Eigen::VectorXd(Eigen::VectorXd::Zero(robot.dof()));
+    const Eigen::VectorXd q_current = answer.q_current
+                                          ? to_si_joint_values(robot, *answer.q_current, "", true)
+                                          : Eigen::VectorXd(Eigen::VectorXd::Zero(robot.dof()));
     std::vector<IkSolution> library;
     std::vector<std::string> labels;
     if (describe_paul_family_mismatch(robot).empty()) {
         library = solve_paul_inverse_kinematics(robot, answer.goal, q_current).solutions;
-        for (std::size_t k = 0; k < library.size(); ++k) labels.push_back(fmt::format("NS{}", k + 1));
+        for (std::size_t k = 0; k < library.size(); ++k)
+            labels.push_back(fmt::format("NS{}", k + 1));
     } else {
         const NumericalIkResult numerical =
             solve_numerical_inverse_kinematics(robot, answer.goal, q_current);
         if (!numerical.converged)
-            fail_at(out->where, "the numerical inverse kinematics found no configuration for "
-                                "this goal (" + numerical.reason + ")");
+            fail_at(out->where,
+                    "the numerical inverse kinematics found no configuration for "
+                    "this goal (" +
+                        numerical.reason + ")");
         library.push_back(numerical.solution);
         labels.push_back("numerical solution");
-        out->note = "Paul's closed form does not apply to this robot: compared with the numerical "
-                    "solution from q_current.";
+        out->note =
+            "Paul's closed form does not apply to this robot: compared with the numerical "
+            "solution from q_current.";
     }
     const std::vector<int> groups = joint_groups(robot);
     std::vector<bool> matched(library.size(), false);
@@ -160,18 +168,16 @@ void check_inverse_kinematics(const Robot& robot, const InverseKinematicsAnswer&
         double best_error = std::numeric_limits<double>::infinity();
         std::size_t best = 0;
         for (std::size_t k = 0; k < library.size(); ++k) {
-            const double error =
-                measure_relative_error(row.values, to_list(to_course_units(robot, library[k].q)),
-                                       groups, {true, false});
+            const double error = measure_relative_error(
+                row.values, to_list(to_course_units(robot, library[k].q)), groups, {true, false});
             if (error < best_error) best_error = error, best = k;
         }
         const bool right = best_error <= out->tolerance;
         if (right) matched[best] = true;
         out->quantities.push_back(judge(
             fmt::format("solution {} ({} {})", s + 1, right ? "is" : "nearest:", labels[best]),
-            format_list(row.values),
-            format_list(to_list(to_course_units(robot, library[best].q))), best_error,
-            out->tolerance));
+            format_list(row.values), format_list(to_list(to_course_units(robot, library[best].q))),
+            best_error, out->tolerance));
     }
     std::string missing;
     for (std::size_t k = 0; k < library.size(); ++k)
@@ -189,10 +195,9 @@ void check_motion_time(const Robot& robot, const MotionTimeAnswer& answer, Check
     if (!answer.T_joints) return;
     require_joint_count(robot, *answer.T_joints, "s");
     for (int i = 0; i < robot.dof(); ++i)
-        out->quantities.push_back(judge_scalar(fmt::format("T_{}", i + 1),
-                                               answer.T_joints->values[static_cast<std::size_t>(i)],
-                                               plan.joints[static_cast<std::size_t>(i)].T_min,
-                                               out->tolerance, "s"));
+        out->quantities.push_back(judge_scalar(
+            fmt::format("T_{}", i + 1), answer.T_joints->values[static_cast<std::size_t>(i)],
+            plan.joints[static_cast<std::size_t>(i)].T_min, out->tolerance, "s"));
 }
 
 void check_joint_time(const Robot& robot, const JointTimeAnswer& answer, CheckedAnswer* out) {
@@ -202,17 +207,17 @@ void check_joint_time(const Robot& robot, const JointTimeAnswer& answer, Checked
     const Joint& joint = robot.joints[static_cast<std::size_t>(answer.joint - 1)];
     const ProfileKind kind = parse_profile_kind(answer.profile, "profile");
     const double displacement = from_course_units(joint.dh.type, answer.displacement);
-    const MinimumTime minimum = make_minimum_time(kind, displacement, joint.limits,
-                                                  fmt::format("joint {}", answer.joint));
-    out->quantities.push_back(judge_scalar(fmt::format("T_{}", answer.joint), answer.T, minimum.T,
-                                           out->tolerance, "s"));
+    const MinimumTime minimum =
+        make_minimum_time(kind, displacement, joint.limits, fmt::format("joint {}", answer.joint));
+    out->quantities.push_back(
+        judge_scalar(fmt::format("T_{}", answer.joint), answer.T, minimum.T, out->tolerance, "s"));
     out->note = std::string("Set by ") + timing_case_name(minimum.timing_case) + ".";
 }
 
 void check_joint_actions(const Robot& robot_file, const JointActionsAnswer& answer,
                          CheckedAnswer* out) {
-    const Robot robot = answer.payload_ratio ? with_payload_ratio(robot_file, *answer.payload_ratio)
-                                             : robot_file;
+    const Robot robot =
+        answer.payload_ratio ? with_payload_ratio(robot_file, *answer.payload_ratio) : robot_file;
     const Eigen::VectorXd q = to_si_joint_values(robot, answer.q, "", true);
     const Eigen::VectorXd qd = to_si_joint_values(robot, answer.qd, "/s", false);
     const Eigen::VectorXd qdd = to_si_joint_values(robot, answer.qdd, "/s²", false);
@@ -224,12 +229,12 @@ void check_joint_actions(const Robot& robot_file, const JointActionsAnswer& answ
     InverseDynamicsOptions options;
     options.gravity = answer.gravity;
     options.armature = answer.armature;
-    const Eigen::VectorXd phi = compute_inverse_dynamics(robot, screws,
-                                                         compute_pseudo_inertias_in_0(robot, poses),
-                                                         accelerations, qdd, options)
-                                    .phi;
-    const double error =
-        measure_relative_error(answer.phi.values, to_list(phi), joint_groups(robot), {false, false});
+    const Eigen::VectorXd phi =
+        compute_inverse_dynamics(robot, screws, compute_pseudo_inertias_in_0(robot, poses),
+                                 accelerations, qdd, options)
+            .phi;
+    const double error = measure_relative_error(answer.phi.values, to_list(phi),
+                                                joint_groups(robot), {false, false});
     out->quantities.push_back(judge("φ (N m, N)", format_list(answer.phi.values),
                                     format_list(to_list(phi)), error, out->tolerance));
 }
@@ -242,10 +247,12 @@ bool CheckedAnswer::right() const {
 }
 
 double measure_relative_error(const std::vector<double>& given, const std::vector<double>& correct,
-                              const std::vector<int>& groups, const std::vector<bool>& wrap_degrees) {
+                              const std::vector<int>& groups,
+                              const std::vector<bool>& wrap_degrees) {
     if (given.size() != correct.size() || groups.size() != correct.size())
         throw std::invalid_argument("measure_relative_error: lists of different sizes");
-    const int group_count = groups.empty() ? 0 : *std::max_element(groups.begin(), groups.end()) + 1;
+    const int group_count =
+        groups.empty() ? 0 : *std::max_element(groups.begin(), groups.end()) + 1;
     double worst = 0.0;
     for (int g = 0; g < group_count; ++g) {
         const bool wrap = static_cast<std::size_t>(g) < wrap_degrees.size() && wrap_degrees[g];
@@ -305,7 +312,8 @@ std::string format_checked_answers(const std::vector<CheckedAnswer>& checked) {
         for (const CheckedQuantity& q : answer.quantities) {
             const auto indent = [](const std::string& block) {
                 std::string out;
-                for (char c : block) out += c == '\n' ? std::string("\n                 ") : std::string(1, c);
+                for (char c : block)
+                    out += c == '\n' ? std::string("\n                 ") : std::string(1, c);
                 return out;
             };
             text += fmt::format("  {:<5} {}: relative error {:.2e}\n", q.right ? "right" : "wrong",

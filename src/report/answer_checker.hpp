@@ -47,7 +47,8 @@ std::vector<CheckedAnswer> check_answers(const Robot& robot, const AnswersFile& 
 // group number; entries of one group share a unit). `wrap_degrees[k]` wraps group k's
 // differences into ±180°.
 double measure_relative_error(const std::vector<double>& given, const std::vector<double>& correct,
-                              const std::vector<int>& groups, const std::vector<bool>& wrap_degrees);
+                              const std::vector<int>& groups,
+                              const std::vector<bool>& wrap_degrees);
 
 // The verdicts as the terminal shows them: one block per answer, one line per quantity.
 std::string format_checked_answers(const std::vector<CheckedAnswer>& checked);

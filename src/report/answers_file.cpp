@@ -3,10 +3,10 @@
 // complaint, through the same checked readers as the robot files (io/yaml_fields).
 #include "report/answers_file.hpp"
 
-#include <Eigen/SVD>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -17,8 +17,8 @@
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
-#include "trajectory/profile.hpp"
 #include "math/units.hpp"
+#include "trajectory/profile.hpp"
 
 namespace robomech {
 namespace {
@@ -27,8 +27,8 @@ using yaml_fields::Field;
 using yaml_fields::FieldMap;
 using yaml_fields::NumberRule;
 using yaml_fields::read_number;
-using yaml_fields::read_numbers;
 using yaml_fields::read_number_in;
+using yaml_fields::read_numbers;
 using yaml_fields::read_numbers_in;
 
 // A goal matrix copied from a sheet with 4 decimals is rigid only to about 1e-4: it is accepted
@@ -89,9 +89,10 @@ Eigen::Matrix4d read_goal_matrix(const Field& field) {
         field.fail("the last row of a pose must be 0 0 0 1");
     const double deviation = measure_rigidity_error(M);
     if (!(deviation <= kGoalRigidityAccepted))
-        field.fail(fmt::format("the rotation is not orthonormal with det +1 (largest deviation "
-                               "{:.3g}, allowed {:g} for typed values)",
-                               deviation, kGoalRigidityAccepted));
+        field.fail(
+            fmt::format("the rotation is not orthonormal with det +1 (largest deviation "
+                        "{:.3g}, allowed {:g} for typed values)",
+                        deviation, kGoalRigidityAccepted));
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M.topLeftCorner<3, 3>(),
                                                 Eigen::ComputeFullU | Eigen::ComputeFullV);
     M.topLeftCorner<3, 3>() = svd.matrixU() * svd.matrixV().transpose();
@@ -102,10 +103,12 @@ Eigen::Matrix4d read_goal_matrix(const Field& field) {
 Eigen::Matrix4d read_goal(const Field& field) {
     const FieldMap goal(field, {"matrix", "pose", "euler"});
     if (goal.has("matrix") == goal.has("pose"))
-        field.fail("give the goal either as 'matrix' (4x4) or as 'pose' (x y z in m and three "
-                   "Euler angles in degrees, with 'euler'), exactly one of them");
+        field.fail(
+            "give the goal either as 'matrix' (4x4) or as 'pose' (x y z in m and three "
+            "Euler angles in degrees, with 'euler'), exactly one of them");
     if (const auto matrix = goal.optional("matrix")) {
-        if (goal.has("euler")) goal.required("euler").fail("'euler' goes with 'pose', not 'matrix'");
+        if (goal.has("euler"))
+            goal.required("euler").fail("'euler' goes with 'pose', not 'matrix'");
         return read_goal_matrix(*matrix);
     }
     const Field pose = goal.required("pose");
@@ -116,8 +119,8 @@ Eigen::Matrix4d read_goal(const Field& field) {
                                           pose.item(k).describe()));
     EulerConvention convention = EulerConvention::XYZ;
     if (const auto euler = goal.optional("euler"))
-        convention = parse_euler_convention(
-            yaml_fields::read_choice(*euler, {"XYZ", "ZXZ", "ZYZ"}));
+        convention =
+            parse_euler_convention(yaml_fields::read_choice(*euler, {"XYZ", "ZXZ", "ZYZ"}));
     const Eigen::Vector3d angles(values[3] / 180.0 * kPi, values[4] / 180.0 * kPi,
                                  values[5] / 180.0 * kPi);
     return make_homogeneous(make_rotation_from_euler(convention, angles),
@@ -151,11 +154,16 @@ int read_small_whole_number(const Field& field, const std::string& wanted) {
 // The keys of each kind; every answer may also carry kind, name and tolerance.
 std::vector<std::string> answer_keys(const std::string& kind) {
     std::vector<std::string> keys;
-    if (kind == "pose") keys = {"q", "frame", "M"};
-    else if (kind == "inverse_kinematics") keys = {"goal", "q_current", "solutions"};
-    else if (kind == "motion_time") keys = {"profile", "q_initial", "q_final", "T", "T_joints"};
-    else if (kind == "joint_time") keys = {"joint", "profile", "displacement", "T"};
-    else keys = {"q", "qd", "qdd", "gravity", "armature", "payload", "phi"};
+    if (kind == "pose")
+        keys = {"q", "frame", "M"};
+    else if (kind == "inverse_kinematics")
+        keys = {"goal", "q_current", "solutions"};
+    else if (kind == "motion_time")
+        keys = {"profile", "q_initial", "q_final", "T", "T_joints"};
+    else if (kind == "joint_time")
+        keys = {"joint", "profile", "displacement", "T"};
+    else
+        keys = {"q", "qd", "qdd", "gravity", "armature", "payload", "phi"};
     keys.insert(keys.end(), {"kind", "name", "tolerance"});
     return keys;
 }
@@ -233,11 +241,16 @@ Answer read_answer(const Field& field, std::size_t index, double default_toleran
     answer.name = fmt::format("answer {}", index + 1);
     answer.tolerance = default_tolerance;
     const FieldMap map(field, answer_keys(answer.kind));
-    if (answer.kind == "pose") answer.body = read_pose(map);
-    else if (answer.kind == "inverse_kinematics") answer.body = read_inverse_kinematics(map);
-    else if (answer.kind == "motion_time") answer.body = read_motion_time(map);
-    else if (answer.kind == "joint_time") answer.body = read_joint_time(map);
-    else answer.body = read_joint_actions(map);
+    if (answer.kind == "pose")
+        answer.body = read_pose(map);
+    else if (answer.kind == "inverse_kinematics")
+        answer.body = read_inverse_kinematics(map);
+    else if (answer.kind == "motion_time")
+        answer.body = read_motion_time(map);
+    else if (answer.kind == "joint_time")
+        answer.body = read_joint_time(map);
+    else
+        answer.body = read_joint_actions(map);
     if (const auto name = map.optional("name")) answer.name = yaml_fields::read_string(*name);
     if (const auto tolerance = map.optional("tolerance"))
         answer.tolerance = read_number_in(*tolerance, physical::kTolerance);
@@ -276,10 +289,11 @@ AnswersFile parse_answers(const std::string& text, const std::string& source_nam
         throw InputError(fmt::format("{}: the text is {} bytes; an answers file may hold {} bytes",
                                      source_name, text.size(), kMaxAnswersFileBytes));
     // yaml_fields::load_one_document, not YAML::LoadAll: it never hangs on a stray ','.
-    const YAML::Node document = yaml_fields::load_one_document(text, source_name, "an answers file");
+    const YAML::Node document =
+        yaml_fields::load_one_document(text, source_name, "an answers file");
     if (!document.IsDefined() || document.IsNull())
-        throw InputError(fmt::format("{}:1: the file is empty; expected a map with 'answers'",
-                                     source_name));
+        throw InputError(
+            fmt::format("{}:1: the file is empty; expected a map with 'answers'", source_name));
     try {
         return read_answers_document(document, source_name);
     } catch (const YAML::Exception& e) {
@@ -296,23 +310,24 @@ AnswersFile load_answers(const std::string& path) {
     if (status.type() == std::filesystem::file_type::not_found)
         throw InputError(fmt::format("{}: cannot open the answers file: no such file", path));
     if (error)
-        throw InputError(fmt::format("{}: cannot open the answers file: {}", path, error.message()));
+        throw InputError(
+            fmt::format("{}: cannot open the answers file: {}", path, error.message()));
     if (std::filesystem::is_directory(status))
         throw InputError(fmt::format("{}: is a folder, not an answers file", path));
     if (!std::filesystem::is_regular_file(status))
-        throw InputError(fmt::format(
-            "{}: is not a regular file; an answers file is a YAML text file", path));
+        throw InputError(
+            fmt::format("{}: is not a regular file; an answers file is a YAML text file", path));
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw InputError(fmt::format("{}: cannot open the answers file: {}", path,
-                                     std::strerror(errno)));
+        throw InputError(
+            fmt::format("{}: cannot open the answers file: {}", path, std::strerror(errno)));
     std::string text;
     char buffer[65536];
     while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
         text.append(buffer, static_cast<std::size_t>(in.gcount()));
         if (text.size() > kMaxAnswersFileBytes)
-            throw InputError(fmt::format("{}: the file is larger than {} bytes", path,
-                                         kMaxAnswersFileBytes));
+            throw InputError(
+                fmt::format("{}: the file is larger than {} bytes", path, kMaxAnswersFileBytes));
     }
     if (in.bad()) throw InputError(fmt::format("{}: cannot read the answers file", path));
     return parse_answers(text, path);

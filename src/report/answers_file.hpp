@@ -35,8 +35,8 @@ struct LocatedNumbers {
 
 // M0i (frame 1..n) or M0t (the tool) at configuration q.
 struct PoseAnswer {
-    LocatedNumbers q;                // course units
-    int frame = -1;                  // 1..n; kToolFrame for M0t
+    LocatedNumbers q;  // course units
+    int frame = -1;    // 1..n; kToolFrame for M0t
     AnswerLocation frame_where;
     Eigen::Matrix4d M = Eigen::Matrix4d::Identity();  // the student's matrix (m for positions)
 };
@@ -84,10 +84,10 @@ using AnswerBody = std::variant<PoseAnswer, InverseKinematicsAnswer, MotionTimeA
                                 JointTimeAnswer, JointActionsAnswer>;
 
 struct Answer {
-    std::string name;       // as given, or "answer K" (1-based)
-    std::string kind;       // pose, inverse_kinematics, motion_time, joint_time, joint_actions
-    AnswerLocation where;   // the answer's own map
-    double tolerance = 0.0; // relative error accepted
+    std::string name;        // as given, or "answer K" (1-based)
+    std::string kind;        // pose, inverse_kinematics, motion_time, joint_time, joint_actions
+    AnswerLocation where;    // the answer's own map
+    double tolerance = 0.0;  // relative error accepted
     AnswerBody body;
 };
 

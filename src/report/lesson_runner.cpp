@@ -3,6 +3,7 @@
 #include "report/lesson_runner.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -17,8 +18,6 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "io/atomic_file.hpp"
 #include "io/output_staging.hpp"
@@ -56,9 +55,10 @@ void on_report_interrupt(int signal_number) {
     remove_temporaries_of_this_process();
     const char* message =
         output_set_was_committed()
-            ? (signal_number == SIGINT
-                   ? "robomech_report: stopped by SIGINT after the report was complete and in place\n"
-                   : "robomech_report: stopped by SIGTERM after the report was complete and in place\n")
+            ? (signal_number == SIGINT ? "robomech_report: stopped by SIGINT after the report was "
+                                         "complete and in place\n"
+                                       : "robomech_report: stopped by SIGTERM after the report was "
+                                         "complete and in place\n")
             : (signal_number == SIGINT
                    ? "robomech_report: stopped by SIGINT; the running lesson was stopped too, the "
                      "previous report and lesson outputs are unchanged, no staging folder or "
@@ -158,13 +158,14 @@ CollectedOutput collect_output(pid_t pid, int out_fd, int err_fd, double timeout
     ::fcntl(err_fd, F_SETFL, O_NONBLOCK);
     CollectedOutput collected;
     bool out_open = true, err_open = true;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(timeout_seconds);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
     // After the kill, the pipes are read for at most this long: a process that left the group
     // (setsid) may hold them open for ever, and the report must go on.
     constexpr auto kDrainAfterKill = std::chrono::seconds(2);
     while (out_open || err_open) {
-        if (collected.killed && std::chrono::steady_clock::now() > deadline + kDrainAfterKill) break;
+        if (collected.killed && std::chrono::steady_clock::now() > deadline + kDrainAfterKill)
+            break;
         pollfd fds[2] = {{out_fd, POLLIN, 0}, {err_fd, POLLIN, 0}};
         const int ready = ::poll(fds, 2, 100);
         if (ready < 0 && errno != EINTR) break;
@@ -186,8 +187,8 @@ CollectedOutput collect_output(pid_t pid, int out_fd, int err_fd, double timeout
 }  // namespace
 
 int run_program(const std::string& path, const std::vector<std::string>& arguments,
-                const std::string& stdout_path, std::string* error_output,
-                double timeout_seconds, bool* timed_out) {
+                const std::string& stdout_path, std::string* error_output, double timeout_seconds,
+                bool* timed_out) {
     if (timed_out) *timed_out = false;
     int out_pipe[2], err_pipe[2];
     if (::pipe(out_pipe) != 0) return 127;
@@ -217,9 +218,10 @@ int run_program(const std::string& path, const std::vector<std::string>& argumen
     }
     running_group = 0;
     if (collected.killed) {
-        collected.err += fmt::format("\nrobomech_report: timed out after {:g} s (--timeout); the "
-                                     "lesson and every program it started were stopped\n",
-                                     timeout_seconds);
+        collected.err += fmt::format(
+            "\nrobomech_report: timed out after {:g} s (--timeout); the "
+            "lesson and every program it started were stopped\n",
+            timeout_seconds);
         if (timed_out) *timed_out = true;
     }
     if (error_output) *error_output = collected.err;
@@ -254,8 +256,8 @@ LessonRun run_lesson(const LessonProgram& program, const std::string& output_fol
     run.arguments = {"--json", run.json_path, "--output", run.figures_folder};
     run.arguments.insert(run.arguments.end(), extra_arguments.begin(), extra_arguments.end());
     const auto start = std::chrono::steady_clock::now();
-    run.exit_code = run_program(program.path, run.arguments, run.narration_path,
-                                &run.error_output, timeout_seconds, &run.timed_out);
+    run.exit_code = run_program(program.path, run.arguments, run.narration_path, &run.error_output,
+                                timeout_seconds, &run.timed_out);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Read where the lesson wrote it: in the report's staged set, when it is staged.
     const std::string json_written = staged_path(run.json_path);

@@ -30,14 +30,14 @@ std::string running_executable_folder();
 struct LessonRun {
     LessonProgram program;
     std::vector<std::string> arguments;
-    int exit_code = -1;           // the program's, or 128 + signal when it was killed
-    std::string narration_path;   // output/<lesson>.txt (its standard output)
-    std::string json_path;        // output/<lesson>.json
-    std::string figures_folder;   // output/<lesson>/ (--output)
+    int exit_code = -1;                  // the program's, or 128 + signal when it was killed
+    std::string narration_path;          // output/<lesson>.txt (its standard output)
+    std::string json_path;               // output/<lesson>.json
+    std::string figures_folder;          // output/<lesson>/ (--output)
     std::optional<nlohmann::json> json;  // empty when the lesson wrote none (or it is unreadable)
-    std::string error_output;     // its standard error (the bad-input message, a crash)
-    double seconds = 0.0;         // wall-clock time
-    bool timed_out = false;       // stopped by the report's --timeout
+    std::string error_output;            // its standard error (the bad-input message, a crash)
+    double seconds = 0.0;                // wall-clock time
+    bool timed_out = false;              // stopped by the report's --timeout
 };
 
 // Starts `path` with `arguments`, standard output to `stdout_path` (written atomically once the
@@ -45,8 +45,8 @@ struct LessonRun {
 // program was killed, 127 when it could not be started). After `timeout_seconds` kills its
 // whole process group (it runs in one of its own) and sets *timed_out.
 int run_program(const std::string& path, const std::vector<std::string>& arguments,
-                const std::string& stdout_path, std::string* error_output,
-                double timeout_seconds, bool* timed_out = nullptr);
+                const std::string& stdout_path, std::string* error_output, double timeout_seconds,
+                bool* timed_out = nullptr);
 
 // True when `program --help` lists `option` (e.g. "--q-final"): lessons grow options over
 // time, and the report passes only those a lesson understands.

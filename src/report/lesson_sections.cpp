@@ -9,14 +9,13 @@
 #include <vector>
 
 #include "io/course_units.hpp"
-#include "report/html.hpp"
 #include "math/units.hpp"
+#include "report/html.hpp"
 
 namespace robomech {
 namespace {
 
 using nlohmann::json;
-
 
 // ---- reading the lesson's JSON without trusting its shape -----------------------------------
 
@@ -42,7 +41,8 @@ std::optional<Eigen::VectorXd> read_vector(const json* value) {
 }
 
 std::optional<Eigen::MatrixXd> read_matrix(const json* value) {
-    if (!value || !value->is_array() || value->empty() || !(*value)[0].is_array()) return std::nullopt;
+    if (!value || !value->is_array() || value->empty() || !(*value)[0].is_array())
+        return std::nullopt;
     const std::size_t rows = value->size(), cols = (*value)[0].size();
     Eigen::MatrixXd M(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     for (std::size_t r = 0; r < rows; ++r) {
@@ -76,13 +76,16 @@ std::string joint_value(const Robot& robot, int i, double si_value, const std::s
 
 std::string action_unit(const Robot& robot, int i) { return is_revolute(robot, i) ? "N m" : "N"; }
 
-std::string joint_label(const std::string& symbol, int i) { return fmt::format("{}{}", symbol, i + 1); }
+std::string joint_label(const std::string& symbol, int i) {
+    return fmt::format("{}{}", symbol, i + 1);
+}
 
 std::string degrees(double radians) { return html::number(radians * kDegreesPerRadian, 6) + "°"; }
 
 std::string vector_text(const Eigen::VectorXd& v, const std::string& unit, int digits = 6) {
     std::string text = "(";
-    for (Eigen::Index k = 0; k < v.size(); ++k) text += (k ? ", " : "") + html::number(v[k], digits);
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+        text += (k ? ", " : "") + html::number(v[k], digits);
     return text + ")" + (unit.empty() ? "" : " " + unit);
 }
 
@@ -158,13 +161,15 @@ std::string lesson01_body(const SectionContext& context, const json& j) {
     const std::size_t n = M_0_i && M_0_i->is_array() ? M_0_i->size() : 0;
     std::string out;
     out += html::formulas(
-        standard
-            ? std::vector<std::string>{"M(i−1,i) = Rz(θi) · Tz(di) · Tx(ai) · Rx(αi)   (standard DH, distal)",
-                                       "θi = qi + θi,0 (revolute joint),   di = qi + di,0 (prismatic joint)",
-                                       "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"}
-            : std::vector<std::string>{"M(i−1,i) = Rx(αi−1) · Tx(ai−1) · Rz(θi) · Tz(di)   (modified DH, proximal)",
-                                       "θi = qi + θi,0 (revolute joint),   di = qi + di,0 (prismatic joint)",
-                                       "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"});
+        standard ? std::vector<std::string>{"M(i−1,i) = Rz(θi) · Tz(di) · Tx(ai) · Rx(αi)   "
+                                            "(standard DH, distal)",
+                                            "θi = qi + θi,0 (revolute joint),   di = qi + di,0 "
+                                            "(prismatic joint)",
+                                            "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"}
+                 : std::vector<std::string>{
+                       "M(i−1,i) = Rx(αi−1) · Tx(ai−1) · Rz(θi) · Tz(di)   (modified DH, proximal)",
+                       "θi = qi + θi,0 (revolute joint),   di = qi + di,0 (prismatic joint)",
+                       "M0i = M01 · M12 · … · M(i−1,i),   M0t = M0n · Mnt"});
     if (const std::string table = make_dh_table(j); !table.empty()) {
         out += subheading("The DH table");
         out += table;
@@ -218,21 +223,23 @@ std::string lesson02_body(const SectionContext& context, const json& j) {
     const bool numerical = method.find("numerical") != std::string::npos;
     if (numerical) {
         out += "<p class=\"note\">" +
-               html::escape("Paul's closed form does not apply to this robot" +
-                            (context.paul_mismatch.empty() ? std::string()
-                                                           : ": " + context.paul_mismatch) +
-                            ". The lesson falls back to the numerical inverse kinematics (damped "
-                            "least squares), which gives one solution, the one reached from the "
-                            "current configuration.") +
+               html::escape(
+                   "Paul's closed form does not apply to this robot" +
+                   (context.paul_mismatch.empty() ? std::string() : ": " + context.paul_mismatch) +
+                   ". The lesson falls back to the numerical inverse kinematics (damped "
+                   "least squares), which gives one solution, the one reached from the "
+                   "current configuration.") +
                "</p>\n";
-        out += html::formulas({"e = (rotation error as a rotation vector, position error) in frame 0",
-                               "Δq = Jᵀ (J Jᵀ + λ² 1)⁻¹ e,   λ adapted (Levenberg-Marquardt)",
-                               "stop when max |FK(q) − M0t goal| < 1e-12"});
+        out +=
+            html::formulas({"e = (rotation error as a rotation vector, position error) in frame 0",
+                            "Δq = Jᵀ (J Jᵀ + λ² 1)⁻¹ e,   λ adapted (Levenberg-Marquardt)",
+                            "stop when max |FK(q) − M0t goal| < 1e-12"});
     } else {
-        out += html::formulas({"M06 = M0t · M6t⁻¹,   Pw = origin of M06 (the wrist centre)",
-                               "r = √(xw² + yw²):   q1 = atan2(yw, xw) for +r,   atan2(yw, xw) + 180° for −r",
-                               "q2 = zw − h,   q3 = ±r − w   (h = d2,0, w = d3,0)",
-                               "R36 = R03⁻¹ · R06 = R03ᵀ · R06  →  q4, q5, q6 (ZYZ, two branches ±θ5)"});
+        out += html::formulas(
+            {"M06 = M0t · M6t⁻¹,   Pw = origin of M06 (the wrist centre)",
+             "r = √(xw² + yw²):   q1 = atan2(yw, xw) for +r,   atan2(yw, xw) + 180° for −r",
+             "q2 = zw − h,   q3 = ±r − w   (h = d2,0, w = d3,0)",
+             "R36 = R03⁻¹ · R06 = R03ᵀ · R06  →  q4, q5, q6 (ZYZ, two branches ±θ5)"});
     }
     if (const auto goal = read_matrix(member(j, "goal"))) out += html::matrix("M0t goal", *goal);
     if (const auto w = read_vector(member(j, "wrist_centre")))
@@ -249,16 +256,20 @@ std::string lesson02_body(const SectionContext& context, const json& j) {
         header.push_back(html::escape(name));
     }
     std::vector<std::vector<std::string>> rows(static_cast<std::size_t>(robot.dof()));
-    std::vector<std::string> admissible = {"admissible"}, pose_error = {"pose error |FK(q) − goal|"},
+    std::vector<std::string> admissible = {"admissible"},
+                             pose_error = {"pose error |FK(q) − goal|"},
                              simbody_error = {"Simbody |X_GT(q) − goal|"};
-    for (int i = 0; i < robot.dof(); ++i) rows[static_cast<std::size_t>(i)].push_back(joint_label("q", i));
+    for (int i = 0; i < robot.dof(); ++i)
+        rows[static_cast<std::size_t>(i)].push_back(joint_label("q", i));
     for (const json& solution : *solutions) {
         const auto q = read_vector(member(solution, "q"));
         for (int i = 0; i < robot.dof(); ++i)
             rows[static_cast<std::size_t>(i)].push_back(
                 q && q->size() == robot.dof() ? joint_value(robot, i, (*q)[i]) : "—");
         const json* ok = member(solution, "admissible");
-        admissible.push_back(ok && ok->is_boolean() ? (ok->get<bool>() ? "yes" : "<span class=\"bad\">no</span>") : "—");
+        admissible.push_back(ok && ok->is_boolean()
+                                 ? (ok->get<bool>() ? "yes" : "<span class=\"bad\">no</span>")
+                                 : "—");
         const auto e = read_number(member(solution, "pose_error"));
         pose_error.push_back(e ? html::scientific(*e) : "—");
         const auto s = read_number(member(solution, "simbody_pose_error"));
@@ -269,9 +280,11 @@ std::string lesson02_body(const SectionContext& context, const json& j) {
     rows.push_back(simbody_error);
     out += subheading(numerical ? "The numerical solution" : "The four solutions");
     out += html::table(header, rows, "numbers");
-    if (const json* singular = member(j, "wrist_singular"); singular && singular->is_boolean() && singular->get<bool>())
-        out += html::paragraph("The wrist is singular (joints 4 and 6 aligned): q4 keeps its "
-                               "current value and q6 takes the rest of the rotation.");
+    if (const json* singular = member(j, "wrist_singular");
+        singular && singular->is_boolean() && singular->get<bool>())
+        out += html::paragraph(
+            "The wrist is singular (joints 4 and 6 aligned): q4 keeps its "
+            "current value and q6 takes the rest of the rotation.");
     return out;
 }
 
@@ -280,12 +293,12 @@ std::string lesson02_body(const SectionContext& context, const json& j) {
 std::string lesson03_body(const SectionContext& context, const json& j) {
     const Robot& robot = context.robot;
     std::string out;
-    out += html::formulas({"L0i = M0,i−1 · L(i) · M0,i−1⁻¹   (the screw matrix of joint i in frame 0)",
-                           "W0i = W0,i−1 + L0i · q̇i,   Ṁ0i = W0i · M0i",
-                           "Ṗ = W0n · P,   ω = axial(W0n)",
-                           "J(:, i) = [ axial(L0i) ; L0i · P ],   (ω, Ṗ) = J · q̇"});
-    out += joint_rows_table(robot, {{"q", read_vector(member(j, "q")), ""},
-                                    {"q̇", read_vector(member(j, "qd")), "/s"}});
+    out += html::formulas(
+        {"L0i = M0,i−1 · L(i) · M0,i−1⁻¹   (the screw matrix of joint i in frame 0)",
+         "W0i = W0,i−1 + L0i · q̇i,   Ṁ0i = W0i · M0i", "Ṗ = W0n · P,   ω = axial(W0n)",
+         "J(:, i) = [ axial(L0i) ; L0i · P ],   (ω, Ṗ) = J · q̇"});
+    out += joint_rows_table(
+        robot, {{"q", read_vector(member(j, "q")), ""}, {"q̇", read_vector(member(j, "qd")), "/s"}});
     if (const auto J = read_matrix(member(j, "jacobian")); J && J->rows() == 6) {
         out += subheading("The Jacobian at q (rows ωx, ωy, ωz, vx, vy, vz; SI)");
         std::vector<std::string> header = {""};
@@ -300,7 +313,8 @@ std::string lesson03_body(const SectionContext& context, const json& j) {
         out += html::table(header, rows, "numbers");
     }
     std::vector<std::pair<std::string, std::string>> facts;
-    if (const auto det = read_number(member(j, "det_jacobian"))) facts.push_back({"det J", html::number(*det)});
+    if (const auto det = read_number(member(j, "det_jacobian")))
+        facts.push_back({"det J", html::number(*det)});
     if (const json* p = member(j, "jacobian_properties")) {
         if (const auto c = read_number(member(*p, "condition_number")))
             facts.push_back({"condition number σ1/σr", html::number(*c)});
@@ -324,10 +338,11 @@ std::string lesson03_body(const SectionContext& context, const json& j) {
 std::string lesson04_body(const SectionContext& context, const json& j) {
     const Robot& robot = context.robot;
     std::string out;
-    out += html::formulas({"H(i−1,i) = L0i · q̈i + (L0i · q̇i)²",
-                           "H0i = H0,i−1 + H(i−1,i) + 2 · W0,i−1 · W(i−1,i),   M̈0i = H0i · M0i",
-                           "the course's route: H0i = H0,i−1 + M0,i−1 · M̈(i−1,i) · M(i,0) + 2 · W0,i−1 · W(i−1,i)",
-                           "P̈ = H0n · P,   α = axial(H0n − W0n²)"});
+    out += html::formulas(
+        {"H(i−1,i) = L0i · q̈i + (L0i · q̇i)²",
+         "H0i = H0,i−1 + H(i−1,i) + 2 · W0,i−1 · W(i−1,i),   M̈0i = H0i · M0i",
+         "the course's route: H0i = H0,i−1 + M0,i−1 · M̈(i−1,i) · M(i,0) + 2 · W0,i−1 · W(i−1,i)",
+         "P̈ = H0n · P,   α = axial(H0n − W0n²)"});
     out += joint_rows_table(robot, {{"q", read_vector(member(j, "q")), ""},
                                     {"q̇", read_vector(member(j, "qd")), "/s"},
                                     {"q̈", read_vector(member(j, "qdd")), "/s²"}});
@@ -354,7 +369,8 @@ std::string lesson04_body(const SectionContext& context, const json& j) {
 std::string lesson05_joint_table(const Robot& robot, const json& j) {
     const auto q_initial = read_vector(member(j, "q_initial"));
     const auto q_final = read_vector(member(j, "q_final"));
-    if (!q_initial || !q_final || q_initial->size() != robot.dof() || q_final->size() != robot.dof())
+    if (!q_initial || !q_final || q_initial->size() != robot.dof() ||
+        q_final->size() != robot.dof())
         return "";
     const auto T_joint = read_vector(member(j, "T_joint"));
     const auto V_r = read_vector(member(j, "V_r"));
@@ -397,9 +413,9 @@ std::string lesson05_profiles_table(const json& j) {
     for (const json& law : *laws) {
         const auto t = read_number(member(law, "T"));
         const json* joint = member(law, "setting_joint");
-        rows.push_back({html::escape(read_text(member(law, "profile"))),
-                        t ? html::number(*t, 5) + " s" : "—",
-                        joint && joint->is_number_integer() ? std::to_string(joint->get<int>()) : "—"});
+        rows.push_back(
+            {html::escape(read_text(member(law, "profile"))), t ? html::number(*t, 5) + " s" : "—",
+             joint && joint->is_number_integer() ? std::to_string(joint->get<int>()) : "—"});
     }
     return subheading("The same motion with every law") +
            html::table({"profile", "T", "set by joint"}, rows, "numbers");
@@ -419,8 +435,8 @@ std::string lesson05_trapezoid_cases_table(const json& j) {
         rows.push_back(row);
     }
     return subheading("The trapezoid's three cases on one joint (SI)") +
-           html::table({"case", "S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"},
-                       rows, "numbers");
+           html::table({"case", "S", "S_lim", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}, rows,
+                       "numbers");
 }
 
 std::string lesson05_body(const SectionContext& context, const json& j) {
@@ -452,16 +468,18 @@ std::string lesson05_body(const SectionContext& context, const json& j) {
 std::string lesson06_body(const SectionContext& context, const json& j) {
     const Robot& robot = context.robot;
     std::string out;
-    out += html::formulas({"J0i = M0i · J(i) · M0iᵀ   (pseudo-inertia of link i in frame 0)",
-                           "Φ*i = −skew{H0i · J0i} + skew{Hg · J0i} + Φ*i+1,   Φ*n+1 = 0",
-                           "φi = −Φ*i • L0i   (torque for a revolute joint, force for a prismatic one)",
-                           "E = ½ Σ trace{W0i · J0i · W0iᵀ},   Σ φi · q̇i = d(E + U)/dt"});
+    out += html::formulas(
+        {"J0i = M0i · J(i) · M0iᵀ   (pseudo-inertia of link i in frame 0)",
+         "Φ*i = −skew{H0i · J0i} + skew{Hg · J0i} + Φ*i+1,   Φ*n+1 = 0",
+         "φi = −Φ*i • L0i   (torque for a revolute joint, force for a prismatic one)",
+         "E = ½ Σ trace{W0i · J0i · W0iᵀ},   Σ φi · q̇i = d(E + U)/dt"});
     std::vector<std::pair<std::string, std::string>> facts;
     const auto T = read_number(member(j, "T"));
     if (const std::string profile = read_text(member(j, "profile")); !profile.empty())
         facts.push_back({"profile", html::escape(profile)});
     if (T) facts.push_back({"execution time T", html::number(*T) + " s"});
-    if (const auto p = read_number(member(j, "payload"))) facts.push_back({"payload ratio", html::number(*p)});
+    if (const auto p = read_number(member(j, "payload")))
+        facts.push_back({"payload ratio", html::number(*p)});
     out += key_values(facts);
     const auto t = read_vector(member(j, "t"));
     const auto phi = read_matrix(member(j, "phi"));
@@ -471,15 +489,18 @@ std::string lesson06_body(const SectionContext& context, const json& j) {
         const Eigen::Index last = t->size() - 1;
         const std::vector<Eigen::Index> samples = {0, last / 2, last};
         std::vector<std::string> header = {"joint"};
-        for (const Eigen::Index k : samples) header.push_back("φ at t = " + html::number((*t)[k], 4) + " s");
+        for (const Eigen::Index k : samples)
+            header.push_back("φ at t = " + html::number((*t)[k], 4) + " s");
         header.push_back("peak |φ|");
-        if (phi_motors && phi_motors->rows() == phi->rows()) header.push_back("peak |φ| with motors' armature");
+        if (phi_motors && phi_motors->rows() == phi->rows())
+            header.push_back("peak |φ| with motors' armature");
         std::vector<std::vector<std::string>> rows;
         for (int i = 0; i < robot.dof(); ++i) {
             std::vector<std::string> row = {joint_label("φ", i)};
             for (const Eigen::Index k : samples)
                 row.push_back(html::number((*phi)(i, k), 5) + " " + action_unit(robot, i));
-            row.push_back(html::number(phi->row(i).cwiseAbs().maxCoeff(), 5) + " " + action_unit(robot, i));
+            row.push_back(html::number(phi->row(i).cwiseAbs().maxCoeff(), 5) + " " +
+                          action_unit(robot, i));
             if (phi_motors && phi_motors->rows() == phi->rows())
                 row.push_back(html::number(phi_motors->row(i).cwiseAbs().maxCoeff(), 5) + " " +
                               action_unit(robot, i));
@@ -488,26 +509,30 @@ std::string lesson06_body(const SectionContext& context, const json& j) {
         out += subheading("The joint actions along the motion (links only)");
         out += html::table(header, rows, "numbers");
     }
-    if (const auto M = read_matrix(member(j, "mass_matrix_start"))) out += html::matrix("M(q) at t = 0", *M);
+    if (const auto M = read_matrix(member(j, "mass_matrix_start")))
+        out += html::matrix("M(q) at t = 0", *M);
     return out;
 }
 
 std::string lesson07_body(const SectionContext& context, const json& j) {
     const Robot& robot = context.robot;
     std::string out;
-    out += html::formulas({"M(q) · q̈ = F(q, q̇) + φ   (F: gravity, Coriolis and centrifugal actions)",
-                           "the planned φ(t) of lesson 6 fed open loop, integrated from Qin at rest",
-                           "free motion (no gravity, φ = 0): E + U stays constant"});
+    out +=
+        html::formulas({"M(q) · q̈ = F(q, q̇) + φ   (F: gravity, Coriolis and centrifugal actions)",
+                        "the planned φ(t) of lesson 6 fed open loop, integrated from Qin at rest",
+                        "free motion (no gravity, φ = 0): E + U stays constant"});
     std::vector<std::pair<std::string, std::string>> facts;
     if (const std::string solver = read_text(member(j, "solver")); !solver.empty())
         facts.push_back({"integrator", html::escape(solver)});
-    if (const auto T = read_number(member(j, "T"))) facts.push_back({"duration T", html::number(*T) + " s"});
+    if (const auto T = read_number(member(j, "T")))
+        facts.push_back({"duration T", html::number(*T) + " s"});
     if (const json* steps = member(j, "steps"); steps && steps->is_number())
         facts.push_back({"integration steps", html::number(steps->get<double>())});
     if (const auto drift = read_number(member(j, "free_motion_energy_drift")))
         facts.push_back({"energy drift of the free motion (relative)", html::scientific(*drift)});
     out += key_values(facts);
-    if (const auto error = read_vector(member(j, "tracking_error_max")); error && error->size() == robot.dof()) {
+    if (const auto error = read_vector(member(j, "tracking_error_max"));
+        error && error->size() == robot.dof()) {
         out += subheading("Tracking error of the open-loop motion");
         std::vector<std::vector<std::string>> rows;
         for (int i = 0; i < robot.dof(); ++i)
@@ -537,15 +562,17 @@ std::string make_dh_table(const json& lesson01_json) {
         const JointType type = revolute ? JointType::Revolute : JointType::Prismatic;
         const auto theta = read_number(member(row, "theta")), d = read_number(member(row, "d"));
         const auto a = read_number(member(row, "a")), alpha = read_number(member(row, "alpha"));
-        const auto q_min = read_number(member(row, "q_min")), q_max = read_number(member(row, "q_max"));
-        if ((!revolute && type_name != "prismatic") || !theta || !d || !a || !alpha || !q_min || !q_max)
+        const auto q_min = read_number(member(row, "q_min")),
+                   q_max = read_number(member(row, "q_max"));
+        if ((!revolute && type_name != "prismatic") || !theta || !d || !a || !alpha || !q_min ||
+            !q_max)
             return "";  // a table the report cannot read is left out, not half shown
         const int i = static_cast<int>(k);
         rows.push_back({std::to_string(i + 1), html::escape(read_text(member(row, "joint"))),
                         html::escape(type_name),
                         dh_variable_or_constant(revolute, i, *theta * kDegreesPerRadian, "°"),
-                        dh_variable_or_constant(!revolute, i, *d, " m"),
-                        html::number(*a, 6) + " m", html::number(*alpha * kDegreesPerRadian, 6) + "°",
+                        dh_variable_or_constant(!revolute, i, *d, " m"), html::number(*a, 6) + " m",
+                        html::number(*alpha * kDegreesPerRadian, 6) + "°",
                         "[" + html::number(to_course_units(type, *q_min), 6) + ", " +
                             html::number(to_course_units(type, *q_max), 6) + "] " +
                             course_unit(type)});

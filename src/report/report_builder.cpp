@@ -19,8 +19,8 @@
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "math/input_error.hpp"
-#include "report/report_page.hpp"
 #include "math/units.hpp"
+#include "report/report_page.hpp"
 
 namespace robomech {
 namespace {
@@ -73,8 +73,9 @@ std::string copy_data_file(const std::string& source_named, const fs::path& repo
     fs::create_directories(target_folder, error);
     fs::copy_file(source, target_folder / fs::path(source).filename(),
                   fs::copy_options::overwrite_existing, error);
-    if (error) throw InputError("cannot copy " + source + " into " + target_folder.string() +
-                                ": " + error.message());
+    if (error)
+        throw InputError("cannot copy " + source + " into " + target_folder.string() + ": " +
+                         error.message());
     return "data/" + fs::path(source).filename().string();
 }
 
@@ -141,8 +142,13 @@ ReportSummary run_lessons_and_write_page(const ReportOptions& options, const Rob
     const std::string index_path = (report_folder / "index.html").string();
     const std::string staging = staging_folder_for(output.string());
 
-    ReportContent content{robot,    course_robot,    describe_paul_family_mismatch(robot),
-                          options.command_line, utc_now(), options.figures, {}};
+    ReportContent content{robot,
+                          course_robot,
+                          describe_paul_family_mismatch(robot),
+                          options.command_line,
+                          utc_now(),
+                          options.figures,
+                          {}};
     ReportSummary summary;
     summary.index_path = index_path;
     for (const LessonProgram& program : programs) {
@@ -150,8 +156,8 @@ ReportSummary run_lessons_and_write_page(const ReportOptions& options, const Rob
         std::vector<std::string> arguments =
             make_lesson_arguments(robot, course_robot, program, options);
         arguments.insert(arguments.end(), {"--staged-in", staging});
-        ReportLesson lesson{run_lesson(program, output.string(), arguments, options.timeout_seconds),
-                            {}, {}, {}};
+        ReportLesson lesson{
+            run_lesson(program, output.string(), arguments, options.timeout_seconds), {}, {}, {}};
         lesson.narration = read_text(staged_path(lesson.run.narration_path));
         lesson.figures = collect_lesson_figures(lesson.run.json ? &*lesson.run.json : nullptr,
                                                 lesson.run.figures_folder, program.name, started);
@@ -164,13 +170,13 @@ ReportSummary run_lessons_and_write_page(const ReportOptions& options, const Rob
         ++summary.lessons;
         if (!passed) ++summary.lessons_failed;
         summary.checks_failed += count_failed_checks(lesson.run, &summary.checks);
-        progress << fmt::format("robomech_report: {} {} ({:.1f} s, {} figure{})\n", program.name,
-                                passed                 ? "ok"
-                                : lesson.run.timed_out ? fmt::format("timed out after {:g} s (--timeout)",
-                                                                     options.timeout_seconds)
-                                                       : fmt::format("FAILED (exit {})", lesson.run.exit_code),
-                                lesson.run.seconds, lesson.figures.size(),
-                                lesson.figures.size() == 1 ? "" : "s");
+        progress << fmt::format(
+            "robomech_report: {} {} ({:.1f} s, {} figure{})\n", program.name,
+            passed ? "ok"
+            : lesson.run.timed_out
+                ? fmt::format("timed out after {:g} s (--timeout)", options.timeout_seconds)
+                : fmt::format("FAILED (exit {})", lesson.run.exit_code),
+            lesson.run.seconds, lesson.figures.size(), lesson.figures.size() == 1 ? "" : "s");
         content.lessons.push_back(std::move(lesson));
     }
     write_file_atomically(index_path, make_report_html(content), "the report");
@@ -200,8 +206,8 @@ ReportSummary build_report(const ReportOptions& options_in, std::ostream& progre
                          ": build them first (scripts/lessons.sh does)");
     try {
         stage_report_outputs(output, output / "report", programs);
-        ReportSummary summary = run_lessons_and_write_page(options, robot, course_robot, output,
-                                                           programs, progress);
+        ReportSummary summary =
+            run_lessons_and_write_page(options, robot, course_robot, output, programs, progress);
         commit_output_set();
         return summary;
     } catch (...) {

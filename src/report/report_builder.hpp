@@ -18,7 +18,7 @@
 namespace robomech {
 
 struct ReportOptions {
-    std::string robot_file;        // empty: the course robot
+    std::string robot_file;  // empty: the course robot
     std::string output_folder = "output";
     std::string lessons_folder;    // empty: the folder of the running executable
     bool figures = true;           // false: every lesson runs with --no-figures

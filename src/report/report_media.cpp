@@ -86,8 +86,9 @@ std::vector<LessonFigure> collect_lesson_figures(const nlohmann::json* lesson_js
         auto [it, inserted] = index_of_stem.emplace(stem, figures.size());
         if (inserted) figures.push_back(LessonFigure{stem, {}});
         LessonFigure& figure = figures[it->second];
-        const bool known = std::any_of(figure.formats.begin(), figure.formats.end(),
-                                       [&](const MediaFormat& f) { return f.extension == extension; });
+        const bool known =
+            std::any_of(figure.formats.begin(), figure.formats.end(),
+                        [&](const MediaFormat& f) { return f.extension == extension; });
         if (known) continue;
         figure.formats.push_back(MediaFormat{
             file.string(), "media/" + lesson_name + "/" + file.filename().string(), extension});
@@ -134,7 +135,8 @@ std::string caption_from_stem(const std::string& stem) {
         }
         caption = caption.substr(1, caption.size() - 2);
     }
-    if (!caption.empty()) caption[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(caption[0])));
+    if (!caption.empty())
+        caption[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(caption[0])));
     return caption;
 }
 

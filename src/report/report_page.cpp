@@ -88,10 +88,17 @@ std::string status_badge(bool passed, const std::string& pass_text, const std::s
 std::string failure_text(const LessonRun& run) {
     std::string text;
     switch (run.exit_code) {
-        case 0: text = "exited with 0 but a cross-check is marked failed"; break;
-        case 1: text = "a cross-check failed (exit code 1)"; break;
-        case 2: text = "the lesson refused its input (exit code 2)"; break;
-        default: text = fmt::format("the lesson stopped with exit code {}", run.exit_code);
+        case 0:
+            text = "exited with 0 but a cross-check is marked failed";
+            break;
+        case 1:
+            text = "a cross-check failed (exit code 1)";
+            break;
+        case 2:
+            text = "the lesson refused its input (exit code 2)";
+            break;
+        default:
+            text = fmt::format("the lesson stopped with exit code {}", run.exit_code);
     }
     if (!run.json) text += "; it wrote no results";
     return text;
@@ -143,13 +150,13 @@ std::string verification_summary(const ReportContent& content, const Totals& tot
             failed_names += (failed_names.empty() ? "" : ", ") + lesson.run.program.name;
     std::string verdict;
     if (green) {
-        verdict = fmt::format("All {} cross-checks pass in {} lessons on robot '{}'.", totals.checks,
-                              content.lessons.size(), content.robot.name);
+        verdict = fmt::format("All {} cross-checks pass in {} lessons on robot '{}'.",
+                              totals.checks, content.lessons.size(), content.robot.name);
     } else if (totals.failed_checks == 0) {
-        verdict = fmt::format("{} of {} lessons did not pass ({}); the {} cross-checks of the "
-                              "others all pass.",
-                              totals.failed_lessons, content.lessons.size(), failed_names,
-                              totals.checks);
+        verdict = fmt::format(
+            "{} of {} lessons did not pass ({}); the {} cross-checks of the "
+            "others all pass.",
+            totals.failed_lessons, content.lessons.size(), failed_names, totals.checks);
     } else {
         verdict = fmt::format("{} of {} cross-checks FAIL; {} of {} lessons did not pass ({}).",
                               totals.failed_checks, totals.checks, totals.failed_lessons,
@@ -162,9 +169,10 @@ std::string verification_summary(const ReportContent& content, const Totals& tot
         "reference — the Simbody twin of the robot, an identity, or finite differences. The "
         "difference is the largest absolute (or, where marked, relative) difference measured; a "
         "row passes when it is within its tolerance (the published tolerances of the README).");
-    out += "<table class=\"checks\">\n<thead><tr><th>lesson</th><th>quantity</th>"
-           "<th>compared with</th><th>max |difference|</th><th>tolerance</th><th>result</th>"
-           "</tr></thead>\n<tbody>\n";
+    out +=
+        "<table class=\"checks\">\n<thead><tr><th>lesson</th><th>quantity</th>"
+        "<th>compared with</th><th>max |difference|</th><th>tolerance</th><th>result</th>"
+        "</tr></thead>\n<tbody>\n";
     for (const ReportLesson& lesson : content.lessons) {
         const LessonRun& run = lesson.run;
         const json* checks = cross_checks_of(run);
@@ -172,8 +180,8 @@ std::string verification_summary(const ReportContent& content, const Totals& tot
         const bool ran_cleanly = run.exit_code == 0 || run.exit_code == 1;
         const std::size_t span = rows + (ran_cleanly && rows > 0 ? 0 : 1);
         const std::string lesson_cell =
-            fmt::format("<td class=\"lesson-cell\" rowspan=\"{}\"><a href=\"#{}\">{}</a></td>", span,
-                        section_id(run.program.name), html::escape(run.program.name));
+            fmt::format("<td class=\"lesson-cell\" rowspan=\"{}\"><a href=\"#{}\">{}</a></td>",
+                        span, section_id(run.program.name), html::escape(run.program.name));
         bool first = true;
         if (checks) {
             for (const json& row : *checks) {
@@ -184,8 +192,8 @@ std::string verification_summary(const ReportContent& content, const Totals& tot
                     return it != row.end() && it->is_string() ? html::escape(it->get<std::string>())
                                                               : std::string("—");
                 };
-                out += "<tr>" + (first ? lesson_cell : "") + "<td>" + text("quantity") + "</td><td>" +
-                       text("reference") + "</td>" + number_cell(row, "difference") +
+                out += "<tr>" + (first ? lesson_cell : "") + "<td>" + text("quantity") +
+                       "</td><td>" + text("reference") + "</td>" + number_cell(row, "difference") +
                        number_cell(row, "tolerance") +
                        fmt::format("<td class=\"{}\">{}</td></tr>\n", ok ? "pass" : "fail",
                                    ok ? "pass" : "FAIL");
@@ -209,9 +217,10 @@ std::string figure_html(const LessonFigure& figure) {
     const std::string caption = caption_from_stem(figure.stem);
     std::string out = "<figure>";
     if (figure.is_video()) {
-        out += fmt::format("<video src=\"{}\" controls autoplay loop muted playsinline "
-                           "preload=\"auto\" aria-label=\"{}\"></video>",
-                           html::escape(shown.report_path), html::escape(caption));
+        out += fmt::format(
+            "<video src=\"{}\" controls autoplay loop muted playsinline "
+            "preload=\"auto\" aria-label=\"{}\"></video>",
+            html::escape(shown.report_path), html::escape(caption));
     } else {
         // Clicking a picture opens it at full size.
         out += fmt::format("<a href=\"{0}\"><img src=\"{0}\" alt=\"{1}\" loading=\"eager\"></a>",
@@ -228,10 +237,10 @@ std::string figure_html(const LessonFigure& figure) {
 std::string lesson_section(const ReportContent& content, const ReportLesson& lesson) {
     const LessonRun& run = lesson.run;
     const bool passed = lesson_passed(run);
-    std::string out = fmt::format("<section id=\"{}\">\n<h2>{}{}</h2>\n",
-                                  section_id(run.program.name),
-                                  html::escape(lesson_title(lesson.narration, run.program.name)),
-                                  status_badge(passed, "all cross-checks pass", "did not pass"));
+    std::string out =
+        fmt::format("<section id=\"{}\">\n<h2>{}{}</h2>\n", section_id(run.program.name),
+                    html::escape(lesson_title(lesson.narration, run.program.name)),
+                    status_badge(passed, "all cross-checks pass", "did not pass"));
     if (!passed) {
         const std::string message = error_message(run);
         out += "<p class=\"note\">" +
@@ -289,23 +298,25 @@ std::string lesson_title(const std::string& narration, const std::string& fallba
 std::string make_report_html(const ReportContent& content) {
     const Totals totals = count(content);
     std::string out;
-    out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-           "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-           "<link rel=\"icon\" href=\"data:,\">\n";
+    out +=
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+        "<link rel=\"icon\" href=\"data:,\">\n";
     out += "<title>" + html::escape("robomech report — " + content.robot.name) + "</title>\n";
     out += std::string("<style>") + kStyle + "</style>\n</head>\n<body>\n";
     out += "<header class=\"page\"><h1>" +
            html::escape("robomech: the mechanics of robot manipulators, step by step") +
            "</h1><p>" +
-           html::escape(fmt::format("Course report for robot '{}' ({} joints, {} DH) from {}. "
-                                    "Generated {}.",
-                                    content.robot.name, content.robot.dof(),
-                                    content.robot.convention == DhConvention::Standard ? "standard"
-                                                                                       : "modified",
-                                    content.robot.source, content.generated_at)) +
+           html::escape(fmt::format(
+               "Course report for robot '{}' ({} joints, {} DH) from {}. "
+               "Generated {}.",
+               content.robot.name, content.robot.dof(),
+               content.robot.convention == DhConvention::Standard ? "standard" : "modified",
+               content.robot.source, content.generated_at)) +
            "</p></header>\n<main>\n";
-    out += "<nav class=\"toc\"><strong>Contents</strong><ol><li><a href=\"#verification\">"
-           "Verification summary</a></li>";
+    out +=
+        "<nav class=\"toc\"><strong>Contents</strong><ol><li><a href=\"#verification\">"
+        "Verification summary</a></li>";
     for (const ReportLesson& lesson : content.lessons)
         out += fmt::format("<li><a href=\"#{}\">{}</a></li>", section_id(lesson.run.program.name),
                            html::escape(lesson_title(lesson.narration, lesson.run.program.name)));
@@ -313,10 +324,11 @@ std::string make_report_html(const ReportContent& content) {
     out += verification_summary(content, totals);
     if (!content.course_robot)
         out += "<p class=\"note\">" +
-               html::escape("This is not the course robot: the worked example's numbers and the "
-                            "course notes' printed formulas do not apply, and the lessons that "
-                            "need a goal are given one reached from the robot's default "
-                            "configuration (see each lesson's narration).") +
+               html::escape(
+                   "This is not the course robot: the worked example's numbers and the "
+                   "course notes' printed formulas do not apply, and the lessons that "
+                   "need a goal are given one reached from the robot's default "
+                   "configuration (see each lesson's narration).") +
                "</p>\n";
     for (const ReportLesson& lesson : content.lessons) out += lesson_section(content, lesson);
     out += "<footer><p>Made by <code>" + html::escape(content.command_line) +

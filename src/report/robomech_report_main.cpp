@@ -10,9 +10,9 @@
 // Exit codes: 0 the report is written and every cross-check passes (--check: every answer is
 // right); 1 a lesson or a cross-check failed (--check: an answer is wrong); 2 bad input (the
 // message names the argument, or the file, line and field); 3 an internal error.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "io/cli_numbers.hpp"
@@ -43,15 +43,15 @@ int run_check(const std::string& answers_path, const std::string& robot_file) {
 
 int run_report(const ReportOptions& options) {
     const ReportSummary summary = build_report(options, std::cout);
-    std::cout << fmt::format("robomech_report: {} -> {}\n",
-                             summary.all_passed()
-                                 ? fmt::format("all {} cross-checks pass in {} lessons",
-                                               summary.checks, summary.lessons)
-                                 : fmt::format("{} of {} lessons did not pass, {} of {} cross-checks "
-                                               "failed",
-                                               summary.lessons_failed, summary.lessons,
-                                               summary.checks_failed, summary.checks),
-                             summary.index_path);
+    std::cout << fmt::format(
+        "robomech_report: {} -> {}\n",
+        summary.all_passed()
+            ? fmt::format("all {} cross-checks pass in {} lessons", summary.checks, summary.lessons)
+            : fmt::format("{} of {} lessons did not pass, {} of {} cross-checks "
+                          "failed",
+                          summary.lessons_failed, summary.lessons, summary.checks_failed,
+                          summary.checks),
+        summary.index_path);
     return summary.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
@@ -64,9 +64,10 @@ std::string join_arguments(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("The robomech course report: runs every lesson on a robot and writes one "
-                 "self-contained HTML page; or, with --check, marks a student's answers.",
-                 kProgram);
+    CLI::App app(
+        "The robomech course report: runs every lesson on a robot and writes one "
+        "self-contained HTML page; or, with --check, marks a student's answers.",
+        kProgram);
     ReportOptions options;
     std::string answers_path;
     app.add_option("--robot", options.robot_file,
@@ -92,8 +93,9 @@ int main(int argc, char** argv) {
                                physical::kLessonTimeout.min, physical::kLessonTimeout.max))
         ->capture_default_str()
         ->check(physical_range_validator(physical::kLessonTimeout));
-    app.footer("Exit codes: 0 all pass (or all answers right), 1 a cross-check failed (or an "
-               "answer is wrong),\n2 bad input, naming the argument or the file, line and field.\n");
+    app.footer(
+        "Exit codes: 0 all pass (or all answers right), 1 a cross-check failed (or an "
+        "answer is wrong),\n2 bad input, naming the argument or the file, line and field.\n");
     require_strict_numbers(app);
     try {
         app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <SimTKcommon.h>
+
 #include <Eigen/Core>
 
 #include "model/robot.hpp"

@@ -101,7 +101,8 @@ SimbodyTwin::Impl::Impl(const Robot& robot)
 }
 
 void JointActionForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>&,
-                                 SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
+                                 SimTK::Vector_<SimTK::Vec3>&,
+                                 SimTK::Vector& mobility_forces) const {
     if (!twin_.action_law) return;
     Eigen::VectorXd q(twin_.n), qd(twin_.n);
     for (int i = 0; i < twin_.n; ++i) {

@@ -31,6 +31,7 @@ ActionLaw make_open_loop_actions(const Robot& robot, PlannedMotion plan,
 // Computed torque with natural frequency ω (rad/s) and damping ratio ζ for every joint:
 // Kp = ω², Kd = 2 ζ ω.
 ActionLaw make_computed_torque_actions(const Robot& robot, PlannedMotion plan, double omega,
-                                       double zeta = 1.0, const InverseDynamicsOptions& dynamics = {});
+                                       double zeta = 1.0,
+                                       const InverseDynamicsOptions& dynamics = {});
 
 }  // namespace robomech

@@ -31,12 +31,15 @@ struct SolverName {
     const char* name;
     OdeSolver solver;
 };
-constexpr SolverName kSolverNames[] = {
-    {"dopri5", OdeSolver::DormandPrince45},    {"ode45", OdeSolver::DormandPrince45},
-    {"rkck54", OdeSolver::CashKarp54},         {"ode23", OdeSolver::CashKarp54},
-    {"rkf78", OdeSolver::Fehlberg78},          {"abm", OdeSolver::AdamsBashforthMoulton},
-    {"ode113", OdeSolver::AdamsBashforthMoulton}, {"rk4", OdeSolver::RungeKutta4},
-    {"euler", OdeSolver::Euler}};
+constexpr SolverName kSolverNames[] = {{"dopri5", OdeSolver::DormandPrince45},
+                                       {"ode45", OdeSolver::DormandPrince45},
+                                       {"rkck54", OdeSolver::CashKarp54},
+                                       {"ode23", OdeSolver::CashKarp54},
+                                       {"rkf78", OdeSolver::Fehlberg78},
+                                       {"abm", OdeSolver::AdamsBashforthMoulton},
+                                       {"ode113", OdeSolver::AdamsBashforthMoulton},
+                                       {"rk4", OdeSolver::RungeKutta4},
+                                       {"euler", OdeSolver::Euler}};
 
 std::string describe_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     std::ostringstream text;
@@ -56,18 +59,25 @@ std::string describe_where(double t, const Eigen::VectorXd& q, const Eigen::Vect
 OdeSolver parse_ode_solver(const std::string& name) {
     for (const auto& entry : kSolverNames)
         if (name == entry.name) return entry.solver;
-    throw InputError("unknown ODE solver '" + name +
-                     "': expected dopri5 (ode45), rkck54 (ode23), rkf78, abm (ode113), rk4 or euler");
+    throw InputError(
+        "unknown ODE solver '" + name +
+        "': expected dopri5 (ode45), rkck54 (ode23), rkf78, abm (ode113), rk4 or euler");
 }
 
 std::string to_string(OdeSolver solver) {
     switch (solver) {
-        case OdeSolver::DormandPrince45: return "dopri5";
-        case OdeSolver::CashKarp54: return "rkck54";
-        case OdeSolver::Fehlberg78: return "rkf78";
-        case OdeSolver::AdamsBashforthMoulton: return "abm";
-        case OdeSolver::RungeKutta4: return "rk4";
-        default: return "euler";
+        case OdeSolver::DormandPrince45:
+            return "dopri5";
+        case OdeSolver::CashKarp54:
+            return "rkck54";
+        case OdeSolver::Fehlberg78:
+            return "rkf78";
+        case OdeSolver::AdamsBashforthMoulton:
+            return "abm";
+        case OdeSolver::RungeKutta4:
+            return "rk4";
+        default:
+            return "euler";
     }
 }
 
@@ -85,8 +95,10 @@ void check_integration_input(int n, const Eigen::VectorXd& q0, const Eigen::Vect
     if (!(t_end > 0.0) || !std::isfinite(t_end))
         throw InputError("integration: the time span must be a finite number > 0");
     if (!(options.step_ratio >= kMinStepRatio && options.step_ratio <= 1.0))
-        throw InputError("integration: the step ratio (max step / time span) must lie in [1e-4, 1], "
-                         "got " + std::to_string(options.step_ratio));
+        throw InputError(
+            "integration: the step ratio (max step / time span) must lie in [1e-4, 1], "
+            "got " +
+            std::to_string(options.step_ratio));
     if (options.frames < 2) throw InputError("integration: at least 2 frames are needed");
     if (options.max_evaluations <= 0)
         throw std::invalid_argument("integrate_forward_dynamics: max_evaluations must be > 0");
@@ -106,8 +118,9 @@ State make_integrator_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qd)
 // Integrates dx/dt = right_hand_side(x, t) from times.front() with `options.solver`, calling
 // `observer` at every one of `times`; returns the solver's step count.
 template <typename RightHandSide, typename Observer>
-long integrate_with_solver(const IntegrationOptions& options, double t_end, RightHandSide right_hand_side,
-                           State& x, const std::vector<double>& times, Observer observer) {
+long integrate_with_solver(const IntegrationOptions& options, double t_end,
+                           RightHandSide right_hand_side, State& x,
+                           const std::vector<double>& times, Observer observer) {
     const double step = options.step_ratio * t_end;
     const double abs_tol = options.absolute_tolerance, rel_tol = options.relative_tolerance;
     // A fixed-step solver also steps onto every frame's time.
@@ -118,29 +131,33 @@ long integrate_with_solver(const IntegrationOptions& options, double t_end, Righ
     switch (options.solver) {
         case OdeSolver::DormandPrince45:
             return static_cast<long>(odeint::integrate_times(
-                odeint::make_dense_output(abs_tol, rel_tol, step, odeint::runge_kutta_dopri5<State>()),
+                odeint::make_dense_output(abs_tol, rel_tol, step,
+                                          odeint::runge_kutta_dopri5<State>()),
                 right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
         case OdeSolver::CashKarp54:
             return static_cast<long>(odeint::integrate_times(
-                odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_cash_karp54<State>()),
+                odeint::make_controlled(abs_tol, rel_tol, step,
+                                        odeint::runge_kutta_cash_karp54<State>()),
                 right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
         case OdeSolver::Fehlberg78:
             return static_cast<long>(odeint::integrate_times(
-                odeint::make_controlled(abs_tol, rel_tol, step, odeint::runge_kutta_fehlberg78<State>()),
+                odeint::make_controlled(abs_tol, rel_tol, step,
+                                        odeint::runge_kutta_fehlberg78<State>()),
                 right_hand_side, x, times.begin(), times.end(), step / 10, observer, checker));
         case OdeSolver::AdamsBashforthMoulton: {
             odeint::adams_bashforth_moulton<5, State> stepper;
-            return static_cast<long>(odeint::integrate_times(stepper, right_hand_side, x, times.begin(),
-                                                             times.end(), fixed_step, observer, checker));
-        }
-        case OdeSolver::RungeKutta4:
-            return static_cast<long>(odeint::integrate_times(odeint::runge_kutta4<State>(), right_hand_side,
-                                                             x, times.begin(), times.end(), fixed_step,
-                                                             observer, checker));
-        case OdeSolver::Euler:
-            return static_cast<long>(odeint::integrate_times(odeint::euler<State>(), right_hand_side, x,
+            return static_cast<long>(odeint::integrate_times(stepper, right_hand_side, x,
                                                              times.begin(), times.end(), fixed_step,
                                                              observer, checker));
+        }
+        case OdeSolver::RungeKutta4:
+            return static_cast<long>(
+                odeint::integrate_times(odeint::runge_kutta4<State>(), right_hand_side, x,
+                                        times.begin(), times.end(), fixed_step, observer, checker));
+        case OdeSolver::Euler:
+            return static_cast<long>(
+                odeint::integrate_times(odeint::euler<State>(), right_hand_side, x, times.begin(),
+                                        times.end(), fixed_step, observer, checker));
     }
     return 0;
 }
@@ -214,8 +231,8 @@ IntegratedMotion integrate_forward_dynamics(const Robot& robot, const Eigen::Vec
         motion.steps = integrate_with_solver(options, t_end, right_hand_side, x, times, observer);
         motion.completed = recorded == options.frames;
         if (!motion.completed) {
-            motion.failure = "the integrator stopped before the end, " +
-                             describe_where(last_t, last_q, last_qd);
+            motion.failure =
+                "the integrator stopped before the end, " + describe_where(last_t, last_q, last_qd);
         }
     } catch (const NonFiniteState& e) {
         motion.failure = e.what();

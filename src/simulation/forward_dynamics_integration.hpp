@@ -17,7 +17,14 @@
 
 namespace robomech {
 
-enum class OdeSolver { DormandPrince45, CashKarp54, Fehlberg78, AdamsBashforthMoulton, RungeKutta4, Euler };
+enum class OdeSolver {
+    DormandPrince45,
+    CashKarp54,
+    Fehlberg78,
+    AdamsBashforthMoulton,
+    RungeKutta4,
+    Euler
+};
 
 // "dopri5" (or "ode45"), "rkck54" ("ode23"), "rkf78", "abm" ("ode113"), "rk4", "euler".
 // Throws InputError naming the allowed names.
@@ -31,10 +38,10 @@ constexpr double kMinStepRatio = 1e-4;
 
 struct IntegrationOptions {
     OdeSolver solver = OdeSolver::DormandPrince45;
-    double step_ratio = 0.01;     // max step (adaptive) or the step (fixed) = ratio × time span
+    double step_ratio = 0.01;  // max step (adaptive) or the step (fixed) = ratio × time span
     double absolute_tolerance = 1e-10;
     double relative_tolerance = 1e-10;
-    int frames = 101;             // samples returned, t = 0 .. t_end evenly
+    int frames = 101;  // samples returned, t = 0 .. t_end evenly
     // Told the fraction of the time span done (0..1) after each sample: how a program shows
     // progress (io/progress_bar.hpp's make_progress_callback); empty by default.
     std::function<void(double fraction)> on_progress;

@@ -18,12 +18,12 @@ GiNaC::exmap make_joint_values(const ChainSymbols& symbols, const Eigen::VectorX
     return values;
 }
 
-double evaluate_with(const GiNaC::ex& e, const ChainSymbols& symbols,
-                     const GiNaC::exmap& values) {
+double evaluate_with(const GiNaC::ex& e, const ChainSymbols& symbols, const GiNaC::exmap& values) {
     const GiNaC::ex number = expand_definitions(e, symbols).subs(values).evalf();
     if (!GiNaC::is_a<GiNaC::numeric>(number) || !GiNaC::ex_to<GiNaC::numeric>(number).is_real())
-        throw std::invalid_argument("symbolic evaluate: the expression does not reduce to a "
-                                    "real number at these joint values");
+        throw std::invalid_argument(
+            "symbolic evaluate: the expression does not reduce to a "
+            "real number at these joint values");
     return GiNaC::ex_to<GiNaC::numeric>(number).to_double();
 }
 

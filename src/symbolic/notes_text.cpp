@@ -96,7 +96,8 @@ std::string write_sum(const GiNaC::ex& sum, const Spelling& spelling) {
 }
 
 std::string write(const GiNaC::ex& e, const Spelling& spelling) {
-    if (GiNaC::is_a<GiNaC::numeric>(e)) return write_number(GiNaC::ex_to<GiNaC::numeric>(e), spelling);
+    if (GiNaC::is_a<GiNaC::numeric>(e))
+        return write_number(GiNaC::ex_to<GiNaC::numeric>(e), spelling);
     if (GiNaC::is_a<GiNaC::symbol>(e)) {
         std::ostringstream text;
         if (spelling.latex)
@@ -159,8 +160,7 @@ std::vector<std::vector<std::string>> write_entries(
     std::string (*write_entry)(const GiNaC::ex&, const ChainSymbols&)) {
     std::vector<std::vector<std::string>> entries(m.rows());
     for (unsigned r = 0; r < m.rows(); ++r)
-        for (unsigned c = 0; c < m.cols(); ++c)
-            entries[r].push_back(write_entry(m(r, c), symbols));
+        for (unsigned c = 0; c < m.cols(); ++c) entries[r].push_back(write_entry(m(r, c), symbols));
     return entries;
 }
 

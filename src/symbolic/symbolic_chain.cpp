@@ -26,10 +26,14 @@ CosSin make_cos_sin(double angle) {
     if (std::abs(angle - quarter_turns * 0.5 * kPi) > kRightAngleTol)
         return {GiNaC::numeric(std::cos(angle)), GiNaC::numeric(std::sin(angle))};
     switch (((static_cast<long>(quarter_turns) % 4) + 4) % 4) {
-        case 0: return {1, 0};
-        case 1: return {0, 1};
-        case 2: return {-1, 0};
-        default: return {0, -1};
+        case 0:
+            return {1, 0};
+        case 1:
+            return {0, 1};
+        case 2:
+            return {-1, 0};
+        default:
+            return {0, -1};
     }
 }
 
@@ -58,8 +62,8 @@ JointTerms make_joint_terms(const Robot& robot, int i, const SymbolStyle& style,
     const int constant_index = robot.convention == DhConvention::Modified ? i - 1 : i;
     JointTerms terms;
     terms.alpha = make_cos_sin(row.alpha());
-    terms.a = make_length(row.a, "a" + std::to_string(constant_index), style.named_constants,
-                          symbols);
+    terms.a =
+        make_length(row.a, "a" + std::to_string(constant_index), style.named_constants, symbols);
     if (row.type == JointType::Revolute) {
         const CosSin offset = make_cos_sin(row.theta);
         terms.theta = {GiNaC::cos(q) * offset.cos - GiNaC::sin(q) * offset.sin,

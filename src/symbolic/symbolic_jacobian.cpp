@@ -95,12 +95,14 @@ GiNaC::ex factor_trig(const Robot& robot, const GiNaC::ex& e, const ChainSymbols
     if (!polynomial.info(GiNaC::info_flags::rational_polynomial))
         return polynomial.subs(to_functions);
     const GiNaC::ex factored = GiNaC::factor(polynomial, GiNaC::factor_options::all);
-    if (!GiNaC::is_a<GiNaC::mul>(factored)) return simplify_trig(factored.subs(to_functions), angles);
+    if (!GiNaC::is_a<GiNaC::mul>(factored))
+        return simplify_trig(factored.subs(to_functions), angles);
     GiNaC::ex product = 1;
     for (const GiNaC::ex& factor : factored) {
         // A power keeps its exponent: simplifying it whole would expand it again.
         const bool power = GiNaC::is_a<GiNaC::power>(factor);
-        const GiNaC::ex base = simplify_trig((power ? factor.op(0) : factor).subs(to_functions), angles);
+        const GiNaC::ex base =
+            simplify_trig((power ? factor.op(0) : factor).subs(to_functions), angles);
         product *= power ? GiNaC::pow(base, factor.op(1)) : base;
     }
     return product;

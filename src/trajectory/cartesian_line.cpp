@@ -10,14 +10,14 @@
 
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_solution.hpp"
-#include "velocity/numerical_inverse_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/input_error.hpp"
+#include "math/units.hpp"
 #include "velocity/jacobian.hpp"
+#include "velocity/numerical_inverse_kinematics.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/singularities.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 namespace robomech {
 namespace {
@@ -350,7 +350,8 @@ CartesianLine make_resting_line(const Robot& robot, ProfileKind kind,
     const int N = static_cast<int>(law_samples.s.size());
     CartesianLine line;
     line.kind = kind;
-    line.path = make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t.to_matrix(), M_0_t_goal);
+    line.path =
+        make_line_path(compute_forward_kinematics(robot, q_initial).M_0_t.to_matrix(), M_0_t_goal);
     line.law = make_unit_law(kind);
     line.ik_method = closed_form ? "closed form (Paul)" : "numerical (damped least squares)";
     line.s = law_samples.s;
@@ -375,10 +376,10 @@ void refuse_line_at(CartesianLine& line, const UnitLawSamples& law_samples, int 
     line.refused_sample = k;
     line.refused_tau = tau;
     line.refused_s = s;
-    line.message = "sample " + std::to_string(k) + " of 0.." + std::to_string(N - 1) +
-                   format(" (t = %.4f·T, s = %.4f, %.4f m along the line): ", tau, s,
-                          s * line.path.length) +
-                   reason;
+    line.message =
+        "sample " + std::to_string(k) + " of 0.." + std::to_string(N - 1) +
+        format(" (t = %.4f·T, s = %.4f, %.4f m along the line): ", tau, s, s * line.path.length) +
+        reason;
     line.joints = SampledTrajectory{};
     line.s.resize(0);
     line.s_dot.resize(0);

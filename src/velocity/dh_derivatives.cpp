@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "model/dh.hpp"
 #include "math/units.hpp"
+#include "model/dh.hpp"
 
 namespace robomech {
 namespace {

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace robomech {
 namespace {
 

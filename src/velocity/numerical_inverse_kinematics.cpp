@@ -16,8 +16,10 @@ namespace {
 
 // The 6-vector that turns the current tool frame into the goal: the rotation vector of
 // R_goal R_currentᵀ (rad) and the position difference (m), in frame 0.
-Eigen::Matrix<double, 6, 1> make_pose_error(const Eigen::Matrix4d& current, const Eigen::Matrix4d& goal) {
-    const Eigen::Matrix3d R_error = goal.topLeftCorner<3, 3>() * current.topLeftCorner<3, 3>().transpose();
+Eigen::Matrix<double, 6, 1> make_pose_error(const Eigen::Matrix4d& current,
+                                            const Eigen::Matrix4d& goal) {
+    const Eigen::Matrix3d R_error =
+        goal.topLeftCorner<3, 3>() * current.topLeftCorner<3, 3>().transpose();
     const Eigen::AngleAxisd rotation(R_error);
     Eigen::Matrix<double, 6, 1> error;
     error.head<3>() = rotation.angle() * rotation.axis();
@@ -61,11 +63,13 @@ NumericalIkResult descend(const Robot& robot, const Eigen::Matrix4d& M_0_t_goal,
         }
         const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
         const Eigen::Matrix<double, 6, 1> e = make_pose_error(poses.M_0_t.to_matrix(), M_0_t_goal);
-        const Eigen::MatrixXd JJt = J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6);
+        const Eigen::MatrixXd JJt =
+            J * J.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6);
         Eigen::VectorXd candidate = q + J.transpose() * JJt.partialPivLu().solve(e);
         if (options.respect_ranges) candidate = clamp_into_ranges(robot, candidate);
         const ChainPoses candidate_poses = compute_forward_kinematics(robot, candidate);
-        const double candidate_residual = make_pose_error(candidate_poses.M_0_t.to_matrix(), M_0_t_goal).norm();
+        const double candidate_residual =
+            make_pose_error(candidate_poses.M_0_t.to_matrix(), M_0_t_goal).norm();
         if (candidate_residual < residual) {
             q = candidate;
             poses = candidate_poses;
@@ -76,8 +80,9 @@ NumericalIkResult descend(const Robot& robot, const Eigen::Matrix4d& M_0_t_goal,
         } else {
             damping = std::min(damping * 4.0, 1e3);
             if (++stalled >= 25) {
-                result.reason = "stalled: no step lowers the pose error (a joint limit, a "
-                                "singularity or an unreachable goal)";
+                result.reason =
+                    "stalled: no step lowers the pose error (a joint limit, a "
+                    "singularity or an unreachable goal)";
                 break;
             }
         }
@@ -98,7 +103,8 @@ NumericalIkResult solve_numerical_inverse_kinematics(const Robot& robot,
                                                      const NumericalIkOptions& options) {
     check_goal_pose(M_0_t_goal, "goal pose");
     if (q_start.size() != robot.dof())
-        throw std::invalid_argument("solve_numerical_inverse_kinematics: q_start has the wrong size");
+        throw std::invalid_argument(
+            "solve_numerical_inverse_kinematics: q_start has the wrong size");
     NumericalIkResult best = descend(robot, M_0_t_goal, q_start, options);
     // Restarts from configurations spread over the ranges (fixed seed: the same goal gives the
     // same answer every run). The first converged descent wins; otherwise the lowest error.
@@ -111,8 +117,10 @@ NumericalIkResult solve_numerical_inverse_kinematics(const Robot& robot,
         NumericalIkResult next = descend(robot, M_0_t_goal, start, options);
         next.iterations += best.iterations;
         next.restarts_used = attempt + 1;
-        if (next.converged || next.solution.pose_error < best.solution.pose_error) best = next;
-        else best.iterations = next.iterations;
+        if (next.converged || next.solution.pose_error < best.solution.pose_error)
+            best = next;
+        else
+            best.iterations = next.iterations;
     }
     return best;
 }

@@ -15,7 +15,7 @@
 namespace robomech {
 
 struct NumericalIkOptions {
-    double tolerance = 1e-12;   // pose error (max abs entry of FK(q)'s M0t - goal) to stop at
+    double tolerance = 1e-12;  // pose error (max abs entry of FK(q)'s M0t - goal) to stop at
     int max_iterations = 300;
     double initial_damping = 1e-2;  // λ
     bool respect_ranges = true;     // keep every step inside the joint ranges
@@ -27,7 +27,7 @@ struct NumericalIkResult {
     bool converged = false;
     int iterations = 0;     // over all descents
     int restarts_used = 0;  // 0: the first descent from q_start converged (or none did)
-    std::string reason;  // why it stopped: converged, iteration cap, stalled
+    std::string reason;     // why it stopped: converged, iteration cap, stalled
 };
 
 // Starts from q_start (size n). Throws InputError for a goal that is not a rigid transform.

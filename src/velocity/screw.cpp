@@ -6,8 +6,7 @@
 
 namespace robomech {
 
-MotionMatrix make_screw_matrix(JointType type, const Eigen::Vector3d& u,
-                               const Eigen::Vector3d& P) {
+MotionMatrix make_screw_matrix(JointType type, const Eigen::Vector3d& u, const Eigen::Vector3d& P) {
     // A body turning about the axis moves its point at the origin with ω × (0 - P) = P × ω.
     if (type == JointType::Revolute) return {u, P.cross(u)};
     return {Eigen::Vector3d::Zero(), u};

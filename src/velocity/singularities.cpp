@@ -149,8 +149,8 @@ ShoulderSingularity find_shoulder_singularity(const Robot& robot, const Eigen::V
     return found;
 }
 
-DeterminantRange compute_determinant_range(const Robot& robot, const Eigen::VectorXd& q,
-                                           int joint, int samples) {
+DeterminantRange compute_determinant_range(const Robot& robot, const Eigen::VectorXd& q, int joint,
+                                           int samples) {
     if (joint < 1 || joint > robot.dof() || samples < 1)
         throw std::out_of_range("compute_determinant_range: joint " + std::to_string(joint) +
                                 " outside 1.." + std::to_string(robot.dof()) + " or samples " +

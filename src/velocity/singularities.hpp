@@ -88,8 +88,8 @@ struct DeterminantRange {
 };
 constexpr double kSweepChangeTolerance = 1e-9;
 // `samples` + 1 evenly spaced values from q_min to q_max.
-DeterminantRange compute_determinant_range(const Robot& robot, const Eigen::VectorXd& q,
-                                           int joint, int samples);
+DeterminantRange compute_determinant_range(const Robot& robot, const Eigen::VectorXd& q, int joint,
+                                           int samples);
 
 // det J (n = 6) or the manipulability (n ≠ 6) of the tool Jacobian while joint `joint` (1..n)
 // takes each of `values` (rad or m) and the other joints stay at q: which joints a singularity

@@ -13,8 +13,8 @@ using robomech::test::run_program;
 
 TEST_CASE("robomech_bench writes every engine's times and agreement to JSON", "[bench][program]") {
     const std::string json = make_temporary_folder("bench") + "/bench.json";
-    const auto result = run_program(ROBOMECH_BENCH_EXE, {"--calls", "1", "--repetitions", "5",
-                                                         "--sizes", "6", "--json", json});
+    const auto result = run_program(
+        ROBOMECH_BENCH_EXE, {"--calls", "1", "--repetitions", "5", "--sizes", "6", "--json", json});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK(result.out.find("speed targets") != std::string::npos);
@@ -45,8 +45,8 @@ TEST_CASE("robomech_bench refuses bad arguments with exit code 2", "[bench][prog
     const auto unknown = run_program(ROBOMECH_BENCH_EXE, {"--fast"});
     CHECK(unknown.exit_code == 2);
     CHECK(unknown.err.find("--fast") != std::string::npos);
-    const auto path = run_program(ROBOMECH_BENCH_EXE,
-                                  {"--calls", "1", "--json", "/no/such/folder/out.json"});
+    const auto path =
+        run_program(ROBOMECH_BENCH_EXE, {"--calls", "1", "--json", "/no/such/folder/out.json"});
     CHECK(path.exit_code == 2);
     CHECK(path.err.find("--json") != std::string::npos);
 }

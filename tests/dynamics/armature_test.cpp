@@ -56,7 +56,8 @@ TEST_CASE("The armature's actions: φ with motors - φ without, and the rotors' 
             CHECK((added - expected).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
             // The same diagonal as a quadratic form is the rotors' kinetic energy.
             const double rotors = 0.5 * qd.dot(compute_armature_matrix(robot) * qd);
-            CHECK(rotors == Approx(compute_rotor_kinetic_energy(robot, qd)).margin(kRoundingTol * std::max(1.0, rotors)));
+            CHECK(rotors == Approx(compute_rotor_kinetic_energy(robot, qd))
+                                .margin(kRoundingTol * std::max(1.0, rotors)));
         }
     }
 }

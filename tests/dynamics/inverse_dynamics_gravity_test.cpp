@@ -33,19 +33,23 @@ double potential_energy(const Robot& robot, const Eigen::VectorXd& q) {
     ChainVelocities at_rest;
     at_rest.W_0.assign(robot.dof() + 1, MotionMatrix());
     at_rest.W_im1_i_in_0 = at_rest.W_0;
-    return compute_energy(robot, at_rest, compute_pseudo_inertias_in_0(robot, poses)).potential_total;
+    return compute_energy(robot, at_rest, compute_pseudo_inertias_in_0(robot, poses))
+        .potential_total;
 }
 }  // namespace
 
 TEST_CASE("A slider lifting a mass pushes with m g", "[dynamics][inverse]") {
     const Robot robot = test::make_single_joint_robot(JointType::Prismatic, 3.0);
-    CHECK(gravity_actions(robot, Eigen::VectorXd::Constant(1, 0.2))[0] == Approx(3.0 * 9.81).epsilon(1e-14));
+    CHECK(gravity_actions(robot, Eigen::VectorXd::Constant(1, 0.2))[0] ==
+          Approx(3.0 * 9.81).epsilon(1e-14));
 }
 
-TEST_CASE("Gravity actions at rest against Simbody, and against dU/dq", "[dynamics][inverse][simbody]") {
+TEST_CASE("Gravity actions at rest against Simbody, and against dU/dq",
+          "[dynamics][inverse][simbody]") {
     test::RandomStates random(131);
     std::vector<Robot> robots = {load_default_robot()};
-    for (int n = 2; n <= 12; ++n) robots.push_back(random.chain(n, n % 2 ? DhConvention::Standard : DhConvention::Modified));
+    for (int n = 2; n <= 12; ++n)
+        robots.push_back(random.chain(n, n % 2 ? DhConvention::Standard : DhConvention::Modified));
     const double h = 1e-6;
     for (const Robot& robot : robots) {
         const SimbodyTwin twin(robot);
@@ -63,7 +67,8 @@ TEST_CASE("Gravity actions at rest against Simbody, and against dU/dq", "[dynami
                 Eigen::VectorXd up = q, down = q;
                 up[i] += h;
                 down[i] -= h;
-                const double dU = (potential_energy(robot, up) - potential_energy(robot, down)) / (2 * h);
+                const double dU =
+                    (potential_energy(robot, up) - potential_energy(robot, down)) / (2 * h);
                 CHECK(std::abs(dU - phi[i]) <= robomech::kFiniteDifferenceTol * scale);
             }
         }

@@ -20,11 +20,13 @@ namespace {
 double kinetic_energy(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), qd);
-    return compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses)).kinetic_total;
+    return compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses))
+        .kinetic_total;
 }
 }  // namespace
 
-TEST_CASE("Inverse dynamics by action matrices against Simbody on 500+ states", "[dynamics][inverse][simbody]") {
+TEST_CASE("Inverse dynamics by action matrices against Simbody on 500+ states",
+          "[dynamics][inverse][simbody]") {
     test::RandomStates random(141);
     int states = 0;
     for (const Robot& robot : random.robots_under_test(load_default_robot())) {
@@ -35,7 +37,8 @@ TEST_CASE("Inverse dynamics by action matrices against Simbody on 500+ states", 
             const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd);
             const Eigen::VectorXd phi_simbody = twin.calc_inverse_dynamics(q, qd, qdd);
             CAPTURE(robot.name, q, qd, qdd, phi, phi_simbody);
-            CHECK((phi - phi_simbody).cwiseAbs().maxCoeff() <= kDynamicsTol * phi_simbody.cwiseAbs().maxCoeff());
+            CHECK((phi - phi_simbody).cwiseAbs().maxCoeff() <=
+                  kDynamicsTol * phi_simbody.cwiseAbs().maxCoeff());
         }
     }
     CHECK(states >= 500);
@@ -52,12 +55,15 @@ TEST_CASE("M q̈ + (-F) = φ, forward of inverse returns q̈, armature adds on t
                 InverseDynamicsOptions options;
                 options.armature = armature;
                 const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd, options);
-                const JointSpaceDynamics dynamics = compute_joint_space_dynamics(robot, q, qd, options);
+                const JointSpaceDynamics dynamics =
+                    compute_joint_space_dynamics(robot, q, qd, options);
                 const double scale = std::max(1.0, phi.cwiseAbs().maxCoeff());
                 CAPTURE(robot.name, armature, q, qd, qdd);
-                CHECK((dynamics.M * qdd - dynamics.F - phi).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+                CHECK((dynamics.M * qdd - dynamics.F - phi).cwiseAbs().maxCoeff() <=
+                      kDynamicsTol * scale);
                 const Eigen::VectorXd back = compute_forward_dynamics(robot, q, qd, phi, options);
-                CHECK((back - qdd).cwiseAbs().maxCoeff() <= kDynamicsTol * std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+                CHECK((back - qdd).cwiseAbs().maxCoeff() <=
+                      kDynamicsTol * std::max(1.0, qdd.cwiseAbs().maxCoeff()));
             }
         }
     }
@@ -79,7 +85,8 @@ TEST_CASE("Forward dynamics against Simbody's", "[dynamics][forward][simbody]") 
     }
 }
 
-TEST_CASE("Kinetic energy ½ trace{W J Wᵀ} against Simbody and ½ q̇ᵀ M q̇", "[dynamics][energy][simbody]") {
+TEST_CASE("Kinetic energy ½ trace{W J Wᵀ} against Simbody and ½ q̇ᵀ M q̇",
+          "[dynamics][energy][simbody]") {
     test::RandomStates random(144);
     for (const Robot& robot : random.robots_under_test(load_default_robot())) {
         const SimbodyTwin twin(robot);
@@ -88,7 +95,8 @@ TEST_CASE("Kinetic energy ½ trace{W J Wᵀ} against Simbody and ½ q̇ᵀ M q̇
             const double energy = kinetic_energy(robot, q, qd);
             const double from_M = 0.5 * qd.dot(compute_joint_space_dynamics(robot, q, qd).M * qd);
             CAPTURE(robot.name, q, qd);
-            CHECK(std::abs(energy - twin.calc_kinetic_energy(q, qd)) <= kDynamicsTol * std::max(1.0, energy));
+            CHECK(std::abs(energy - twin.calc_kinetic_energy(q, qd)) <=
+                  kDynamicsTol * std::max(1.0, energy));
             CHECK(std::abs(energy - from_M) <= kDynamicsTol * std::max(1.0, energy));
         }
     }
@@ -105,7 +113,8 @@ TEST_CASE("Power balance: Σ φ q̇ = d(E + U)/dt along a motion", "[dynamics][e
                 const Eigen::VectorXd q_t = q + qd * t + 0.5 * qdd * t * t, qd_t = qd + qdd * t;
                 const ChainPoses poses = compute_forward_kinematics(robot, q_t);
                 const auto velocities = compute_velocities(compute_screws(robot, poses), qd_t);
-                const ChainEnergy e = compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
+                const ChainEnergy e =
+                    compute_energy(robot, velocities, compute_pseudo_inertias_in_0(robot, poses));
                 return e.kinetic_total + e.potential_total;
             };
             const double power = compute_joint_actions(robot, q, qd, qdd).dot(qd);

@@ -20,26 +20,29 @@ namespace {
 
 Eigen::MatrixXd mass_matrix(const Robot& robot, const Eigen::VectorXd& q, bool armature = false) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
-    return compute_mass_matrix(robot, compute_screws(robot, poses),
-                               compute_composite_pseudo_inertias(
-                                   compute_pseudo_inertias_in_0(robot, poses)),
-                               armature);
+    return compute_mass_matrix(
+        robot, compute_screws(robot, poses),
+        compute_composite_pseudo_inertias(compute_pseudo_inertias_in_0(robot, poses)), armature);
 }
 
 }  // namespace
 
 TEST_CASE("Mass matrix of a point mass on a 1R arm and a 1P slider, by hand", "[dynamics][mass]") {
-    Robot robot = test::make_single_joint_robot(JointType::Revolute, 2.0, Eigen::Vector3d(-0.2, 0, 0));
+    Robot robot =
+        test::make_single_joint_robot(JointType::Revolute, 2.0, Eigen::Vector3d(-0.2, 0, 0));
     robot.joints[0].dh.a = 0.7;  // the centre of mass 0.5 m from the axis
     CHECK(mass_matrix(robot, Eigen::VectorXd::Constant(1, 0.4))(0, 0) ==
           Approx(0.01 + 2.0 * 0.25).epsilon(1e-14));
     robot.joints[0].dh.type = JointType::Prismatic;
-    CHECK(mass_matrix(robot, Eigen::VectorXd::Constant(1, 0.4))(0, 0) == Approx(2.0).epsilon(1e-14));
+    CHECK(mass_matrix(robot, Eigen::VectorXd::Constant(1, 0.4))(0, 0) ==
+          Approx(2.0).epsilon(1e-14));
     robot.joints[0].armature = 3.0;
-    CHECK(mass_matrix(robot, Eigen::VectorXd::Constant(1, 0.4), true)(0, 0) == Approx(5.0).epsilon(1e-14));
+    CHECK(mass_matrix(robot, Eigen::VectorXd::Constant(1, 0.4), true)(0, 0) ==
+          Approx(5.0).epsilon(1e-14));
 }
 
-TEST_CASE("Mass matrix against Simbody's calcM, symmetric positive definite", "[dynamics][mass][simbody]") {
+TEST_CASE("Mass matrix against Simbody's calcM, symmetric positive definite",
+          "[dynamics][mass][simbody]") {
     test::RandomStates random(121);
     int states = 0;
     for (const Robot& robot : random.robots_under_test(load_default_robot())) {
@@ -49,7 +52,8 @@ TEST_CASE("Mass matrix against Simbody's calcM, symmetric positive definite", "[
             const Eigen::MatrixXd M = mass_matrix(robot, q);
             const Eigen::MatrixXd M_simbody = twin.calc_mass_matrix(q);
             CAPTURE(robot.name, q);
-            CHECK((M - M_simbody).cwiseAbs().maxCoeff() <= kMassMatrixTol * M_simbody.cwiseAbs().maxCoeff());
+            CHECK((M - M_simbody).cwiseAbs().maxCoeff() <=
+                  kMassMatrixTol * M_simbody.cwiseAbs().maxCoeff());
             CHECK((M - M.transpose()).cwiseAbs().maxCoeff() == 0.0);
             CHECK(Eigen::LLT<Eigen::MatrixXd>(M).info() == Eigen::Success);
         }
@@ -73,7 +77,8 @@ TEST_CASE("Equivalent inertias, the course's route, equal the mass matrix's diag
     }
 }
 
-TEST_CASE("Equivalent inertia of a prismatic joint is the mass it carries", "[dynamics][equivalent_inertia]") {
+TEST_CASE("Equivalent inertia of a prismatic joint is the mass it carries",
+          "[dynamics][equivalent_inertia]") {
     const Robot robot = load_default_robot();
     const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.3));
     const Eigen::VectorXd equivalent = compute_equivalent_inertias(robot, poses);

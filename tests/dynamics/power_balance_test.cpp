@@ -38,7 +38,8 @@ JointMotion make_sine_motion(const Robot& robot, test::RandomStates& random) {
 constexpr double kStep = 1e-5;  // s: the central-difference step the tolerance is set for
 
 double relative_gap(const PowerBalance& balance) {
-    return balance.gap() / std::max(1.0, std::abs(balance.joint_power) + std::abs(balance.wrench_power));
+    return balance.gap() /
+           std::max(1.0, std::abs(balance.joint_power) + std::abs(balance.wrench_power));
 }
 
 }  // namespace
@@ -61,7 +62,8 @@ TEST_CASE("The power balance holds on random motions, with a wrench and with the
             CHECK(relative_gap(pushed) <= kFiniteDifferenceTol);
             // The energy does not see the wrench: only how the power splits changes.
             CHECK(pushed.energy_rate == links.energy_rate);
-            const PowerBalance motors = compute_power_balance(robot, motion, t, kStep, wrench, true);
+            const PowerBalance motors =
+                compute_power_balance(robot, motion, t, kStep, wrench, true);
             CHECK(relative_gap(motors) <= kFiniteDifferenceTol);
         }
     }

@@ -15,7 +15,8 @@ TEST_CASE("Pseudo-inertia of a point mass is m (p, 1)(p, 1)ᵀ", "[pseudo_inerti
     point.com_in_link = Eigen::Vector3d(0.1, -0.2, 0.3);
     Eigen::Vector4d p;
     p << point.com_in_link, 1.0;
-    CHECK((to_pseudo_inertia(point).to_matrix() - 2.0 * p * p.transpose()).cwiseAbs().maxCoeff() < 1e-16);
+    CHECK((to_pseudo_inertia(point).to_matrix() - 2.0 * p * p.transpose()).cwiseAbs().maxCoeff() <
+          1e-16);
 }
 
 TEST_CASE("Pseudo-inertia of a box centred at the origin, worked by hand", "[pseudo_inertia]") {

@@ -37,8 +37,8 @@ struct DenseCourse {
     double kinetic = 0.0;
 };
 
-DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                             const Eigen::VectorXd& qdd) {
+DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
     const int n = robot.dof();
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     std::vector<Eigen::Matrix4d> L(n + 1), J(n + 1), W(n + 1, Eigen::Matrix4d::Zero()),
@@ -46,7 +46,8 @@ DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q, const
     for (int i = 1; i <= n; ++i) {
         L[i] = to_frame(poses.M_0[joint_axis_frame(robot.convention, i)].to_matrix(),
                         make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type).to_matrix());
-        J[i] = poses.M_0[i].to_matrix() * to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
+        J[i] = poses.M_0[i].to_matrix() *
+               to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
                poses.M_0[i].to_matrix().transpose();
         const Eigen::Matrix4d W_rel = L[i] * qd[i - 1];
         H[i] = H[i - 1] + L[i] * qdd[i - 1] + W_rel * W_rel + 2.0 * W[i - 1] * W_rel;
@@ -113,9 +114,8 @@ TEST_CASE("The armature and an external action enter the joint actions as the co
     const Eigen::VectorXd qdd = random.accelerations(robot);
     InverseDynamicsOptions options;
     options.armature = true;
-    options.external_on_last_link = make_action_matrix(Eigen::Vector3d(3, -2, 5),
-                                                       Eigen::Vector3d(0.5, 1, -1),
-                                                       Eigen::Vector3d(0.2, 1.1, 1.3));
+    options.external_on_last_link = make_action_matrix(
+        Eigen::Vector3d(3, -2, 5), Eigen::Vector3d(0.5, 1, -1), Eigen::Vector3d(0.2, 1.1, 1.3));
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     const ChainScrews screws = compute_screws(robot, poses);
     const ChainAccelerations accelerations =

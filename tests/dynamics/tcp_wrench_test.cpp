@@ -30,7 +30,8 @@ TEST_CASE("A wrench at the TCP: against Simbody, and as -J_t transpose in the jo
             const Eigen::Vector3d F = random.uniform_vector(3, -50, 50);
             const Eigen::Vector3d C = random.uniform_vector(3, -10, 10);
             InverseDynamicsOptions options;
-            options.external_on_last_link = make_tcp_action_matrix(compute_forward_kinematics(robot, q), F, C);
+            options.external_on_last_link =
+                make_tcp_action_matrix(compute_forward_kinematics(robot, q), F, C);
             const Eigen::VectorXd phi = compute_joint_actions(robot, q, qd, qdd, options);
             const Eigen::VectorXd phi_simbody = twin.calc_inverse_dynamics(q, qd, qdd, F, C);
             CAPTURE(robot.name, q, F, C, phi, phi_simbody);
@@ -45,8 +46,9 @@ TEST_CASE("A wrench at the TCP: against Simbody, and as -J_t transpose in the jo
                       .cwiseAbs()
                       .maxCoeff() <= kDynamicsTol * scale);
             // Forward dynamics under the same wrench gives the q̈ back.
-            CHECK((compute_forward_dynamics(robot, q, qd, phi, options) - qdd).cwiseAbs().maxCoeff() <=
-                  kDynamicsTol * std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+            CHECK((compute_forward_dynamics(robot, q, qd, phi, options) - qdd)
+                      .cwiseAbs()
+                      .maxCoeff() <= kDynamicsTol * std::max(1.0, qdd.cwiseAbs().maxCoeff()));
         }
     }
 }
@@ -59,7 +61,8 @@ TEST_CASE("A wrench through the TCP's own point: a pure push along a prismatic a
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.2), zero = Eigen::VectorXd::Zero(1);
     InverseDynamicsOptions options;
     options.external_on_last_link =
-        make_tcp_action_matrix(compute_forward_kinematics(robot, q), Eigen::Vector3d(0, 0, -40.0), Eigen::Vector3d::Zero());
+        make_tcp_action_matrix(compute_forward_kinematics(robot, q), Eigen::Vector3d(0, 0, -40.0),
+                               Eigen::Vector3d::Zero());
     CHECK(compute_joint_actions(robot, q, zero, zero, options)[0] ==
           Approx(3.0 * 9.81 + 40.0).epsilon(1e-14));
 }

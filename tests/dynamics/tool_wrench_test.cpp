@@ -38,8 +38,10 @@ TEST_CASE("The tool wrench's share of φ is -J_t transpose [C; F], here and on S
             const ToolWrenchShare share = compute_tool_wrench_share(robot, q, qd, qdd, wrench);
             const Eigen::VectorXd on_simbody =
                 twin.calc_inverse_dynamics(q, qd, qdd, wrench.force, wrench.moment) -
-                twin.calc_inverse_dynamics(q, qd, qdd, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-            CAPTURE(robot.name, q, share.through_inverse_dynamics, share.by_virtual_work, on_simbody);
+                twin.calc_inverse_dynamics(q, qd, qdd, Eigen::Vector3d::Zero(),
+                                           Eigen::Vector3d::Zero());
+            CAPTURE(robot.name, q, share.through_inverse_dynamics, share.by_virtual_work,
+                    on_simbody);
             REQUIRE(share.by_virtual_work.cwiseAbs().maxCoeff() > 0.0);
             CHECK(share.max_abs_difference() <= kDynamicsTol * share.scale());
             CHECK((on_simbody - share.by_virtual_work).cwiseAbs().maxCoeff() <=
@@ -56,9 +58,11 @@ TEST_CASE("The tool wrench's power is what the joints no longer give", "[dynamic
             const Eigen::VectorXd qd = random.velocities(robot);
             const ToolWrench wrench = random_wrench(random);
             const double power = compute_tool_wrench_power(robot, q, qd, wrench);
-            const double joints_spared = -compute_tool_wrench_joint_actions(robot, q, wrench).dot(qd);
+            const double joints_spared =
+                -compute_tool_wrench_joint_actions(robot, q, wrench).dot(qd);
             CAPTURE(robot.name, q, qd, power, joints_spared);
-            CHECK(power == Approx(joints_spared).margin(kDynamicsTol * std::max(1.0, std::abs(power))));
+            CHECK(power ==
+                  Approx(joints_spared).margin(kDynamicsTol * std::max(1.0, std::abs(power))));
         }
     }
     // No wrench, no share and no power.

@@ -2,7 +2,6 @@
 // Determinism (docs/bad-input.md): the same inputs give byte-identical outputs, JSON, CSV, .mat,
 // PNG and SVG, across two runs of each lesson that writes them.
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <map>
 #include <string>
@@ -26,7 +25,8 @@ std::map<std::string, std::string> snapshot(const std::string& folder) {
 // measurement of the machine, not a result. Those two lines are blanked; nothing else is.
 std::string without_wall_clock(std::string text) {
     for (const std::string key : {"\"render_fps\": ", "\"render_seconds\": "}) {
-        for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+        for (std::size_t at = text.find(key); at != std::string::npos;
+             at = text.find(key, at + 1)) {
             const std::size_t end = text.find_first_of(",\n}", at + key.size());
             text.replace(at + key.size(), end - at - key.size(), "wall-clock");
         }
@@ -85,7 +85,8 @@ TEST_CASE("determinism: lesson 5 writes the same JSON, CSV, .mat, PNG and SVG tw
 
 TEST_CASE("determinism: lesson 7 writes the same JSON, CSV, PNG and animation twice",
           "[hardening][determinism]") {
-    const auto files = expect_identical_runs(7, {"--frames", "500", "--fps", "5", "--frame-size", "64x48"});
+    const auto files =
+        expect_identical_runs(7, {"--frames", "500", "--fps", "5", "--frame-size", "64x48"});
     for (const char* extension : {".json", ".csv", ".png", ".mp4", ".gif"}) {
         CAPTURE(extension);
         CHECK(has_extension(files, extension));

@@ -149,7 +149,8 @@ RunOutcome expect_bad_input(int lesson_number, std::vector<std::string> argument
     const RunOutcome outcome = run_limited(program.path, arguments);
     INFO(program.name << " " << Catch::Detail::stringify(arguments) << "\nstderr: " << outcome.err
                       << "\nstdout (last 400 chars): "
-                      << outcome.out.substr(outcome.out.size() > 400 ? outcome.out.size() - 400 : 0));
+                      << outcome.out.substr(outcome.out.size() > 400 ? outcome.out.size() - 400
+                                                                     : 0));
     CHECK_FALSE(outcome.timed_out);
     CHECK(outcome.exit_code == 2);
     CHECK_THAT(outcome.err, Catch::Matchers::StartsWith(program.name + ": error: "));

@@ -6,7 +6,6 @@
 #pragma once
 
 #include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
 
@@ -22,12 +21,12 @@ const std::vector<LessonProgram>& all_lessons();
 const LessonProgram& lesson(int number);
 
 struct RunLimits {
-    double timeout_seconds = 60.0;  // SIGKILL after this: the run counts as a hang
-    double kill_after_seconds = 0;  // > 0: SIGKILL after this (a run killed part-way)
+    double timeout_seconds = 60.0;      // SIGKILL after this: the run counts as a hang
+    double kill_after_seconds = 0;      // > 0: SIGKILL after this (a run killed part-way)
     std::string kill_when_file_exists;  // not empty: SIGKILL once this file exists
-    int kill_signal = 9;            // what "kill" sends (SIGKILL; SIGINT or SIGTERM to interrupt)
-    long max_file_bytes = -1;       // >= 0: RLIMIT_FSIZE, so writing more fails (EFBIG)
-    std::string working_folder;     // empty: the test's own
+    int kill_signal = 9;         // what "kill" sends (SIGKILL; SIGINT or SIGTERM to interrupt)
+    long max_file_bytes = -1;    // >= 0: RLIMIT_FSIZE, so writing more fails (EFBIG)
+    std::string working_folder;  // empty: the test's own
     std::vector<std::string> environment;  // "NAME=value" set for the run, over the test's own
 };
 

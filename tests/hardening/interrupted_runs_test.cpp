@@ -3,9 +3,9 @@
 // report are interrupted at several points, by SIGINT and by SIGKILL, over a previous complete
 // run, and every file of that run must still be there byte for byte with nothing beside it
 // (after SIGKILL, once the next run has removed the dead run's staging folder).
-#include <catch2/catch.hpp>
 #include <signal.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -53,11 +53,11 @@ void write_stand_in(const ScratchFolder& tools, const std::string& program, int 
     const std::string real = find_program(program);
     const std::string count = tools.file(program + ".calls");
     const std::string script = tools.write(
-        program, "#!/bin/sh\nn=$(cat " + count + " 2>/dev/null || echo 0)\nn=$((n + 1))\necho $n > " +
-                     count + "\nif [ $n -eq " + std::to_string(hang_at) + " ]; then\n  echo $$ > " +
-                     started + ".part && mv " + started + ".part " + started +
-                     "\n  exec sleep 600\nfi\nexec " + (real.empty() ? program : real) +
-                     " \"$@\"\n");
+        program,
+        "#!/bin/sh\nn=$(cat " + count + " 2>/dev/null || echo 0)\nn=$((n + 1))\necho $n > " +
+            count + "\nif [ $n -eq " + std::to_string(hang_at) + " ]; then\n  echo $$ > " +
+            started + ".part && mv " + started + ".part " + started +
+            "\n  exec sleep 600\nfi\nexec " + (real.empty() ? program : real) + " \"$@\"\n");
     fs::permissions(script, fs::perms::owner_all);
 }
 
@@ -77,9 +77,9 @@ void check_interrupted_run(const RunOutcome& run, int signal_number, const std::
     CHECK_FALSE(run.timed_out);
     CHECK(run.exit_code == 128 + signal_number);
     if (signal_number != SIGKILL)
-        CHECK_THAT(run.err, Catch::Matchers::Contains(program + ": stopped by " +
-                                                      (signal_number == SIGINT ? "SIGINT"
-                                                                               : "SIGTERM")));
+        CHECK_THAT(run.err,
+                   Catch::Matchers::Contains(program + ": stopped by " +
+                                             (signal_number == SIGINT ? "SIGINT" : "SIGTERM")));
 }
 
 }  // namespace
@@ -87,9 +87,10 @@ void check_interrupted_run(const RunOutcome& run, int signal_number, const std::
 TEST_CASE("an interrupted lesson 7 leaves the previous set of outputs intact and nothing behind",
           "[hardening][atomic][chaos]") {
     const ScratchFolder folder("chaos-lesson");
-    const std::vector<std::string> arguments = {"--json", folder.file("lesson07.json"),
-                                                "--output", folder.file("lesson07"),
-                                                "--frames", "400", "--fps", "6",
+    const std::vector<std::string> arguments = {"--json",       folder.file("lesson07.json"),
+                                                "--output",     folder.file("lesson07"),
+                                                "--frames",     "400",
+                                                "--fps",        "6",
                                                 "--frame-size", "80x60"};
     const RunOutcome first = run_limited(lesson(7).path, arguments);
     REQUIRE(first.exit_code == 0);
@@ -170,7 +171,8 @@ TEST_CASE("an interrupted report leaves the previous report and lesson outputs i
                 fs::permissions(script, fs::perms::owner_all);
             }
             std::vector<std::string> interrupted_arguments = arguments;
-            interrupted_arguments.insert(interrupted_arguments.end(), {"--lessons", lessons.path()});
+            interrupted_arguments.insert(interrupted_arguments.end(),
+                                         {"--lessons", lessons.path()});
             RunLimits limits;
             limits.kill_when_file_exists = started;
             limits.kill_signal = signal_number;
@@ -211,10 +213,9 @@ TEST_CASE("concurrent runs into the same outputs leave one complete set, the las
     const std::vector<std::string> poses = {"0", "30", "60"};
     for (std::size_t k = 0; k < poses.size(); ++k)
         runs.emplace_back([&, k] {
-            outcomes[k] = run_limited(lesson(1).path,
-                                      {"--json", folder.file("lesson01.json"), "--output",
-                                       folder.file("lesson01"), "--q", poses[k], "0.5", "0.5", "0",
-                                       "0", "0"});
+            outcomes[k] = run_limited(lesson(1).path, {"--json", folder.file("lesson01.json"),
+                                                       "--output", folder.file("lesson01"), "--q",
+                                                       poses[k], "0.5", "0.5", "0", "0", "0"});
         });
     for (std::thread& run : runs) run.join();
     for (const RunOutcome& outcome : outcomes) CHECK(outcome.exit_code == 0);
@@ -226,7 +227,8 @@ TEST_CASE("concurrent runs into the same outputs leave one complete set, the las
         if (name == "lesson01.json" || name == "lesson01" ||
             name == std::string("lesson01/") + kOutputListName)
             continue;
-        CHECK_THAT(list, Catch::Matchers::Contains(fs::path(name).lexically_relative("lesson01").string() + "\n"));
+        CHECK_THAT(list, Catch::Matchers::Contains(
+                             fs::path(name).lexically_relative("lesson01").string() + "\n"));
     }
 }
 

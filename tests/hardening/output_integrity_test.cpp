@@ -2,9 +2,9 @@
 // Nothing half-written (docs/bad-input.md): every output goes to a temporary name in the same
 // folder and is renamed when complete, so a run that is killed part-way, or whose writes fail
 // (the disk is full), leaves the previous outputs exactly as they were and no temporary behind.
-#include <catch2/catch.hpp>
 #include <signal.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <iterator>
 #include <map>
@@ -36,12 +36,12 @@ bool has_temporary(const std::map<std::string, std::string>& files) {
 
 }  // namespace
 
-TEST_CASE("a lesson killed part-way leaves the previous outputs intact",
-          "[hardening][atomic]") {
+TEST_CASE("a lesson killed part-way leaves the previous outputs intact", "[hardening][atomic]") {
     const ScratchFolder folder("killed");
     const std::string json = folder.file("lesson07.json");
-    const std::vector<std::string> arguments = {"--json", json, "--output", folder.file("figures"),
-                                                "--frames", "500", "--fps", "5", "--frame-size", "64x48"};
+    const std::vector<std::string> arguments = {
+        "--json", json,    "--output", folder.file("figures"), "--frames",
+        "500",    "--fps", "5",        "--frame-size",         "64x48"};
     const RunOutcome first = run_limited(lesson(7).path, arguments);
     REQUIRE(first.exit_code == 0);
     const auto before = snapshot(folder.path());
@@ -53,9 +53,9 @@ TEST_CASE("a lesson killed part-way leaves the previous outputs intact",
     // had written by then is complete (and, the run being deterministic, equal to before).
     const ScratchFolder tools("fake-gnuplot");
     const std::string started = tools.file("started");
-    const std::string gnuplot = tools.write(
-        "gnuplot", "#!/bin/sh\necho $$ > " + started + ".part && mv " + started + ".part " +
-                       started + "\nexec sleep 600\n");
+    const std::string gnuplot =
+        tools.write("gnuplot", "#!/bin/sh\necho $$ > " + started + ".part && mv " + started +
+                                   ".part " + started + "\nexec sleep 600\n");
     fs::permissions(gnuplot, fs::perms::owner_all);
     RunLimits limits;
     limits.environment = {"PATH=" + tools.path() + ":/usr/bin:/bin"};
@@ -76,8 +76,8 @@ TEST_CASE("a lesson whose writes fail leaves the previous outputs intact, exit c
           "[hardening][atomic]") {
     const ScratchFolder folder("disk-full");
     const std::string json = folder.file("lesson05.json");
-    const std::vector<std::string> arguments = {"--json", json, "--output", folder.file("out"),
-                                                "--frames", "101", "--no-figures"};
+    const std::vector<std::string> arguments = {
+        "--json", json, "--output", folder.file("out"), "--frames", "101", "--no-figures"};
     const RunOutcome first = run_limited(lesson(5).path, arguments);
     REQUIRE(first.exit_code == 0);
     const auto before = snapshot(folder.path());
@@ -103,8 +103,7 @@ TEST_CASE("the --json write that fails names the file and keeps the previous one
     const std::string json = folder.write("lesson01.json", "{\"previous\": true}\n");
     RunLimits limits;
     limits.max_file_bytes = 1000;  // the JSON is larger; the message (on stderr) is not
-    const RunOutcome failed =
-        run_limited(lesson(1).path, {"--json", json, "--no-figures"}, limits);
+    const RunOutcome failed = run_limited(lesson(1).path, {"--json", json, "--no-figures"}, limits);
     CAPTURE(failed.err);
     CHECK(failed.exit_code == 2);
     CHECK_THAT(failed.err, Catch::Matchers::Contains("--json: could not write '" + json + "'"));
@@ -136,17 +135,18 @@ TEST_CASE("a lesson interrupted by SIGINT or SIGTERM says so and leaves no tempo
     for (const int signal_number : {SIGINT, SIGTERM}) {
         CAPTURE(signal_number);
         const ScratchFolder folder("interrupted");
-        const std::vector<std::string> arguments = {"--json", folder.file("lesson07.json"),
-                                                    "--output", folder.file("figures"),
-                                                    "--frames", "500", "--fps", "5",
+        const std::vector<std::string> arguments = {"--json",       folder.file("lesson07.json"),
+                                                    "--output",     folder.file("figures"),
+                                                    "--frames",     "500",
+                                                    "--fps",        "5",
                                                     "--frame-size", "64x48"};
         // Interrupted while gnuplot draws its first figure (a stand-in that hangs): the lesson
         // has a temporary script and images named at that moment.
         const ScratchFolder tools("fake-gnuplot");
         const std::string started = tools.file("started");
-        const std::string gnuplot = tools.write(
-            "gnuplot", "#!/bin/sh\necho $$ > " + started + ".part && mv " + started + ".part " +
-                           started + "\nexec sleep 600\n");
+        const std::string gnuplot =
+            tools.write("gnuplot", "#!/bin/sh\necho $$ > " + started + ".part && mv " + started +
+                                       ".part " + started + "\nexec sleep 600\n");
         fs::permissions(gnuplot, fs::perms::owner_all);
         RunLimits limits;
         limits.environment = {"PATH=" + tools.path() + ":/usr/bin:/bin"};

@@ -5,7 +5,6 @@
 // own unit tests (tests/io/robot_file_errors_test.cpp) check every message in detail; these
 // check that each case reaches a student as that message and exit code 2, not as a crash.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -51,10 +50,11 @@ std::string field_at(int line, const std::string& field) {
 TEST_CASE("robot file: a file that is not YAML", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineRange, "    range: [-180, 180"),
                          {"@:", ": not valid YAML: end of sequence flow not found", "(column "});
-    expect_refused_robot(std::string("\x01\xff\xfe\x00 binary", 12), {"@:1: the file is not valid UTF-8 text (byte 0xff at column 2)"});
+    expect_refused_robot(std::string("\x01\xff\xfe\x00 binary", 12),
+                         {"@:1: the file is not valid UTF-8 text (byte 0xff at column 2)"});
     // yaml-cpp 0.7 alone loops forever on this one (found by tests/fuzz).
     expect_refused_robot("[a],\n", {"@:1: not valid YAML: a ',' outside a list [ ] or a map { } "
-                                     "(column 4)"});
+                                    "(column 4)"});
 }
 
 TEST_CASE("robot file: an empty file", "[hardening][robot_file]") {
@@ -95,25 +95,26 @@ TEST_CASE("robot file: each required field missing", "[hardening][robot_file]") 
     expect_refused_robot(join_lines({lines.begin(), lines.begin() + kLineJoints - 1}),
                          {field_at(1, "joints") + ": required field is missing"});
     std::vector<std::string> no_link(lines.begin(), lines.begin() + kLineLink - 1);
-    expect_refused_robot(join_lines(no_link),
-                         {field_at(kLineJointName, "joints[0].link") + ": required field is missing"});
-    expect_refused_robot(replace_line(kLineInertia, "      inertia: {xx: 1, zz: 1}"),
-                         {field_at(kLineInertia, "joints[0].link.inertia.yy") +
-                          ": required field is missing"});
-    expect_refused_robot(append("      visual: [{colour: [1, 0, 0]}]\n"),
-                         {field_at(kLineAppended, "joints[0].link.visual[0].mesh") +
-                          ": required field is missing"});
-    expect_refused_robot(append("payload: {mass: 1, com: [0, 0, 0]}\n"),
-                         {field_at(kLineAppended, "payload.inertia") + ": required field is missing"});
+    expect_refused_robot(join_lines(no_link), {field_at(kLineJointName, "joints[0].link") +
+                                               ": required field is missing"});
+    expect_refused_robot(
+        replace_line(kLineInertia, "      inertia: {xx: 1, zz: 1}"),
+        {field_at(kLineInertia, "joints[0].link.inertia.yy") + ": required field is missing"});
+    expect_refused_robot(
+        append("      visual: [{colour: [1, 0, 0]}]\n"),
+        {field_at(kLineAppended, "joints[0].link.visual[0].mesh") + ": required field is missing"});
+    expect_refused_robot(
+        append("payload: {mass: 1, com: [0, 0, 0]}\n"),
+        {field_at(kLineAppended, "payload.inertia") + ": required field is missing"});
 }
 
 TEST_CASE("robot file: values of the wrong type", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineMass, "      mass: heavy"),
                          {field_at(kLineMass, "joints[0].link.mass") +
                           ": expected a mass in [0.001, 1e5] kg, got \"heavy\""});
-    expect_refused_robot(replace_line(kLineCom, "      com: 0.25"),
-                         {field_at(kLineCom, "joints[0].link.com") +
-                          ": expected a list of 3 numbers, got 0.25"});
+    expect_refused_robot(
+        replace_line(kLineCom, "      com: 0.25"),
+        {field_at(kLineCom, "joints[0].link.com") + ": expected a list of 3 numbers, got 0.25"});
     expect_refused_robot(replace_line(kLineName, "name: {first: a}"),
                          {field_at(kLineName, "name") + ": expected a text (a name), got a map"});
     expect_refused_robot(replace_line(kLineRange, "    range: [low, 180]"),
@@ -135,9 +136,9 @@ TEST_CASE("robot file: an unknown DH convention", "[hardening][robot_file]") {
 
 TEST_CASE("robot file: no joints", "[hardening][robot_file]") {
     const std::vector<std::string> lines = minimal_robot_lines();
-    expect_refused_robot(join_lines({lines.begin(), lines.begin() + kLineJoints - 1}) + "joints: []\n",
-                         {field_at(kLineJoints, "joints") +
-                          ": expected a list of 1 to 50 joints, got 0"});
+    expect_refused_robot(
+        join_lines({lines.begin(), lines.begin() + kLineJoints - 1}) + "joints: []\n",
+        {field_at(kLineJoints, "joints") + ": expected a list of 1 to 50 joints, got 0"});
 }
 
 TEST_CASE("robot file: more than 50 joints", "[hardening][robot_file]") {
@@ -160,15 +161,18 @@ TEST_CASE("robot file: vectors of the wrong length", "[hardening][robot_file]") 
 TEST_CASE("robot file: NaN or infinity anywhere", "[hardening][robot_file]") {
     const std::string refused = "(NaN and infinity are not allowed)";
     expect_refused_robot(replace_line(kLineA, "    a: .nan"),
-                         {field_at(kLineA, "joints[0].a") + ": expected a length in [-1000, 1000] m, got .nan " + refused});
+                         {field_at(kLineA, "joints[0].a") +
+                          ": expected a length in [-1000, 1000] m, got .nan " + refused});
     expect_refused_robot(replace_line(kLineGravity, "gravity: [0, 0, .inf]"),
-                         {field_at(kLineGravity, "gravity[2]") + ": expected an acceleration in [-1000, 1000] m/s², got .inf"});
+                         {field_at(kLineGravity, "gravity[2]") +
+                          ": expected an acceleration in [-1000, 1000] m/s², got .inf"});
     expect_refused_robot(replace_line(kLineInertia, "      inertia: {xx: 0.001, yy: -.inf, zz: 1}"),
                          {field_at(kLineInertia, "joints[0].link.inertia.yy") +
                           ": expected an inertia in [-1e7, 1e7] kg m², got -.inf " + refused});
-    expect_refused_robot(replace_line(kLineAMax, "    a_max: 1e400"),
-                         {field_at(kLineAMax, "joints[0].a_max") +
-                          ": expected an acceleration in [0.0573, 5.73e6]°/s², got 1e400 " + refused});
+    expect_refused_robot(
+        replace_line(kLineAMax, "    a_max: 1e400"),
+        {field_at(kLineAMax, "joints[0].a_max") +
+         ": expected an acceleration in [0.0573, 5.73e6]°/s², got 1e400 " + refused});
 }
 
 TEST_CASE("robot file: a mass <= 0", "[hardening][robot_file]") {
@@ -181,18 +185,20 @@ TEST_CASE("robot file: a mass <= 0", "[hardening][robot_file]") {
 }
 
 TEST_CASE("robot file: an inertia that is not positive definite", "[hardening][robot_file]") {
-    expect_refused_robot(replace_line(kLineInertia, "      inertia: {xx: 0.02, yy: -0.01, zz: 0.02}"),
-                         {field_at(kLineInertia, "joints[0].link.inertia") +
-                          ": not positive definite: principal moment -0.01 kg m² about the y axis "
-                          "is <= 0; every principal moment (eigenvalue) of an inertia tensor must "
-                          "be > 0"});
+    expect_refused_robot(
+        replace_line(kLineInertia, "      inertia: {xx: 0.02, yy: -0.01, zz: 0.02}"),
+        {field_at(kLineInertia, "joints[0].link.inertia") +
+         ": not positive definite: principal moment -0.01 kg m² about the y axis "
+         "is <= 0; every principal moment (eigenvalue) of an inertia tensor must "
+         "be > 0"});
 }
 
 TEST_CASE("robot file: an inertia breaking the triangle inequality", "[hardening][robot_file]") {
-    expect_refused_robot(replace_line(kLineInertia, "      inertia: {xx: 0.05, yy: 0.02, zz: 0.02}"),
-                         {field_at(kLineInertia, "joints[0].link.inertia") +
-                          ": breaks the triangle inequality: principal moment 0.05 kg m² about the "
-                          "x axis is larger than the sum of the other two, 0.02 + 0.02 = 0.04"});
+    expect_refused_robot(
+        replace_line(kLineInertia, "      inertia: {xx: 0.05, yy: 0.02, zz: 0.02}"),
+        {field_at(kLineInertia, "joints[0].link.inertia") +
+         ": breaks the triangle inequality: principal moment 0.05 kg m² about the "
+         "x axis is larger than the sum of the other two, 0.02 + 0.02 = 0.04"});
 }
 
 TEST_CASE("robot file: a range with min > max", "[hardening][robot_file]") {
@@ -203,27 +209,32 @@ TEST_CASE("robot file: a range with min > max", "[hardening][robot_file]") {
 
 TEST_CASE("robot file: v_max or a_max <= 0", "[hardening][robot_file]") {
     expect_refused_robot(replace_line(kLineVMax, "    v_max: -90"),
-                         {field_at(kLineVMax, "joints[0].v_max") + ": expected a speed in [0.0573, 5.73e4]°/s, got -90"});
+                         {field_at(kLineVMax, "joints[0].v_max") +
+                          ": expected a speed in [0.0573, 5.73e4]°/s, got -90"});
     expect_refused_robot(replace_line(kLineAMax, "    a_max: 0"),
-                         {field_at(kLineAMax, "joints[0].a_max") + ": expected an acceleration in [0.0573, 5.73e6]°/s², got 0"});
+                         {field_at(kLineAMax, "joints[0].a_max") +
+                          ": expected an acceleration in [0.0573, 5.73e6]°/s², got 0"});
 }
 
 TEST_CASE("robot file: a mesh path that does not exist", "[hardening][robot_file]") {
     const ScratchFolder folder("robot-mesh");
     expect_refused_robot(append("      visual: [{mesh: meshes/arm.obj}]\n"),
-                         {field_at(kLineAppended, "joints[0].link.visual[0].mesh") + ": mesh file '" +
-                          folder.file("meshes/arm.obj") + "' does not exist (a relative path is "
-                          "resolved against the robot file's folder, " + folder.path() + ")"},
+                         {field_at(kLineAppended, "joints[0].link.visual[0].mesh") +
+                          ": mesh file '" + folder.file("meshes/arm.obj") +
+                          "' does not exist (a relative path is "
+                          "resolved against the robot file's folder, " +
+                          folder.path() + ")"},
                          folder);
 }
 
 TEST_CASE("robot file: a mesh path that is a folder", "[hardening][robot_file]") {
     const ScratchFolder folder("robot-mesh");
     fs::create_directories(folder.file("arm.obj"));
-    expect_refused_robot(append("      visual: [{mesh: arm.obj}]\n"),
-                         {field_at(kLineAppended, "joints[0].link.visual[0].mesh") + ": mesh file '" +
-                          folder.file("arm.obj") + "' is a folder, expected a mesh file"},
-                         folder);
+    expect_refused_robot(
+        append("      visual: [{mesh: arm.obj}]\n"),
+        {field_at(kLineAppended, "joints[0].link.visual[0].mesh") + ": mesh file '" +
+         folder.file("arm.obj") + "' is a folder, expected a mesh file"},
+        folder);
 }
 
 TEST_CASE("robot file: a mesh path that is not a mesh", "[hardening][robot_file]") {
@@ -231,14 +242,17 @@ TEST_CASE("robot file: a mesh path that is not a mesh", "[hardening][robot_file]
     folder.write("notes.txt", "not a mesh\n");
     expect_refused_robot(append("      visual: [{mesh: notes.txt}]\n"),
                          {field_at(kLineAppended, "joints[0].link.visual[0].mesh") + ": '" +
-                          folder.file("notes.txt") + "' is not a mesh file: expected one of the "
+                          folder.file("notes.txt") +
+                          "' is not a mesh file: expected one of the "
                           "extensions .obj, .stl"},
                          folder);
     // A file named like a mesh holding something else is read when the robot is drawn: still a
     // bad-input exit naming the file and the robot file's line that declares it, never a crash.
     folder.write("broken.obj", std::string("\x00\x01\x02 this is no mesh", 20));
-    const std::string path = folder.write("robot.yaml", append("      visual: [{mesh: broken.obj}]\n"));
-    const RunOutcome drawn = run_limited(lesson(1).path, {"--robot", path, "--output", folder.file("out")});
+    const std::string path =
+        folder.write("robot.yaml", append("      visual: [{mesh: broken.obj}]\n"));
+    const RunOutcome drawn =
+        run_limited(lesson(1).path, {"--robot", path, "--output", folder.file("out")});
     INFO(drawn.err);
     CHECK(drawn.exit_code == 2);
     CHECK_THAT(drawn.err, Catch::Matchers::Contains(folder.file("broken.obj")));
@@ -253,9 +267,10 @@ TEST_CASE("robot file: a duplicate key", "[hardening][robot_file]") {
 }
 
 TEST_CASE("robot file: an unknown key", "[hardening][robot_file]") {
-    expect_refused_robot(replace_line(kLineVMax, "    vmax: 90"),
-                         {field_at(kLineVMax, "joints[0].vmax") +
-                          ": unknown key 'vmax' (did you mean 'v_max'?); allowed keys: name, type"});
+    expect_refused_robot(
+        replace_line(kLineVMax, "    vmax: 90"),
+        {field_at(kLineVMax, "joints[0].vmax") +
+         ": unknown key 'vmax' (did you mean 'v_max'?); allowed keys: name, type"});
 }
 
 TEST_CASE("robot file: a file of 100 MB is refused at once, unread", "[hardening][robot_file]") {
@@ -273,8 +288,9 @@ TEST_CASE("robot file: a file of 100 MB is refused at once, unread", "[hardening
 TEST_CASE("robot file: a path that is missing, a folder or not a regular file",
           "[hardening][robot_file]") {
     const ScratchFolder folder("robot-path");
-    expect_refused_argument(kLoader, {"--robot", folder.file("none.yaml")},
-                            {folder.file("none.yaml") + ": cannot open the robot file: no such file"});
+    expect_refused_argument(
+        kLoader, {"--robot", folder.file("none.yaml")},
+        {folder.file("none.yaml") + ": cannot open the robot file: no such file"});
     expect_refused_argument(kLoader, {"--robot", folder.path()},
                             {folder.path() + ": is a folder, not a robot file"});
     expect_refused_argument(kLoader, {"--robot", "/dev/zero"},

@@ -4,11 +4,11 @@
 // that is valid UTF-8. Each case runs the real programs (lessons, robomech_report,
 // robomech_bench) on files in a scratch folder, and checks exit code 2, the message, the time
 // taken and that nothing outside the program's own outputs changed.
-#include <catch2/catch.hpp>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -38,8 +38,10 @@ bool is_fifo(const std::string& path) {
     return ::lstat(path.c_str(), &info) == 0 && S_ISFIFO(info.st_mode);
 }
 
-RunOutcome expect_program_refuses(const std::string& program, const std::vector<std::string>& arguments,
-                                  const std::vector<std::string>& says, const RunLimits& limits = {}) {
+RunOutcome expect_program_refuses(const std::string& program,
+                                  const std::vector<std::string>& arguments,
+                                  const std::vector<std::string>& says,
+                                  const RunLimits& limits = {}) {
     const RunOutcome outcome = run_limited(program, arguments, limits);
     INFO(program << " " << Catch::Detail::stringify(arguments) << "\nstderr: " << outcome.err);
     CHECK_FALSE(outcome.timed_out);
@@ -116,8 +118,8 @@ TEST_CASE("output: three lesson 5 runs into one folder at once keep every figure
         CAPTURE(outcome.err);
         CHECK(outcome.exit_code == 0);
     }
-    for (const char* name : {"trapezoid_cases.png", "trapezoid_cases.svg", "trajectory_Q.png",
-                             "Trajectory.mat"})
+    for (const char* name :
+         {"trapezoid_cases.png", "trapezoid_cases.svg", "trajectory_Q.png", "Trajectory.mat"})
         CHECK(fs::file_size(folder.file(std::string("out/") + name)) > 0);
     for (const auto& entry : fs::directory_iterator(folder.file("out")))
         CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
@@ -141,10 +143,12 @@ TEST_CASE("numbers: NaN is refused by every range check", "[hardening][numbers]"
 
 TEST_CASE("command line: absurd but finite numbers are refused naming the range",
           "[hardening][command_line]") {
-    expect_refused_argument(6, {"--mass-from-meshes", "1e-300"},
-                            {"--mass-from-meshes: expected a density in [1, 1e5] kg/m³, got 1e-300"});
-    expect_refused_argument(7, {"--mass-from-meshes", "1e308"},
-                            {"--mass-from-meshes: expected a density in [1, 1e5] kg/m³, got 1e308"});
+    expect_refused_argument(
+        6, {"--mass-from-meshes", "1e-300"},
+        {"--mass-from-meshes: expected a density in [1, 1e5] kg/m³, got 1e-300"});
+    expect_refused_argument(
+        7, {"--mass-from-meshes", "1e308"},
+        {"--mass-from-meshes: expected a density in [1, 1e5] kg/m³, got 1e308"});
     expect_refused_argument(6, {"--tcp-force", "1e308", "0", "0"},
                             {"--tcp-force value 1: expected a force in [-1e6, 1e6] N, got 1e308"});
     expect_refused_argument(6, {"--tcp-moment", "0", "0", "-1e300"},
@@ -158,12 +162,13 @@ TEST_CASE("command line: absurd but finite numbers are refused naming the range"
 TEST_CASE("command line: an animation beyond its pixel budget is refused before any step",
           "[hardening][command_line]") {
     const ScratchFolder folder("budget");
-    const RunOutcome outcome = run_limited(
-        lesson(7).path, {"--frame-size", "3840x3840", "--fps", "120", "--output", folder.file("o")});
+    const RunOutcome outcome = run_limited(lesson(7).path, {"--frame-size", "3840x3840", "--fps",
+                                                            "120", "--output", folder.file("o")});
     CAPTURE(outcome.err);
     CHECK(outcome.exit_code == 2);
     CHECK_THAT(outcome.err, Catch::Matchers::Contains("--frame-size 3840x3840 at --fps 120"));
-    CHECK_THAT(outcome.err, Catch::Matchers::Contains("an animation may draw at most 2.5e+08 pixels"));
+    CHECK_THAT(outcome.err,
+               Catch::Matchers::Contains("an animation may draw at most 2.5e+08 pixels"));
     CHECK(outcome.out.find("Step 1") == std::string::npos);
     CHECK(outcome.seconds < 10.0);
 }
@@ -179,11 +184,13 @@ TEST_CASE("robot file: absurd but finite numbers are refused naming the range",
            "field 'joints[0].a': expected a length in [-1000, 1000] m, got 1e308");
     refuse(replace_line(kLineVMax, "    v_max: 1e-300"),
            "field 'joints[0].v_max': expected a speed in [0.0573, 5.73e4]°/s, got 1e-300");
-    refuse(replace_line(kLineAMax, "    a_max: 1e-300"), "field 'joints[0].a_max': expected an acceleration");
+    refuse(replace_line(kLineAMax, "    a_max: 1e-300"),
+           "field 'joints[0].a_max': expected an acceleration");
     refuse(replace_line(kLineMass, "      mass: 1e308"),
            "field 'joints[0].link.mass': expected a mass in [0.001, 1e5] kg, got 1e308");
-    refuse(replace_line(kLineInertia, "      inertia: {xx: 1e308, yy: 1e308, zz: 1e308}"),
-           "field 'joints[0].link.inertia.xx': expected an inertia in [-1e7, 1e7] kg m², got 1e308");
+    refuse(
+        replace_line(kLineInertia, "      inertia: {xx: 1e308, yy: 1e308, zz: 1e308}"),
+        "field 'joints[0].link.inertia.xx': expected an inertia in [-1e7, 1e7] kg m², got 1e308");
     refuse(replace_line(kLineCom, "      com: [0, 0, 1e200]"),
            "field 'joints[0].link.com[2]': expected a length in [-1000, 1000] m, got 1e200");
     refuse(append("payload: {mass: 1e308, com: [0, 0, 0], inertia: {xx: 0, yy: 0, zz: 0}}\n"),
@@ -192,7 +199,8 @@ TEST_CASE("robot file: absurd but finite numbers are refused naming the range",
     for (const std::string scale : {"1e-300", "1e300", "1e39"})
         refuse(append("      visual: [{mesh: rod.obj, scale: " + scale + "}]\n"),
                "field 'joints[0].link.visual[0].scale': expected a scale factor in [0.0001, "
-               "10000], got " + scale);
+               "10000], got " +
+                   scale);
     refuse(replace_line(kLineGravity, "gravity: [0, 0, -1e10]"), "field 'gravity[2]'");
     refuse(replace_line(kLineRange, "    range: [-1e9, 180]"), "field 'joints[0].range[0]'");
 }
@@ -224,7 +232,8 @@ TEST_CASE("robot file: aliases, huge lists and deep nesting are bounded while re
     }
     const std::string bomb_path = folder.write("bomb.yaml", bomb);
     const RunOutcome expanded = expect_refused_argument(
-        1, {"--robot", bomb_path}, {bomb_path + ":", "the file describes more than 100000 YAML values"});
+        1, {"--robot", bomb_path},
+        {bomb_path + ":", "the file describes more than 100000 YAML values"});
     CHECK(expanded.seconds < 5.0);
     // A flow list of 4 million numbers (8 MB), within the file-size limit.
     std::string list = "name: [";
@@ -233,7 +242,8 @@ TEST_CASE("robot file: aliases, huge lists and deep nesting are bounded while re
     list += "1]\n";
     const std::string list_path = folder.write("list.yaml", list);
     const RunOutcome huge = expect_refused_argument(
-        1, {"--robot", list_path}, {list_path + ":1: the file describes more than 100000 YAML values"});
+        1, {"--robot", list_path},
+        {list_path + ":1: the file describes more than 100000 YAML values"});
     CHECK(huge.seconds < 5.0);
     const std::string deep_path =
         folder.write("deep.yaml", "name: " + std::string(100, '[') + std::string(100, ']') + "\n");
@@ -253,8 +263,9 @@ TEST_CASE("robot file: a mesh whose material file is a FIFO, or too large, is re
             folder.write("robot.yaml", append("      visual: [{mesh: " + mesh + "}]\n"));
         RunLimits limits;
         limits.timeout_seconds = 20;
-        const RunOutcome outcome = run_limited(
-            lesson(6).path, {"--robot", robot, "--no-figures", "--mass-from-meshes", "1000"}, limits);
+        const RunOutcome outcome =
+            run_limited(lesson(6).path,
+                        {"--robot", robot, "--no-figures", "--mass-from-meshes", "1000"}, limits);
         INFO(outcome.err);
         CHECK_FALSE(outcome.timed_out);
         CHECK(outcome.exit_code == 2);
@@ -272,11 +283,13 @@ TEST_CASE("answers file: absurd numbers and a FIFO are refused", "[hardening][an
     expect_program_refuses(report, {"--check", displacement},
                            {"field 'answers[0].displacement': expected a joint value in [-3600, "
                             "3600] ° or m, got 1e308"});
-    const std::string qd = folder.write(
-        "qd.yaml", "answers:\n  - kind: joint_actions\n    q: [-90, 0.1, 0.4, 60, 50, 20]\n"
-                   "    qd: [1e300, 0, 0, 0, 0, 0]\n    qdd: [0, 0, 0, 0, 0, 0]\n"
-                   "    phi: [0, 0, 0, 0, 0, 0]\n");
-    expect_program_refuses(report, {"--check", qd}, {"field 'answers[0].qd[0]': expected a joint speed"});
+    const std::string qd =
+        folder.write("qd.yaml",
+                     "answers:\n  - kind: joint_actions\n    q: [-90, 0.1, 0.4, 60, 50, 20]\n"
+                     "    qd: [1e300, 0, 0, 0, 0, 0]\n    qdd: [0, 0, 0, 0, 0, 0]\n"
+                     "    phi: [0, 0, 0, 0, 0, 0]\n");
+    expect_program_refuses(report, {"--check", qd},
+                           {"field 'answers[0].qd[0]': expected a joint speed"});
     REQUIRE(::mkfifo(folder.file("pipe.yaml").c_str(), 0666) == 0);
     const RunOutcome fifo = expect_program_refuses(
         report, {"--check", folder.file("pipe.yaml")},
@@ -288,21 +301,21 @@ TEST_CASE("runtime: the report's --timeout stops the lesson and what it started,
           "[hardening][runtime]") {
     const ScratchFolder lessons("fake-lessons");
     // A stand-in lesson that starts a child holding its standard output, then hangs.
-    const std::string fake = lessons.write(
-        "lesson01_hangs", "#!/bin/sh\nsleep 600 &\nexec sleep 600\n");
+    const std::string fake =
+        lessons.write("lesson01_hangs", "#!/bin/sh\nsleep 600 &\nexec sleep 600\n");
     fs::permissions(fake, fs::perms::owner_all);
     const ScratchFolder output("timeout-output");
     RunLimits limits;
     limits.timeout_seconds = 30;
-    const RunOutcome outcome =
-        run_limited(program_beside_lessons("robomech_report"),
-                    {"--lessons", lessons.path(), "--timeout", "1", "--no-figures", "--output",
-                     output.path()},
-                    limits);
+    const RunOutcome outcome = run_limited(
+        program_beside_lessons("robomech_report"),
+        {"--lessons", lessons.path(), "--timeout", "1", "--no-figures", "--output", output.path()},
+        limits);
     CAPTURE(outcome.out, outcome.err);
     CHECK_FALSE(outcome.timed_out);
     CHECK(outcome.exit_code == 1);
-    CHECK_THAT(outcome.out, Catch::Matchers::Contains("lesson01_hangs timed out after 1 s (--timeout)"));
+    CHECK_THAT(outcome.out,
+               Catch::Matchers::Contains("lesson01_hangs timed out after 1 s (--timeout)"));
     CHECK(outcome.seconds < 10.0);
 }
 
@@ -312,9 +325,9 @@ TEST_CASE("runtime: the report interrupted by SIGINT stops the running lesson an
     const ScratchFolder output("interrupt-output");
     // The stand-in lesson records its pid, then hangs: it must not outlive the report.
     const std::string pid_file = lessons.file("lesson.pid");
-    fs::permissions(lessons.write("lesson01_hangs", "#!/bin/sh\necho $$ > " + pid_file +
-                                                        "\nexec sleep 600\n"),
-                    fs::perms::owner_all);
+    fs::permissions(
+        lessons.write("lesson01_hangs", "#!/bin/sh\necho $$ > " + pid_file + "\nexec sleep 600\n"),
+        fs::perms::owner_all);
     RunLimits limits;
     limits.kill_when_file_exists = pid_file;
     limits.kill_signal = SIGINT;

@@ -4,7 +4,6 @@
 // argument and why. Forward dynamics that blows up stops with the time and the state where it
 // happened, never a hang (the integrator's own cases are in tests/simulation).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <string>
@@ -41,10 +40,11 @@ TEST_CASE("runtime: a trajectory of zero length", "[hardening][runtime]") {
         arguments.insert(arguments.end(), kQin.begin(), kQin.end());
         arguments.push_back("--q-final");
         arguments.insert(arguments.end(), kQin.begin(), kQin.end());
-        expect_refused_argument(number, arguments,
-                                {"--q-final: the goal equals the start (q1 = -90.0000°, q2 = 0.1000 m",
-                                 "a motion of zero length has no trajectory; give a goal that moves at "
-                                 "least one joint"});
+        expect_refused_argument(
+            number, arguments,
+            {"--q-final: the goal equals the start (q1 = -90.0000°, q2 = 0.1000 m",
+             "a motion of zero length has no trajectory; give a goal that moves at "
+             "least one joint"});
     }
 }
 
@@ -54,14 +54,16 @@ TEST_CASE("runtime: forward dynamics that blows up stops with the time and the s
     const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(6, 0.3), qd0 = Eigen::VectorXd::Zero(6);
     // Non-finite: an action that becomes NaN half-way.
     const ActionLaw poisoned = [](double t, const Eigen::VectorXd&, const Eigen::VectorXd&) {
-        return Eigen::VectorXd::Constant(6, t < 0.5 ? 0.0 : std::numeric_limits<double>::quiet_NaN());
+        return Eigen::VectorXd::Constant(6,
+                                         t < 0.5 ? 0.0 : std::numeric_limits<double>::quiet_NaN());
     };
     for (const OdeSolver solver : {OdeSolver::DormandPrince45, OdeSolver::AdamsBashforthMoulton,
                                    OdeSolver::RungeKutta4, OdeSolver::Euler}) {
         CAPTURE(to_string(solver));
         IntegrationOptions options;
         options.solver = solver;
-        const IntegratedMotion motion = integrate_forward_dynamics(robot, q0, qd0, poisoned, 1.0, options);
+        const IntegratedMotion motion =
+            integrate_forward_dynamics(robot, q0, qd0, poisoned, 1.0, options);
         CAPTURE(motion.failure);
         CHECK_FALSE(motion.completed);
         CHECK_THAT(motion.failure, Contains("the state became non-finite at t = 0.5"));
@@ -76,7 +78,8 @@ TEST_CASE("runtime: forward dynamics that blows up stops with the time and the s
     };
     IntegrationOptions options;
     options.solver = OdeSolver::RungeKutta4;
-    const IntegratedMotion motion = integrate_forward_dynamics(robot, q0, qd0, runaway, 1.0, options);
+    const IntegratedMotion motion =
+        integrate_forward_dynamics(robot, q0, qd0, runaway, 1.0, options);
     CAPTURE(motion.failure);
     CHECK_FALSE(motion.completed);
     CHECK_THAT(motion.failure, Contains("non-finite at t = ") && Contains("q = ["));

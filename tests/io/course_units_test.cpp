@@ -19,7 +19,8 @@ constexpr double kDeg = kPi / 180.0;
 TEST_CASE("Typed numbers: the whole text, finite", "[io][course_units]") {
     CHECK(parse_number("-2.5e1", "x") == -25.0);
     for (const char* bad : {"", "1.5x", "nan", "inf", "-inf", "1e400", "one"})
-        CHECK_THROWS_WITH(parse_number(bad, "--tiny"), Contains("--tiny") && Contains("not a finite number"));
+        CHECK_THROWS_WITH(parse_number(bad, "--tiny"),
+                          Contains("--tiny") && Contains("not a finite number"));
     CHECK(parse_positive_number("0.25", "x") == 0.25);
     for (const char* bad : {"0", "-1", "-0"})
         CHECK_THROWS_WITH(parse_positive_number(bad, "--damping"),
@@ -27,10 +28,13 @@ TEST_CASE("Typed numbers: the whole text, finite", "[io][course_units]") {
 }
 
 TEST_CASE("Typed vectors: exactly three finite components", "[io][course_units]") {
-    CHECK(parse_vector3({"1", "-2", "3.5"}, "--tcp-force", physical::kForce) == Eigen::Vector3d(1, -2, 3.5));
-    CHECK_THROWS_WITH(parse_vector3({"1", "2"}, "--tcp-force", physical::kForce),
-                      Contains("--tcp-force") && Contains("expected 3 values") && Contains("got 2"));
-    CHECK_THROWS_WITH(parse_vector3({"1", "2", "3", "4"}, "--tcp-moment", physical::kForce), Contains("got 4"));
+    CHECK(parse_vector3({"1", "-2", "3.5"}, "--tcp-force", physical::kForce) ==
+          Eigen::Vector3d(1, -2, 3.5));
+    CHECK_THROWS_WITH(
+        parse_vector3({"1", "2"}, "--tcp-force", physical::kForce),
+        Contains("--tcp-force") && Contains("expected 3 values") && Contains("got 2"));
+    CHECK_THROWS_WITH(parse_vector3({"1", "2", "3", "4"}, "--tcp-moment", physical::kForce),
+                      Contains("got 4"));
     CHECK_THROWS_WITH(parse_vector3({"1", "nan", "3"}, "--tcp-moment", physical::kForce),
                       Contains("--tcp-moment value 2"));
 }
@@ -51,8 +55,8 @@ TEST_CASE("Joint values: degrees and metres in, radians and metres out, range ch
                       Contains("expected 6 values") && Contains("got 2"));
     CHECK_THROWS_WITH(parse_joint_values(robot, {"0", "99", "0.4", "0", "0", "0"}, "--q"),
                       Contains("joint 2") && Contains("outside its range"));
-    CHECK_NOTHROW(parse_joint_values(robot, {"0", "99", "0.4", "0", "0", "0"}, "--q",
-                                     RangePolicy::Allow));
+    CHECK_NOTHROW(
+        parse_joint_values(robot, {"0", "99", "0.4", "0", "0", "0"}, "--q", RangePolicy::Allow));
     CHECK_THROWS_WITH(parse_joint_values(robot, {"0", "0.1", "x", "0", "0", "0"}, "--q"),
                       Contains("--q value 3") && Contains("joint 3 is prismatic"));
 }

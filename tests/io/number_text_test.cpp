@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The one number grammar (io/number_text.hpp), and the physical-range messages.
+#include "io/number_text.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "io/number_text.hpp"
 #include "io/physical_ranges.hpp"
 #include "math/units.hpp"
 
@@ -10,9 +11,17 @@ namespace robomech {
 
 TEST_CASE("Numbers: decimal, optional sign and exponent, leading zeros are decimal",
           "[io][number_text]") {
-    for (const auto& [text, value] : std::vector<std::pair<std::string, double>>{
-             {"0", 0.0}, {"-0", 0.0}, {"+2.5", 2.5}, {"007", 7.0}, {".5", 0.5}, {"5.", 5.0},
-             {"1e3", 1000.0}, {"-1.5E-2", -0.015}, {"1e308", 1e308}, {"2.3e-308", 2.3e-308}}) {
+    for (const auto& [text, value] :
+         std::vector<std::pair<std::string, double>>{{"0", 0.0},
+                                                     {"-0", 0.0},
+                                                     {"+2.5", 2.5},
+                                                     {"007", 7.0},
+                                                     {".5", 0.5},
+                                                     {"5.", 5.0},
+                                                     {"1e3", 1000.0},
+                                                     {"-1.5E-2", -0.015},
+                                                     {"1e308", 1e308},
+                                                     {"2.3e-308", 2.3e-308}}) {
         CAPTURE(text);
         const NumberText number = read_number_text(text);
         CHECK(number.kind == NumberTextKind::Number);
@@ -22,9 +31,9 @@ TEST_CASE("Numbers: decimal, optional sign and exponent, leading zeros are decim
 
 TEST_CASE("Numbers: hexadecimal, separators, words and spaces are not numbers",
           "[io][number_text]") {
-    for (const std::string text : {"", "+", "-", ".", "e5", "1e", "0x10", "0x1p3", "1_000",
-                                   "1'000", "1,5", " 1", "1 ", "1e5.5", "--1", "+-1", "ten",
-                                   "1/2", "1.2.3", "0b101", "1d0"}) {
+    for (const std::string text :
+         {"",   "+",  "-",     ".",   "e5",  "1e",  "0x10", "0x1p3", "1_000", "1'000", "1,5",
+          " 1", "1 ", "1e5.5", "--1", "+-1", "ten", "1/2",  "1.2.3", "0b101", "1d0"}) {
         CAPTURE(text);
         CHECK(read_number_text(text).kind == NumberTextKind::NotNumber);
     }
@@ -50,7 +59,8 @@ TEST_CASE("Whole numbers: digits with an optional sign only", "[io][number_text]
     CHECK(value == 200);
     CHECK(read_whole_number_text("-5", &value));
     CHECK(value == -5);
-    for (const std::string text : {"", "2.5", "1e3", "0x10", "1_000", "ten", "99999999999999999999"})
+    for (const std::string text :
+         {"", "2.5", "1e3", "0x10", "1_000", "ten", "99999999999999999999"})
         CHECK_FALSE(read_whole_number_text(text, &value));
 }
 

@@ -3,15 +3,14 @@
 // names the file, the line and the field ("bad.yaml:16: field 'joints[0].link.mass': ...").
 // Each bad file is the minimal robot of robot_file_helpers.hpp with one line changed, so the
 // line a message must name is known.
-#include "io/robot_file.hpp"
-#include "math/input_error.hpp"
-#include "robot_file_helpers.hpp"
-
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "io/robot_file.hpp"
+#include "math/input_error.hpp"
+#include "robot_file_helpers.hpp"
 
 namespace robomech::test {
 namespace {
@@ -79,13 +78,13 @@ TEST_CASE("an empty file is refused", "[io][robot_file][errors]") {
 }
 
 TEST_CASE("a file of two YAML documents is refused", "[io][robot_file][errors]") {
-    CHECK_THAT(error_of(minimal_robot() + "---\nname: second\n"),
-               Contains("bad.yaml:19: a second YAML document starts here; a robot file holds exactly "
-                        "one"));
+    CHECK_THAT(
+        error_of(minimal_robot() + "---\nname: second\n"),
+        Contains("bad.yaml:19: a second YAML document starts here; a robot file holds exactly "
+                 "one"));
 }
 
-TEST_CASE("a ',' outside a flow collection is refused, not looped on",
-          "[io][robot_file][errors]") {
+TEST_CASE("a ',' outside a flow collection is refused, not looped on", "[io][robot_file][errors]") {
     // yaml-cpp 0.7's LoadAll never returns on these (found by tests/fuzz).
     CHECK_THAT(error_of(","), Contains("bad.yaml:1: not valid YAML: a ',' outside a list [ ] or a "
                                        "map { } (column 1)"));
@@ -132,12 +131,12 @@ TEST_CASE("a missing required field is refused at the line of its map",
 }
 
 TEST_CASE("a value of the wrong type is refused", "[io][robot_file][errors]") {
-    CHECK_THAT(
-        error_of(replace_line(kLineMass, "      mass: heavy")),
-        Contains(at(kLineMass, "joints[0].link.mass") + ": expected a mass in [0.001, 1e5] kg, got \"heavy\""));
-    CHECK_THAT(
-        error_of(replace_line(kLineMass, "      mass: '1.0'")),
-        Contains(at(kLineMass, "joints[0].link.mass") + ": expected a mass in [0.001, 1e5] kg, got \"1.0\""));
+    CHECK_THAT(error_of(replace_line(kLineMass, "      mass: heavy")),
+               Contains(at(kLineMass, "joints[0].link.mass") +
+                        ": expected a mass in [0.001, 1e5] kg, got \"heavy\""));
+    CHECK_THAT(error_of(replace_line(kLineMass, "      mass: '1.0'")),
+               Contains(at(kLineMass, "joints[0].link.mass") +
+                        ": expected a mass in [0.001, 1e5] kg, got \"1.0\""));
     CHECK_THAT(error_of(replace_line(kLineMass, "      mass:")),
                Contains(at(kLineMass, "joints[0].link.mass") +
                         ": expected a mass in [0.001, 1e5] kg, got nothing (an empty value)"));
@@ -145,7 +144,8 @@ TEST_CASE("a value of the wrong type is refused", "[io][robot_file][errors]") {
         error_of(replace_line(kLineCom, "      com: {x: 0, y: 0, z: 0}")),
         Contains(at(kLineCom, "joints[0].link.com") + ": expected a list of 3 numbers, got a map"));
     CHECK_THAT(error_of(replace_line(kLineA, "    a: [0.5]")),
-               Contains(at(kLineA, "joints[0].a") + ": expected a length in [-1000, 1000] m, got a list of 1 item"));
+               Contains(at(kLineA, "joints[0].a") +
+                        ": expected a length in [-1000, 1000] m, got a list of 1 item"));
     const std::string one_line_joint =
         "name: x\ndh_convention: standard\nangle_unit: rad\njoints:\n"
         "  - {type: revolute, theta: 0, d: 0, a: 0, alpha: 0, range: [-1, 1], v_max: 1,\n"
@@ -159,9 +159,9 @@ TEST_CASE("a value of the wrong type is refused", "[io][robot_file][errors]") {
         Contains(at(kLineName, "name") + ": expected a text (a name), got a list of 2 items"));
     CHECK_THAT(error_of("name: x\ndh_convention: standard\nangle_unit: rad\njoints: {a: 1}\n"),
                Contains(at(4, "joints") + ": expected a list of 1 to 50 joints, got a map"));
-    CHECK_THAT(
-        error_of(replace_line(kLineCom, "      com: [0, zero, 0]")),
-        Contains(at(kLineCom, "joints[0].link.com[1]") + ": expected a length in [-1000, 1000] m, got \"zero\""));
+    CHECK_THAT(error_of(replace_line(kLineCom, "      com: [0, zero, 0]")),
+               Contains(at(kLineCom, "joints[0].link.com[1]") +
+                        ": expected a length in [-1000, 1000] m, got \"zero\""));
     CHECK_THAT(error_of(append("tool: [0, 0, 0.1]\n")),
                Contains(at(kLineAppended, "tool") + ": expected a map (keys: xyz, rpy)"));
     CHECK_THAT(error_of(append("      visual: {mesh: a.obj}\n")),
@@ -224,27 +224,36 @@ TEST_CASE("a vector of the wrong length is refused", "[io][robot_file][errors]")
 }
 
 TEST_CASE("NaN and infinity are refused anywhere", "[io][robot_file][errors]") {
-    CHECK_THAT(error_of(replace_line(kLineMass, "      mass: .nan")),
-               Contains(at(kLineMass, "joints[0].link.mass") +
-                        ": expected a mass in [0.001, 1e5] kg, got .nan (NaN and infinity are not allowed)"));
+    CHECK_THAT(
+        error_of(replace_line(kLineMass, "      mass: .nan")),
+        Contains(
+            at(kLineMass, "joints[0].link.mass") +
+            ": expected a mass in [0.001, 1e5] kg, got .nan (NaN and infinity are not allowed)"));
     CHECK_THAT(error_of(replace_line(kLineGravity, "gravity: [0, 0, -.inf]")),
-               Contains(at(kLineGravity, "gravity[2]") + ": expected an acceleration in [-1000, 1000] m/s², got -.inf"));
+               Contains(at(kLineGravity, "gravity[2]") +
+                        ": expected an acceleration in [-1000, 1000] m/s², got -.inf"));
     CHECK_THAT(error_of(replace_line(kLineRange, "    range: [-.Inf, 180]")),
-               Contains(at(kLineRange, "joints[0].range[0]") + ": expected an angle in [-3600, 3600]°, got -.Inf"));
+               Contains(at(kLineRange, "joints[0].range[0]") +
+                        ": expected an angle in [-3600, 3600]°, got -.Inf"));
     CHECK_THAT(error_of(replace_line(kLineTheta, "    theta: .NaN")),
-               Contains(at(kLineTheta, "joints[0].theta") + ": expected an angle in [-3600, 3600]°, got .NaN"));
-    CHECK_THAT(error_of(replace_line(kLineInertia, "      inertia: {xx: nan, yy: 1, zz: 1}")),
-               Contains(at(kLineInertia, "joints[0].link.inertia.xx") + ": expected an inertia in"));
+               Contains(at(kLineTheta, "joints[0].theta") +
+                        ": expected an angle in [-3600, 3600]°, got .NaN"));
+    CHECK_THAT(
+        error_of(replace_line(kLineInertia, "      inertia: {xx: nan, yy: 1, zz: 1}")),
+        Contains(at(kLineInertia, "joints[0].link.inertia.xx") + ": expected an inertia in"));
     CHECK_THAT(error_of(replace_line(kLineVMax, "    v_max: 1e999")),
                Contains(at(kLineVMax, "joints[0].v_max") +
-                        ": expected a speed in [0.0573, 5.73e4]°/s, got 1e999 (NaN and infinity are not allowed)"));
+                        ": expected a speed in [0.0573, 5.73e4]°/s, got 1e999 (NaN and infinity "
+                        "are not allowed)"));
 }
 
 TEST_CASE("a link mass <= 0 is refused", "[io][robot_file][errors]") {
     CHECK_THAT(error_of(replace_line(kLineMass, "      mass: -3")),
-               Contains("bad.yaml:16: field 'joints[0].link.mass': expected a mass in [0.001, 1e5] kg, got -3"));
+               Contains("bad.yaml:16: field 'joints[0].link.mass': expected a mass in [0.001, 1e5] "
+                        "kg, got -3"));
     CHECK_THAT(error_of(replace_line(kLineMass, "      mass: 0")),
-               Contains(at(kLineMass, "joints[0].link.mass") + ": expected a mass in [0.001, 1e5] kg, got 0"));
+               Contains(at(kLineMass, "joints[0].link.mass") +
+                        ": expected a mass in [0.001, 1e5] kg, got 0"));
 }
 
 TEST_CASE("an inertia that is not positive definite is refused, naming the moment",
@@ -286,17 +295,20 @@ TEST_CASE("a range with min > max is refused", "[io][robot_file][errors]") {
 
 TEST_CASE("a v_max, a_max or d_max <= 0 is refused", "[io][robot_file][errors]") {
     CHECK_THAT(error_of(replace_line(kLineVMax, "    v_max: 0")),
-               Contains(at(kLineVMax, "joints[0].v_max") + ": expected a speed in [0.0573, 5.73e4]°/s, got 0"));
+               Contains(at(kLineVMax, "joints[0].v_max") +
+                        ": expected a speed in [0.0573, 5.73e4]°/s, got 0"));
     CHECK_THAT(error_of(replace_line(kLineAMax, "    a_max: -1")),
-               Contains(at(kLineAMax, "joints[0].a_max") + ": expected an acceleration in [0.0573, 5.73e6]°/s², got -1"));
+               Contains(at(kLineAMax, "joints[0].a_max") +
+                        ": expected an acceleration in [0.0573, 5.73e6]°/s², got -1"));
     CHECK_THAT(error_of(insert_after(kLineAMax, "    d_max: 0")),
-               Contains(at(kLineAMax + 1, "joints[0].d_max") + ": expected an acceleration in [0.0573, 5.73e6]°/s², got 0"));
+               Contains(at(kLineAMax + 1, "joints[0].d_max") +
+                        ": expected an acceleration in [0.0573, 5.73e6]°/s², got 0"));
 }
 
 TEST_CASE("a negative armature is refused", "[io][robot_file][errors]") {
-    CHECK_THAT(
-        error_of(insert_after(kLineAMax, "    armature: -0.1")),
-        Contains(at(kLineAMax + 1, "joints[0].armature") + ": expected an armature in [0, 1e5] kg m², got -0.1"));
+    CHECK_THAT(error_of(insert_after(kLineAMax, "    armature: -0.1")),
+               Contains(at(kLineAMax + 1, "joints[0].armature") +
+                        ": expected an armature in [0, 1e5] kg m², got -0.1"));
 }
 
 TEST_CASE("a payload ratio outside [0, 1] or a bad payload is refused",
@@ -336,8 +348,9 @@ TEST_CASE("a scale <= 0 is refused", "[io][robot_file][errors]") {
     folder.write("m.obj", "");
     const std::string scalar =
         folder.write("bad.yaml", append("      visual: [{mesh: m.obj, scale: 0}]\n"));
-    CHECK_THAT(error_of_file(scalar), Contains(at(kLineAppended, "joints[0].link.visual[0].scale") +
-                                               ": expected a scale factor in [0.0001, 10000], got 0"));
+    CHECK_THAT(error_of_file(scalar),
+               Contains(at(kLineAppended, "joints[0].link.visual[0].scale") +
+                        ": expected a scale factor in [0.0001, 10000], got 0"));
     const std::string vector =
         folder.write("bad.yaml", append("      visual: [{mesh: m.obj, scale: [1, -1, 1]}]\n"));
     CHECK_THAT(error_of_file(vector),
@@ -382,7 +395,8 @@ TEST_CASE("a mesh path that is not a mesh file is refused, naming the formats",
     const std::string bare = folder.write("bad.yaml", append("      visual: [{mesh: arm}]\n"));
     CHECK_THAT(error_of_file(bare), Contains("' is not a mesh file"));
     // Extensions are compared without case: ARM.STL from a Windows export loads.
-    const std::string upper = folder.write("good.yaml", append("      visual: [{mesh: arm.STL}]\n"));
+    const std::string upper =
+        folder.write("good.yaml", append("      visual: [{mesh: arm.STL}]\n"));
     CHECK(load_robot(upper).links[0].visuals.at(0).file == (folder.path() / "arm.STL").string());
 }
 

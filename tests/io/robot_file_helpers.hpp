@@ -4,19 +4,19 @@
 // helper that returns the InputError message of loading a text.
 #pragma once
 
-#include "io/robot_file.hpp"
-#include "math/input_error.hpp"
-
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "io/robot_file.hpp"
+#include "math/input_error.hpp"
 
 namespace robomech::test {
 

@@ -3,19 +3,19 @@
 // course's reference sheet, both DH conventions, 1 and 50 joints, defaults of the optional fields
 // and the placement convention of meshes and tool.
 #include "io/robot_file.hpp"
-#include "model/robot.hpp"
-#include "robot_file_helpers.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <vector>
+
 #include "math/units.hpp"
+#include "model/robot.hpp"
+#include "robot_file_helpers.hpp"
 
 namespace robomech::test {
 namespace {

@@ -7,9 +7,9 @@
 #include "io/robot_file.hpp"
 #include "math/homogeneous.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using robomech::kKinematicsTol;
@@ -42,7 +42,8 @@ double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const Eige
     for (int i = 0; i <= robot.dof(); ++i)
         largest = std::max(largest, max_abs(poses.M_0[i].to_matrix() - twin.calc_body_pose(q, i)));
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.dof());
-    largest = std::max(largest, max_abs(poses.M_0_t.to_matrix() - twin.calc_motion(q, zero, zero).X_GT));
+    largest =
+        std::max(largest, max_abs(poses.M_0_t.to_matrix() - twin.calc_motion(q, zero, zero).X_GT));
     return largest;
 }
 }  // namespace
@@ -70,14 +71,15 @@ TEST_CASE("Course robot at Qin: the wrist centre at (C1 d3, S1 d3, d2)", "[fk][c
     const Eigen::Vector3d wrist(0.0, -0.90, 0.90);  // C1 = 0, S1 = -1, d3 = 0.9, d2 = 0.9
     for (int i = 3; i <= 6; ++i) CHECK(max_abs(poses.M_0[i].p - wrist) < kKinematicsTol);
     // The TCP lies 0.10 m along Z6 from the wrist centre.
-    CHECK(max_abs(poses.M_0_t.p -
-                  (wrist + 0.10 * poses.M_0[6].to_matrix().block<3, 1>(0, 2))) < kKinematicsTol);
+    CHECK(max_abs(poses.M_0_t.p - (wrist + 0.10 * poses.M_0[6].to_matrix().block<3, 1>(0, 2))) <
+          kKinematicsTol);
 }
 
 TEST_CASE("Frames are the running product and stay rigid", "[fk]") {
     test::RandomStates random(72);
     for (int n = 1; n <= 12; ++n) {
-        const Robot robot = random.chain(n, n % 2 ? DhConvention::Standard : DhConvention::Modified);
+        const Robot robot =
+            random.chain(n, n % 2 ? DhConvention::Standard : DhConvention::Modified);
         for (int k = 0; k < 20; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const ChainPoses poses = compute_forward_kinematics(robot, q);
@@ -90,16 +92,19 @@ TEST_CASE("Frames are the running product and stay rigid", "[fk]") {
                 CHECK(max_abs(poses.M_0[i].to_matrix() - product) < kKinematicsTol);
                 CHECK(measure_rigidity_error(poses.M_0[i].to_matrix()) < kRigidityTol);
             }
-            CHECK(max_abs(poses.M_0_t.to_matrix() - product * robot.M_n_t.to_matrix()) < kKinematicsTol);
+            CHECK(max_abs(poses.M_0_t.to_matrix() - product * robot.M_n_t.to_matrix()) <
+                  kKinematicsTol);
             const int i = 1 + static_cast<int>(random.uniform(0, n - 0.001));
-            CHECK(max_abs(compute_relative_pose(poses, i - 1, i).to_matrix() - poses.M_im1_i[i].to_matrix()) < kKinematicsTol);
+            CHECK(max_abs(compute_relative_pose(poses, i - 1, i).to_matrix() -
+                          poses.M_im1_i[i].to_matrix()) < kKinematicsTol);
         }
     }
 }
 
 TEST_CASE("A q of the wrong size is refused", "[fk]") {
     const Robot robot = planar_2r(1, 1);
-    CHECK_THROWS_AS(compute_forward_kinematics(robot, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+    CHECK_THROWS_AS(compute_forward_kinematics(robot, Eigen::VectorXd::Zero(3)),
+                    std::invalid_argument);
 }
 
 TEST_CASE("FK agrees with the Simbody twin on 1000 configurations of the course robot",

@@ -41,9 +41,10 @@ IkSolution solution_at(const Eigen::VectorXd& q) {
 
 }  // namespace
 
-TEST_CASE("compute_joint_difference wraps revolute joints to the nearest 2π shift, prismatic "
-          "ones not at all",
-          "[kinematics][joint_distance]") {
+TEST_CASE(
+    "compute_joint_difference wraps revolute joints to the nearest 2π shift, prismatic "
+    "ones not at all",
+    "[kinematics][joint_distance]") {
     test::RandomStates random(1201);
     for (int trial = 0; trial < 40; ++trial) {
         const int n = 2 + trial % 7;
@@ -66,9 +67,10 @@ TEST_CASE("compute_joint_difference wraps revolute joints to the nearest 2π shi
     }
 }
 
-TEST_CASE("A revolute joint turned by whole turns is the same posture, but a prismatic one moved by "
-          "2π m is not",
-          "[kinematics][joint_distance]") {
+TEST_CASE(
+    "A revolute joint turned by whole turns is the same posture, but a prismatic one moved by "
+    "2π m is not",
+    "[kinematics][joint_distance]") {
     test::RandomStates random(1202);
     for (int trial = 0; trial < 30; ++trial) {
         const Robot robot = random.chain(3 + trial % 6);

@@ -10,9 +10,9 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "support/random_states.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -36,7 +36,8 @@ double joint_distance(const Robot& robot, const Eigen::VectorXd& a, const Eigen:
 
 double closest_solution(const Robot& robot, const PaulIkResult& result, const Eigen::VectorXd& q) {
     double best = 1e9;
-    for (const auto& solution : result.solutions) best = std::min(best, joint_distance(robot, solution.q, q));
+    for (const auto& solution : result.solutions)
+        best = std::min(best, joint_distance(robot, solution.q, q));
     return best;
 }
 
@@ -58,7 +59,8 @@ Robot random_family_member(test::RandomStates& random) {
     robot.joints[4].dh.set_alpha((random.uniform(0, 1) < 0.5 ? 1 : -1) * kPi / 2);
     robot.joints[5].dh.set_alpha(random.uniform(-kPi, kPi));
     robot.joints[5].dh.d = random.uniform(-0.1, 0.2);
-    robot.M_n_t = RigidTransform::from_matrix(make_homogeneous(random.rotation(), random.uniform_vector(3, -0.2, 0.2)));
+    robot.M_n_t = RigidTransform::from_matrix(
+        make_homogeneous(random.rotation(), random.uniform_vector(3, -0.2, 0.2)));
     robot.joints[0].limits.q_min = -kPi;
     robot.joints[0].limits.q_max = kPi;
     return robot;
@@ -73,7 +75,8 @@ TEST_CASE("Paul IK: 2000 configurations of the course robot come back among four
     for (int k = 0; k < 2000; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
         const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
-        const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, random.configuration(robot));
+        const PaulIkResult result =
+            solve_paul_inverse_kinematics(robot, goal, random.configuration(robot));
         CAPTURE(k, q);
         REQUIRE(result.solutions.size() == 4);
         for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kPoseTol);
@@ -85,7 +88,8 @@ TEST_CASE("Paul IK: 2000 configurations of the course robot come back among four
     }
 }
 
-TEST_CASE("Paul IK: the four solutions differ as the two arm and wrist branches say", "[ik][paul]") {
+TEST_CASE("Paul IK: the four solutions differ as the two arm and wrist branches say",
+          "[ik][paul]") {
     const Robot robot = load_default_robot();
     test::RandomStates random(102);
     for (int k = 0; k < 200; ++k) {
@@ -100,7 +104,8 @@ TEST_CASE("Paul IK: the four solutions differ as the two arm and wrist branches 
         CHECK(std::abs((s[2].q[2] + 0.5) + (s[0].q[2] + 0.5)) < 1e-12);
         CHECK(std::abs(s[2].q[1] - s[0].q[1]) < 1e-12);
         // The two wrist branches: θ5 and -θ5 (q5 + 90° mirrored).
-        CHECK(std::abs(std::remainder((s[0].q[4] + kPi / 2) + (s[1].q[4] + kPi / 2), 2 * kPi)) < 1e-9);
+        CHECK(std::abs(std::remainder((s[0].q[4] + kPi / 2) + (s[1].q[4] + kPi / 2), 2 * kPi)) <
+              1e-9);
     }
 }
 
@@ -112,7 +117,8 @@ TEST_CASE("Paul IK: other members of the family (offsets, twists, d1, d6, tool)"
         for (int k = 0; k < 20; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const PaulIkResult result = solve_paul_inverse_kinematics(
-                robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), random.configuration(robot));
+                robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(),
+                random.configuration(robot));
             CAPTURE(member, k, q);
             for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kPoseTol);
             CHECK(closest_solution(robot, result, q) < 1e-8);
@@ -120,7 +126,8 @@ TEST_CASE("Paul IK: other members of the family (offsets, twists, d1, d6, tool)"
     }
 }
 
-TEST_CASE("Paul IK: near the wrist singularity the pose is still reproduced", "[ik][paul][singular]") {
+TEST_CASE("Paul IK: near the wrist singularity the pose is still reproduced",
+          "[ik][paul][singular]") {
     const Robot robot = load_default_robot();
     test::RandomStates random(104);
     for (int k = 0; k < 500; ++k) {
@@ -129,7 +136,8 @@ TEST_CASE("Paul IK: near the wrist singularity the pose is still reproduced", "[
         const PaulIkResult result = solve_paul_inverse_kinematics(
             robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
         CAPTURE(k, q);
-        for (const auto& solution : result.solutions) CHECK(solution.pose_error <= kNearSingularPoseTol);
+        for (const auto& solution : result.solutions)
+            CHECK(solution.pose_error <= kNearSingularPoseTol);
     }
 }
 
@@ -160,8 +168,8 @@ TEST_CASE("Paul IK: a wrist centre on the base axis is flagged, q1 kept", "[ik][
     q << 0.3, 0.5, -0.5, 0.2, 0.4, 0.6;  // d3 = 0: the wrist centre on Z0 (q3 below its range)
     Eigen::VectorXd current = q;
     current[0] = -1.1;
-    const PaulIkResult result =
-        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), current);
+    const PaulIkResult result = solve_paul_inverse_kinematics(
+        robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), current);
     CHECK(result.on_base_axis);
     CHECK(std::abs(result.solutions[0].q[0] - current[0]) < 1e-12);
     for (const auto& solution : result.solutions) {
@@ -174,8 +182,8 @@ TEST_CASE("Paul IK: an unreachable goal names the joint and the shortfall", "[ik
     const Robot robot = load_default_robot();
     Eigen::VectorXd q(6);
     q << 0.3, 1.35, 0.4, 0.2, 0.4, 0.6;  // 0.35 m above the carriage's reach
-    const PaulIkResult result =
-        solve_paul_inverse_kinematics(robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
+    const PaulIkResult result = solve_paul_inverse_kinematics(
+        robot, compute_forward_kinematics(robot, q).M_0_t.to_matrix(), q);
     for (const auto& solution : result.solutions) {
         CHECK_FALSE(solution.admissible);
         REQUIRE_FALSE(solution.violations.empty());
@@ -189,9 +197,11 @@ TEST_CASE("Paul IK: an unreachable goal names the joint and the shortfall", "[ik
 
 TEST_CASE("Paul IK: a goal that is not a rigid transform is refused", "[ik][paul]") {
     const Robot robot = load_default_robot();
-    Eigen::Matrix4d goal = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.2)).M_0_t.to_matrix();
+    Eigen::Matrix4d goal =
+        compute_forward_kinematics(robot, Eigen::VectorXd::Constant(6, 0.2)).M_0_t.to_matrix();
     goal(0, 0) *= 1.01;
-    CHECK_THROWS_AS(solve_paul_inverse_kinematics(robot, goal, Eigen::VectorXd::Zero(6)), InputError);
+    CHECK_THROWS_AS(solve_paul_inverse_kinematics(robot, goal, Eigen::VectorXd::Zero(6)),
+                    InputError);
     CHECK_THROWS_WITH(solve_paul_inverse_kinematics(robot, goal, Eigen::VectorXd::Zero(6)),
                       Contains("not orthonormal"));
     goal(0, 0) = std::nan("");
@@ -205,9 +215,9 @@ TEST_CASE("Paul IK: robots outside the family are refused with the reason", "[ik
     Robot robot = load_default_robot();
     robot.joints[4].dh.d = 0.05;
     CHECK_THAT(describe_paul_family_mismatch(robot), Contains("spherical"));
-    CHECK_THROWS_AS(solve_paul_inverse_kinematics(robot, Eigen::Matrix4d::Identity(),
-                                                  Eigen::VectorXd::Zero(6)),
-                    InputError);
+    CHECK_THROWS_AS(
+        solve_paul_inverse_kinematics(robot, Eigen::Matrix4d::Identity(), Eigen::VectorXd::Zero(6)),
+        InputError);
 }
 
 TEST_CASE("Paul IK: the solutions put the Simbody twin's tool on the goal", "[ik][paul][simbody]") {

@@ -40,10 +40,11 @@ TEST_CASE("A twist changed with set_alpha moves the frames with it", "[kinematic
         const Eigen::VectorXd q = random.configuration(bent);
         CAPTURE(robot.name, to_string(robot.convention), q.transpose());
         const double theta = joint_theta(row, q[0]), d = joint_d(row, q[0]);
-        const Eigen::Matrix4d oracle =
-            bent.convention == DhConvention::Standard
-                ? Eigen::Matrix4d(make_Rz(theta) * make_Tz(d) * make_Tx(row.a) * make_Rx(row.alpha()))
-                : Eigen::Matrix4d(make_Rx(row.alpha()) * make_Tx(row.a) * make_Rz(theta) * make_Tz(d));
+        const Eigen::Matrix4d oracle = bent.convention == DhConvention::Standard
+                                           ? Eigen::Matrix4d(make_Rz(theta) * make_Tz(d) *
+                                                             make_Tx(row.a) * make_Rx(row.alpha()))
+                                           : Eigen::Matrix4d(make_Rx(row.alpha()) * make_Tx(row.a) *
+                                                             make_Rz(theta) * make_Tz(d));
         const ChainPoses poses = compute_forward_kinematics(bent, q);
         CHECK((poses.M_im1_i[1].to_matrix() - oracle).cwiseAbs().maxCoeff() <=
               robomech::kKinematicsTol);

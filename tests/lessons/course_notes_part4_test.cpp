@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The transcribed Part 4 formulas: each slip really differs from the right value at the example
 // the lesson shows, each formula marked right agrees with it everywhere in its domain, and the
-// right value (worked by hand in src/lesson/course_notes_part4.cpp) is the library's, so the notes, the
-// transcription and the library are checked against each other.
+// right value (worked by hand in src/lesson/course_notes_part4.cpp) is the library's, so the notes,
+// the transcription and the library are checked against each other.
 #include "lesson/course_notes_part4.hpp"
 
 #include <algorithm>
@@ -198,7 +198,8 @@ TEST_CASE("Course notes Part 4: right formulas hold across their domain", "[note
             worst_library =
                 std::max(worst_library, gap(correct, library_value(f.quantity, e), scale));
             if (f.slip.empty())
-                worst_printed = std::max(worst_printed, gap(correct, f.printed_value(e)(0, 0), scale));
+                worst_printed =
+                    std::max(worst_printed, gap(correct, f.printed_value(e)(0, 0), scale));
         }
         CAPTURE(f.name, worst_library, worst_printed);
         // The borderline's S_lim and T_i are each rounded once more than the hand formula.

@@ -28,9 +28,9 @@ TEST_CASE("Course notes Part 5 (dynamics): right formulas agree, slips differ", 
         }
         double smallest = 1e300, largest_relative = 0.0;
         for (int k = 0; k < 100; ++k) {
-            const Part5State s = make_part5_state(robot, random.configuration(robot),
-                                                  random.velocities(robot),
-                                                  random.accelerations(robot));
+            const Part5State s =
+                make_part5_state(robot, random.configuration(robot), random.velocities(robot),
+                                 random.accelerations(robot));
             const Eigen::MatrixXd correct = f.correct_value(s);
             const double gap = (f.printed_value(s) - correct).cwiseAbs().maxCoeff();
             smallest = std::min(smallest, gap);
@@ -45,7 +45,8 @@ TEST_CASE("Course notes Part 5 (dynamics): right formulas agree, slips differ", 
     CHECK(slips == 8);
 }
 
-TEST_CASE("Course notes Part 5: the evaluation flags exactly the slips that show", "[course_notes]") {
+TEST_CASE("Course notes Part 5: the evaluation flags exactly the slips that show",
+          "[course_notes]") {
     const Robot robot = load_default_robot();
     test::RandomStates random(77);
     const Part5State s = make_part5_state(robot, random.configuration(robot),

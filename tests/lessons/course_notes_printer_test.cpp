@@ -3,8 +3,6 @@
 // goes through it at a random state of the course robot (none is left out, each one with
 // evaluators is evaluated), each slip that shows is named in one line, and a formula made wrong on
 // purpose is reported, whether or not it is marked as a slip.
-#include "lesson/course_notes_report.hpp"
-
 #include <catch2/catch.hpp>
 #include <iostream>
 #include <sstream>
@@ -13,6 +11,7 @@
 #include "lesson/course_notes.hpp"
 #include "lesson/course_notes_part4.hpp"
 #include "lesson/course_notes_part5.hpp"
+#include "lesson/course_notes_report.hpp"
 #include "math/tolerances.hpp"
 #include "support/random_states.hpp"
 
@@ -58,12 +57,14 @@ void check_every_formula_printed(int part, const std::vector<CourseNotesFormula<
         CHECK(entry.at("slip") == f.slip);
         CHECK(entry.at("printed_value").is_null() == !f.printed_value);
         CHECK(entry.at("correct_value").is_null() == !f.correct_value);
-        const std::string head = "Course notes, Part " + std::to_string(part) + ", " + f.name + ": ";
+        const std::string head =
+            "Course notes, Part " + std::to_string(part) + ", " + f.name + ": ";
         if (printed.out.find(head) != std::string::npos) ++reported;
         // A formula marked right agrees at the state, so it is never reported.
         if (f.slip.empty()) CHECK(printed.out.find(head) == std::string::npos);
     }
-    // The Parts' slips show at every state the tests draw (course_notes*_test.cpp), so each is named.
+    // The Parts' slips show at every state the tests draw (course_notes*_test.cpp), so each is
+    // named.
     std::size_t slips = 0;
     for (const CourseNotesFormula<State>& f : table) slips += f.slip.empty() ? 0 : 1;
     CHECK(reported == slips);
@@ -79,8 +80,9 @@ TEST_CASE("The notes printer prints every formula of every Part", "[course_notes
                               qdd = random.accelerations(robot);
         CAPTURE(trial, q, qd, qdd);
         const Part1State part1{q, compute_forward_kinematics(robot, q)};
-        check_every_formula_printed(1, course_notes_part1_frames(robot),
-                                    capture([&] { return print_course_notes_part1(robot, part1); }));
+        check_every_formula_printed(1, course_notes_part1_frames(robot), capture([&] {
+                                        return print_course_notes_part1(robot, part1);
+                                    }));
 
         const PaulIkResult paul =
             solve_paul_inverse_kinematics(robot, part1.poses.M_0_t.to_matrix(), q);
@@ -89,12 +91,12 @@ TEST_CASE("The notes printer prints every formula of every Part", "[course_notes
 
         const Part5State s = make_part5_state(robot, q, qd, qdd);
         const Part3State part3{q, qd, qdd, s.poses, s.screws, s.velocities, s.accelerations};
-        check_every_formula_printed(
-            3, course_notes_part3_velocity(robot),
-            capture([&] { return print_course_notes_part3_velocity(robot, part3); }));
-        check_every_formula_printed(
-            3, course_notes_part3_acceleration(robot),
-            capture([&] { return print_course_notes_part3_acceleration(robot, part3); }));
+        check_every_formula_printed(3, course_notes_part3_velocity(robot), capture([&] {
+                                        return print_course_notes_part3_velocity(robot, part3);
+                                    }));
+        check_every_formula_printed(3, course_notes_part3_acceleration(robot), capture([&] {
+                                        return print_course_notes_part3_acceleration(robot, part3);
+                                    }));
         check_every_formula_printed(5, course_notes_part5_dynamics(robot),
                                     capture([&] { return print_course_notes_part5(robot, s); }));
     }
@@ -114,8 +116,8 @@ TEST_CASE("The notes printer reports a formula made wrong on purpose", "[course_
 
     std::vector<CourseNotesFormula<Part3State>> table = course_notes_part3_velocity(robot);
     REQUIRE(table.front().slip.empty());  // "screw matrices in frame 0", printed right
-    const Printed right = capture(
-        [&] { return print_course_notes(layout, evaluate_course_notes(table, state)); });
+    const Printed right =
+        capture([&] { return print_course_notes(layout, evaluate_course_notes(table, state)); });
     CHECK(right.out.find("Course notes, Part 3, screw matrices in frame 0") == std::string::npos);
     CHECK(right.json.at(0).at("difference").get<double>() <= kKinematicsTol);
 
@@ -127,13 +129,12 @@ TEST_CASE("The notes printer reports a formula made wrong on purpose", "[course_
         return value;
     };
     table.front().slip = "deliberately wrong";
-    const Printed wrong = capture(
-        [&] { return print_course_notes(layout, evaluate_course_notes(table, state)); });
+    const Printed wrong =
+        capture([&] { return print_course_notes(layout, evaluate_course_notes(table, state)); });
     CHECK(wrong.out.find("Course notes, Part 3, screw matrices in frame 0: deliberately wrong.") !=
           std::string::npos);
     CHECK(wrong.out.find("off by 0.001") != std::string::npos);  // the table's verdict
-    CHECK(wrong.json.at(0).at("difference").get<double>() ==
-          Approx(1e-3).margin(kKinematicsTol));
+    CHECK(wrong.json.at(0).at("difference").get<double>() == Approx(1e-3).margin(kKinematicsTol));
 
     // The same error in a formula still marked right is a transcription error, reported too.
     table.front().slip.clear();

@@ -9,8 +9,8 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 
@@ -25,9 +25,9 @@ TEST_CASE("Course notes Part 1: right formulas agree, slips differ", "[course_no
         for (int k = 0; k < 200; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const Part1State state{q, compute_forward_kinematics(robot, q)};
-            largest = std::max(largest, (frame.printed_value(state) - frame.correct_value(state))
-                                            .cwiseAbs()
-                                            .maxCoeff());
+            largest = std::max(
+                largest,
+                (frame.printed_value(state) - frame.correct_value(state)).cwiseAbs().maxCoeff());
         }
         CAPTURE(frame.name, frame.slip, largest);
         if (frame.slip.empty())
@@ -48,7 +48,8 @@ TEST_CASE("The printed M0i are the products of the printed M(i-1,i)", "[course_n
         const Eigen::VectorXd q = random.configuration(robot);
         const Part1State state{q, compute_forward_kinematics(robot, q)};
         const Eigen::MatrixXd M_0_3 = frames[0].correct_value(state) *
-                                      frames[1].correct_value(state) * frames[2].correct_value(state);
+                                      frames[1].correct_value(state) *
+                                      frames[2].correct_value(state);
         CHECK((M_0_3 - frames[7].correct_value(state)).cwiseAbs().maxCoeff() <
               robomech::kKinematicsTol);
         Eigen::MatrixXd chain = frames[7].printed_value(state);  // M03

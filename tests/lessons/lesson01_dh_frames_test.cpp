@@ -9,9 +9,9 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -45,11 +45,11 @@ Eigen::Matrix4d to_matrix(const nlohmann::json& rows) {
 }
 }  // namespace
 
-TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses",
-          "[lesson01]") {
+TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses", "[lesson01]") {
     const std::string folder = test::make_temporary_folder("lesson01");
     const std::string json_path = folder + "/lesson01.json";
-    const auto result = test::run_program(kLesson, {"--json", json_path, "--output", folder + "/figures"});
+    const auto result =
+        test::run_program(kLesson, {"--json", json_path, "--output", folder + "/figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("The DH table of the robot"));
@@ -76,7 +76,9 @@ TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses
     for (int i = 0; i < 6; ++i) q[i] = json.at("q").at(i).get<double>();
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     for (int i = 1; i <= 6; ++i)
-        CHECK((to_matrix(json.at("M0i").at(i - 1)) - poses.M_0[i].to_matrix()).cwiseAbs().maxCoeff() < 1e-15);
+        CHECK(
+            (to_matrix(json.at("M0i").at(i - 1)) - poses.M_0[i].to_matrix()).cwiseAbs().maxCoeff() <
+            1e-15);
     CHECK((to_matrix(json.at("M0t")) - poses.M_0_t.to_matrix()).cwiseAbs().maxCoeff() < 1e-15);
     std::filesystem::remove_all(folder);
 }
@@ -87,7 +89,8 @@ TEST_CASE("Lesson 1 at random --q inside the ranges stays within 1e-12 of Simbod
     const std::string folder = test::make_temporary_folder("lesson01-q");
     for (int k = 0; k < 5; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
-        std::vector<std::string> arguments = {"--no-figures", "--json", folder + "/out.json", "--q"};
+        std::vector<std::string> arguments = {"--no-figures", "--json", folder + "/out.json",
+                                              "--q"};
         for (int i = 0; i < 6; ++i)
             arguments.push_back(std::to_string(
                 robot.joints[i].dh.type == JointType::Revolute ? q[i] * 180 / kPi : q[i]));
@@ -112,8 +115,10 @@ TEST_CASE("Lesson 1 refuses bad arguments with exit code 2 and says why", "[less
         {{"--q", "0", "abc", "0.2", "0", "0", "0"}, "'abc' is not a finite number"},
         {{"--q", "0", "nan", "0.2", "0", "0", "0"}, "not a finite number"},
         {{"--q", "0", "inf", "0.2", "0", "0", "0"}, "not a finite number"},
-        {{"--q", "0", "1.5", "0.2", "0", "0", "0"}, "joint 2 (prismatic) value 1.5 m is outside its range [0, 1] m"},
-        {{"--q", "200", "0.1", "0.2", "0", "0", "0"}, "joint 1 (revolute) value 200° is outside its range [-180, 180]°"},
+        {{"--q", "0", "1.5", "0.2", "0", "0", "0"},
+         "joint 2 (prismatic) value 1.5 m is outside its range [0, 1] m"},
+        {{"--q", "200", "0.1", "0.2", "0", "0", "0"},
+         "joint 1 (revolute) value 200° is outside its range [-180, 180]°"},
         {{"--frobnicate"}, "frobnicate"},
         {{"--json", "/no/such/folder/out.json"}, "--json: folder '/no/such/folder'"},
         {{"--robot", "/no/such/robot.yaml"}, "/no/such/robot.yaml"},
@@ -150,9 +155,8 @@ joints:
   - {type: revolute, theta: 0, d: 0, a: 0.15, alpha: 0, range: [-120, 120], v_max: 120, a_max: 240,
      link: {mass: 1, com: [-0.07, 0, 0], inertia: {xx: 0.001, yy: 0.003, zz: 0.003}}}
 )";
-    const auto result =
-        test::run_program(kLesson, {"--robot", robot_file, "--q", "30", "0.25", "-45", "--json",
-                                    folder + "/out.json"});
+    const auto result = test::run_program(kLesson, {"--robot", robot_file, "--q", "30", "0.25",
+                                                    "-45", "--json", folder + "/out.json"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("my RPR arm"));
@@ -163,13 +167,13 @@ joints:
     std::filesystem::remove_all(folder);
 }
 
-TEST_CASE("Lesson 1's steps follow the chapter's outline, the course notes' step for the course "
-          "robot only",
-          "[lesson01]") {
+TEST_CASE(
+    "Lesson 1's steps follow the chapter's outline, the course notes' step for the course "
+    "robot only",
+    "[lesson01]") {
     const std::vector<std::string> common = {
         "The Denavit-Hartenberg rules", "The DH table of the robot",
-        "The joint matrices M(i-1,i)(qi)",
-        "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)",
+        "The joint matrices M(i-1,i)(qi)", "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)",
         "The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles"};
     std::vector<std::string> course = common, other = common;
     course.push_back("The course notes' printed matrices at this configuration");

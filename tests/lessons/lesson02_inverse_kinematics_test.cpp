@@ -11,10 +11,10 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "math/euler_angles.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -150,10 +150,12 @@ TEST_CASE("Lesson 2 finds the configuration a random goal came from", "[lesson02
 }
 
 TEST_CASE("Lesson 2: an unreachable goal names the joint and the shortfall", "[lesson02][errors]") {
-    const auto result = test::run_program(kLesson, {"--pose", "0.5", "0.5", "2.5", "180", "0", "0"});
+    const auto result =
+        test::run_program(kLesson, {"--pose", "0.5", "0.5", "2.5", "180", "0", "0"});
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.err, Contains("cannot be reached"));
-    CHECK_THAT(result.err, Contains("joint 2 (prismatic) would need q2 = 1.8000 m, 0.8000 m beyond"));
+    CHECK_THAT(result.err,
+               Contains("joint 2 (prismatic) would need q2 = 1.8000 m, 0.8000 m beyond"));
 }
 
 TEST_CASE("Lesson 2 refuses bad goals with exit code 2", "[lesson02][errors]") {
@@ -164,12 +166,14 @@ TEST_CASE("Lesson 2 refuses bad goals with exit code 2", "[lesson02][errors]") {
     const std::vector<Case> cases = {
         {{"--pose", "0.1", "0.2", "1.0"}, "--pose: expected 6 values"},
         {{"--pose", "0.1", "0.2", "1.0", "0", "0", "abc"}, "'abc' is not a finite number"},
-        {{"--pose", "0.1", "0.2", "1.0", "0", "0", "0", "--euler", "XYX"}, "unknown Euler convention 'XYX'"},
-        {{"--matrix", "1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "2", "1", "0", "0", "0", "1"},
+        {{"--pose", "0.1", "0.2", "1.0", "0", "0", "0", "--euler", "XYX"},
+         "unknown Euler convention 'XYX'"},
+        {{"--matrix", "1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "2", "1", "0", "0", "0",
+          "1"},
          "not orthonormal"},
         {{"--matrix", "1", "0", "0"}, "--matrix: expected 16 values"},
-        {{"--pose", "0.1", "0.2", "1.0", "0", "0", "0", "--matrix", "1", "0", "0", "0", "0", "1", "0",
-          "0", "0", "0", "1", "1", "0", "0", "0", "1"},
+        {{"--pose", "0.1", "0.2", "1.0", "0", "0", "0", "--matrix", "1", "0", "0", "0",
+          "0",      "1",   "0",   "0",   "0", "0", "1", "1",        "0", "0", "0", "1"},
          "not both"},
         {{"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml"}, "give a goal pose"},
     };
@@ -187,8 +191,8 @@ TEST_CASE("Lesson 2 falls back to numerical IK for a robot outside the family", 
     Eigen::VectorXd q(3);
     q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
     const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
-    std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
-                                          "--matrix"};
+    std::vector<std::string> arguments = {
+        "--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml", "--matrix"};
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
     const auto result = test::run_program(kLesson, arguments);
@@ -208,9 +212,11 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     q << 30 * kPi / 180, -45 * kPi / 180, 60 * kPi / 180;
     const Eigen::Matrix4d goal = compute_forward_kinematics(robot, q).M_0_t.to_matrix();
     const std::string folder = test::make_temporary_folder("lesson02-numerical-picture");
-    std::vector<std::string> arguments = {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
-                                          "--output", folder + "/figures", "--json",
-                                          folder + "/out.json", "--matrix"};
+    std::vector<std::string> arguments = {
+        "--robot",  ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml",
+        "--output", folder + "/figures",
+        "--json",   folder + "/out.json",
+        "--matrix"};
     for (int r = 0; r < 4; ++r)
         for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
     const auto result = test::run_program(kLesson, arguments);
@@ -223,11 +229,12 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     CHECK(json.at("figures").at(0) == path);
     // Two 640 x 480 tiles side by side, 3 px apart and around.
     constexpr int kTileWidth = 640, kTileHeight = 480, kGap = 3;
-    const Image picture = test::check_picture(path, 2 * kTileWidth + 3 * kGap, kTileHeight + 2 * kGap);
+    const Image picture =
+        test::check_picture(path, 2 * kTileWidth + 3 * kGap, kTileHeight + 2 * kGap);
     std::vector<Image> tiles;
     for (int k = 0; k < 2; ++k)
-        tiles.push_back(
-            test::crop_image(picture, kGap + k * (kTileWidth + kGap), kGap, kTileWidth, kTileHeight));
+        tiles.push_back(test::crop_image(picture, kGap + k * (kTileWidth + kGap), kGap, kTileWidth,
+                                         kTileHeight));
     // Another pose, not the same picture.
     CHECK(test::count_differing_pixels(tiles[0], tiles[1]) > kTileWidth * kTileHeight / 200);
     // The goal frame's z arrow (blue) is drawn in both tiles, at the same place.
@@ -235,9 +242,10 @@ TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot ou
     std::filesystem::remove_all(folder);
 }
 
-TEST_CASE("Lesson 2's steps follow the chapter's outline, for the closed form and for the "
-          "numerical fallback",
-          "[lesson02]") {
+TEST_CASE(
+    "Lesson 2's steps follow the chapter's outline, for the closed form and for the "
+    "numerical fallback",
+    "[lesson02]") {
     const auto course_run = test::run_program(kLesson, {"--no-figures"});
     INFO(course_run.out << course_run.err);
     REQUIRE(course_run.exit_code == 0);
@@ -261,15 +269,16 @@ TEST_CASE("Lesson 2's steps follow the chapter's outline, for the closed form an
     const auto planar_run = test::run_program(kLesson, arguments);
     INFO(planar_run.out << planar_run.err);
     REQUIRE(planar_run.exit_code == 0);
-    CHECK(step_titles(planar_run.out) ==
-          std::vector<std::string>{
-              "Paul's closed form does not apply: numerical inverse kinematics",
-              "Cross-check on the Simbody twin"});
+    CHECK(
+        step_titles(planar_run.out) ==
+        std::vector<std::string>{"Paul's closed form does not apply: numerical inverse kinematics",
+                                 "Cross-check on the Simbody twin"});
 }
 
-TEST_CASE("Lesson 2 at the wrist singularity: the numerical solver lands on the closed form's "
-          "family and every cross-check passes",
-          "[lesson02]") {
+TEST_CASE(
+    "Lesson 2 at the wrist singularity: the numerical solver lands on the closed form's "
+    "family and every cross-check passes",
+    "[lesson02]") {
     // Goals whose wrist is singular (q5 = ±90°: joints 4 and 6 aligned), seen from another
     // current configuration, so that the solver's q4 is its own and not the closed form's.
     const Robot robot = load_default_robot();

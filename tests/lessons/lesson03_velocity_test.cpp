@@ -12,6 +12,7 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "render/picture_checks.hpp"
 #include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
@@ -19,7 +20,6 @@
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using namespace robomech::test::dense;
@@ -115,16 +115,19 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
     const ChainScrews screws = compute_screws(robot, poses);
     const ChainVelocities velocities = compute_velocities(screws, qd);
     for (int i = 1; i <= 6; ++i) {
-        CHECK((to_matrix(json.at("L0i").at(i - 1)) - screws.L_0[i].to_matrix()).cwiseAbs().maxCoeff() <
-              1e-15);
-        CHECK((to_matrix(json.at("W0i").at(i - 1)) - velocities.W_0[i].to_matrix()).cwiseAbs().maxCoeff() <
-              1e-15);
+        CHECK((to_matrix(json.at("L0i").at(i - 1)) - screws.L_0[i].to_matrix())
+                  .cwiseAbs()
+                  .maxCoeff() < 1e-15);
+        CHECK((to_matrix(json.at("W0i").at(i - 1)) - velocities.W_0[i].to_matrix())
+                  .cwiseAbs()
+                  .maxCoeff() < 1e-15);
     }
     CHECK((to_matrix(json.at("jacobian")) - compute_tool_jacobian(poses, screws))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
     CHECK((to_vector(json.at("tcp_velocity")) -
-           make_point_velocity(velocities.W_0[6].to_matrix(), poses.M_0_t.to_matrix().col(3).head<3>()))
+           make_point_velocity(velocities.W_0[6].to_matrix(),
+                               poses.M_0_t.to_matrix().col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
 
@@ -149,9 +152,9 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
 TEST_CASE("Lesson 3 at q5 = 90° reports the singularity and prints finite joint velocities",
           "[lesson03][singular]") {
     const std::string folder = test::make_temporary_folder("lesson03-singular");
-    const auto result = test::run_program(
-        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json",
-                  "--no-figures"});
+    const auto result =
+        test::run_program(kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json",
+                                    folder + "/out.json", "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("method: damped least squares"));
@@ -176,10 +179,9 @@ TEST_CASE("Lesson 3 at random --q and --qd stays within 1e-11 of Simbody", "[les
     const std::string folder = test::make_temporary_folder("lesson03-random");
     for (int k = 0; k < 4; ++k) {
         const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
-        const auto arguments =
-            concat(concat({"--no-figures", "--json", folder + "/out.json", "--q"},
-                          course_units(robot, q)),
-                   concat({"--qd"}, course_units(robot, qd)));
+        const auto arguments = concat(
+            concat({"--no-figures", "--json", folder + "/out.json", "--q"}, course_units(robot, q)),
+            concat({"--qd"}, course_units(robot, qd)));
         const auto result = test::run_program(kLesson, arguments);
         CAPTURE(q, qd);
         INFO(result.err);

@@ -11,6 +11,7 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "render/picture_checks.hpp"
 #include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
@@ -18,7 +19,6 @@
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using namespace robomech::test::dense;
@@ -90,10 +90,12 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
     const ChainVelocities velocities = compute_velocities(screws, qd);
     const ChainAccelerations accelerations = compute_accelerations(screws, velocities, qdd);
     for (int i = 1; i <= 6; ++i)
-        CHECK((to_matrix(json.at("H0i").at(i - 1)) - accelerations.H_0[i].to_matrix()).cwiseAbs().maxCoeff() <
-              1e-15);
+        CHECK((to_matrix(json.at("H0i").at(i - 1)) - accelerations.H_0[i].to_matrix())
+                  .cwiseAbs()
+                  .maxCoeff() < 1e-15);
     CHECK((to_vector(json.at("tcp_acceleration")) -
-           make_point_acceleration(accelerations.H_0[6].to_matrix(), poses.M_0_t.to_matrix().col(3).head<3>()))
+           make_point_acceleration(accelerations.H_0[6].to_matrix(),
+                                   poses.M_0_t.to_matrix().col(3).head<3>()))
               .cwiseAbs()
               .maxCoeff() < 1e-15);
 
@@ -113,9 +115,9 @@ TEST_CASE("Lesson 4 at Qin: both routes, the TCP, the inverse, the cross-check a
 TEST_CASE("Lesson 4 at q5 = 90°: damped inverse acceleration, finite, flagged",
           "[lesson04][singular]") {
     const std::string folder = test::make_temporary_folder("lesson04-singular");
-    const auto result = test::run_program(
-        kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json", folder + "/out.json",
-                  "--no-figures"});
+    const auto result =
+        test::run_program(kLesson, {"--q", "-90", "0.1", "0.4", "60", "90", "20", "--json",
+                                    folder + "/out.json", "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("SINGULAR configuration"));

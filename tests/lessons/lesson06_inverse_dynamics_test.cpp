@@ -58,10 +58,13 @@ TEST_CASE("Lesson 6 on the worked example meets the acceptance tolerances", "[le
 TEST_CASE("Lesson 6 names each Part 5 slip of the notes in one line", "[lesson06]") {
     const auto result = robomech::test::run_program(kLesson, {"--no-figures", "--frames", "11"});
     REQUIRE(result.exit_code == 0);
-    CHECK_THAT(result.out, Contains("Course notes, Part 5, the F vector: the velocity-product sum"));
-    CHECK_THAT(result.out, Contains("Course notes, Part 5, equivalent inertia: the labels are swapped"));
+    CHECK_THAT(result.out,
+               Contains("Course notes, Part 5, the F vector: the velocity-product sum"));
+    CHECK_THAT(result.out,
+               Contains("Course notes, Part 5, equivalent inertia: the labels are swapped"));
     CHECK_THAT(result.out, Contains("Course notes, Part 5, mass matrix (first printing)"));
-    CHECK_THAT(result.out, Contains("Course notes, Part 5, pseudo-inertia from the inertia tensor"));
+    CHECK_THAT(result.out,
+               Contains("Course notes, Part 5, pseudo-inertia from the inertia tensor"));
 }
 
 TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") {
@@ -74,13 +77,15 @@ TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") 
     CHECK_FALSE(empty.at("motors").get<bool>());
     // Without motors the equivalent inertia of joint 2 is the mass it carries, 24.8 kg.
     CHECK(empty.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(24.8).epsilon(1e-12));
-    CHECK(full.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(26.8 + 3.0).epsilon(1e-12));
+    CHECK(full.at("equivalent_inertia").at(1).at(0).get<double>() ==
+          Approx(26.8 + 3.0).epsilon(1e-12));
 }
 
-TEST_CASE("Lesson 6: a wrench on the tool costs -J_t transpose [C; F] in the joints", "[lesson06]") {
+TEST_CASE("Lesson 6: a wrench on the tool costs -J_t transpose [C; F] in the joints",
+          "[lesson06]") {
     const nlohmann::json free = run_and_read({"--frames", "21"});
-    const nlohmann::json pushed =
-        run_and_read({"--frames", "21", "--tcp-force", "0", "0", "-40", "--tcp-moment", "0", "0", "2"});
+    const nlohmann::json pushed = run_and_read(
+        {"--frames", "21", "--tcp-force", "0", "0", "-40", "--tcp-moment", "0", "0", "2"});
     CHECK(pushed.at("all_passed").get<bool>());
     CHECK(pushed.at("tcp_force").at(2).get<double>() == -40.0);
     CHECK(pushed.at("tcp_moment").at(2).get<double>() == 2.0);
@@ -89,9 +94,11 @@ TEST_CASE("Lesson 6: a wrench on the tool costs -J_t transpose [C; F] in the joi
     // less; neither changes the other.
     for (std::size_t k = 0; k < 21; ++k) {
         CAPTURE(k);
-        CHECK(pushed.at("phi").at(0).at(k).get<double>() - free.at("phi").at(0).at(k).get<double>() ==
+        CHECK(pushed.at("phi").at(0).at(k).get<double>() -
+                  free.at("phi").at(0).at(k).get<double>() ==
               Approx(-2.0).margin(1e-9));
-        CHECK(pushed.at("phi").at(1).at(k).get<double>() - free.at("phi").at(1).at(k).get<double>() ==
+        CHECK(pushed.at("phi").at(1).at(k).get<double>() -
+                  free.at("phi").at(1).at(k).get<double>() ==
               Approx(40.0).margin(1e-9));
     }
 }

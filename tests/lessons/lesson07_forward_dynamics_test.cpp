@@ -44,7 +44,8 @@ TEST_CASE("Lesson 7 with dopri5 meets the acceptance tolerances", "[lesson07]") 
     CHECK(json.at("frames") == 5000);
     REQUIRE(json.at("tracking_error_max").size() == 6);
     for (const auto& error : json.at("tracking_error_max")) CHECK(error.get<double>() <= 1e-5);
-    for (const auto& error : json.at("feedback_tracking_error_max")) CHECK(error.get<double>() <= 1e-6);
+    for (const auto& error : json.at("feedback_tracking_error_max"))
+        CHECK(error.get<double>() <= 1e-6);
     CHECK(json.at("free_motion_energy_drift").get<double>() <= 1e-8);
     CHECK(json.at("simbody_motion_max_abs_diff").get<double>() <= 1e-6);
     CHECK(json.at("mass_matrix_start").size() == 6);
@@ -60,7 +61,8 @@ TEST_CASE("Lesson 7 integrates a motion of another robot from --q to --q-final",
                       "--frames", "400", "--feedback"});
     REQUIRE(json.at("tracking_error_max").size() == 3);
     for (const auto& error : json.at("tracking_error_max")) CHECK(error.get<double>() <= 1e-5);
-    for (const auto& error : json.at("feedback_tracking_error_max")) CHECK(error.get<double>() <= 1e-6);
+    for (const auto& error : json.at("feedback_tracking_error_max"))
+        CHECK(error.get<double>() <= 1e-6);
     CHECK(json.at("simbody_motion_max_abs_diff").get<double>() <= 1e-6);
     CHECK(json.at("all_passed").get<bool>());
     // The same configuration twice is a motion of zero length: bad input, named.
@@ -72,7 +74,8 @@ TEST_CASE("Lesson 7 integrates a motion of another robot from --q to --q-final",
 
 Eigen::VectorXd to_vector(const nlohmann::json& values) {
     Eigen::VectorXd v(values.size());
-    for (std::size_t i = 0; i < values.size(); ++i) v[static_cast<int>(i)] = values[i].get<double>();
+    for (std::size_t i = 0; i < values.size(); ++i)
+        v[static_cast<int>(i)] = values[i].get<double>();
     return v;
 }
 
@@ -104,7 +107,8 @@ TEST_CASE("Lesson 7 --profile and --pose plan the motion as lesson 5 does", "[le
         CHECK((to_matrix4(json.at("goal_pose")) - M_0_t_goal).cwiseAbs().maxCoeff() <= kPoseTol);
         // The motion ends on the goal pose: forward kinematics of its last configuration.
         const Eigen::VectorXd q_final = to_vector(json.at("q_final"));
-        const Eigen::Matrix4d reached = compute_forward_kinematics(robot, q_final).M_0_t.to_matrix();
+        const Eigen::Matrix4d reached =
+            compute_forward_kinematics(robot, q_final).M_0_t.to_matrix();
         CHECK((reached - M_0_t_goal).cwiseAbs().maxCoeff() <= kPoseTol);
         // Lesson 5 plans the same motion from the same options.
         const nlohmann::json lesson5 = run_and_read(arguments, 0, LESSON05_TRAJECTORY_EXE);
@@ -133,7 +137,8 @@ TEST_CASE("Lesson 7 runs with every solver, Euler the least accurate", "[lesson0
         const nlohmann::json json = run_and_read({"--solver", solver, "--frames", "400"});
         CAPTURE(solver);
         double worst = 0.0;
-        for (const auto& error : json.at("tracking_error_max")) worst = std::max(worst, error.get<double>());
+        for (const auto& error : json.at("tracking_error_max"))
+            worst = std::max(worst, error.get<double>());
         if (solver == "euler") euler_error = worst;
         if (solver == "rk4") rk4_error = worst;
     }
@@ -207,8 +212,9 @@ TEST_CASE("Lesson 7 refuses a bad --fps or --frame-size with exit code 2, naming
         {{"--fps", "abc"}, "--fps: expected a frame rate in [1, 120]"},
         {{"--fps", "nan"}, "--fps: expected a frame rate in [1, 120]"},
         {{"--fps", "500"}, "got '500'"},
-        {{"--frame-size", "640"}, "--frame-size: expected WIDTHxHEIGHT in pixels, each a whole "
-                                  "number from 16 to 3840"},
+        {{"--frame-size", "640"},
+         "--frame-size: expected WIDTHxHEIGHT in pixels, each a whole "
+         "number from 16 to 3840"},
         {{"--frame-size", "8x8"}, "got '8x8'"},
         {{"--frame-size", "640x-480"}, "--frame-size"},
         {{"--frame-size", "99999x480"}, "--frame-size"},

@@ -47,11 +47,13 @@ TEST_CASE("Lesson motion: the kinetic part of the total energy is ½ q̇ᵀ M(q)
             const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
             for (const bool rotors : {false, true}) {
                 CAPTURE(robot.name, trial, rotors, q.transpose(), qd.transpose());
-                const double kinetic = compute_total_energy(robot, q, qd, rotors) -
-                                       compute_total_energy(robot, q, Eigen::VectorXd::Zero(robot.dof()), rotors);
+                const double kinetic =
+                    compute_total_energy(robot, q, qd, rotors) -
+                    compute_total_energy(robot, q, Eigen::VectorXd::Zero(robot.dof()), rotors);
                 const Eigen::MatrixXd M = compute_mass_matrix(robot, q, rotors);
                 const double expected = 0.5 * qd.dot(M * qd);
-                CHECK(kinetic == Approx(expected).margin(kDynamicsTol * (1.0 + std::abs(expected))));
+                CHECK(kinetic ==
+                      Approx(expected).margin(kDynamicsTol * (1.0 + std::abs(expected))));
             }
         }
     }
@@ -72,7 +74,8 @@ TEST_CASE("Lesson motion: the tracking error is each joint's largest distance to
     CHECK(error[0] <= kRoundingTol);
 }
 
-TEST_CASE("Lesson motion: the energy drift is relative to the first frame's energy", "[lesson_motion]") {
+TEST_CASE("Lesson motion: the energy drift is relative to the first frame's energy",
+          "[lesson_motion]") {
     const Robot robot = load_default_robot();
     const LessonMotion motion = plan_worked_example(robot);
     const IntegratedMotion integrated = sample_plan_as_integrated(motion.plan, 41);
@@ -80,11 +83,13 @@ TEST_CASE("Lesson motion: the energy drift is relative to the first frame's ener
         CAPTURE(rotors);
         const EnergyDrift drift = compute_energy_drift(robot, integrated, rotors);
         double expected = 0.0;
-        const double E0 = compute_total_energy(robot, integrated.Q.col(0), integrated.Qd.col(0), rotors);
+        const double E0 =
+            compute_total_energy(robot, integrated.Q.col(0), integrated.Qd.col(0), rotors);
         for (int k = 0; k < integrated.t.size(); ++k)
-            expected = std::max(expected, std::abs(compute_total_energy(robot, integrated.Q.col(k),
-                                                                        integrated.Qd.col(k), rotors) -
-                                                   E0));
+            expected =
+                std::max(expected, std::abs(compute_total_energy(robot, integrated.Q.col(k),
+                                                                 integrated.Qd.col(k), rotors) -
+                                            E0));
         CHECK(drift.E0 == E0);
         CHECK(drift.relative_drift == Approx(expected / E0).margin(kRoundingTol));
         // The planned motion is driven, not free: its energy changes.

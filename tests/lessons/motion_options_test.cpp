@@ -4,10 +4,10 @@
 // the option and its range.
 #include "lesson/motion_options.hpp"
 
-#include <catch2/catch.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -79,11 +79,19 @@ TEST_CASE("Motion options: defaults where nothing is given", "[motion_options]")
 
 TEST_CASE("Motion options: course units in, SI out", "[motion_options]") {
     const Robot robot = load_default_robot();
-    const MotionValues values = read_values(
-        choose_like_lesson(7),
-        {"--q", "30", "0.2", "0.3", "10", "20", "-40", "--q-final", "-30", "0.4", "0.5", "0", "10",
-         "40", "--profile", "trapezoidal", "--frames", "3", "--payload", "0.25", "--no-motors",
-         "--mass-from-meshes", "2700"});
+    const MotionValues values =
+        read_values(choose_like_lesson(7), {"--q",         "30",
+                                            "0.2",         "0.3",
+                                            "10",          "20",
+                                            "-40",         "--q-final",
+                                            "-30",         "0.4",
+                                            "0.5",         "0",
+                                            "10",          "40",
+                                            "--profile",   "trapezoidal",
+                                            "--frames",    "3",
+                                            "--payload",   "0.25",
+                                            "--no-motors", "--mass-from-meshes",
+                                            "2700"});
     const double deg = kPi / 180.0;
     Eigen::VectorXd q_expected(6), q_final_expected(6);
     q_expected << 30 * deg, 0.2, 0.3, 10 * deg, 20 * deg, -40 * deg;
@@ -113,16 +121,16 @@ TEST_CASE("Motion options: a goal pose's plan ends on the pose (forward kinemati
         const Eigen::VectorXd q_goal = random.configuration(robot);
         const Eigen::Matrix4d M_0_t = compute_forward_kinematics(robot, q_goal).M_0_t.to_matrix();
         const Eigen::Vector3d angles =
-            to_euler_angles(EulerConvention::ZYZ, M_0_t.topLeftCorner<3, 3>()).branch_1 * 180.0 / kPi;
+            to_euler_angles(EulerConvention::ZYZ, M_0_t.topLeftCorner<3, 3>()).branch_1 * 180.0 /
+            kPi;
         Arguments pose = {"--pose", "--euler", "ZYZ"};
-        pose.insert(pose.begin() + 1, {fmt::format("{:.17g}", M_0_t(0, 3)),
-                                       fmt::format("{:.17g}", M_0_t(1, 3)),
-                                       fmt::format("{:.17g}", M_0_t(2, 3)),
-                                       fmt::format("{:.17g}", angles[0]),
-                                       fmt::format("{:.17g}", angles[1]),
-                                       fmt::format("{:.17g}", angles[2])});
+        pose.insert(pose.begin() + 1,
+                    {fmt::format("{:.17g}", M_0_t(0, 3)), fmt::format("{:.17g}", M_0_t(1, 3)),
+                     fmt::format("{:.17g}", M_0_t(2, 3)), fmt::format("{:.17g}", angles[0]),
+                     fmt::format("{:.17g}", angles[1]), fmt::format("{:.17g}", angles[2])});
         CAPTURE(trial, q_goal.transpose(), pose);
-        const MotionValues values = read_values(choose_like_lesson(5), with(pose, {"--profile", "septic"}));
+        const MotionValues values =
+            read_values(choose_like_lesson(5), with(pose, {"--profile", "septic"}));
         REQUIRE(values.goal_pose);
         CHECK(values.goal_option() == "--pose");
         CHECK((*values.goal_pose - M_0_t).cwiseAbs().maxCoeff() <= kPoseTol);
@@ -171,18 +179,20 @@ TEST_CASE("Motion options: bad values name the option and what it takes", "[moti
                       Contains("--q-final: expected 6 values") && Contains("got 2"));
     CHECK_THROWS_WITH(read_values(choice, {"--q", "0", "0.5", "-0.1", "0", "0", "0"}),
                       Contains("--q: joint 3 (prismatic) value -0.1 m is outside its range"));
-    CHECK_THROWS_WITH(read_values(choice, {"--pose", "0.5", "0.5", "1", "180", "0", "0", "--euler", "XYX"}),
-                      Contains("--euler: unknown Euler convention 'XYX'"));
-    CHECK_THROWS_WITH(read_values(choice, {"--pose", "0.5", "0.5", "1", "180", "0", "0", "--q-final",
-                                           "-90", "0.1", "0.4", "60", "50", "20"}),
+    CHECK_THROWS_WITH(
+        read_values(choice, {"--pose", "0.5", "0.5", "1", "180", "0", "0", "--euler", "XYX"}),
+        Contains("--euler: unknown Euler convention 'XYX'"));
+    CHECK_THROWS_WITH(read_values(choice, {"--pose", "0.5", "0.5", "1", "180", "0", "0",
+                                           "--q-final", "-90", "0.1", "0.4", "60", "50", "20"}),
                       Contains("--pose and --q-final: give the goal one way, not both"));
     // A motion of zero length is refused naming the option that set the goal.
     const Robot robot = load_default_robot();
     const MotionValues still =
-        read_values(choice, {"--q", "-90", "0.1", "0.4", "60", "50", "20", "--q-final", "-90", "0.1",
-                             "0.4", "60", "50", "20"});
+        read_values(choice, {"--q", "-90", "0.1", "0.4", "60", "50", "20", "--q-final", "-90",
+                             "0.1", "0.4", "60", "50", "20"});
     CHECK_THROWS_AS(plan_lesson_motion(robot, still), InputError);
-    CHECK_THROWS_WITH(plan_lesson_motion(robot, still), Contains("--q-final: the goal equals the start"));
+    CHECK_THROWS_WITH(plan_lesson_motion(robot, still),
+                      Contains("--q-final: the goal equals the start"));
 }
 
 TEST_CASE("Motion options: a lesson offers only the options it chose, and help says the units",
@@ -193,9 +203,9 @@ TEST_CASE("Motion options: a lesson offers only the options it chose, and help s
     CHECK_THROWS_AS(read_values(lesson2, {"--no-motors"}), CLI::ParseError);
     MotionOptionChoice choice = choose_like_lesson(5);
     choice.q_help = "Current configuration (default: the worked example's Qin)";
-    CHECK_THAT(help_of(choice, "--q"),
-               Contains("Current configuration") && Contains("degrees for revolute") &&
-                   Contains("metres for prismatic"));
+    CHECK_THAT(help_of(choice, "--q"), Contains("Current configuration") &&
+                                           Contains("degrees for revolute") &&
+                                           Contains("metres for prismatic"));
     CHECK_THAT(help_of(choice, "--q-final"), Contains("degrees for revolute"));
     CHECK_THAT(help_of(choice, "--pose"), Contains("(m)") && Contains("(degrees)"));
     for (const ProfileKind kind : all_profile_kinds())

@@ -7,8 +7,8 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 using robomech::kEulerRoundTripTol;
@@ -22,7 +22,9 @@ double gap(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
 
 TEST_CASE("Euler conventions compose rotations about the moving axes", "[euler]") {
     const Eigen::Vector3d a(0.3, -0.7, 1.1);
-    const auto R = [](const Eigen::Matrix4d& M) { return Eigen::Matrix3d(M.topLeftCorner<3, 3>()); };
+    const auto R = [](const Eigen::Matrix4d& M) {
+        return Eigen::Matrix3d(M.topLeftCorner<3, 3>());
+    };
     CHECK(gap(make_rotation_from_euler(EulerConvention::XYZ, a),
               R(make_Rx(a[0]) * make_Ry(a[1]) * make_Rz(a[2]))) < 1e-15);
     CHECK(gap(make_rotation_from_euler(EulerConvention::ZXZ, a),
@@ -49,8 +51,10 @@ TEST_CASE("Euler angles round-trip in all three conventions, both branches", "[e
             const EulerAngles angles = to_euler_angles(convention, R);
             CAPTURE(to_string(convention), k, R);
             CHECK_FALSE(angles.singular);
-            CHECK(gap(make_rotation_from_euler(convention, angles.branch_1), R) < kEulerRoundTripTol);
-            CHECK(gap(make_rotation_from_euler(convention, angles.branch_2), R) < kEulerRoundTripTol);
+            CHECK(gap(make_rotation_from_euler(convention, angles.branch_1), R) <
+                  kEulerRoundTripTol);
+            CHECK(gap(make_rotation_from_euler(convention, angles.branch_2), R) <
+                  kEulerRoundTripTol);
             // Branch 1's middle angle lies in the convention's half range, branch 2's outside it.
             if (convention == EulerConvention::XYZ) {
                 CHECK(std::abs(angles.branch_1[1]) <= kPi / 2);
@@ -71,7 +75,8 @@ TEST_CASE("Angles inside the branch-1 range come back unchanged", "[euler]") {
         for (int k = 0; k < 500; ++k) {
             const double theta = convention == EulerConvention::XYZ ? random.uniform(-1.5, 1.5)
                                                                     : random.uniform(0.05, 3.09);
-            const Eigen::Vector3d angles(random.uniform(-3.1, 3.1), theta, random.uniform(-3.1, 3.1));
+            const Eigen::Vector3d angles(random.uniform(-3.1, 3.1), theta,
+                                         random.uniform(-3.1, 3.1));
             const EulerAngles back =
                 to_euler_angles(convention, make_rotation_from_euler(convention, angles));
             CAPTURE(to_string(convention), angles);
@@ -87,8 +92,8 @@ TEST_CASE("The convention's singularity is flagged and still rebuilds R", "[eule
         double theta;
     };
     const Case cases[] = {{EulerConvention::XYZ, kPi / 2}, {EulerConvention::XYZ, -kPi / 2},
-                          {EulerConvention::ZXZ, 0.0},      {EulerConvention::ZXZ, kPi},
-                          {EulerConvention::ZYZ, 0.0},      {EulerConvention::ZYZ, kPi}};
+                          {EulerConvention::ZXZ, 0.0},     {EulerConvention::ZXZ, kPi},
+                          {EulerConvention::ZYZ, 0.0},     {EulerConvention::ZYZ, kPi}};
     for (const Case& c : cases) {
         for (int k = 0; k < 100; ++k) {
             const Eigen::Vector3d angles(random.uniform(-3, 3), c.theta, random.uniform(-3, 3));
@@ -97,8 +102,10 @@ TEST_CASE("The convention's singularity is flagged and still rebuilds R", "[eule
             CAPTURE(to_string(c.convention), angles);
             CHECK(back.singular);
             CHECK(std::abs(back.branch_1[2]) < 1e-12);  // the documented choice: ψ = 0
-            CHECK(gap(make_rotation_from_euler(c.convention, back.branch_1), R) < kEulerRoundTripTol);
-            CHECK(gap(make_rotation_from_euler(c.convention, back.branch_2), R) < kEulerRoundTripTol);
+            CHECK(gap(make_rotation_from_euler(c.convention, back.branch_1), R) <
+                  kEulerRoundTripTol);
+            CHECK(gap(make_rotation_from_euler(c.convention, back.branch_2), R) <
+                  kEulerRoundTripTol);
         }
     }
 }
@@ -115,7 +122,8 @@ TEST_CASE("Near the singularity the flag follows the tolerance and R is still re
             CHECK(gap(make_rotation_from_euler(EulerConvention::XYZ, back.branch_1), R) <
                   kEulerRoundTripTol);
         else
-            CHECK(gap(make_rotation_from_euler(EulerConvention::XYZ, back.branch_1), R) < 2 * offset);
+            CHECK(gap(make_rotation_from_euler(EulerConvention::XYZ, back.branch_1), R) <
+                  2 * offset);
     }
 }
 

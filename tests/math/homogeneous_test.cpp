@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 using robomech::kKinematicsTol;

@@ -50,8 +50,10 @@ TEST_CASE("Force and moment against a screw give power: Φ•L = F·v + M·ω", 
         return S;
     };
     for (int k = 0; k < 50; ++k) {
-        const Eigen::Vector3d F = random.uniform_vector(3, -5, 5), M = random.uniform_vector(3, -5, 5);
-        const Eigen::Vector3d w = random.uniform_vector(3, -2, 2), v = random.uniform_vector(3, -2, 2);
+        const Eigen::Vector3d F = random.uniform_vector(3, -5, 5),
+                              M = random.uniform_vector(3, -5, 5);
+        const Eigen::Vector3d w = random.uniform_vector(3, -2, 2),
+                              v = random.uniform_vector(3, -2, 2);
         Eigen::Matrix4d Phi = Eigen::Matrix4d::Zero(), L = Eigen::Matrix4d::Zero();
         Phi.topLeftCorner<3, 3>() = skew3(M);
         Phi.topRightCorner<3, 1>() = F;

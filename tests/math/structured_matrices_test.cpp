@@ -3,13 +3,13 @@
 // its 4x4 view must equal the dense 4x4 product on random inputs, to 1e-14 of the magnitude.
 #include <catch2/catch.hpp>
 
-#include "support/dense_oracles.hpp"
 #include "math/action_matrix.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
 #include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
 #include "math/rigid_transform.hpp"
+#include "support/dense_oracles.hpp"
 #include "support/random_states.hpp"
 
 using namespace robomech;
@@ -42,7 +42,8 @@ PseudoInertiaMatrix random_pseudo_inertia(test::RandomStates& random) {
     const double m = random.uniform(0.5, 10.0);
     const Eigen::Vector3d c = random.uniform_vector(3, -0.5, 0.5);
     const Eigen::Matrix3d I = random.inertia_about_com(m);
-    const Eigen::Matrix3d S = 0.5 * I.trace() * Eigen::Matrix3d::Identity() - I + m * c * c.transpose();
+    const Eigen::Matrix3d S =
+        0.5 * I.trace() * Eigen::Matrix3d::Identity() - I + m * c * c.transpose();
     return {0.5 * (S + S.transpose()), m * c, m};
 }
 
@@ -108,7 +109,8 @@ TEST_CASE("PseudoInertiaMatrix: sum and change of frame M J Mᵀ match the 4x4 m
           "[structured]") {
     test::RandomStates random(904);
     for (int k = 0; k < 50; ++k) {
-        const PseudoInertiaMatrix j1 = random_pseudo_inertia(random), j2 = random_pseudo_inertia(random);
+        const PseudoInertiaMatrix j1 = random_pseudo_inertia(random),
+                                  j2 = random_pseudo_inertia(random);
         const RigidTransform M = random_transform(random);
         CAPTURE(k, j1.to_matrix(), M.to_matrix());
         const Eigen::Matrix4d J1 = j1.to_matrix();

@@ -6,8 +6,8 @@
 
 #include "math/homogeneous.hpp"
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 using robomech::kKinematicsTol;
@@ -31,11 +31,13 @@ TEST_CASE("Standard DH: M = Rz(θ) Tz(d) Tx(a) Rx(α) in closed form", "[dh]") {
         for (int k = 0; k < 500; ++k) {
             const DhRow row = random_row(random, type);
             const double q = random.uniform(-2, 2);
-            const Eigen::Matrix4d product = make_Rz(joint_theta(row, q)) * make_Tz(joint_d(row, q)) *
-                                            make_Tx(row.a) * make_Rx(row.alpha());
+            const Eigen::Matrix4d product = make_Rz(joint_theta(row, q)) *
+                                            make_Tz(joint_d(row, q)) * make_Tx(row.a) *
+                                            make_Rx(row.alpha());
             CAPTURE(to_string(type), q);
-            CHECK((make_dh_transform(DhConvention::Standard, row, q).to_matrix() - product).cwiseAbs().maxCoeff() <
-                  kKinematicsTol);
+            CHECK((make_dh_transform(DhConvention::Standard, row, q).to_matrix() - product)
+                      .cwiseAbs()
+                      .maxCoeff() < kKinematicsTol);
         }
     }
 }
@@ -49,8 +51,9 @@ TEST_CASE("Modified DH: M = Rx(α) Tx(a) Rz(θ) Tz(d) in closed form", "[dh]") {
             const Eigen::Matrix4d product = make_Rx(row.alpha()) * make_Tx(row.a) *
                                             make_Rz(joint_theta(row, q)) * make_Tz(joint_d(row, q));
             CAPTURE(to_string(type), q);
-            CHECK((make_dh_transform(DhConvention::Modified, row, q).to_matrix() - product).cwiseAbs().maxCoeff() <
-                  kKinematicsTol);
+            CHECK((make_dh_transform(DhConvention::Modified, row, q).to_matrix() - product)
+                      .cwiseAbs()
+                      .maxCoeff() < kKinematicsTol);
         }
     }
 }
@@ -70,12 +73,10 @@ TEST_CASE("The joint variable enters θ for revolute joints and d for prismatic 
 TEST_CASE("Course robot, joint 2: M12 = Rz(90°) Tz(q2 + 0.8) Rx(90°) worked by hand", "[dh]") {
     DhRow row{JointType::Prismatic, kPi / 2, 0.80, 0.0, kPi / 2};
     Eigen::Matrix4d expected;
-    expected << 0, 0, 1, 0,
-                1, 0, 0, 0,
-                0, 1, 0, 0.9,
-                0, 0, 0, 1;
-    CHECK((make_dh_transform(DhConvention::Standard, row, 0.1).to_matrix() - expected).cwiseAbs().maxCoeff() <
-          kKinematicsTol);
+    expected << 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0.9, 0, 0, 0, 1;
+    CHECK((make_dh_transform(DhConvention::Standard, row, 0.1).to_matrix() - expected)
+              .cwiseAbs()
+              .maxCoeff() < kKinematicsTol);
 }
 
 TEST_CASE("compose_with_dh_transform is the product M · M(i-1,i) in both conventions", "[dh]") {

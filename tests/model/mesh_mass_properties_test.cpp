@@ -10,13 +10,12 @@
 
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 
 namespace {
-
 
 struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;
@@ -27,7 +26,8 @@ struct TriangleMesh {
 TriangleMesh make_box(const Eigen::Vector3d& sides) {
     TriangleMesh box;
     for (int k = 0; k < 8; ++k)
-        box.vertices.emplace_back((k & 1 ? 0.5 : -0.5) * sides.x(), (k & 2 ? 0.5 : -0.5) * sides.y(),
+        box.vertices.emplace_back((k & 1 ? 0.5 : -0.5) * sides.x(),
+                                  (k & 2 ? 0.5 : -0.5) * sides.y(),
                                   (k & 4 ? 0.5 : -0.5) * sides.z());
     // Each face as a quad, counter-clockwise seen from outside.
     const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
@@ -52,9 +52,9 @@ TriangleMesh make_cylinder(double r, double h, int segments) {
     cylinder.vertices.emplace_back(0, 0, h);
     for (int k = 0; k < segments; ++k) {
         const int a = 2 * k, b = 2 * ((k + 1) % segments);
-        cylinder.triangles.push_back({a, b, b + 1});      // side
+        cylinder.triangles.push_back({a, b, b + 1});  // side
         cylinder.triangles.push_back({a, b + 1, a + 1});
-        cylinder.triangles.push_back({bottom, b, a});     // bottom, seen from below
+        cylinder.triangles.push_back({bottom, b, a});              // bottom, seen from below
         cylinder.triangles.push_back({bottom + 1, a + 1, b + 1});  // top
     }
     return cylinder;
@@ -80,9 +80,11 @@ TEST_CASE("A box: volume, centre and inertia as the closed forms, moved and turn
     test::RandomStates random(771);
     for (int k = 0; k < 5; ++k) {
         const Eigen::Matrix3d R = k == 0 ? Eigen::Matrix3d::Identity() : random.rotation();
-        const Eigen::Vector3d p = k == 0 ? Eigen::Vector3d::Zero() : random.uniform_vector(3, -2, 2);
+        const Eigen::Vector3d p =
+            k == 0 ? Eigen::Vector3d::Zero() : random.uniform_vector(3, -2, 2);
         const TriangleMesh box = moved(make_box(sides), R, p);
-        const MeshMassProperties props = compute_mesh_mass_properties(box.vertices, box.triangles, density);
+        const MeshMassProperties props =
+            compute_mesh_mass_properties(box.vertices, box.triangles, density);
         CAPTURE(k, R, p);
         CHECK(props.volume == Approx(sides.prod()).epsilon(1e-13));
         CHECK(props.mass == Approx(m).epsilon(1e-13));

@@ -17,9 +17,11 @@ TEST_CASE("The payload adds to the last link as pseudo-inertias add", "[robot][p
         Robot robot = random.chain(3);
         const double ratio = random.uniform(0, 1);
         robot = with_payload_ratio(robot, ratio);
-        const Eigen::Matrix4d expected = to_pseudo_inertia(robot.links.back().inertia).to_matrix() +
-                                         ratio * to_pseudo_inertia(robot.payload.full_load).to_matrix();
-        const Eigen::Matrix4d combined = to_pseudo_inertia(make_last_link_with_payload(robot)).to_matrix();
+        const Eigen::Matrix4d expected =
+            to_pseudo_inertia(robot.links.back().inertia).to_matrix() +
+            ratio * to_pseudo_inertia(robot.payload.full_load).to_matrix();
+        const Eigen::Matrix4d combined =
+            to_pseudo_inertia(make_last_link_with_payload(robot)).to_matrix();
         CAPTURE(k, ratio);
         CHECK((combined - expected).cwiseAbs().maxCoeff() <
               robomech::kInertiaRoundTripTol * 10 * expected.cwiseAbs().maxCoeff());

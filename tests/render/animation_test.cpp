@@ -10,9 +10,9 @@
 
 #include "io/robot_file.hpp"
 #include "math/input_error.hpp"
+#include "math/units.hpp"
 #include "render/animation_timing.hpp"
 #include "support/run_program.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -105,9 +105,9 @@ TEST_CASE("A tiny animation writes one PNG per frame, of the requested size, eac
 TEST_CASE("The frames are joined into an MP4 and a GIF when ffmpeg is installed", "[animation]") {
     const std::string folder = test::make_temporary_folder("animation-video");
     const double duration = 0.3;
-    const AnimationResult result =
-        write_animation(course_renderer(), make_frame_times(duration, 10.0),
-                        [&](double t) { return scene_at(t, duration); }, folder, tiny_options());
+    const AnimationResult result = write_animation(
+        course_renderer(), make_frame_times(duration, 10.0),
+        [&](double t) { return scene_at(t, duration); }, folder, tiny_options());
     REQUIRE(result.frame_files.size() == 4);
     if (!result.videos.ffmpeg_found) {
         WARN("ffmpeg is not installed: the MP4 and GIF checks are skipped (" +
@@ -148,11 +148,13 @@ TEST_CASE("Without ffmpeg the frames are kept and the message says what to insta
 
     // Bad requests are refused before anything is drawn.
     options.fps = 0.0;
-    CHECK_THROWS_AS(write_animation(course_renderer(), {0.0}, [](double t) { return scene_at(t, 1); },
-                                    folder, options),
-                    InputError);
-    CHECK_THROWS_AS(write_animation(course_renderer(), {}, [](double t) { return scene_at(t, 1); },
-                                    folder, tiny_options()),
-                    InputError);
+    CHECK_THROWS_AS(
+        write_animation(
+            course_renderer(), {0.0}, [](double t) { return scene_at(t, 1); }, folder, options),
+        InputError);
+    CHECK_THROWS_AS(
+        write_animation(
+            course_renderer(), {}, [](double t) { return scene_at(t, 1); }, folder, tiny_options()),
+        InputError);
     std::filesystem::remove_all(folder);
 }

@@ -57,8 +57,7 @@ TEST_CASE("Frame times refuse a rate or a duration that is not a positive number
     CHECK_THROWS_AS(make_frame_times(INFINITY, 25.0), std::invalid_argument);
 }
 
-TEST_CASE("The motion between samples: a cubic exactly, a smooth motion to O(h^4)",
-          "[animation]") {
+TEST_CASE("The motion between samples: a cubic exactly, a smooth motion to O(h^4)", "[animation]") {
     // Two joints moving on cubics, sampled at uneven times with their exact velocities.
     const auto q_at = [](double t) {
         return Eigen::Vector2d(0.3 - 1.2 * t + 0.7 * t * t - 0.25 * t * t * t,
@@ -88,7 +87,8 @@ TEST_CASE("The motion between samples: a cubic exactly, a smooth motion to O(h^4
     const double h = 0.05;
     Eigen::VectorXd ts(samples);
     Eigen::MatrixXd S(1, samples), Sd(1, samples);
-    for (int k = 0; k < samples; ++k) ts[k] = k * h, S(0, k) = std::sin(k * h), Sd(0, k) = std::cos(k * h);
+    for (int k = 0; k < samples; ++k)
+        ts[k] = k * h, S(0, k) = std::sin(k * h), Sd(0, k) = std::cos(k * h);
     double worst = 0.0;
     for (int k = 0; k <= 400; ++k) {
         const double time = 2.0 * k / 400.0;
@@ -97,7 +97,8 @@ TEST_CASE("The motion between samples: a cubic exactly, a smooth motion to O(h^4
     CHECK(worst <= std::pow(h, 4) / 384.0);
     CHECK(worst > 0.0);
 
-    CHECK_THROWS_AS(interpolate_motion(Eigen::VectorXd(), Eigen::MatrixXd(), Eigen::MatrixXd(), 0.0),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        interpolate_motion(Eigen::VectorXd(), Eigen::MatrixXd(), Eigen::MatrixXd(), 0.0),
+        std::invalid_argument);
     CHECK_THROWS_AS(interpolate_motion(t, Q, Qd.leftCols(4), 0.5), std::invalid_argument);
 }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 

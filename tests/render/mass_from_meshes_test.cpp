@@ -4,9 +4,9 @@
 // closed forms; the course robot's links get physical inertias; bad densities refused.
 #include "render/mass_from_meshes.hpp"
 
-#include <catch2/catch.hpp>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
@@ -22,7 +22,8 @@ namespace {
 std::string write_unit_cube(const std::string& folder) {
     const std::string path = folder + "/cube.obj";
     std::ofstream obj(path);
-    for (int k = 0; k < 8; ++k) obj << "v " << (k & 1) << ' ' << ((k >> 1) & 1) << ' ' << ((k >> 2) & 1) << '\n';
+    for (int k = 0; k < 8; ++k)
+        obj << "v " << (k & 1) << ' ' << ((k >> 1) & 1) << ' ' << ((k >> 2) & 1) << '\n';
     const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                              {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
     for (const auto& f : faces)
@@ -46,7 +47,8 @@ TEST_CASE("A link's mass from its meshes: placed, scaled, parts combined", "[mas
     // Link 1: two boxes 0.2 x 0.1 x 0.4 side by side along x, turned 30° about z: one box
     // 0.4 x 0.1 x 0.4 centred at p.
     const Eigen::Vector3d part(0.2, 0.1, 0.4), p(0.3, -0.2, 0.9);
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.5236, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     robot.links[0].visuals.clear();
     for (const double x : {-0.2, 0.0}) {
         VisualMesh visual;
@@ -64,8 +66,9 @@ TEST_CASE("A link's mass from its meshes: placed, scaled, parts combined", "[mas
     const LinkInertia& link = from_meshes.links[0].inertia;
     CHECK(link.mass == Approx(m).epsilon(1e-12));
     CHECK((link.com_in_link - p).norm() <= 1e-12);
-    CHECK((link.inertia_about_com - R * box_inertia(m, whole) * R.transpose()).cwiseAbs().maxCoeff() <=
-          1e-12);
+    CHECK((link.inertia_about_com - R * box_inertia(m, whole) * R.transpose())
+              .cwiseAbs()
+              .maxCoeff() <= 1e-12);
     // The other links keep theirs only where they have no meshes; the kinematics is untouched.
     CHECK(from_meshes.joints.size() == robot.joints.size());
     std::filesystem::remove_all(folder);
@@ -89,7 +92,9 @@ TEST_CASE("The course robot's links from their meshes: physical inertias", "[mas
         CHECK(moments.minCoeff() > 0.0);
         CHECK(moments[0] + moments[1] >= moments[2] * (1 - 1e-12));
         // Twice the density, twice the mass and inertia, the same centre.
-        const LinkInertia heavy = with_mass_from_meshes(robot, 5400.0).links[k].inertia;  // a copy: the robot is a temporary
+        const LinkInertia heavy = with_mass_from_meshes(robot, 5400.0)
+                                      .links[k]
+                                      .inertia;  // a copy: the robot is a temporary
         CHECK(heavy.mass == Approx(2 * inertia.mass).epsilon(1e-12));
         CHECK((heavy.com_in_link - inertia.com_in_link).norm() <= 1e-12);
     }

@@ -122,7 +122,9 @@ TEST_CASE("Links without meshes become sticks along the DH path O(i-1) -> P -> O
             for (const Eigen::Vector3d& e : ends) nearest = std::min(nearest, (e - o).norm());
             CAPTURE(i, static_cast<int>(convention));
             // A frame that coincides with the previous one needs no stick end of its own.
-            const double step = (poses.M_0[i].to_matrix() - poses.M_0[i - 1].to_matrix()).topRightCorner<3, 1>().norm();
+            const double step = (poses.M_0[i].to_matrix() - poses.M_0[i - 1].to_matrix())
+                                    .topRightCorner<3, 1>()
+                                    .norm();
             if (step > 1e-9) CHECK(nearest < 1e-9);
         }
     }

@@ -11,12 +11,12 @@
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/input_error.hpp"
+#include "math/units.hpp"
 #include "render/decoration_tessellator.hpp"
 #include "render/offscreen_gl.hpp"
-#include "support/random_states.hpp"
 #include "render/picture_checks.hpp"
+#include "support/random_states.hpp"
 #include "support/run_program.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -129,8 +129,7 @@ TEST_CASE("Our FK's points, projected by the renderer's camera, land on the robo
         scene.add_robot(q);
         const RenderedImage picture = course_renderer().render(scene, options);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
-        const Eigen::Vector2d tcp =
-            picture.camera.project_to_pixel(poses.M_0_t.p);
+        const Eigen::Vector2d tcp = picture.camera.project_to_pixel(poses.M_0_t.p);
         CAPTURE(tcp.transpose());
         REQUIRE(tcp.x() >= 0);
         REQUIRE(tcp.y() >= 0);
@@ -139,8 +138,7 @@ TEST_CASE("Our FK's points, projected by the renderer's camera, land on the robo
         // The TCP lies between the gripper's fingers: a finger or the palm is within a pixel.
         CHECK(robot_near(picture.image, tcp, 1));
         // The wrist centre (origin of frame 6) is inside the solid wrist: on the robot exactly.
-        CHECK_FALSE(is_background(
-            picture.image, picture.camera.project_to_pixel(poses.M_0[6].p)));
+        CHECK_FALSE(is_background(picture.image, picture.camera.project_to_pixel(poses.M_0[6].p)));
         // Halfway up the column (link 1), and a point 0.5 m above its top is not on the robot.
         CHECK_FALSE(is_background(picture.image,
                                   picture.camera.project_to_pixel(Eigen::Vector3d(0, 0, 1.6))));

@@ -27,15 +27,19 @@ constexpr double kTolerance = 1e-3;
 
 std::string yaml_list(const std::vector<double>& values) {
     std::string text = "[";
-    for (std::size_t k = 0; k < values.size(); ++k) text += fmt::format("{}{:.17g}", k ? ", " : "", values[k]);
+    for (std::size_t k = 0; k < values.size(); ++k)
+        text += fmt::format("{}{:.17g}", k ? ", " : "", values[k]);
     return text + "]";
 }
 
-std::string yaml_list(const Eigen::VectorXd& v) { return yaml_list(std::vector<double>(v.data(), v.data() + v.size())); }
+std::string yaml_list(const Eigen::VectorXd& v) {
+    return yaml_list(std::vector<double>(v.data(), v.data() + v.size()));
+}
 
 std::string yaml_matrix(const Eigen::Matrix4d& M) {
     std::string text = "[";
-    for (int r = 0; r < 4; ++r) text += (r ? ", " : "") + yaml_list(Eigen::VectorXd(M.row(r).transpose()));
+    for (int r = 0; r < 4; ++r)
+        text += (r ? ", " : "") + yaml_list(Eigen::VectorXd(M.row(r).transpose()));
     return text + "]";
 }
 
@@ -90,13 +94,13 @@ TEST_CASE("answer checker: M0i and M0t from the Simbody twin are right, a slippe
     Eigen::Matrix4d slipped = M_0_6;
     slipped(1, 2) += 0.01;
     const std::string q_text = yaml_list(to_course_units(robot, q));
-    const auto checked = check(robot, fmt::format(R"(answers:
+    const auto checked = check(
+        robot, fmt::format(R"(answers:
   - {{kind: pose, q: {0}, frame: 6, M: {1}}}
   - {{kind: pose, q: {0}, frame: tool, M: {2}}}
   - {{kind: pose, q: {0}, frame: 6, M: {3}}}
 )",
-                                                  q_text, yaml_matrix(M_0_6), yaml_matrix(M_0_t),
-                                                  yaml_matrix(slipped)));
+                           q_text, yaml_matrix(M_0_6), yaml_matrix(M_0_t), yaml_matrix(slipped)));
     REQUIRE(checked.size() == 3);
     CHECK(checked[0].right());
     CHECK(checked[0].quantities[0].quantity == "M06");
@@ -106,7 +110,8 @@ TEST_CASE("answer checker: M0i and M0t from the Simbody twin are right, a slippe
     CHECK_FALSE(checked[2].right());
     CHECK(checked[2].quantities[0].relative_error ==
           Approx(0.01 / M_0_6.cwiseAbs().maxCoeff()).epsilon(1e-6));
-    CHECK_THAT(format_checked_answers(checked), Contains("WRONG") && Contains("2 of 3 answers right"));
+    CHECK_THAT(format_checked_answers(checked),
+               Contains("WRONG") && Contains("2 of 3 answers right"));
 }
 
 TEST_CASE("answer checker: the configuration a goal came from is one of its IK solutions") {
@@ -121,15 +126,15 @@ TEST_CASE("answer checker: the configuration a goal came from is one of its IK s
     Eigen::VectorXd turned = q_course, off = q_course;
     turned[0] += 360.0;  // the same angle
     off[3] += 5.0;       // a wrist joint 5° off
-    const auto checked = check(robot, fmt::format(R"(answers:
+    const auto checked =
+        check(robot, fmt::format(R"(answers:
   - kind: inverse_kinematics
     goal: {{matrix: {}}}
     q_current: {}
     solutions: [{}, {}, {}]
 )",
-                                                  yaml_matrix(goal), yaml_list(q_course),
-                                                  yaml_list(q_course), yaml_list(turned),
-                                                  yaml_list(off)));
+                                 yaml_matrix(goal), yaml_list(q_course), yaml_list(q_course),
+                                 yaml_list(turned), yaml_list(off)));
     REQUIRE(checked.size() == 1);
     REQUIRE(checked[0].quantities.size() == 3);
     CHECK(checked[0].quantities[0].right);
@@ -141,10 +146,12 @@ TEST_CASE("answer checker: the configuration a goal came from is one of its IK s
 }
 
 TEST_CASE("answer checker: outside Paul's family the numerical IK is the reference") {
-    const Robot robot = load_robot(std::string(ROBOMECH_SOURCE_DIR) + "/robots/planar_3r_standard.yaml");
+    const Robot robot =
+        load_robot(std::string(ROBOMECH_SOURCE_DIR) + "/robots/planar_3r_standard.yaml");
     const std::vector<double> q_course = {20.0, -35.0, 50.0};
     Eigen::VectorXd q(3);
-    for (int i = 0; i < 3; ++i) q[i] = from_course_units(JointType::Revolute, q_course[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 3; ++i)
+        q[i] = from_course_units(JointType::Revolute, q_course[static_cast<std::size_t>(i)]);
     const SimbodyTwin twin(robot);
     const Eigen::Matrix4d goal =
         twin.calc_motion(q, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3)).X_GT;
@@ -161,7 +168,8 @@ TEST_CASE("answer checker: outside Paul's family the numerical IK is the referen
     CHECK_THAT(checked[0].note, Contains("closed form does not apply"));
 }
 
-TEST_CASE("answer checker: trapezoid times worked by hand are right, the wrong case's formula is wrong") {
+TEST_CASE(
+    "answer checker: trapezoid times worked by hand are right, the wrong case's formula is wrong") {
     const Robot robot = load_default_robot();
     const JointLimits& lift = robot.joints[1].limits;  // prismatic: metres
     const double S = 0.5;
@@ -180,14 +188,14 @@ TEST_CASE("answer checker: trapezoid times worked by hand are right, the wrong c
     }
     Eigen::VectorXd q_from(6);
     q_from << 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
-    const auto checked = check(robot, fmt::format(R"(answers:
+    const auto checked =
+        check(robot, fmt::format(R"(answers:
   - {{kind: joint_time, joint: 2, displacement: {0:.17g}, T: {1:.17g}}}
   - {{kind: joint_time, joint: 2, displacement: {0:.17g}, T: {2:.17g}}}
   - {{kind: motion_time, profile: trapezoidal, q_initial: {3}, q_final: {4}, T: {5:.17g}, T_joints: {6}}}
 )",
-                                                  S, right_T, triangular_T, yaml_list(q_from),
-                                                  yaml_list(to), T_joints.maxCoeff(),
-                                                  yaml_list(T_joints)));
+                                 S, right_T, triangular_T, yaml_list(q_from), yaml_list(to),
+                                 T_joints.maxCoeff(), yaml_list(T_joints)));
     REQUIRE(checked.size() == 3);
     CHECK(checked[0].right());
     CHECK(checked[0].quantities[0].relative_error < 1e-12);
@@ -199,7 +207,8 @@ TEST_CASE("answer checker: trapezoid times worked by hand are right, the wrong c
     CHECK(checked[2].quantities.size() == 7);  // T and T_1..T_6
 }
 
-TEST_CASE("answer checker: joint actions from Simbody's inverse dynamics are right, 1 % off is wrong") {
+TEST_CASE(
+    "answer checker: joint actions from Simbody's inverse dynamics are right, 1 % off is wrong") {
     const Robot robot = load_default_robot();
     test::RandomStates random(11);
     const Eigen::VectorXd q = random.configuration(robot);
@@ -210,9 +219,9 @@ TEST_CASE("answer checker: joint actions from Simbody's inverse dynamics are rig
     Eigen::VectorXd off = phi;
     const Eigen::Index lift = 1;  // the largest action: the carriage lift's weight
     off[lift] *= 1.01;
-    const std::string state = fmt::format("q: {}, qd: {}, qdd: {}", yaml_list(to_course_units(robot, q)),
-                                          yaml_list(to_course_units(robot, qd)),
-                                          yaml_list(to_course_units(robot, qdd)));
+    const std::string state =
+        fmt::format("q: {}, qd: {}, qdd: {}", yaml_list(to_course_units(robot, q)),
+                    yaml_list(to_course_units(robot, qd)), yaml_list(to_course_units(robot, qdd)));
     const auto checked = check(robot, fmt::format(R"(answers:
   - {{kind: joint_actions, {0}, phi: {1}}}
   - {{kind: joint_actions, {0}, phi: {2}}}
@@ -227,20 +236,26 @@ TEST_CASE("answer checker: joint actions from Simbody's inverse dynamics are rig
 
 TEST_CASE("answer checker: an answer that does not fit the robot names the file, line and field") {
     const Robot robot = load_default_robot();
-    CHECK_THAT(input_error(robot, "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0]\n    frame: 6\n"
-                                  "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
-               Contains("answers.yaml:3: field 'answers[0].q': expected 6 values") &&
-                   Contains("got 5"));
-    CHECK_THAT(input_error(robot, "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0, 0]\n    frame: 7\n"
-                                  "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
+    CHECK_THAT(
+        input_error(robot,
+                    "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0]\n    frame: 6\n"
+                    "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
+        Contains("answers.yaml:3: field 'answers[0].q': expected 6 values") && Contains("got 5"));
+    CHECK_THAT(input_error(robot,
+                           "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0, 0]\n    frame: 7\n"
+                           "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
                Contains("answers.yaml:4: field 'answers[0].frame'") && Contains("frames 1..6"));
-    CHECK_THAT(input_error(robot, "answers:\n  - kind: pose\n    q: [0, 2, 0.1, 0, 0, 0]\n    frame: 6\n"
-                                  "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
+    CHECK_THAT(input_error(robot,
+                           "answers:\n  - kind: pose\n    q: [0, 2, 0.1, 0, 0, 0]\n    frame: 6\n"
+                           "    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n"),
                Contains("answers.yaml:3: field 'answers[0].q'") && Contains("joint 2") &&
                    Contains("outside its range"));
-    CHECK_THAT(input_error(robot, "answers:\n  - {kind: joint_time, joint: 9, displacement: 1, T: 1}\n"),
-               Contains("answers.yaml:2: field 'answers[0].joint'") && Contains("joints 1..6"));
-    CHECK_THAT(input_error(robot, "answers:\n  - kind: joint_actions\n    q: [0, 0.1, 0.1, 0, 0, 0]\n"
-                                  "    qd: [0, 0, 0, 0, 0, 0]\n    qdd: [0, 0, 0, 0, 0, 0]\n    phi: [1, 2]\n"),
-               Contains("answers.yaml:6: field 'answers[0].phi': expected 6 values"));
+    CHECK_THAT(
+        input_error(robot, "answers:\n  - {kind: joint_time, joint: 9, displacement: 1, T: 1}\n"),
+        Contains("answers.yaml:2: field 'answers[0].joint'") && Contains("joints 1..6"));
+    CHECK_THAT(
+        input_error(robot,
+                    "answers:\n  - kind: joint_actions\n    q: [0, 0.1, 0.1, 0, 0, 0]\n"
+                    "    qd: [0, 0, 0, 0, 0, 0]\n    qdd: [0, 0, 0, 0, 0, 0]\n    phi: [1, 2]\n"),
+        Contains("answers.yaml:6: field 'answers[0].phi': expected 6 values"));
 }

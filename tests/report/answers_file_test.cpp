@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The answers-file reader (src/report/answers_file): every kind read back as typed, and every
 // mistake reported with the file, the line and the field.
+#include "report/answers_file.hpp"
+
 #include <Eigen/LU>
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 
 #include "math/input_error.hpp"
-#include "report/answers_file.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -183,33 +183,42 @@ TEST_CASE("answers file: a wrong matrix size names the line and the field") {
 }
 
 TEST_CASE("answers file: unknown keys, missing fields and bad numbers are named") {
-    CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacment: 1\n    T: 1\n"),
-               Contains("answers.yaml:4: field 'answers[0].displacment'") &&
-                   Contains("did you mean 'displacement'?"));
+    CHECK_THAT(
+        parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacment: 1\n    T: 1\n"),
+        Contains("answers.yaml:4: field 'answers[0].displacment'") &&
+            Contains("did you mean 'displacement'?"));
     CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    T: 1\n"),
                Contains("field 'answers[0].displacement': required field is missing"));
-    CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1.5\n    displacement: 1\n    T: 1\n"),
-               Contains("answers.yaml:3: field 'answers[0].joint'") && Contains("a joint number"));
-    CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacement: .nan\n    T: 1\n"),
-               Contains("field 'answers[0].displacement'") && Contains("NaN"));
-    CHECK_THAT(parse_error("answers:\n  - kind: joint_time\n    joint: 1\n    displacement: 1\n    T: -2\n"),
-               Contains("field 'answers[0].T': expected a time in [0, 1e6] s"));
-    CHECK_THAT(parse_error("answers:\n  - kind: joint_actions\n    q: [0]\n    qd: [0]\n    qdd: [0]\n    gravity: maybe\n    phi: [0]\n"),
+    CHECK_THAT(
+        parse_error(
+            "answers:\n  - kind: joint_time\n    joint: 1.5\n    displacement: 1\n    T: 1\n"),
+        Contains("answers.yaml:3: field 'answers[0].joint'") && Contains("a joint number"));
+    CHECK_THAT(
+        parse_error(
+            "answers:\n  - kind: joint_time\n    joint: 1\n    displacement: .nan\n    T: 1\n"),
+        Contains("field 'answers[0].displacement'") && Contains("NaN"));
+    CHECK_THAT(
+        parse_error(
+            "answers:\n  - kind: joint_time\n    joint: 1\n    displacement: 1\n    T: -2\n"),
+        Contains("field 'answers[0].T': expected a time in [0, 1e6] s"));
+    CHECK_THAT(parse_error("answers:\n  - kind: joint_actions\n    q: [0]\n    qd: [0]\n    qdd: "
+                           "[0]\n    gravity: maybe\n    phi: [0]\n"),
                Contains("field 'answers[0].gravity': expected true or false"));
     CHECK_THAT(parse_error("tolerance: 0\nanswers: []\n"), Contains("field 'tolerance'"));
-    CHECK_THAT(parse_error("answers: []\n"), Contains("field 'answers'") && Contains("a list of 1 to"));
+    CHECK_THAT(parse_error("answers: []\n"),
+               Contains("field 'answers'") && Contains("a list of 1 to"));
     CHECK_THAT(parse_error("- 1\n- 2\n"), Contains("answers.yaml:1: top level: expected a map"));
 }
 
 TEST_CASE("answers file: a goal that is not a pose is refused") {
-    CHECK_THAT(parse_error(R"(answers:
+    CHECK_THAT(
+        parse_error(R"(answers:
   - kind: inverse_kinematics
     goal:
       matrix: [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
     solutions: [[0]]
 )"),
-               Contains("answers.yaml:4: field 'answers[0].goal.matrix'") &&
-                   Contains("not orthonormal"));
+        Contains("answers.yaml:4: field 'answers[0].goal.matrix'") && Contains("not orthonormal"));
     CHECK_THAT(parse_error(R"(answers:
   - kind: inverse_kinematics
     goal: {pose: [0, 0, 0, 0, 0, 0], matrix: [[1]]}

@@ -3,8 +3,9 @@
 // DH table, its Mnt and its convention come from lesson 1's JSON, run here on a robot file other
 // than the course robot while the report's own robot is the course robot, so a table typed from
 // the report's robot would show the wrong joints and values.
-#include <catch2/catch.hpp>
+#include "report/lesson_sections.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,7 +15,6 @@
 #include "io/robot_file.hpp"
 #include "math/units.hpp"
 #include "report/html.hpp"
-#include "report/lesson_sections.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -24,14 +24,16 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kLesson01 = ROBOMECH_LESSON01_EXE;
-const std::string kPlanarModified = std::string(ROBOMECH_SOURCE_DIR) + "/robots/planar_3r_modified.yaml";
+const std::string kPlanarModified =
+    std::string(ROBOMECH_SOURCE_DIR) + "/robots/planar_3r_modified.yaml";
 
 // Lesson 1 run as the report runs it, on `robot_file`, its JSON read back.
 nlohmann::json run_lesson01(const std::string& robot_file) {
     const fs::path folder = test::make_temporary_folder("lesson-sections");
     const fs::path json_path = folder / "lesson01.json";
-    const auto result = test::run_program(
-        kLesson01, {"--robot", robot_file, "--json", json_path.string(), "--output", (folder / "out").string()});
+    const auto result =
+        test::run_program(kLesson01, {"--robot", robot_file, "--json", json_path.string(),
+                                      "--output", (folder / "out").string()});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     std::ifstream in(json_path);
@@ -70,11 +72,13 @@ TEST_CASE("report sections: lesson 1's DH table shows the robot the lesson ran o
         CAPTURE(joint.name);
         CHECK_THAT(table, Contains(cell(html::escape(joint.name))));
         CHECK_THAT(table, Contains(cell(html::number(joint.dh.a, 6) + " m")));
-        CHECK_THAT(table, Contains(cell(html::number(joint.dh.alpha() * kDegreesPerRadian, 6) + "°")));
-        CHECK_THAT(table, Contains(cell(
-                              "[" + html::number(to_course_units(joint.dh.type, joint.limits.q_min), 6) +
-                              ", " + html::number(to_course_units(joint.dh.type, joint.limits.q_max), 6) +
-                              "] " + course_unit(joint.dh.type))));
+        CHECK_THAT(table,
+                   Contains(cell(html::number(joint.dh.alpha() * kDegreesPerRadian, 6) + "°")));
+        CHECK_THAT(table,
+                   Contains(cell(
+                       "[" + html::number(to_course_units(joint.dh.type, joint.limits.q_min), 6) +
+                       ", " + html::number(to_course_units(joint.dh.type, joint.limits.q_max), 6) +
+                       "] " + course_unit(joint.dh.type))));
     }
     // a = 0.5 m and 0.4 m for joints 2 and 3 (the planar arm's links 1 and 2), revolute joints.
     CHECK_THAT(table, Contains(cell("0.5 m")) && Contains(cell("0.4 m")) && Contains(cell("q3")));
@@ -85,7 +89,8 @@ TEST_CASE("report sections: lesson 1's DH table shows the robot the lesson ran o
     CHECK_THAT(body, !Contains(">M6t<"));
 }
 
-TEST_CASE("report sections: a lesson 1 JSON without a DH table gets none, not the report's robot's") {
+TEST_CASE(
+    "report sections: a lesson 1 JSON without a DH table gets none, not the report's robot's") {
     const Robot course = load_default_robot();
     const nlohmann::json full = run_lesson01(kPlanarModified);
     nlohmann::json lesson = full;

@@ -3,14 +3,13 @@
 // folder, its page in headless Chromium (no console errors, every figure decoded, the summary
 // green on the screenshot), --robot on another robot, --check on the example answers, and the
 // exit code 2 with file, line and field on bad input.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -25,7 +24,8 @@ namespace {
 
 const std::string kReport = ROBOMECH_REPORT_EXE;
 const std::string kChromium = ROBOMECH_CHROMIUM;
-const std::string kExampleAnswers = std::string(ROBOMECH_SOURCE_DIR) + "/robots/example-answers.yaml";
+const std::string kExampleAnswers =
+    std::string(ROBOMECH_SOURCE_DIR) + "/robots/example-answers.yaml";
 
 std::string read_text(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -36,7 +36,8 @@ std::string read_text(const fs::path& path) {
 
 std::size_t count_of(const std::string& text, const std::string& what) {
     std::size_t count = 0;
-    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++count;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++count;
     return count;
 }
 
@@ -44,7 +45,8 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 std::vector<std::string> local_links(const std::string& html) {
     static const std::regex kLink("(src|href)=\"([^\"]*)\"");
     std::vector<std::string> links;
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), kLink); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), kLink);
+         it != std::sregex_iterator(); ++it) {
         const std::string target = (*it)[2];
         if (target.empty() || target[0] == '#' || target.rfind("data:", 0) == 0) continue;
         links.push_back(target);
@@ -55,7 +57,8 @@ std::vector<std::string> local_links(const std::string& html) {
 std::vector<std::string> media_sources(const std::string& html) {
     static const std::regex kSource("<(img|video)[^>]* src=\"([^\"]*)\"");
     std::vector<std::string> sources;
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), kSource); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), kSource);
+         it != std::sregex_iterator(); ++it)
         sources.push_back((*it)[2]);
     return sources;
 }
@@ -85,10 +88,17 @@ std::size_t count_pixels_near(const Image& image, std::array<int, 3> colour, int
 // Headless Chromium on a local page, as root, offline, with a new empty profile.
 test::ProgramResult run_chromium(const fs::path& page, const std::vector<std::string>& extra) {
     const std::string profile = test::make_temporary_folder("chromium-profile");
-    std::vector<std::string> arguments = {
-        "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync",
-        "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0"};
+    std::vector<std::string> arguments = {"--headless",
+                                          "--no-sandbox",
+                                          "--disable-gpu",
+                                          "--disable-quic",
+                                          "--no-first-run",
+                                          "--disable-background-networking",
+                                          "--disable-component-update",
+                                          "--disable-sync",
+                                          "--user-data-dir=" + profile,
+                                          "--enable-logging=stderr",
+                                          "--v=0"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     arguments.push_back("file://" + page.string());
     const test::ProgramResult result = test::run_program(kChromium, arguments);
@@ -197,7 +207,8 @@ TEST_CASE("report executable: the report builds from an empty output folder, all
     fs::remove_all(folder);
 }
 
-TEST_CASE("report executable: with figures, the page loads in headless Chromium with every figure") {
+TEST_CASE(
+    "report executable: with figures, the page loads in headless Chromium with every figure") {
     REQUIRE(fs::exists(kChromium));  // Debian's chromium, installed by scripts/setup.sh
     const fs::path folder = test::make_temporary_folder("report-figures");
     const fs::path output = folder / "out";
@@ -268,8 +279,8 @@ TEST_CASE("report executable: with figures, the page loads in headless Chromium 
 
     // The screenshot an instructor sees first: rendered, with the green summary banner.
     const fs::path shot = folder / "shot.png";
-    run_chromium(index, {"--window-size=1280,1600", "--hide-scrollbars",
-                         "--screenshot=" + shot.string()});
+    run_chromium(index,
+                 {"--window-size=1280,1600", "--hide-scrollbars", "--screenshot=" + shot.string()});
     REQUIRE(fs::exists(shot));
     const Image screenshot = read_png(shot.string());
     CHECK_FALSE(is_blank(screenshot));
@@ -291,9 +302,9 @@ TEST_CASE("report executable: --robot runs the report on another robot, with num
     CHECK_THAT(html, Contains("Paul&#39;s closed form does not apply to this robot"));
     CHECK_THAT(html, Contains("The numerical solution"));
     CHECK_THAT(html, Contains("This is not the course robot"));
-    for (const char* lesson : {"lesson01_dh_frames", "lesson02_inverse_kinematics",
-                               "lesson03_velocity", "lesson04_acceleration",
-                               "lesson05_trajectory", "lesson06_inverse_dynamics"}) {
+    for (const char* lesson :
+         {"lesson01_dh_frames", "lesson02_inverse_kinematics", "lesson03_velocity",
+          "lesson04_acceleration", "lesson05_trajectory", "lesson06_inverse_dynamics"}) {
         CAPTURE(lesson);
         CHECK_THAT(result.out, Contains(std::string(lesson) + " ok"));
     }
@@ -341,13 +352,16 @@ TEST_CASE("report executable: bad input exits with 2 and names the file, line an
     CHECK(kind.exit_code == 2);
     CHECK_THAT(kind.err, Contains("kind.yaml:2: field 'answers[0].kind'"));
 
-    const auto size = check_file("size.yaml", "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0, 0]\n"
-                                              "    frame: 6\n    M: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n");
+    const auto size = check_file("size.yaml",
+                                 "answers:\n  - kind: pose\n    q: [0, 0.1, 0.1, 0, 0, 0]\n"
+                                 "    frame: 6\n    M: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n");
     CHECK(size.exit_code == 2);
     CHECK_THAT(size.err, Contains("size.yaml:5: field 'answers[0].M'") && Contains("4x4"));
 
-    const auto joints = check_file("joints.yaml", "answers:\n  - kind: pose\n    q: [0, 0.1]\n"
-                                                  "    frame: 6\n    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n");
+    const auto joints =
+        check_file("joints.yaml",
+                   "answers:\n  - kind: pose\n    q: [0, 0.1]\n"
+                   "    frame: 6\n    M: [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n");
     CHECK(joints.exit_code == 2);
     CHECK_THAT(joints.err, Contains("joints.yaml:3: field 'answers[0].q': expected 6 values"));
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Collecting a lesson's figures (src/report/report_media): from its JSON and its folder, one
 // entry per figure, the animation shown as a video, leftovers of an earlier run left out.
-#include <catch2/catch.hpp>
+#include "report/report_media.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
-#include "report/report_media.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -21,9 +21,9 @@ TEST_CASE("report media: the JSON's figures first, then the folder's, one entry 
     for (const char* name : {"b_plot.png", "b_plot.svg", "b_plot.csv", "a_extra.png", "anim.gif",
                              "anim.mp4", "notes.txt"})
         touch(folder / name);
-    nlohmann::json lesson = {{"figures", {(folder / "b_plot.svg").string(),
-                                          (folder / "b_plot.png").string(),
-                                          (folder / "missing.png").string()}}};
+    nlohmann::json lesson = {{"figures",
+                              {(folder / "b_plot.svg").string(), (folder / "b_plot.png").string(),
+                               (folder / "missing.png").string()}}};
     lesson["figures"].push_back({{"animation", (folder / "anim.mp4").string()}});
     const auto figures = collect_lesson_figures(&lesson, folder.string(), "lesson09_demo");
     REQUIRE(figures.size() == 3);
@@ -51,9 +51,9 @@ TEST_CASE("report media: files older than the run are left out") {
     fs::last_write_time(folder / "old.png",
                         fs::file_time_type::clock::now() - std::chrono::hours(1));
     touch(folder / "new.png");
-    const auto figures = collect_lesson_figures(
-        nullptr, folder.string(), "lesson01_x",
-        fs::file_time_type::clock::now() - std::chrono::minutes(1));
+    const auto figures =
+        collect_lesson_figures(nullptr, folder.string(), "lesson01_x",
+                               fs::file_time_type::clock::now() - std::chrono::minutes(1));
     REQUIRE(figures.size() == 1);
     CHECK(figures[0].stem == "new");
     CHECK(collect_lesson_figures(nullptr, (folder / "nothing").string(), "lesson01_x").empty());

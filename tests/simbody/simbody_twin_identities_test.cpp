@@ -69,7 +69,8 @@ Eigen::Vector3d from_skew(const Eigen::Matrix3d& W) {
 
 }  // namespace
 
-TEST_CASE("Mass matrix is symmetric positive definite and KE = ½ q̇ᵀ M q̇", "[simbody][twin][identity]") {
+TEST_CASE("Mass matrix is symmetric positive definite and KE = ½ q̇ᵀ M q̇",
+          "[simbody][twin][identity]") {
     for (const Case& c : cases()) {
         RandomStates random(c.seed);
         const Robot robot = random.chain(c.n, c.convention);

@@ -29,7 +29,8 @@ TEST_CASE("simulate leaves the twin's other queries untouched", "[simbody][simul
     const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
     const Eigen::VectorXd qdd = random.accelerations(robot);
     const Eigen::VectorXd before = twin.calc_inverse_dynamics(q, qd, qdd);
-    const SimbodyTwin::ActionLaw strong = [](double, const Eigen::VectorXd&, const Eigen::VectorXd&) {
+    const SimbodyTwin::ActionLaw strong = [](double, const Eigen::VectorXd&,
+                                             const Eigen::VectorXd&) {
         return Eigen::VectorXd::Constant(4, 50.0).eval();
     };
     const Eigen::MatrixXd Q = twin.simulate(q, qd, strong, Eigen::VectorXd::LinSpaced(3, 0.0, 0.1));

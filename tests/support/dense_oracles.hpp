@@ -32,10 +32,12 @@ inline Eigen::Vector3d make_origin_velocity(const Eigen::Matrix4d& W, const Eige
 inline Eigen::Vector3d make_point_acceleration(const Eigen::Matrix4d& H, const Eigen::Vector3d& P) {
     return H.topLeftCorner<3, 3>() * P + H.topRightCorner<3, 1>();
 }
-inline Eigen::Vector3d make_origin_acceleration(const Eigen::Matrix4d& H, const Eigen::Matrix4d& M) {
+inline Eigen::Vector3d make_origin_acceleration(const Eigen::Matrix4d& H,
+                                                const Eigen::Matrix4d& M) {
     return make_point_acceleration(H, M.topRightCorner<3, 1>());
 }
-inline Eigen::Vector3d make_angular_acceleration(const Eigen::Matrix4d& H, const Eigen::Matrix4d& W) {
+inline Eigen::Vector3d make_angular_acceleration(const Eigen::Matrix4d& H,
+                                                 const Eigen::Matrix4d& W) {
     const Eigen::Matrix4d D = H - W * W;
     return Eigen::Vector3d(D(2, 1), D(0, 2), D(1, 0));
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <string>
+
 #include "math/units.hpp"
 
 namespace robomech::test {

@@ -37,13 +37,12 @@ double largest_gap(const SymbolicChainPoses& symbolic, const ChainPoses& numeric
                              numeric.M_im1_i[i].to_matrix())
                                 .cwiseAbs()
                                 .maxCoeff());
-        gap = std::max(gap, (evaluate(symbolic.M_0[i], symbolic.symbols, q) -
-                             numeric.M_0[i].to_matrix())
-                                .cwiseAbs()
-                                .maxCoeff());
+        gap = std::max(gap,
+                       (evaluate(symbolic.M_0[i], symbolic.symbols, q) - numeric.M_0[i].to_matrix())
+                           .cwiseAbs()
+                           .maxCoeff());
     }
-    return std::max(gap, (evaluate(symbolic.M_0_t, symbolic.symbols, q) -
-                          numeric.M_0_t.to_matrix())
+    return std::max(gap, (evaluate(symbolic.M_0_t, symbolic.symbols, q) - numeric.M_0_t.to_matrix())
                              .cwiseAbs()
                              .maxCoeff());
 }
@@ -57,8 +56,7 @@ TEST_CASE("the course robot's symbolic chain equals the numeric one at 1000 conf
     for (int k = 0; k < kCourseRobotConfigurations; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
         CAPTURE(k, q.transpose());
-        REQUIRE(largest_gap(symbolic, compute_forward_kinematics(robot, q), q) <=
-                kKinematicsTol);
+        REQUIRE(largest_gap(symbolic, compute_forward_kinematics(robot, q), q) <= kKinematicsTol);
     }
 }
 
@@ -119,8 +117,7 @@ TEST_CASE("a plain string reads back to the same M0t, and a stray name is refuse
 TEST_CASE("simplify_trig uses C² + S² = 1 in the direction that shortens") {
     const GiNaC::symbol q("q");
     const std::vector<GiNaC::symbol> angles{q};
-    CHECK((simplify_trig(GiNaC::pow(GiNaC::cos(q), 2) + GiNaC::pow(GiNaC::sin(q), 2), angles) -
-           1)
+    CHECK((simplify_trig(GiNaC::pow(GiNaC::cos(q), 2) + GiNaC::pow(GiNaC::sin(q), 2), angles) - 1)
               .is_zero());
     const GiNaC::symbol w("w");
     const GiNaC::ex e = w * GiNaC::pow(GiNaC::cos(q), 2) + w * GiNaC::pow(GiNaC::sin(q), 2) + 3;

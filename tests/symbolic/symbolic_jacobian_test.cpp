@@ -68,9 +68,9 @@ TEST_CASE("the course robot's det J depends on w and q5 alone, and equals the nu
         REQUIRE(std::abs(evaluate(det, poses.symbols, q_k) -
                          compute_tool_jacobian(robot, q_k).determinant()) <= kKinematicsTol);
     }
-    CHECK_THROWS_AS(compute_symbolic_jacobian_determinant(
-                        robot, GiNaC::matrix(6, 5), poses.symbols),
-                    std::invalid_argument);
+    CHECK_THROWS_AS(
+        compute_symbolic_jacobian_determinant(robot, GiNaC::matrix(6, 5), poses.symbols),
+        std::invalid_argument);
 }
 
 TEST_CASE("the symbolic relative poses equal M0i⁻¹ M0j") {
@@ -85,12 +85,11 @@ TEST_CASE("the symbolic relative poses equal M0i⁻¹ M0j") {
         const Eigen::VectorXd q = random.configuration(robot);
         const ChainPoses numeric = compute_forward_kinematics(robot, q);
         CAPTURE(k, q.transpose());
-        REQUIRE((evaluate(M_3_6, poses.symbols, q) -
-                 compute_relative_pose(numeric, 3, 6).to_matrix())
-                    .cwiseAbs()
-                    .maxCoeff() <= kKinematicsTol);
-        REQUIRE((evaluate(M_0_3_inverse, poses.symbols, q) -
-                 numeric.M_0[3].inverse().to_matrix())
+        REQUIRE(
+            (evaluate(M_3_6, poses.symbols, q) - compute_relative_pose(numeric, 3, 6).to_matrix())
+                .cwiseAbs()
+                .maxCoeff() <= kKinematicsTol);
+        REQUIRE((evaluate(M_0_3_inverse, poses.symbols, q) - numeric.M_0[3].inverse().to_matrix())
                     .cwiseAbs()
                     .maxCoeff() <= kKinematicsTol);
     }

@@ -17,11 +17,11 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/tcp_motion.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;

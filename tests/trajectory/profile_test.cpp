@@ -12,8 +12,8 @@
 
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
-#include "trajectory_checks.hpp"
 #include "math/units.hpp"
+#include "trajectory_checks.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;

@@ -11,9 +11,9 @@
 
 #include "io/robot_file.hpp"
 #include "math/input_error.hpp"
+#include "math/units.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory_checks.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;

@@ -29,10 +29,11 @@ double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test
     for (int i = 1; i <= robot.dof(); ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
         const Eigen::Matrix4d& H = m.accelerations.H_0[i].to_matrix();
-        largest = std::max({largest,
-                            max_abs(make_angular_acceleration(H, m.velocities.W_0[i].to_matrix()) - body.b_GB),
-                            max_abs(make_origin_acceleration(H, m.poses.M_0[i].to_matrix()) - body.a_GB),
-                            max_abs(H - test::twin_acceleration_matrix(body))});
+        largest = std::max(
+            {largest,
+             max_abs(make_angular_acceleration(H, m.velocities.W_0[i].to_matrix()) - body.b_GB),
+             max_abs(make_origin_acceleration(H, m.poses.M_0[i].to_matrix()) - body.a_GB),
+             max_abs(H - test::twin_acceleration_matrix(body))});
     }
     return largest;
 }
@@ -53,10 +54,12 @@ double compare_routes(const Robot& robot, const test::MotionState& s) {
         compute_motion_by_dh_derivatives(robot, m.poses, s.q, s.qd, s.qdd);
     double largest = 0.0;
     for (int i = 0; i <= robot.dof(); ++i)
-        largest =
-            std::max({largest, max_abs(m.accelerations.H_0[i].to_matrix() - course.accelerations.H_0[i].to_matrix()),
-                      max_abs(m.accelerations.H_im1_i_in_0[i].to_matrix() - course.accelerations.H_im1_i_in_0[i].to_matrix()),
-                      max_abs(m.velocities.W_0[i].to_matrix() - course.velocities.W_0[i].to_matrix())});
+        largest = std::max(
+            {largest,
+             max_abs(m.accelerations.H_0[i].to_matrix() - course.accelerations.H_0[i].to_matrix()),
+             max_abs(m.accelerations.H_im1_i_in_0[i].to_matrix() -
+                     course.accelerations.H_im1_i_in_0[i].to_matrix()),
+             max_abs(m.velocities.W_0[i].to_matrix() - course.velocities.W_0[i].to_matrix())});
     return largest;
 }
 
@@ -74,20 +77,24 @@ TEST_CASE("One revolute joint by hand: tangential a q̈ and centripetal -a q̇²
         const Eigen::Vector3d expected(0.5 * (-sn * qdd - c * qd * qd),
                                        0.5 * (c * qdd - sn * qd * qd), 0);
         CAPTURE(s.q, s.qd, s.qdd);
-        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[1].to_matrix(), m.poses.M_0[1].to_matrix()) - expected) <
-              1e-15);
-        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[1].to_matrix(), m.velocities.W_0[1].to_matrix()) -
+        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[1].to_matrix(),
+                                               m.poses.M_0[1].to_matrix()) -
+                      expected) < 1e-15);
+        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[1].to_matrix(),
+                                                m.velocities.W_0[1].to_matrix()) -
                       Eigen::Vector3d(0, 0, qdd)) < 1e-15);
     }
 }
 
-TEST_CASE("One prismatic joint by hand: H has q̈ z in its last column, nothing else", "[acceleration]") {
+TEST_CASE("One prismatic joint by hand: H has q̈ z in its last column, nothing else",
+          "[acceleration]") {
     const Robot robot = test::one_joint(JointType::Prismatic, 0.2);
     const test::MotionState s{Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Constant(1, 0.4),
                               Eigen::VectorXd::Constant(1, -0.7)};
     Eigen::Matrix4d expected = Eigen::Matrix4d::Zero();
     expected(2, 3) = -0.7;
-    CHECK(max_abs(test::compute_chain_motion(robot, s).accelerations.H_0[1].to_matrix() - expected) == 0.0);
+    CHECK(max_abs(test::compute_chain_motion(robot, s).accelerations.H_0[1].to_matrix() -
+                  expected) == 0.0);
 }
 
 TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[acceleration]") {
@@ -105,9 +112,11 @@ TEST_CASE("Planar 2R by hand: the tip acceleration of the textbook", "[accelerat
             -l1 * (c1 * w1 * w1 + s1 * a1) - l2 * (c12 * w12 * w12 + s12 * a12),
             l1 * (-s1 * w1 * w1 + c1 * a1) + l2 * (-s12 * w12 * w12 + c12 * a12), 0.0);
         CAPTURE(s.q, s.qd, s.qdd);
-        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[2].to_matrix(), m.poses.M_0[2].to_matrix()) - tip) <
-              1e-14);
-        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[2].to_matrix(), m.velocities.W_0[2].to_matrix()) -
+        CHECK(max_abs(make_origin_acceleration(m.accelerations.H_0[2].to_matrix(),
+                                               m.poses.M_0[2].to_matrix()) -
+                      tip) < 1e-14);
+        CHECK(max_abs(make_angular_acceleration(m.accelerations.H_0[2].to_matrix(),
+                                                m.velocities.W_0[2].to_matrix()) -
                       Eigen::Vector3d(0, 0, a12)) < 1e-15);
     }
 }

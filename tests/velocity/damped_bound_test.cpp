@@ -28,8 +28,8 @@ TEST_CASE("Damped bound: random damped solutions stay within |rhs| / 2λ", "[inv
         // Singular values from 1 down to ~1e-6: |det J| below tiny, so damped least squares.
         Eigen::VectorXd sigma(6);
         for (int i = 0; i < 6; ++i) sigma[i] = std::pow(10.0, random.uniform(-6, 0));
-        const Eigen::MatrixXd J = random_orthogonal(random) * sigma.asDiagonal() *
-                                  random_orthogonal(random).transpose();
+        const Eigen::MatrixXd J =
+            random_orthogonal(random) * sigma.asDiagonal() * random_orthogonal(random).transpose();
         const Eigen::VectorXd rhs = random.uniform_vector(6, -2, 2);
         const InverseSolution solution = compute_inverse_velocity(J, rhs);
         const std::optional<double> bound = compute_damped_bound(solution, rhs);
@@ -48,8 +48,8 @@ TEST_CASE("Damped bound: reached when a singular value equals λ and rhs lies al
     // λ² = λmax² (1 - (w / tiny)²) at w = |det J|: with σ = (w, 1, 1, 1, 1, 1), σ1 = λ where
     // w = λmax / √(1 + λmax² / tiny²).
     const InverseKinematicsOptions options;
-    const double w = options.max_damping /
-                     std::sqrt(1 + std::pow(options.max_damping / options.tiny, 2));
+    const double w =
+        options.max_damping / std::sqrt(1 + std::pow(options.max_damping / options.tiny, 2));
     test::RandomStates random(492);
     for (int k = 0; k < 50; ++k) {
         const Eigen::MatrixXd U = random_orthogonal(random), V = random_orthogonal(random);

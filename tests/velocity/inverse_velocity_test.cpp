@@ -7,12 +7,12 @@
 
 #include "io/robot_file.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "support/random_states.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/motion_fixtures.hpp"
 #include "velocity/tcp_motion.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using robomech::kInverseRoundTripTol;

@@ -8,11 +8,11 @@
 
 #include "io/robot_file.hpp"
 #include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "support/random_states.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/motion_fixtures.hpp"
 #include "velocity/tcp_motion.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using robomech::kFiniteDifferenceTol;
@@ -201,8 +201,7 @@ TEST_CASE("Determinant, singular values, condition number and manipulability agr
         const Robot robot = random.chain(n);
         const Eigen::VectorXd q = random.configuration(robot);
         const ChainPoses poses = compute_forward_kinematics(robot, q);
-        const Eigen::MatrixXd J =
-            compute_tool_jacobian(poses, compute_screws(robot, poses));
+        const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
         const JacobianProperties p = compute_jacobian_properties(J);
         CAPTURE(n, q);
         REQUIRE(p.singular_values.size() == std::min(6, n));
@@ -259,16 +258,14 @@ TEST_CASE("The analytic Jacobian gives the rates of the tool's Euler angles", "[
     for (int k = 0; k < 600; ++k) {
         const test::MotionState s = test::draw_state(random, robot);
         const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-        const Eigen::MatrixXd J =
-            compute_tool_jacobian(poses, compute_screws(robot, poses));
+        const Eigen::MatrixXd J = compute_tool_jacobian(poses, compute_screws(robot, poses));
         const Eigen::Matrix3d R_0_t = poses.M_0_t.R;
         for (const EulerConvention convention : kEulerConventions) {
             const AnalyticJacobian analytic = compute_analytic_jacobian(J, R_0_t, convention);
             if (std::abs(analytic.E_determinant) < 0.05) continue;  // rates ill-conditioned there
             // The angles along q + q̇ t, unwrapped against the angles at t = 0.
             const auto angles = [&](double t) -> Eigen::MatrixXd {
-                const Eigen::Matrix3d R =
-                    compute_forward_kinematics(robot, s.q + s.qd * t).M_0_t.R;
+                const Eigen::Matrix3d R = compute_forward_kinematics(robot, s.q + s.qd * t).M_0_t.R;
                 Eigen::Vector3d a = to_euler_angles(convention, R).branch_1;
                 for (int j = 0; j < 3; ++j)
                     a[j] = analytic.angles[j] + std::remainder(a[j] - analytic.angles[j], 2 * kPi);

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "support/dense_oracles.hpp"
 #include "velocity/motion_fixtures.hpp"
 
 #include "math/homogeneous.hpp"
+#include "math/units.hpp"
+#include "support/dense_oracles.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
-#include "math/units.hpp"
 
 namespace robomech::test {
 

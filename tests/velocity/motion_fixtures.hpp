@@ -11,10 +11,10 @@
 #include "kinematics/forward_kinematics.hpp"
 #include "model/robot.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "support/random_states.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
-#include "support/random_states.hpp"
 
 namespace robomech::test {
 

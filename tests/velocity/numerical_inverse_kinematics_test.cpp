@@ -9,8 +9,8 @@
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
-#include "support/random_states.hpp"
 #include "math/units.hpp"
+#include "support/random_states.hpp"
 
 using namespace robomech;
 
@@ -84,7 +84,8 @@ TEST_CASE("Without restarts a descent may stall, and says so", "[ik][numerical]"
     int stalled = 0;
     for (int k = 0; k < 50; ++k) {
         const Robot robot = random_six_joint_chain(random);
-        const Eigen::Matrix4d goal = compute_forward_kinematics(robot, random.configuration(robot)).M_0_t.to_matrix();
+        const Eigen::Matrix4d goal =
+            compute_forward_kinematics(robot, random.configuration(robot)).M_0_t.to_matrix();
         const NumericalIkResult result =
             solve_numerical_inverse_kinematics(robot, goal, random.configuration(robot), single);
         CHECK(result.restarts_used == 0);
@@ -112,5 +113,6 @@ TEST_CASE("Numerical IK reports an unreachable goal as not converged", "[ik][num
     }
     Eigen::Matrix4d skewed = goal;
     skewed(0, 1) = 0.3;
-    CHECK_THROWS_AS(solve_numerical_inverse_kinematics(robot, skewed, Eigen::VectorXd::Zero(6)), InputError);
+    CHECK_THROWS_AS(solve_numerical_inverse_kinematics(robot, skewed, Eigen::VectorXd::Zero(6)),
+                    InputError);
 }

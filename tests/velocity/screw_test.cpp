@@ -49,9 +49,11 @@ TEST_CASE("Planar 2R: L01 about z0 at the origin, L02 about z1 at the elbow", "[
     q << 0.7, -1.1;
     const ChainScrews screws = compute_screws(robot, compute_forward_kinematics(robot, q));
     const Eigen::Vector3d elbow(0.5 * std::cos(0.7), 0.5 * std::sin(0.7), 0);
-    CHECK(max_abs(screws.L_0[1].to_matrix() - make_screw_matrix_in_own_frame(JointType::Revolute).to_matrix()) == 0.0);
-    CHECK(max_abs(screws.L_0[2].to_matrix() -
-                  make_screw_matrix(JointType::Revolute, Eigen::Vector3d::UnitZ(), elbow).to_matrix()) <
+    CHECK(max_abs(screws.L_0[1].to_matrix() -
+                  make_screw_matrix_in_own_frame(JointType::Revolute).to_matrix()) == 0.0);
+    CHECK(max_abs(
+              screws.L_0[2].to_matrix() -
+              make_screw_matrix(JointType::Revolute, Eigen::Vector3d::UnitZ(), elbow).to_matrix()) <
           kKinematicsTol);
 }
 
@@ -67,7 +69,8 @@ TEST_CASE("L0i is the axis of joint i: the z axis of frame i-1 (standard) or i (
                 const ChainScrews screws = compute_screws(robot, poses);
                 CAPTURE(n, convention == DhConvention::Standard, q);
                 for (int i = 1; i <= n; ++i) {
-                    const Eigen::Matrix4d M = poses.M_0[joint_axis_frame(convention, i)].to_matrix();
+                    const Eigen::Matrix4d M =
+                        poses.M_0[joint_axis_frame(convention, i)].to_matrix();
                     const Eigen::Matrix4d expected =
                         make_screw_matrix(robot.joints[i - 1].dh.type, M.block<3, 1>(0, 2),
                                           M.block<3, 1>(0, 3))

@@ -5,12 +5,12 @@
 #include <cmath>
 
 #include "io/robot_file.hpp"
+#include "math/tolerances.hpp"
+#include "math/units.hpp"
 #include "model/dh.hpp"
 #include "support/random_states.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/motion_fixtures.hpp"
-#include "math/tolerances.hpp"
-#include "math/units.hpp"
 
 using namespace robomech;
 using robomech::test::max_abs;
@@ -170,9 +170,9 @@ TEST_CASE("Random spherical-wrist arms: det J = 0 at both wrist values, A sin(q5
         for (int v = 0; v < 2; ++v) {
             CHECK(at(robot, with_joint(q, 5, wrist.values[v])).det_J ==
                   Approx(0.0).margin(kKinematicsTol));
-            CHECK(wrist.within_limits[v] ==
-                  some_turn_within(wrist.values[v], robot.joints[4].limits.q_min,
-                                   robot.joints[4].limits.q_max));
+            CHECK(wrist.within_limits[v] == some_turn_within(wrist.values[v],
+                                                             robot.joints[4].limits.q_min,
+                                                             robot.joints[4].limits.q_max));
         }
         const double q5 = wrist.q_singular[4];
         CHECK(at(robot, wrist.q_singular).det_J == Approx(0.0).margin(kKinematicsTol));
@@ -217,15 +217,15 @@ TEST_CASE("Course robot: the shoulder singularity is q3 = -0.5 m (d3 = 0), out o
         REQUIRE(shoulder.found);
         CHECK_FALSE(shoulder.within_limits);
         CHECK(max_abs(shoulder.q_singular - with_joint(q, 3, -0.5)) < kPoseTol);
-        CHECK(joint_d(robot.joints[2].dh, shoulder.q_singular[2]) ==
-              Approx(0.0).margin(kPoseTol));
+        CHECK(joint_d(robot.joints[2].dh, shoulder.q_singular[2]) == Approx(0.0).margin(kPoseTol));
         CHECK(at(robot, shoulder.q_singular).det_J == Approx(0.0).margin(kKinematicsTol));
     }
 }
 
-TEST_CASE("Course robot, random radial offset and limits: shoulder at q3 = -offset, reachable "
-          "when the limits hold it",
-          "[singularities]") {
+TEST_CASE(
+    "Course robot, random radial offset and limits: shoulder at q3 = -offset, reachable "
+    "when the limits hold it",
+    "[singularities]") {
     test::RandomStates random(479);
     int reachable = 0, unreachable = 0;
     for (int k = 0; k < 100; ++k) {
@@ -251,9 +251,10 @@ TEST_CASE("Course robot, random radial offset and limits: shoulder at q3 = -offs
     CHECK(unreachable > 10);
 }
 
-TEST_CASE("Random spherical-wrist arms: where the shoulder search ends, W is on axis 1 and "
-          "det J = 0, and next to it det J ≠ 0",
-          "[singularities]") {
+TEST_CASE(
+    "Random spherical-wrist arms: where the shoulder search ends, W is on axis 1 and "
+    "det J = 0, and next to it det J ≠ 0",
+    "[singularities]") {
     test::RandomStates random(480);
     int found = 0;
     for (int k = 0; k < 100; ++k) {
@@ -267,8 +268,8 @@ TEST_CASE("Random spherical-wrist arms: where the shoulder search ends, W is on 
         // Standard convention, a4 = a5 = d5 = 0: W = O4, and axis 1 is Z0 through the origin.
         CHECK(there.poses.M_0[4].p.head<2>().norm() < 1e3 * kOnAxisTolerance);
         CHECK(there.det_J == Approx(0.0).margin(kKinematicsTol));
-        CHECK(max_abs(shoulder.q_singular - with_joint(with_joint(q, 2, shoulder.q_singular[1]),
-                                                       3, shoulder.q_singular[2])) == 0.0);
+        CHECK(max_abs(shoulder.q_singular - with_joint(with_joint(q, 2, shoulder.q_singular[1]), 3,
+                                                       shoulder.q_singular[2])) == 0.0);
         if (shoulder.within_limits)
             for (int j = 2; j <= 3; ++j) {
                 CHECK(shoulder.q_singular[j - 1] >= robot.joints[j - 1].limits.q_min);
@@ -289,8 +290,8 @@ TEST_CASE("Determinant range: the course robot's det J depends on q3 and q5 alon
     for (int joint = 1; joint <= 6; ++joint) {
         const DeterminantRange range = compute_determinant_range(robot, q, joint, 24);
         const std::vector<double> dets = compute_determinant_sweep(
-            robot, q, joint, {robot.joints[joint - 1].limits.q_min,
-                              robot.joints[joint - 1].limits.q_max});
+            robot, q, joint,
+            {robot.joints[joint - 1].limits.q_min, robot.joints[joint - 1].limits.q_max});
         CAPTURE(joint);
         CHECK(range.depends_on_joint == (joint == 3 || joint == 5));
         CHECK(range.smallest <= std::min(dets[0], dets[1]) + kKinematicsTol);

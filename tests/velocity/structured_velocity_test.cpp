@@ -20,7 +20,8 @@ using robomech::kKinematicsTol;
 using robomech::kMotionTol;
 using namespace robomech::test::dense;
 
-TEST_CASE("Screws, W, H and the Jacobian equal the course's dense 4x4 formulas", "[velocity][structured]") {
+TEST_CASE("Screws, W, H and the Jacobian equal the course's dense 4x4 formulas",
+          "[velocity][structured]") {
     test::RandomStates random(921);
     for (const Robot& robot : random.robots_under_test(load_default_robot())) {
         const int n = robot.dof();
@@ -37,9 +38,9 @@ TEST_CASE("Screws, W, H and the Jacobian equal the course's dense 4x4 formulas",
         Eigen::MatrixXd J_dense(6, n);
         for (int i = 1; i <= n; ++i) {
             const int k = joint_axis_frame(robot.convention, i);
-            const Eigen::Matrix4d L = to_frame(
-                poses.M_0[k].to_matrix(),
-                make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type).to_matrix());
+            const Eigen::Matrix4d L =
+                to_frame(poses.M_0[k].to_matrix(),
+                         make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type).to_matrix());
             const Eigen::Matrix4d W_rel = L * qd[i - 1];
             const Eigen::Matrix4d H_rel = L * qdd[i - 1] + W_rel * W_rel;
             H_0_dense += H_rel + 2.0 * W_0_dense * W_rel;

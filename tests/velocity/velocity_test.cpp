@@ -29,16 +29,16 @@ ChainVelocities velocities_at(const Robot& robot, const Eigen::VectorXd& q,
 // The largest difference between our W0i (and the ω, v_Oi read from it) and the twin's.
 double compare_with_twin(const Robot& robot, const SimbodyTwin& twin, const test::MotionState& s) {
     const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-    const ChainVelocities velocities =
-        compute_velocities(compute_screws(robot, poses), s.qd);
+    const ChainVelocities velocities = compute_velocities(compute_screws(robot, poses), s.qd);
     const TwinMotion motion = twin.calc_motion(s.q, s.qd, s.qdd);
     double largest = 0.0;
     for (int i = 1; i <= robot.dof(); ++i) {
         const TwinBodyMotion& body = motion.bodies[i];
-        largest =
-            std::max({largest, max_abs(make_angular_velocity(velocities.W_0[i].to_matrix()) - body.w_GB),
-                      max_abs(make_origin_velocity(velocities.W_0[i].to_matrix(), poses.M_0[i].to_matrix()) - body.v_GB),
-                      max_abs(velocities.W_0[i].to_matrix() - test::twin_velocity_matrix(body))});
+        largest = std::max(
+            {largest, max_abs(make_angular_velocity(velocities.W_0[i].to_matrix()) - body.w_GB),
+             max_abs(make_origin_velocity(velocities.W_0[i].to_matrix(), poses.M_0[i].to_matrix()) -
+                     body.v_GB),
+             max_abs(velocities.W_0[i].to_matrix() - test::twin_velocity_matrix(body))});
     }
     return largest;
 }
@@ -61,10 +61,11 @@ TEST_CASE("One revolute joint by hand: ω = q̇ z, the link's origin moves with 
     for (int k = 0; k < 20; ++k) {
         const double q = random.uniform(-3, 3), qd = random.uniform(-2, 2);
         const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Constant(1, q));
-        const ChainVelocities v = compute_velocities(compute_screws(robot, poses),
-                                                     Eigen::VectorXd::Constant(1, qd));
+        const ChainVelocities v =
+            compute_velocities(compute_screws(robot, poses), Eigen::VectorXd::Constant(1, qd));
         CAPTURE(q, qd);
-        CHECK(max_abs(make_angular_velocity(v.W_0[1].to_matrix()) - Eigen::Vector3d(0, 0, qd)) < 1e-15);
+        CHECK(max_abs(make_angular_velocity(v.W_0[1].to_matrix()) - Eigen::Vector3d(0, 0, qd)) <
+              1e-15);
         CHECK(max_abs(make_origin_velocity(v.W_0[1].to_matrix(), poses.M_0[1].to_matrix()) -
                       qd * 0.5 * Eigen::Vector3d(-std::sin(q), std::cos(q), 0)) < 1e-15);
         // The axis passes through the origin of frame 0: the body point there stands still.
@@ -97,9 +98,12 @@ TEST_CASE("Planar 2R by hand: the tip moves with the textbook's Jacobian", "[vel
         const Eigen::Vector3d tip_velocity(-l1 * s1 * s.qd[0] - l2 * s12 * w12,
                                            l1 * c1 * s.qd[0] + l2 * c12 * w12, 0.0);
         CAPTURE(s.q, s.qd);
-        CHECK(max_abs(make_origin_velocity(v.W_0[2].to_matrix(), poses.M_0[2].to_matrix()) - tip_velocity) < 1e-15);
-        CHECK(max_abs(make_angular_velocity(v.W_0[2].to_matrix()) - Eigen::Vector3d(0, 0, w12)) < 1e-15);
-        CHECK(max_abs(v.W_0[2].to_matrix() - v.W_0[1].to_matrix() - v.W_im1_i_in_0[2].to_matrix()) < 1e-15);
+        CHECK(max_abs(make_origin_velocity(v.W_0[2].to_matrix(), poses.M_0[2].to_matrix()) -
+                      tip_velocity) < 1e-15);
+        CHECK(max_abs(make_angular_velocity(v.W_0[2].to_matrix()) - Eigen::Vector3d(0, 0, w12)) <
+              1e-15);
+        CHECK(max_abs(v.W_0[2].to_matrix() - v.W_0[1].to_matrix() - v.W_im1_i_in_0[2].to_matrix()) <
+              1e-15);
     }
 }
 
@@ -173,7 +177,6 @@ TEST_CASE("W0i = Ṁ0i M0i⁻¹ by central differences of M0i(q(t))", "[velocity
 TEST_CASE("compute_velocities refuses a q̇ of the wrong size", "[velocity]") {
     const Robot robot = test::planar_2r(1, 1);
     const ChainPoses poses = compute_forward_kinematics(robot, Eigen::VectorXd::Zero(2));
-    CHECK_THROWS_AS(
-        compute_velocities(compute_screws(robot, poses), Eigen::VectorXd::Zero(3)),
-        std::invalid_argument);
+    CHECK_THROWS_AS(compute_velocities(compute_screws(robot, poses), Eigen::VectorXd::Zero(3)),
+                    std::invalid_argument);
 }
