@@ -7,12 +7,13 @@
 namespace robomech::symbolic {
 namespace {
 
-GiNaC::exmap make_joint_values(const ChainSymbols& symbols, const Eigen::VectorXd& q) {
+GiNaC::exmap make_joint_values(const ChainSymbols& symbols, const Eigen::VectorXd& q,
+                               const GiNaC::exmap& more) {
     if (q.size() != static_cast<Eigen::Index>(symbols.q.size()))
         throw std::invalid_argument("symbolic evaluate: " + std::to_string(q.size()) +
                                     " joint values for a chain of " +
                                     std::to_string(symbols.q.size()) + " joints");
-    GiNaC::exmap values;
+    GiNaC::exmap values = more;
     for (std::size_t i = 0; i < symbols.q.size(); ++i)
         values[symbols.q[i]] = GiNaC::numeric(q[static_cast<Eigen::Index>(i)]);
     return values;
@@ -33,13 +34,14 @@ GiNaC::ex expand_definitions(const GiNaC::ex& e, const ChainSymbols& symbols) {
     return e.subs(symbols.definitions);
 }
 
-double evaluate(const GiNaC::ex& e, const ChainSymbols& symbols, const Eigen::VectorXd& q) {
-    return evaluate_with(e, symbols, make_joint_values(symbols, q));
+double evaluate(const GiNaC::ex& e, const ChainSymbols& symbols, const Eigen::VectorXd& q,
+                const GiNaC::exmap& more) {
+    return evaluate_with(e, symbols, make_joint_values(symbols, q, more));
 }
 
 Eigen::MatrixXd evaluate(const GiNaC::matrix& m, const ChainSymbols& symbols,
-                         const Eigen::VectorXd& q) {
-    const GiNaC::exmap values = make_joint_values(symbols, q);
+                         const Eigen::VectorXd& q, const GiNaC::exmap& more) {
+    const GiNaC::exmap values = make_joint_values(symbols, q, more);
     Eigen::MatrixXd numbers(m.rows(), m.cols());
     for (unsigned r = 0; r < m.rows(); ++r)
         for (unsigned c = 0; c < m.cols(); ++c)

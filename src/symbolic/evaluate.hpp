@@ -15,10 +15,12 @@ namespace robomech::symbolic {
 // e with every named quantity replaced by its definition: an expression in q1..qn alone.
 GiNaC::ex expand_definitions(const GiNaC::ex& e, const ChainSymbols& symbols);
 
-// The value of e at joint values q (rad or m, size n). Throws std::invalid_argument when q has
+// The value of e at joint values q (rad or m, size n), with `more` giving any other symbol's
+// value (the joint rates of symbolic_dynamics.hpp). Throws std::invalid_argument when q has
 // the wrong size or e does not evaluate to a real number there (a symbol left undefined).
-double evaluate(const GiNaC::ex& e, const ChainSymbols& symbols, const Eigen::VectorXd& q);
+double evaluate(const GiNaC::ex& e, const ChainSymbols& symbols, const Eigen::VectorXd& q,
+                const GiNaC::exmap& more = {});
 Eigen::MatrixXd evaluate(const GiNaC::matrix& m, const ChainSymbols& symbols,
-                         const Eigen::VectorXd& q);
+                         const Eigen::VectorXd& q, const GiNaC::exmap& more = {});
 
 }  // namespace robomech::symbolic

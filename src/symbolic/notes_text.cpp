@@ -18,10 +18,13 @@ struct Spelling {
 // The decimal of an exact rational with a power-of-ten denominator (4/5 -> "0.8", as the robot
 // file wrote it); GiNaC's own spelling otherwise.
 std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
-    if (n.is_rational() && !n.is_integer())
+    if (n.is_rational() && !n.is_integer()) {
         for (int places = 1; places <= 12; ++places)
             if ((GiNaC::numeric(10).power(places) / n.denom()).is_integer())
                 return fmt::format("{:.{}f}", n.to_double(), places);
+        // A binary fraction of a computed number: six significant digits, as a table would.
+        return fmt::format("{:.6g}", n.to_double());
+    }
     std::ostringstream text;
     if (spelling.latex)
         GiNaC::ex(n).print(GiNaC::print_latex(text));

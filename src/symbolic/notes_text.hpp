@@ -18,7 +18,8 @@ namespace robomech::symbolic {
 // to hundreds of terms, which teach nothing on a page (the library computes them all the same).
 constexpr int kMaxPrintedJoints = 7;
 
-// Ci and Si for cos(qi) and sin(qi), the named lengths by name, exact decimals as decimals.
+// Ci and Si for cos(qi) and sin(qi), the named lengths by name, exact decimals as decimals and
+// any other fraction to six significant digits (to_plain keeps it exact).
 std::string to_notes_text(const GiNaC::ex& e, const ChainSymbols& symbols);
 // The same in LaTeX: C_{1} S_{4}, the decimals kept (0.8, not \frac{4}{5}).
 std::string to_latex(const GiNaC::ex& e, const ChainSymbols& symbols);

@@ -24,7 +24,7 @@ struct CosSin {
 CosSin make_cos_sin(double angle) {
     const double quarter_turns = std::round(angle / (0.5 * kPi));
     if (std::abs(angle - quarter_turns * 0.5 * kPi) > kRightAngleTol)
-        return {GiNaC::numeric(std::cos(angle)), GiNaC::numeric(std::sin(angle))};
+        return {make_exact_number(std::cos(angle)), make_exact_number(std::sin(angle))};
     switch (((static_cast<long>(quarter_turns) % 4) + 4) % 4) {
         case 0:
             return {1, 0};
@@ -126,7 +126,34 @@ GiNaC::ex make_exact_number(double x) {
             4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)))
             return GiNaC::numeric(static_cast<long>(scaled)) / GiNaC::numeric(scale);
     }
-    return GiNaC::numeric(x);
+    // Not a short decimal (a payload's combined centre of mass, a cosine): the binary fraction
+    // the double holds, exactly, so that sums cancel exactly (Ci² + Si² = 1 still applies).
+    int exponent = 0;
+    const double mantissa = std::frexp(x, &exponent);  // x = mantissa · 2^exponent
+    const long integer = static_cast<long>(std::ldexp(mantissa, 53));
+    return GiNaC::numeric(integer) * GiNaC::numeric(2).power(exponent - 53);
+}
+
+GiNaC::ex collapse_definitions(const GiNaC::ex& e, const ChainSymbols& symbols) {
+    GiNaC::exmap by_name;
+    for (const auto& [name, definition] : symbols.definitions)
+        for (const GiNaC::symbol& q : symbols.q)
+            // name == q + a, a a number: q = name - a.
+            if (definition.has(q) && (definition - q).info(GiNaC::info_flags::numeric))
+                by_name[q] = name - (definition - q);
+    return GiNaC::expand(e.subs(by_name));
+}
+
+GiNaC::matrix invert_rigid(const GiNaC::matrix& pose) {
+    GiNaC::matrix inverse = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(4));
+    for (unsigned r = 0; r < 3; ++r) {
+        inverse(r, 3) = 0;
+        for (unsigned c = 0; c < 3; ++c) {
+            inverse(r, c) = pose(c, r);
+            inverse(r, 3) -= pose(c, r) * pose(c, 3);
+        }
+    }
+    return inverse;
 }
 
 SymbolicChainPoses compute_symbolic_forward_kinematics(const Robot& robot,

@@ -4,11 +4,11 @@
 // library (model/dh.hpp holds the closed form both follow). A revolute joint's cosine and sine
 // are written cos(qi), sin(qi) and printed as the notes' Ci, Si (symbolic/notes_text.hpp); a DH
 // offset that is a multiple of 90° is folded in exactly (cos(q4 + 270°) = S4), any other offset
-// keeps its cosine and sine as numbers. A prismatic joint's length di = qi + d is either written
-// out or named (the notes' h and w); every named quantity has its definition in `symbols`, so an
-// expression can always be evaluated back to numbers (symbolic/evaluate.hpp).
-// Tests: tests/symbolic/symbolic_chain_test.cpp (every entry equals the numeric chain at 1000
-// random configurations of several robots, to kKinematicsTol).
+// keeps its cosine and sine as (exact) numbers. A prismatic joint's length di = qi + d is either
+// written out or named (the notes' h and w); every named quantity has its definition in `symbols`,
+// so an expression can always be evaluated back to numbers (symbolic/evaluate.hpp). Tests:
+// tests/symbolic/symbolic_chain_test.cpp (every entry equals the numeric chain at 1000 random
+// configurations of several robots, to kKinematicsTol).
 #pragma once
 
 #include <ginac/ginac.h>
@@ -56,11 +56,19 @@ struct SymbolicChainPoses {
 SymbolicChainPoses compute_symbolic_forward_kinematics(const Robot& robot,
                                                        const SymbolStyle& style = {});
 
+// e with each joint variable that a named length stands for written by that name (q2 -> h - 0.8
+// when h == q2 + 0.8): the form a derivative in the q alone reads as in the notes.
+GiNaC::ex collapse_definitions(const GiNaC::ex& e, const ChainSymbols& symbols);
+
+// The inverse of a rigid pose [R p; 0 1]: [Rᵀ -Rᵀp; 0 1] (no division appears).
+GiNaC::matrix invert_rigid(const GiNaC::matrix& pose);
+
 // The joint variables of the revolute joints: those whose cos and sin the forms hold.
 std::vector<GiNaC::symbol> revolute_variables(const Robot& robot, const ChainSymbols& symbols);
 
-// A number of the robot file as an exact rational when it is a decimal of at most nine places
-// (0.8 -> 4/5), else as the floating-point number it is.
+// A number of the robot file as an exact rational: the decimal it reads as when it has at most
+// nine places (0.8 -> 4/5), else the binary fraction the double holds. Exact either way, so
+// that the forms' sums cancel exactly; notes_text.hpp prints the second kind rounded.
 GiNaC::ex make_exact_number(double x);
 
 }  // namespace robomech::symbolic

@@ -38,15 +38,8 @@ GiNaC::matrix compute_symbolic_relative_pose(const Robot& robot, const SymbolicC
                                              int i, int j) {
     check_frame(poses, i);
     check_frame(poses, j);
-    const GiNaC::matrix R_0_i = rotation_of(poses.M_0[i]);
-    const GiNaC::matrix R_i_0 = R_0_i.transpose();
-    const GiNaC::matrix p_in_i = R_i_0.mul(column_of(poses.M_0[i], 3)).mul_scalar(-1);
-    GiNaC::matrix M_i_0 = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(4));
-    for (unsigned r = 0; r < 3; ++r) {
-        for (unsigned c = 0; c < 3; ++c) M_i_0(r, c) = R_i_0(r, c);
-        M_i_0(r, 3) = p_in_i(r, 0);
-    }
-    return simplify_trig(M_i_0.mul(poses.M_0[j]), revolute_variables(robot, poses.symbols));
+    return simplify_trig(invert_rigid(poses.M_0[i]).mul(poses.M_0[j]),
+                         revolute_variables(robot, poses.symbols));
 }
 
 GiNaC::matrix compute_symbolic_jacobian(const Robot& robot, const SymbolicChainPoses& poses) {

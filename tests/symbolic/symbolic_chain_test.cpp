@@ -115,6 +115,13 @@ TEST_CASE("a plain string reads back to the same M0t, and a stray name is refuse
 }
 
 TEST_CASE("simplify_trig uses C² + S² = 1 in the direction that shortens") {
+    // Two angles folded in turn, whichever comes first in the list.
+    const GiNaC::symbol a("a"), b("b");
+    const GiNaC::ex nested = GiNaC::pow(GiNaC::sin(a), 2) * GiNaC::pow(GiNaC::cos(b), 2) +
+                             GiNaC::pow(GiNaC::sin(a), 2) * GiNaC::pow(GiNaC::sin(b), 2) +
+                             GiNaC::pow(GiNaC::cos(a), 2);
+    CHECK((simplify_trig(nested, {a, b}) - 1).is_zero());
+    CHECK((simplify_trig(nested, {b, a}) - 1).is_zero());
     const GiNaC::symbol q("q");
     const std::vector<GiNaC::symbol> angles{q};
     CHECK((simplify_trig(GiNaC::pow(GiNaC::cos(q), 2) + GiNaC::pow(GiNaC::sin(q), 2), angles) - 1)
@@ -131,8 +138,9 @@ TEST_CASE("make_exact_number keeps the robot file's decimals exact") {
     CHECK((make_exact_number(0.8) - GiNaC::numeric(4, 5)).is_zero());
     CHECK((make_exact_number(-0.15) - GiNaC::numeric(-3, 20)).is_zero());
     CHECK((make_exact_number(2.0) - 2).is_zero());
-    // An irrational stays the floating-point number it is.
+    // Any other double: the binary fraction it holds, exactly.
     const GiNaC::ex root = make_exact_number(std::sqrt(2.0));
     REQUIRE(GiNaC::is_a<GiNaC::numeric>(root));
-    CHECK(!GiNaC::ex_to<GiNaC::numeric>(root).is_rational());
+    CHECK(GiNaC::ex_to<GiNaC::numeric>(root).is_rational());
+    CHECK(GiNaC::ex_to<GiNaC::numeric>(root).to_double() == std::sqrt(2.0));
 }
