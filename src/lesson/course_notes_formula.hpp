@@ -5,18 +5,37 @@
 // printer (course_notes_report.hpp) judges and prints any Part's table at a state.
 #pragma once
 
+#include <ginac/ginac.h>
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "symbolic/symbolic_chain.hpp"
+
 namespace robomech {
+
+// Both readings of a formula as expressions (symbolic/), for a judgement that no choice of
+// numbers can fool: at Qin h = w, so a w printed where h belongs agrees in value there, but
+// w - h does not simplify to 0.
+struct SymbolicReadings {
+    GiNaC::matrix printed, correct;     // of the same size (a scalar is 1x1)
+    symbolic::ChainSymbols symbols;     // what they are written in (names and their definitions)
+    std::vector<GiNaC::symbol> angles;  // the revolute variables, for Ci² + Si² = 1
+};
+
+// Entry by entry, printed - correct with every named quantity replaced by its definition and
+// simplified: "" where it is 0, else the difference as the notes would write it ("(3,4): w - h"
+// for a matrix, the bare expression for a scalar). Empty when they are equal.
+std::vector<std::string> compare_symbolically(const SymbolicReadings& readings);
 
 // `printed_value` and `correct_value` evaluate both readings at a state, as matrices of the same
 // size (a scalar is 1x1); both are empty when the slip is in the words rather than in a formula
-// that can be evaluated. The strings are plain UTF-8 for the reader; a symbolic form of each
-// reading (an expression a computer-algebra system can compare) would sit next to them.
+// that can be evaluated. `symbolic`, where given, writes both readings as expressions; the
+// judgement is then symbolic (the numbers are still shown). The strings are plain UTF-8 for the
+// reader.
 template <typename State>
 struct CourseNotesFormula {
     std::string name;     // what it computes: "M34", "case 2 time (triangular)", ...
@@ -25,6 +44,7 @@ struct CourseNotesFormula {
     std::string slip;     // what is wrong, in one line; empty when the printed formula is right
     std::function<Eigen::MatrixXd(const State&)> printed_value;
     std::function<Eigen::MatrixXd(const State&)> correct_value;
+    std::function<SymbolicReadings()> symbolic;
 };
 
 // A formula judged at one state: `difference` is the largest absolute gap between the printed and
@@ -37,6 +57,9 @@ struct EvaluatedFormula {
     bool agrees = true;  // the gap is round-off: at most kAgreementTol of max(1, |correct value|)
     std::string unit;    // of the values (" m", " s", ...), for a line that shows them
     std::string where;   // the state in words, for a line that shows the values
+    // The symbolic judgement, where the formula has one: it decides whether the slip shows.
+    bool judged_symbolically = false;
+    std::vector<std::string> symbolic_difference;  // compare_symbolically's; empty: identical
 };
 
 // The largest gap still read as round-off, relative to max(1, |correct value|).
@@ -50,8 +73,12 @@ EvaluatedFormula evaluate_course_notes_formula(const CourseNotesFormula<State>& 
     e.printed = f.printed;
     e.correct = f.correct;
     e.slip = f.slip;
+    if (f.symbolic) {
+        e.judged_symbolically = true;
+        e.symbolic_difference = compare_symbolically(f.symbolic());
+    }
     if (!f.printed_value) {
-        e.agrees = f.slip.empty();
+        e.agrees = e.judged_symbolically ? e.symbolic_difference.empty() : f.slip.empty();
         return e;
     }
     e.evaluated = true;

@@ -7,16 +7,29 @@
 
 #include "lesson/json_values.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 
 namespace robomech {
 namespace {
 
+// Whether the two readings differ: symbolically where the formula has symbolic readings (a
+// coincidence of numbers at this state cannot hide a slip then), else in value here.
+bool readings_differ(const EvaluatedFormula& f) {
+    if (f.judged_symbolically) return !f.symbolic_difference.empty();
+    return f.evaluated && !f.agrees;
+}
+
 // A formula marked right whose readings disagree is a transcription error; it is reported too.
 bool slip_shows(const EvaluatedFormula& f) {
-    return f.slip.empty() ? f.evaluated && !f.agrees : !f.evaluated || !f.agrees;
+    if (f.slip.empty()) return readings_differ(f);
+    return f.judged_symbolically ? readings_differ(f) : !f.evaluated || !f.agrees;
 }
 
 std::string verdict(const EvaluatedFormula& f) {
+    if (f.judged_symbolically) {
+        if (f.symbolic_difference.empty()) return "identical";
+        return f.evaluated && f.agrees ? "differs (not in value here)" : "differs";
+    }
     if (f.evaluated) return f.agrees ? "agrees" : fmt::format("off by {:.4g}", f.difference);
     return f.slip.empty() ? "right" : "wording";
 }
@@ -27,11 +40,24 @@ nlohmann::json value_json(const EvaluatedFormula& f, const Eigen::MatrixXd& valu
     return to_json_rows(value);
 }
 
+// "  symbolically, printed - correct = ..." per differing entry, wrapped at 96 columns.
+std::string describe_symbolic_difference(const EvaluatedFormula& f) {
+    std::string text;
+    for (const std::string& entry : f.symbolic_difference) {
+        const std::string label = "  symbolically, printed - correct: ";
+        text +=
+            (text.empty() ? "" : "\n") + label + wrap_expression(entry, 96 - label.size(), 96, 6);
+    }
+    return text;
+}
+
 }  // namespace
 
 std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormula& f) {
     if (!slip_shows(f)) return "";
     const std::string head = fmt::format("Course notes, Part {}, {}: ", layout.part, f.name);
+    if (f.slip.empty() && f.judged_symbolically)
+        return head + "marked right, but its two readings differ (a transcription error).";
     if (f.slip.empty())
         return head + fmt::format(
                           "marked right, but its two readings differ here by {:.4g} (a "
@@ -70,26 +96,34 @@ nlohmann::json print_course_notes(const CourseNotesLayout& layout,
     std::string right_ones;
     for (const EvaluatedFormula& f : formulas) {
         rows.push_back({f.name, f.printed, verdict(f)});
-        const std::string line = make_slip_line(layout, f);
+        std::string line = make_slip_line(layout, f);
+        if (!line.empty() && !f.symbolic_difference.empty())
+            line += "\n" + describe_symbolic_difference(f);
         if (!line.empty()) slips.push_back(line);
         if (f.slip.empty()) right_ones += (right_ones.empty() ? "" : "; ") + f.name;
-        notes_json.push_back({{"name", f.name},
-                              {"printed", f.printed},
-                              {"correct", f.correct},
-                              {"slip", f.slip},
-                              {"difference", f.difference},
-                              {"printed_value", value_json(f, f.printed_value)},
-                              {"correct_value", value_json(f, f.correct_value)}});
+        notes_json.push_back(
+            {{"name", f.name},
+             {"printed", f.printed},
+             {"correct", f.correct},
+             {"slip", f.slip},
+             {"difference", f.difference},
+             {"printed_value", value_json(f, f.printed_value)},
+             {"correct_value", value_json(f, f.correct_value)},
+             {"symbolic_difference",
+              f.judged_symbolically ? nlohmann::json(f.symbolic_difference) : nullptr}});
     }
     if (layout.overview_table) {
         print_table({"quantity", "as printed", "here"}, rows);
         std::cout << '\n';
     }
     for (const std::string& line : slips) {
+        const std::size_t symbolic_part = line.find('\n');
+        const std::string head = line.substr(0, symbolic_part);
         if (layout.detail == SlipLineDetail::SlipOnly)
-            print_paragraph(line);
+            print_paragraph(head);
         else
-            std::cout << line << '\n';
+            std::cout << head << '\n';
+        if (symbolic_part != std::string::npos) std::cout << line.substr(symbolic_part + 1) << '\n';
     }
     if (slips.empty() && !layout.when_none_shows.empty())
         std::cout << layout.when_none_shows << '\n';
