@@ -14,6 +14,14 @@ add_library(robomech_report_library STATIC ${ROBOMECH_REPORT_SOURCES})
 target_link_libraries(robomech_report_library PUBLIC robomech_answers robomech_core robomech_io
   nlohmann_json::nlohmann_json PRIVATE robomech_lesson fmt::fmt)
 
+# KaTeX (Debian's libjs-katex) renders the lessons' symbolic forms; the report copies it beside
+# the page (report_math.hpp), so the page needs no network.
+find_path(ROBOMECH_KATEX_DIR katex.min.js PATHS /usr/share/javascript/katex NO_DEFAULT_PATH)
+if(ROBOMECH_KATEX_DIR)
+  target_compile_definitions(robomech_report_library PRIVATE
+    ROBOMECH_KATEX_DIR="${ROBOMECH_KATEX_DIR}")
+endif()
+
 add_executable(robomech_report robomech_report_main.cpp)
 target_link_libraries(robomech_report PRIVATE robomech_report_library robomech_io fmt::fmt
   CLI11::CLI11)

@@ -20,6 +20,7 @@
 #include "lesson/course_notes.hpp"
 #include "math/input_error.hpp"
 #include "math/units.hpp"
+#include "report/report_math.hpp"
 #include "report/report_page.hpp"
 
 namespace robomech {
@@ -179,6 +180,7 @@ ReportSummary run_lessons_and_write_page(const ReportOptions& options, const Rob
             lesson.run.seconds, lesson.figures.size(), lesson.figures.size() == 1 ? "" : "s");
         content.lessons.push_back(std::move(lesson));
     }
+    copy_katex(report_folder.string());
     write_file_atomically(index_path, make_report_html(content), "the report");
     return summary;
 }

@@ -8,6 +8,7 @@
 
 #include "report/html.hpp"
 #include "report/lesson_sections.hpp"
+#include "report/report_math.hpp"
 
 namespace robomech {
 namespace {
@@ -16,6 +17,8 @@ using nlohmann::json;
 
 // Inlined, so the page needs no second file and no network.
 const char* const kStyle = R"css(
+.forms { overflow-x: auto; }
+.form { margin: 0.4em 0; }
 :root { --ink: #1d2430; --muted: #5b6676; --line: #d5dae2; --pass: #17733a; --fail: #b3261e;
         --pass-bg: #e6f4ea; --fail-bg: #fce8e6; --accent: #1f4e8c; --code-bg: #f5f7fa; }
 * { box-sizing: border-box; }
@@ -258,6 +261,7 @@ std::string lesson_section(const ReportContent& content, const ReportLesson& les
     if (run.json) {
         const SectionContext context{content.robot, content.course_robot, content.paul_mismatch};
         out += make_lesson_body(context, run.program.name, *run.json);
+        out += make_symbolic_forms_html(*run.json);
     }
     if (!lesson.figures.empty()) {
         out += "<h3>Figures</h3>\n<div class=\"figures\">\n";
@@ -303,6 +307,7 @@ std::string make_report_html(const ReportContent& content) {
         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
         "<link rel=\"icon\" href=\"data:,\">\n";
     out += "<title>" + html::escape("robomech report — " + content.robot.name) + "</title>\n";
+    out += katex_head_html();
     out += std::string("<style>") + kStyle + "</style>\n</head>\n<body>\n";
     out += "<header class=\"page\"><h1>" +
            html::escape("robomech: the mechanics of robot manipulators, step by step") +
@@ -334,7 +339,7 @@ std::string make_report_html(const ReportContent& content) {
     out += "<footer><p>Made by <code>" + html::escape(content.command_line) +
            "</code>. SI units in the JSON files; the tables show revolute joints in degrees and "
            "prismatic ones in metres, as the course does.</p></footer>\n";
-    out += "</main>\n</body>\n</html>\n";
+    out += "</main>\n" + katex_render_script() + "</body>\n</html>\n";
     return out;
 }
 
