@@ -207,6 +207,36 @@ TEST_CASE("report executable: the report builds from an empty output folder, all
     fs::remove_all(folder);
 }
 
+TEST_CASE("report executable: the symbolic forms render as mathematics, offline, with KaTeX") {
+    REQUIRE(fs::exists(kChromium));
+    const fs::path folder = test::make_temporary_folder("report-math");
+    const fs::path output = folder / "out";
+    const auto result = test::run_program(kReport, {"--output", output.string(), "--no-figures"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    const fs::path index = output / "report" / "index.html";
+    const std::string html = read_text(index);
+    const std::size_t forms = count_of(html, "<span class=\"math\"");
+    CHECK(forms >= 8);  // lesson 1 alone has M01 ... M06 and M0t
+    CHECK(fs::exists(output / "report" / "katex" / "katex.min.js"));
+    // Offline: the page loads nothing from the network (a new profile, no proxy: a remote URL
+    // would fail and log). After the load every .math element holds KaTeX's rendering.
+    const auto loaded = run_chromium(index, {"--virtual-time-budget=20000", "--dump-dom"});
+    INFO(loaded.err);
+    CHECK(console_messages(loaded.err).empty());
+    CHECK(count_of(loaded.out, "<span class=\"katex-display\"") == forms);
+    CHECK(count_of(loaded.out, "katex-error") == 0);
+    CHECK(loaded.out.find("$$") == std::string::npos);
+    CHECK(html.find("http://") == std::string::npos);
+    CHECK(html.find("https://") == std::string::npos);
+    // A screenshot of the first lesson's forms, for the eye (kept in the test's folder).
+    const fs::path shot = folder / "forms.png";
+    run_chromium(fs::path(index.string() + "#lesson01_dh_frames"),
+                 {"--window-size=1280,2400", "--hide-scrollbars", "--screenshot=" + shot.string()});
+    CHECK(fs::exists(shot));
+    fs::remove_all(folder);
+}
+
 TEST_CASE(
     "report executable: with figures, the page loads in headless Chromium with every figure") {
     REQUIRE(fs::exists(kChromium));  // Debian's chromium, installed by scripts/setup.sh
