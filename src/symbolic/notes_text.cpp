@@ -11,13 +11,22 @@ namespace robomech::symbolic {
 namespace {
 
 // How a written expression looks: the notes' text ("0.1*C1*S5") or LaTeX ("0.1 C_{1} S_{5}").
+// The plain spelling is GiNaC's own syntax (exact rationals, cos(q1)), but written by this
+// writer too: GiNaC's operator<< orders terms by hashes that change from run to run, and a
+// lesson's JSON must be the same bytes every time.
 struct Spelling {
     bool latex = false;
+    bool plain = false;
 };
 
 // The decimal of an exact rational with a power-of-ten denominator (4/5 -> "0.8", as the robot
 // file wrote it); GiNaC's own spelling otherwise.
 std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
+    if (spelling.plain) {
+        std::ostringstream exact;  // "4/5", "-3", the binary fractions in full
+        exact << n;
+        return exact.str();
+    }
     if (n.is_rational() && !n.is_integer()) {
         for (int places = 1; places <= 12; ++places)
             if ((GiNaC::numeric(10).power(places) / n.denom()).is_integer())
@@ -35,17 +44,27 @@ std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
 
 // Where a factor stands in a product: the notes write the trigonometric abbreviations in joint
 // order (C1 before S1 before C4), then the lengths by name.
+std::string write(const GiNaC::ex& e, const Spelling& spelling);
+
+// The plain spelling's functions: cos(q4) ranks as C4 would, so both spellings share one order.
+// Anything else (a sum in a product, another function) ranks by its own text: a fixed order,
+// whatever GiNaC's.
 std::tuple<int, int, std::string> factor_rank(const GiNaC::ex& factor) {
     const GiNaC::ex base = GiNaC::is_a<GiNaC::power>(factor) ? factor.op(0) : factor;
-    if (!GiNaC::is_a<GiNaC::symbol>(base)) return {2, 0, ""};
+    if (GiNaC::is_a<GiNaC::function>(base) && base.nops() == 1 &&
+        GiNaC::is_a<GiNaC::symbol>(base.op(0))) {
+        const std::string function = GiNaC::ex_to<GiNaC::function>(base).get_name();
+        const std::string variable = GiNaC::ex_to<GiNaC::symbol>(base.op(0)).get_name();
+        if ((function == "cos" || function == "sin") && variable.size() > 1 && variable[0] == 'q')
+            return {0, std::stoi(variable.substr(1)) * 2 + (function == "sin"), variable};
+    }
+    if (!GiNaC::is_a<GiNaC::symbol>(base)) return {2, 0, write(base, Spelling{false, true})};
     const std::string name = GiNaC::ex_to<GiNaC::symbol>(base).get_name();
     const bool abbreviation = name.size() > 1 && (name[0] == 'C' || name[0] == 'S') &&
                               std::all_of(name.begin() + 1, name.end(), ::isdigit);
     if (abbreviation) return {0, std::stoi(name.substr(1)) * 2 + (name[0] == 'S'), name};
     return {1, 0, name};
 }
-
-std::string write(const GiNaC::ex& e, const Spelling& spelling);
 
 std::string write_bracketed(const GiNaC::ex& e, const Spelling& spelling) {
     const bool compound = GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) ||
@@ -112,9 +131,17 @@ std::string write(const GiNaC::ex& e, const Spelling& spelling) {
     if (GiNaC::is_a<GiNaC::add>(e)) return write_sum(e, spelling);
     if (GiNaC::is_a<GiNaC::mul>(e)) return write_product(e, spelling);
     if (GiNaC::is_a<GiNaC::power>(e)) {
-        const std::string exponent = write(e.op(1), spelling);
+        std::string exponent = write(e.op(1), spelling);
+        if (spelling.plain && !e.op(1).info(GiNaC::info_flags::posint))
+            exponent = "(" + exponent + ")";
         return write_bracketed(e.op(0), spelling) +
                (spelling.latex ? "^{" + exponent + "}" : "^" + exponent);
+    }
+    if (spelling.plain && GiNaC::is_a<GiNaC::function>(e)) {
+        std::string text = GiNaC::ex_to<GiNaC::function>(e).get_name() + "(";
+        for (std::size_t k = 0; k < e.nops(); ++k)
+            text += (k ? "," : "") + write(e.op(k), spelling);
+        return text + ")";
     }
     std::ostringstream text;  // a function the notes have no abbreviation for: GiNaC's spelling
     if (spelling.latex)
@@ -146,9 +173,7 @@ std::string to_latex(const GiNaC::ex& e, const ChainSymbols& symbols) {
 }
 
 std::string to_plain(const GiNaC::ex& e, const ChainSymbols& symbols) {
-    std::ostringstream text;
-    text << e.subs(symbols.definitions);
-    return text.str();
+    return write(GiNaC::expand(e.subs(symbols.definitions)), Spelling{false, true});
 }
 
 GiNaC::ex parse_plain(const std::string& text, const ChainSymbols& symbols) {
