@@ -5,6 +5,8 @@
 // M(i-1,i)(q_i) = Rz(θi) Tz(di) Tx(ai) Rx(αi) follows from its row of the DH table, how the
 // chain M0i = M0,i-1 M(i-1,i) gives every frame in the base frame, and how the tool frame
 // M0t = M06 M6t yields the TCP position and the tool's Euler angles (XYZ, ZXZ, ZYZ).
+// The same chain is then derived in symbols as the notes do it by hand (Ci = cos qi, Si = sin qi,
+// the course robot's h and w), for any robot of up to symbolic::kMaxPrintedJoints joints.
 // Every matrix is then compared with the pose of the same body in an independent Simbody model
 // whose motion comes from Simbody's own mobilizers.
 // The figure, output/lesson01_dh_frames/robot_dh_frames.png, shows the robot at the configuration
@@ -26,6 +28,7 @@
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
@@ -34,6 +37,7 @@
 #include "model/dh.hpp"
 #include "render/robot_renderer.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/symbolic_chain.hpp"
 
 namespace {
 
@@ -79,11 +83,15 @@ void print_euler_angles(const std::vector<ToolEulerAngles>& tool_angles) {
                            a[1] * kDegreesPerRadian, a[2] * kDegreesPerRadian);
     };
     std::vector<std::vector<std::string>> rows;
-    for (const ToolEulerAngles& tool : tool_angles)
+    std::string singular;  // below the table, which stays within 96 columns
+    for (const ToolEulerAngles& tool : tool_angles) {
         rows.push_back({to_string(tool.convention), show(tool.angles.branch_1),
-                        show(tool.angles.branch_2),
-                        tool.angles.singular ? "singular: only φ±ψ defined, ψ set to 0" : ""});
-    print_table({"convention", "(φ, θ, ψ) branch 1", "(φ, θ, ψ) branch 2", ""}, rows);
+                        show(tool.angles.branch_2)});
+        if (tool.angles.singular) singular += (singular.empty() ? "" : ", ") + to_string(tool.convention);
+    }
+    print_table({"convention", "(φ, θ, ψ) branch 1", "(φ, θ, ψ) branch 2"}, rows);
+    if (!singular.empty())
+        std::cout << "singular here: " << singular << " (only φ±ψ defined, ψ set to 0)\n";
 }
 
 // Step 1: the rules that place the frames, in the robot's convention.
@@ -118,7 +126,8 @@ void step_dh_table(Chapter& chapter, const Robot& robot) {
 void step_joint_matrices(Chapter& chapter, const Robot& robot, const Eigen::VectorXd& q,
                          const ChainPoses& poses) {
     chapter.step("The joint matrices M(i-1,i)(qi)");
-    std::cout << "Configuration: " << format_joint_values(robot, q) << "\n\n";
+    const std::string values = format_joint_values(robot, q);  // on its own line when long
+    std::cout << "Configuration:" << (values.size() > 80 ? "\n  " : " ") << values << "\n\n";
     for (int i = 1; i <= robot.dof(); ++i) {
         const Joint& joint = robot.joints[i - 1];
         std::cout << fmt::format("θ{} = {:.4f}°, d{} = {:.4f} m, a = {:g} m, α = {:g}°\n", i,
@@ -152,7 +161,45 @@ std::vector<ToolEulerAngles> step_tool_frame(Chapter& chapter, const ChainPoses&
     return tool_angles;
 }
 
-// Step 6 (the course robot only): where the course notes print something else.
+// The general joint matrix of the robot's convention, as the notes write it (Cθi = cos θi, ...).
+void print_general_joint_matrix(const Robot& robot) {
+    if (robot.convention == DhConvention::Standard)
+        std::cout << "M(i-1,i) = Rz(θi) Tz(di) Tx(ai) Rx(αi) =\n"
+                     "  [ Cθi  -Sθi·Cαi   Sθi·Sαi  ai·Cθi ]\n"
+                     "  [ Sθi   Cθi·Cαi  -Cθi·Sαi  ai·Sθi ]\n"
+                     "  [ 0     Sαi       Cαi      di     ]\n"
+                     "  [ 0     0         0        1      ]\n";
+    else
+        std::cout << "M(i-1,i) = Rx(αi-1) Tx(ai-1) Rz(θi) Tz(di) =\n"
+                     "  [ Cθi       -Sθi        0        ai-1       ]\n"
+                     "  [ Sθi·Cαi-1  Cθi·Cαi-1  -Sαi-1  -Sαi-1·di ]\n"
+                     "  [ Sθi·Sαi-1  Cθi·Sαi-1   Cαi-1   Cαi-1·di  ]\n"
+                     "  [ 0          0           0       1          ]\n";
+}
+
+// Step 6: the same chain in symbols, as the notes derive it: each row of the table put into the
+// general matrix, then the products. Returns the forms for the JSON ("symbolic",
+// "symbolic_latex"), every one also evaluable in q.
+nlohmann::json step_symbolic_chain(Chapter& chapter, const Robot& robot) {
+    chapter.step("The chain in symbols: M(i-1,i), M0i and M0t in Ci and Si");
+    print_general_joint_matrix(robot);
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    SymbolicForms forms(chain.symbols);
+    std::cout << "\nIn the robot's symbols: " << forms.describe_symbols() << "\n\n";
+    for (int i = 1; i <= robot.dof(); ++i) {
+        forms.print(frame_pair(i), chain.M_im1_i[i]);
+        std::cout << '\n';
+    }
+    for (int i = 2; i <= robot.dof(); ++i) {  // M01 = M(0,1), printed above
+        forms.print(fmt::format("M0{}", i), chain.M_0[i]);
+        std::cout << '\n';
+    }
+    forms.print("M0t", chain.M_0_t);
+    return forms.to_json();
+}
+
+// Step 7 (the course robot only): where the course notes print something else.
 void step_course_notes_matrices(Chapter& chapter, const Robot& robot, const Eigen::VectorXd& q,
                                 const ChainPoses& poses) {
     chapter.step("The course notes' printed matrices at this configuration");
@@ -215,7 +262,8 @@ nlohmann::json draw_dh_frames_picture(const LessonCli& cli, const Robot& robot,
 
 void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
                        const ChainPoses& poses, const std::vector<ToolEulerAngles>& tool_angles,
-                       const SimbodyCrossCheck& simbody, const nlohmann::json& figures) {
+                       const SimbodyCrossCheck& simbody, const nlohmann::json& figures,
+                       const nlohmann::json& symbolic_forms) {
     nlohmann::json M_0_i = nlohmann::json::array(), M_im1_i = nlohmann::json::array();
     for (int i = 1; i <= robot.dof(); ++i) {
         M_0_i.push_back(to_json_rows(poses.M_0[i].to_matrix()));
@@ -239,7 +287,7 @@ void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::Ve
                             {"alpha", joint.dh.alpha()},
                             {"q_min", joint.limits.q_min},
                             {"q_max", joint.limits.q_max}});
-    cli.write_json({{"lesson", "lesson01_dh_frames"},
+    nlohmann::json document = {{"lesson", "lesson01_dh_frames"},
                     {"robot", robot.name},
                     {"units", "SI: rad, m"},
                     {"q", to_json_array(q)},
@@ -255,7 +303,9 @@ void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::Ve
                     {"simbody_max_abs_diff", simbody.largest_frame_difference},
                     {"cross_checks", simbody.checks.to_json()},
                     {"all_passed", simbody.checks.all_passed()},
-                    {"figures", figures}});
+                    {"figures", figures}};
+    document.update(symbolic_forms);  // "symbolic", "symbolic_latex"; absent beyond the limit
+    cli.write_json(document);
 }
 
 // The chapter's outline: one step per printed section.
@@ -271,11 +321,14 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     step_joint_matrices(chapter, robot, q, poses);
     step_frames_in_base(chapter, poses);
     const std::vector<ToolEulerAngles> tool_angles = step_tool_frame(chapter, poses);
+    const nlohmann::json symbolic_forms = prints_symbolic_forms(robot)
+                                              ? step_symbolic_chain(chapter, robot)
+                                              : nlohmann::json::object();
     if (is_course_robot(robot)) step_course_notes_matrices(chapter, robot, q, poses);
     const SimbodyCrossCheck simbody =
         step_simbody_cross_check(chapter, robot, q, poses, tool_angles);
     const nlohmann::json figures = draw_dh_frames_picture(cli, robot, q);
-    write_lesson_json(cli, robot, q, poses, tool_angles, simbody, figures);
+    write_lesson_json(cli, robot, q, poses, tool_angles, simbody, figures, symbolic_forms);
     return simbody.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 

@@ -8,10 +8,14 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/symbolic_chain.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -43,7 +47,109 @@ Eigen::Matrix4d to_matrix(const nlohmann::json& rows) {
         for (int c = 0; c < 4; ++c) M(r, c) = rows.at(r).at(c).get<double>();
     return M;
 }
+// The JSON's "symbolic" M0t (GiNaC's plain syntax, in q1..qn) read back with parse_plain and
+// evaluated at the JSON's q: an independent reading of the strings a student would evaluate.
+Eigen::Matrix4d evaluate_symbolic_M0t(const Robot& robot, const nlohmann::json& json) {
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    Eigen::VectorXd q(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) q[i] = json.at("q").at(i).get<double>();
+    const nlohmann::json& rows = json.at("symbolic").at("M0t");
+    Eigen::Matrix4d M;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            M(r, c) = symbolic::evaluate(
+                symbolic::parse_plain(rows.at(r).at(c).get<std::string>(), chain.symbols),
+                chain.symbols, q);
+    return M;
+}
+
+// The lines of `out` from the first line starting with `from` up to (not including) the first
+// later line starting with `to` (to the end when `to` never appears).
+std::vector<std::string> lines_between(const std::string& out, const std::string& from,
+                                       const std::string& to) {
+    std::vector<std::string> lines;
+    std::istringstream in(out);
+    bool inside = false;
+    for (std::string line; std::getline(in, line);) {
+        if (inside && line.rfind(to, 0) == 0) break;
+        if (line.rfind(from, 0) == 0) inside = true;
+        if (inside) lines.push_back(line);
+    }
+    return lines;
+}
+
+// Columns as a terminal shows them: UTF-8 continuation bytes take none.
+std::size_t columns(const std::string& line) {
+    std::size_t n = 0;
+    for (const unsigned char c : line) n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+// Runs lesson 1 on `robot_file` (empty: the course robot) at random configurations and holds the
+// JSON's symbolic M0t, evaluated, to its numeric M0t.
+void check_symbolic_M0t_matches_numbers(const std::string& robot_file, int configurations) {
+    const Robot robot = robot_file.empty() ? load_default_robot() : load_robot(robot_file);
+    test::RandomStates random(117);
+    const std::string folder = test::make_temporary_folder("lesson01-symbolic");
+    for (int k = 0; k < configurations; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        std::vector<std::string> arguments = {"--no-figures", "--json", folder + "/out.json"};
+        if (!robot_file.empty()) arguments.insert(arguments.end(), {"--robot", robot_file});
+        arguments.push_back("--q");
+        for (int i = 0; i < robot.dof(); ++i)
+            arguments.push_back(std::to_string(
+                robot.joints[i].dh.type == JointType::Revolute ? q[i] * 180 / kPi : q[i]));
+        const auto result = test::run_program(kLesson, arguments);
+        INFO(result.out << result.err);
+        REQUIRE(result.exit_code == 0);
+        const nlohmann::json json = read_json(folder + "/out.json");
+        REQUIRE(json.at("symbolic").contains("M0t"));
+        REQUIRE(json.at("symbolic_latex").contains("M0t"));
+        CHECK(json.at("symbolic").size() == static_cast<std::size_t>(2 * robot.dof()));
+        const double gap =
+            (evaluate_symbolic_M0t(robot, json) - to_matrix(json.at("M0t"))).cwiseAbs().maxCoeff();
+        CHECK(gap <= kKinematicsTol);
+    }
+    std::filesystem::remove_all(folder);
+}
 }  // namespace
+
+TEST_CASE("Lesson 1's symbolic M0t in its JSON evaluates to its numeric M0t", "[lesson01]") {
+    SECTION("the course robot") { check_symbolic_M0t_matches_numbers("", 4); }
+    SECTION("a 3-joint R-P-R arm written by hand") {
+        check_symbolic_M0t_matches_numbers(ROBOMECH_TEST_DATA_DIR "/rpr_arm_standard.yaml", 4);
+    }
+}
+
+TEST_CASE("Lesson 1 prints the chain in symbols, within 96 columns", "[lesson01]") {
+    const auto course = test::run_program(kLesson, {"--no-figures"});
+    INFO(course.out << course.err);
+    REQUIRE(course.exit_code == 0);
+    CHECK_THAT(course.out, Contains("-Sθi·Cαi"));  // the general standard-DH matrix
+    CHECK_THAT(course.out, Contains("h = q2 + 0.8, w = q3 + 0.5"));
+    CHECK_THAT(course.out, Contains("(1,4) = 0.1*C1*S5 + C1*w - 0.1*S1*S4*C5"));
+    // Every line the lesson itself writes before the notes' judgement (whose sentences and the
+    // cross-check table belong to the shared printers).
+    const std::vector<std::string> own =
+        lines_between(course.out, "Lesson 1", "Step 7: The course notes");
+    REQUIRE(own.size() > 100);
+    for (const std::string& line : own) {
+        CAPTURE(line);
+        CHECK(columns(line) <= 96);
+    }
+
+    const auto rpr = test::run_program(
+        kLesson, {"--no-figures", "--robot", ROBOMECH_TEST_DATA_DIR "/rpr_arm_standard.yaml"});
+    INFO(rpr.out << rpr.err);
+    REQUIRE(rpr.exit_code == 0);
+    CHECK_THAT(rpr.out, Contains("M0t ="));
+    CHECK_THAT(rpr.out, Contains("M23 ="));
+    for (const std::string& line : lines_between(rpr.out, "Step 1", "Step 7: Cross-check")) {
+        CAPTURE(line);
+        CHECK(columns(line) <= 96);
+    }
+}
 
 TEST_CASE("Lesson 1 at Qin prints the table and the cross-check, its JSON parses", "[lesson01]") {
     const std::string folder = test::make_temporary_folder("lesson01");
@@ -176,6 +282,8 @@ TEST_CASE(
         "The joint matrices M(i-1,i)(qi)", "Every frame in the base frame: M0i = M0,i-1 · M(i-1,i)",
         "The tool frame: M0t = M0n · Mnt, the TCP and the tool's Euler angles"};
     std::vector<std::string> course = common, other = common;
+    for (std::vector<std::string>* steps : {&course, &other})
+        steps->push_back("The chain in symbols: M(i-1,i), M0i and M0t in Ci and Si");
     course.push_back("The course notes' printed matrices at this configuration");
     course.push_back("Cross-check against the Simbody twin");
     other.push_back("Cross-check against the Simbody twin");
