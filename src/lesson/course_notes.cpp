@@ -6,13 +6,17 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 
 #include "io/course_units.hpp"
 #include "lesson/course_notes_report.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_views.hpp"
 #include "math/units.hpp"
+#include "symbolic/symbolic_jacobian.hpp"
 #include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
@@ -360,6 +364,92 @@ std::vector<Part1Formula> part1_wrist_frames(double h0, double w0) {
     return frames;
 }
 
+// The symbols the notes' Part 1 is written in: the course robot's chain with h and w named,
+// the notes' Ci = cos qi and Si = sin qi. Shared by every formula's readings, since GiNaC
+// symbols are equal only to themselves.
+struct Part1Symbols {
+    Robot robot;
+    symbolic::SymbolicChainPoses chain;
+    std::vector<GiNaC::symbol> angles;
+    GiNaC::ex C(int i) const { return GiNaC::cos(chain.symbols.q[i - 1]); }
+    GiNaC::ex S(int i) const { return GiNaC::sin(chain.symbols.q[i - 1]); }
+    GiNaC::ex h() const { return chain.symbols.named[0]; }  // q2 + 0.80 m
+    GiNaC::ex w() const { return chain.symbols.named[1]; }  // q3 + 0.50 m
+};
+
+std::shared_ptr<const Part1Symbols> make_part1_symbols(const Robot& course_robot) {
+    auto s = std::make_shared<Part1Symbols>();
+    s->robot = course_robot;
+    s->chain = symbolic::compute_symbolic_forward_kinematics(course_robot,
+                                                             make_lesson_symbol_style(course_robot));
+    s->angles = symbolic::revolute_variables(course_robot, s->chain.symbols);
+    return s;
+}
+
+// A pose [R p; 0 0 0 1] from its first three rows, as the notes print them.
+GiNaC::matrix pose_rows(std::initializer_list<std::initializer_list<GiNaC::ex>> three_rows) {
+    GiNaC::matrix M(4, 4);
+    unsigned r = 0;
+    for (const auto& row : three_rows) {
+        unsigned c = 0;
+        for (const GiNaC::ex& e : row) M(r, c++) = e;
+        ++r;
+    }
+    M(3, 3) = 1;
+    return M;
+}
+
+// M01 ... M56 as printed, symbol by symbol (the same entries as part1_joint_frames).
+std::map<std::string, GiNaC::matrix> part1_printed_joint_frames(const Part1Symbols& s) {
+    const GiNaC::ex C1 = s.C(1), S1 = s.S(1), C4 = s.C(4), S4 = s.S(4);
+    const GiNaC::ex C5 = s.C(5), S5 = s.S(5), C6 = s.C(6), S6 = s.S(6);
+    return {{"M01", pose_rows({{C1, -S1, 0, 0}, {S1, C1, 0, 0}, {0, 0, 1, 0}})},
+            {"M12", pose_rows({{0, 0, 1, 0}, {1, 0, 0, 0}, {0, 1, 0, s.w()}})},
+            {"M23", pose_rows({{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, s.w()}})},
+            {"M34", pose_rows({{C4, 0, S4, 0}, {S4, 0, -C4, 0}, {0, 1, 0, 0}})},
+            {"M45", pose_rows({{C5, 0, S5, 0}, {S5, 0, -C5, 0}, {0, 1, 0, 0}})},
+            {"M56", pose_rows({{C6, -S6, 0, 0}, {S6, C6, 0, 0}, {0, 0, 1, 0}})}};
+}
+
+// M02 ... M06 as printed (the same entries as part1_arm_frames and part1_wrist_frames; M03's
+// "Cθ" read as C1, M06's short last row read as 0 0 0 1).
+std::map<std::string, GiNaC::matrix> part1_printed_base_frames(const Part1Symbols& s) {
+    const GiNaC::ex C1 = s.C(1), S1 = s.S(1), C4 = s.C(4), S4 = s.S(4);
+    const GiNaC::ex C5 = s.C(5), S5 = s.S(5), C6 = s.C(6), S6 = s.S(6), h = s.h(), w = s.w();
+    const GiNaC::ex a = -S1 * C4 * C5 + C1 * S5, b = C1 * C4 * C5 + S1 * S5;
+    return {{"M02", pose_rows({{S1, 0, C1, 0}, {C1, 0, S1, 0}, {0, 1, 0, h}})},
+            {"M03", pose_rows({{-S1, 0, C1, C1 * w}, {C1, 0, S1, S1 * w}, {0, 1, 0, h}})},
+            {"M04", pose_rows({{-S1 * C4, C1, -S1 * S4, C1 * w},
+                               {C1 * C4, S1, C1 * S4, S1 * w},
+                               {S4, 0, -C4, h}})},
+            {"M05", pose_rows({{a, -S1 * S4, -S1 * C4 * S5 - C1 * C5, C1 * w},
+                               {b, C1 * S4, C1 * C4 * S5 - S1 * C5, S1 * w},
+                               {S4 * C5, -C4, S4 * S5, h}})},
+            {"M06", pose_rows({{a * C6 - S1 * S4 * S6, a * (-S6) - S1 * S4 * C6,
+                                -S1 * C4 * S5 - C1 * C5, C1 * w},
+                               {b * C6 + C1 * S4 * S6, b * (-S6) + C1 * S4 * C6,
+                                C1 * C4 * S5 - S1 * C5, S1 * w},
+                               {S4 * C5 * C6 - C4 * S6, -S4 * C5 * S6 - C4 * C6, S4 * S5, h}})}};
+}
+
+// Gives every Part 1 formula both readings as expressions: the printed matrix above and the
+// library's M(i,j) = M0i⁻¹ M0j, so that a slip the chosen numbers hide (w where h belongs, at
+// Qin where h = w) is still found.
+void attach_part1_symbolic_readings(std::vector<Part1Formula>& frames, const Robot& course_robot) {
+    const std::shared_ptr<const Part1Symbols> s = make_part1_symbols(course_robot);
+    std::map<std::string, GiNaC::matrix> printed = part1_printed_joint_frames(*s);
+    for (auto& [name, M] : part1_printed_base_frames(*s)) printed.emplace(name, M);
+    for (Part1Formula& f : frames) {
+        const int from = f.name[1] - '0', to = f.name[2] - '0';  // "M34": frame 4 in frame 3
+        const GiNaC::matrix M_printed = printed.at(f.name);
+        f.symbolic = [s, M_printed, from, to] {
+            return SymbolicReadings{
+                M_printed, symbolic::compute_symbolic_relative_pose(s->robot, s->chain, from, to),
+                s->chain.symbols, s->angles};
+        };
+    }
+}
+
 const CourseNotesLayout kPart1Layout{1, false, SlipLineDetail::LargestEntry,
                                      "Every printed Part 1 matrix agrees at this configuration.",
                                      ""};
@@ -372,6 +462,7 @@ std::vector<CourseNotesFormula<Part1State>> course_notes_part1_frames(const Robo
     std::vector<Part1Formula> frames = part1_joint_frames(w0);
     for (Part1Formula& f : part1_arm_frames(h0, w0)) frames.push_back(std::move(f));
     for (Part1Formula& f : part1_wrist_frames(h0, w0)) frames.push_back(std::move(f));
+    attach_part1_symbolic_readings(frames, course_robot);
     return frames;
 }
 
