@@ -85,9 +85,10 @@ void print_euler_angles(const std::vector<ToolEulerAngles>& tool_angles) {
     std::vector<std::vector<std::string>> rows;
     std::string singular;  // below the table, which stays within 96 columns
     for (const ToolEulerAngles& tool : tool_angles) {
-        rows.push_back({to_string(tool.convention), show(tool.angles.branch_1),
-                        show(tool.angles.branch_2)});
-        if (tool.angles.singular) singular += (singular.empty() ? "" : ", ") + to_string(tool.convention);
+        rows.push_back(
+            {to_string(tool.convention), show(tool.angles.branch_1), show(tool.angles.branch_2)});
+        if (tool.angles.singular)
+            singular += (singular.empty() ? "" : ", ") + to_string(tool.convention);
     }
     print_table({"convention", "(φ, θ, ψ) branch 1", "(φ, θ, ψ) branch 2"}, rows);
     if (!singular.empty())
@@ -288,22 +289,22 @@ void write_lesson_json(const LessonCli& cli, const Robot& robot, const Eigen::Ve
                             {"q_min", joint.limits.q_min},
                             {"q_max", joint.limits.q_max}});
     nlohmann::json document = {{"lesson", "lesson01_dh_frames"},
-                    {"robot", robot.name},
-                    {"units", "SI: rad, m"},
-                    {"q", to_json_array(q)},
-                    {"dh_convention", to_string(robot.convention)},
-                    {"dh_table", dh_table},
-                    {"Mnt", to_json_rows(robot.M_n_t)},
-                    {"M_prev_i", M_im1_i},
-                    {"M0i", M_0_i},
-                    {"M0t", to_json_rows(poses.M_0_t.to_matrix())},
-                    {"tcp_position", to_json_array(poses.M_0_t.p)},
-                    {"euler", euler},
-                    {"euler_both_branches", euler_details},
-                    {"simbody_max_abs_diff", simbody.largest_frame_difference},
-                    {"cross_checks", simbody.checks.to_json()},
-                    {"all_passed", simbody.checks.all_passed()},
-                    {"figures", figures}};
+                               {"robot", robot.name},
+                               {"units", "SI: rad, m"},
+                               {"q", to_json_array(q)},
+                               {"dh_convention", to_string(robot.convention)},
+                               {"dh_table", dh_table},
+                               {"Mnt", to_json_rows(robot.M_n_t)},
+                               {"M_prev_i", M_im1_i},
+                               {"M0i", M_0_i},
+                               {"M0t", to_json_rows(poses.M_0_t.to_matrix())},
+                               {"tcp_position", to_json_array(poses.M_0_t.p)},
+                               {"euler", euler},
+                               {"euler_both_branches", euler_details},
+                               {"simbody_max_abs_diff", simbody.largest_frame_difference},
+                               {"cross_checks", simbody.checks.to_json()},
+                               {"all_passed", simbody.checks.all_passed()},
+                               {"figures", figures}};
     document.update(symbolic_forms);  // "symbolic", "symbolic_latex"; absent beyond the limit
     cli.write_json(document);
 }

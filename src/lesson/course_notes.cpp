@@ -380,8 +380,8 @@ struct Part1Symbols {
 std::shared_ptr<const Part1Symbols> make_part1_symbols(const Robot& course_robot) {
     auto s = std::make_shared<Part1Symbols>();
     s->robot = course_robot;
-    s->chain = symbolic::compute_symbolic_forward_kinematics(course_robot,
-                                                             make_lesson_symbol_style(course_robot));
+    s->chain = symbolic::compute_symbolic_forward_kinematics(
+        course_robot, make_lesson_symbol_style(course_robot));
     s->angles = symbolic::revolute_variables(course_robot, s->chain.symbols);
     return s;
 }
@@ -417,19 +417,20 @@ std::map<std::string, GiNaC::matrix> part1_printed_base_frames(const Part1Symbol
     const GiNaC::ex C1 = s.C(1), S1 = s.S(1), C4 = s.C(4), S4 = s.S(4);
     const GiNaC::ex C5 = s.C(5), S5 = s.S(5), C6 = s.C(6), S6 = s.S(6), h = s.h(), w = s.w();
     const GiNaC::ex a = -S1 * C4 * C5 + C1 * S5, b = C1 * C4 * C5 + S1 * S5;
-    return {{"M02", pose_rows({{S1, 0, C1, 0}, {C1, 0, S1, 0}, {0, 1, 0, h}})},
-            {"M03", pose_rows({{-S1, 0, C1, C1 * w}, {C1, 0, S1, S1 * w}, {0, 1, 0, h}})},
-            {"M04", pose_rows({{-S1 * C4, C1, -S1 * S4, C1 * w},
-                               {C1 * C4, S1, C1 * S4, S1 * w},
-                               {S4, 0, -C4, h}})},
-            {"M05", pose_rows({{a, -S1 * S4, -S1 * C4 * S5 - C1 * C5, C1 * w},
-                               {b, C1 * S4, C1 * C4 * S5 - S1 * C5, S1 * w},
-                               {S4 * C5, -C4, S4 * S5, h}})},
-            {"M06", pose_rows({{a * C6 - S1 * S4 * S6, a * (-S6) - S1 * S4 * C6,
-                                -S1 * C4 * S5 - C1 * C5, C1 * w},
-                               {b * C6 + C1 * S4 * S6, b * (-S6) + C1 * S4 * C6,
-                                C1 * C4 * S5 - S1 * C5, S1 * w},
-                               {S4 * C5 * C6 - C4 * S6, -S4 * C5 * S6 - C4 * C6, S4 * S5, h}})}};
+    return {
+        {"M02", pose_rows({{S1, 0, C1, 0}, {C1, 0, S1, 0}, {0, 1, 0, h}})},
+        {"M03", pose_rows({{-S1, 0, C1, C1 * w}, {C1, 0, S1, S1 * w}, {0, 1, 0, h}})},
+        {"M04",
+         pose_rows(
+             {{-S1 * C4, C1, -S1 * S4, C1 * w}, {C1 * C4, S1, C1 * S4, S1 * w}, {S4, 0, -C4, h}})},
+        {"M05", pose_rows({{a, -S1 * S4, -S1 * C4 * S5 - C1 * C5, C1 * w},
+                           {b, C1 * S4, C1 * C4 * S5 - S1 * C5, S1 * w},
+                           {S4 * C5, -C4, S4 * S5, h}})},
+        {"M06",
+         pose_rows(
+             {{a * C6 - S1 * S4 * S6, a * (-S6) - S1 * S4 * C6, -S1 * C4 * S5 - C1 * C5, C1 * w},
+              {b * C6 + C1 * S4 * S6, b * (-S6) + C1 * S4 * C6, C1 * C4 * S5 - S1 * C5, S1 * w},
+              {S4 * C5 * C6 - C4 * S6, -S4 * C5 * S6 - C4 * C6, S4 * S5, h}})}};
 }
 
 // Gives every Part 1 formula both readings as expressions: the printed matrix above and the

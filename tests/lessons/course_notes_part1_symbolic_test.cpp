@@ -59,8 +59,10 @@ TEST_CASE("Part 1's symbolic readings equal the numeric ones at random configura
         for (int k = 0; k < 50; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             const Part1State state{q, compute_forward_kinematics(robot, q)};
-            const Eigen::MatrixXd printed = symbolic::evaluate(readings.printed, readings.symbols, q);
-            const Eigen::MatrixXd correct = symbolic::evaluate(readings.correct, readings.symbols, q);
+            const Eigen::MatrixXd printed =
+                symbolic::evaluate(readings.printed, readings.symbols, q);
+            const Eigen::MatrixXd correct =
+                symbolic::evaluate(readings.correct, readings.symbols, q);
             CHECK((printed - f.printed_value(state)).cwiseAbs().maxCoeff() <= kKinematicsTol);
             CHECK((correct - f.correct_value(state)).cwiseAbs().maxCoeff() <= kKinematicsTol);
         }
@@ -130,7 +132,6 @@ TEST_CASE("At Qin, where h = w, the notes' M12 slip is reported symbolically",
     CHECK_THAT(text, Contains("printed - correct: (3,4): -h + w"));
     bool listed = false;
     for (const nlohmann::json& entry : json)
-        if (entry.at("name") == "M12")
-            listed = entry.at("symbolic_difference").size() == 1;
+        if (entry.at("name") == "M12") listed = entry.at("symbolic_difference").size() == 1;
     CHECK(listed);
 }
