@@ -25,6 +25,7 @@
 #include "kinematics/joint_distance.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "lesson/course_notes.hpp"
+#include "lesson/course_notes_part2.hpp"
 #include "lesson/cross_check.hpp"
 #include "lesson/json_values.hpp"
 #include "lesson/lesson_cli.hpp"
@@ -276,6 +277,7 @@ int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult
 void step_course_hand_table(Chapter& chapter, const Robot& robot, const PaulIkResult& result) {
     chapter.step("The course notes' hand table");
     print_course_notes_part2(robot, result);
+    print_course_notes_part2_derivation(robot, result);
 }
 
 // How close the numerical solver, started from the current configuration, lands on one of the

@@ -169,9 +169,18 @@ const char* const kPart2PrintedPositiveRadius =
 const char* const kPart2PrintedNegativeRadius =
     "q1 = atan2(y, x), q2 = z − h, q3 = −r − w, q4 = atan2(R36(1,3), −R36(2,3)), "
     "q5 = atan2(R36(3,3), sqrt(1 − R36(3,3))), q6 = atan2(−R36(3,2), −R36(3,1))";
-const char* const kPart2WristSlip =
-    "its wrist formulas drop the DH offsets (θ4 = q4 + 270°, θ5 = q5 + 90°) and the square in "
-    "sqrt(1 - R36(3,3)²)";
+// The wrist formulas are right for C5 > 0 with the offsets (R36's third column (S4C5, -C4C5, S5),
+// third row (C5C6, -C5S6, S5): symbolic/symbolic_wrist.hpp reads the table off R36); the slips
+// are the root's square and how the signs are paired.
+const char* const kPart2PositiveRootSlip =
+    "q5's root lacks its square (sqrt(1 - R36(3,3)²)), and its sign -sqrt (C5 < 0) is paired with "
+    "branch 1's q4 = atan2(R36(1,3), -R36(2,3)) and q6 = atan2(-R36(3,2), R36(3,1)), which hold "
+    "for C5 > 0; with -sqrt, q4 needs + 180° (atan2(-R36(1,3), R36(2,3))) and q6 = "
+    "atan2(R36(3,2), -R36(3,1))";
+const char* const kPart2NegativeRootSlip =
+    "q5's root lacks its square (sqrt(1 - R36(3,3)²)), and its q6 = atan2(-R36(3,2), -R36(3,1)) "
+    "is neither branch's: +sqrt (C5 > 0) takes atan2(-R36(3,2), R36(3,1)), -sqrt takes "
+    "atan2(R36(3,2), -R36(3,1)) with q4 + 180°";
 
 const CourseNotesLayout kPart2Layout{2, false, SlipLineDetail::JointsAndToolMiss,
                                      "The printed NS1..NS4 reach the goal at this pose.", ""};
@@ -184,15 +193,17 @@ std::vector<CourseNotesFormula<PaulIkResult>> course_notes_part2_hand_table(
     for (std::size_t k = 0; k < 4; ++k) {
         const bool positive_radius = k % 2 == 0;  // NS3 repeats NS1's formulas, NS4 NS2's
         const std::string slip =
-            positive_radius ? std::string(kPart2WristSlip)
+            positive_radius ? std::string(kPart2PositiveRootSlip)
                             : std::string(
-                                  "the table keeps q1 for a negative radius, where the base "
-                                  "must turn by 180°; ") +
-                                  kPart2WristSlip;
+                                  "the table keeps q1 = atan2(y, x) for a negative radius, "
+                                  "where the base must turn by 180° (and R03⁻¹ with it); ") +
+                                  kPart2NegativeRootSlip;
         columns.push_back(
             {fmt::format("NS{}", k + 1),
              positive_radius ? kPart2PrintedPositiveRadius : kPart2PrintedNegativeRadius,
-             "Paul's solution of the same arm, with the DH offsets", slip,
+             "Paul's solution of the same arm: q5 = atan2(R36(3,3), ±sqrt(1 - R36(3,3)²)), "
+             "both wrist branches, q1 + 180° for a negative radius",
+             slip,
              [robot = course_robot, k](const PaulIkResult& paul) -> Eigen::MatrixXd {
                  const Eigen::VectorXd q = course_notes_part2_solutions(robot, paul.steps.M_0_n)[k];
                  return compute_forward_kinematics(robot, q).M_0_t.to_matrix();

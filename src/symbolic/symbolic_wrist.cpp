@@ -8,9 +8,7 @@
 namespace robomech::symbolic {
 namespace {
 
-GiNaC::ex trig(bool sine, const GiNaC::symbol& x) {
-    return sine ? GiNaC::sin(x) : GiNaC::cos(x);
-}
+GiNaC::ex trig(bool sine, const GiNaC::symbol& x) { return sine ? GiNaC::sin(x) : GiNaC::cos(x); }
 
 bool equal(const GiNaC::ex& a, const GiNaC::ex& b) { return (a - b).expand().is_zero(); }
 
@@ -58,18 +56,18 @@ void write_formulas(SymbolicWristSolution& s, const std::vector<GiNaC::symbol>& 
     for (int branch = 0; branch < 2; ++branch) {
         const int eps = branch == 0 ? 1 : -1;
         const std::string m = signed_entry(name, s.middle_entry, 1);
-        const std::string plain = fmt::format("{}({},{})", name, s.middle_entry.row + 1,
-                                              s.middle_entry.col + 1);
+        const std::string plain =
+            fmt::format("{}({},{})", name, s.middle_entry.row + 1, s.middle_entry.col + 1);
         const std::string root = fmt::format("{}√(1 - {}²)", eps > 0 ? "" : "-", plain);
-        s.formulas[branch][s.middle] =
-            vars[s.middle].get_name() + " = atan2(" +
-            (s.middle_entry.sine ? m + ", " + root : root + ", " + m) + ")";
+        s.formulas[branch][s.middle] = vars[s.middle].get_name() + " = atan2(" +
+                                       (s.middle_entry.sine ? m + ", " + root : root + ", " + m) +
+                                       ")";
         s.formulas[branch][s.column_variable] = fmt::format(
             "{} = atan2({}, {})", vars[s.column_variable].get_name(),
             signed_entry(name, s.column_sine, eps), signed_entry(name, s.column_cosine, eps));
-        s.formulas[branch][s.row_variable] = fmt::format(
-            "{} = atan2({}, {})", vars[s.row_variable].get_name(),
-            signed_entry(name, s.row_sine, eps), signed_entry(name, s.row_cosine, eps));
+        s.formulas[branch][s.row_variable] =
+            fmt::format("{} = atan2({}, {})", vars[s.row_variable].get_name(),
+                        signed_entry(name, s.row_sine, eps), signed_entry(name, s.row_cosine, eps));
     }
 }
 
@@ -78,8 +76,7 @@ void write_formulas(SymbolicWristSolution& s, const std::vector<GiNaC::symbol>& 
 std::optional<SymbolicWristSolution> find_symbolic_wrist_solution(
     const GiNaC::matrix& R_3_6, const std::vector<GiNaC::symbol>& wrist_variables,
     const std::string& matrix_name) {
-    if (wrist_variables.size() != 3 || R_3_6.rows() != 3 || R_3_6.cols() != 3)
-        return std::nullopt;
+    if (wrist_variables.size() != 3 || R_3_6.rows() != 3 || R_3_6.cols() != 3) return std::nullopt;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
             for (int y = 0; y < 3; ++y) {
@@ -114,8 +111,7 @@ Eigen::Vector3d evaluate_wrist_solution(const SymbolicWristSolution& s,
     const double root = eps * std::sqrt(std::max(0.0, 1.0 - m * m));
     Eigen::Vector3d q;
     q[s.middle] = s.middle_entry.sine ? std::atan2(m, root) : std::atan2(root, m);
-    q[s.column_variable] =
-        std::atan2(eps * value(s.column_sine), eps * value(s.column_cosine));
+    q[s.column_variable] = std::atan2(eps * value(s.column_sine), eps * value(s.column_cosine));
     q[s.row_variable] = std::atan2(eps * value(s.row_sine), eps * value(s.row_cosine));
     return q;
 }
