@@ -32,12 +32,15 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/symbolic_jacobian.hpp"
+#include "symbolic/symbolic_wrist.hpp"
 #include "velocity/numerical_inverse_kinematics.hpp"
 
 namespace {
@@ -221,22 +224,24 @@ void step_remove_tool(Chapter& chapter, const Robot& robot, const PaulIkResult& 
         std::cout << "The wrist centre lies on Z0: q1 is free and keeps its current value.\n";
 }
 
-// Step 3: the arm, both branches of the radius.
+// Step 3: the arm, both branches of the radius. h and w in the notes' meaning: the carriage
+// height d2 = q2 + d2(0) and the signed arm length d3 = q3 + d3(0).
 void step_arm_joints(Chapter& chapter, const Robot& robot, const PaulSteps& steps) {
     chapter.step("q1, q2, q3 from the wrist centre");
-    const double h = robot.joints[1].dh.d, w = robot.joints[2].dh.d;
+    const double d2_at_zero = robot.joints[1].dh.d, d3_at_zero = robot.joints[2].dh.d;
     print_paragraph(fmt::format(
-        "Joint 2 lifts the carriage along Z0 from h = {:.2f} m and joint 3 slides the arm "
-        "radially from w = {:.2f} m, so z = q2 + h and ±r = q3 + w, while q1 points the arm at "
-        "the wrist centre: q1 = atan2(y, x) for +r, and atan2(y, x) + 180° for -r.",
-        h, w));
+        "Joint 2 lifts the carriage along Z0: the wrist centre's height is h = d2 = q2 + {:.2f} m. "
+        "Joint 3 slides the arm radially: its length is w = d3 = q3 + {:.2f} m. So h = z and "
+        "w = ±r, while q1 points the arm at the wrist centre: q1 = atan2(y, x) for w = +r, and "
+        "atan2(y, x) + 180° for w = -r.",
+        d2_at_zero, d3_at_zero));
     for (const PaulArmBranch& arm : steps.arm)
         std::cout << fmt::format(
             "  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m, "
             "q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
             arm.radius_sign > 0 ? "positive" : "negative", arm.q_arm[0] * kDegreesPerRadian,
-            steps.height, h, arm.q_arm[1], arm.radius_sign > 0 ? "" : "-", steps.radius, w,
-            arm.q_arm[2]);
+            steps.height, d2_at_zero, arm.q_arm[1], arm.radius_sign > 0 ? "" : "-", steps.radius,
+            d3_at_zero, arm.q_arm[2]);
 }
 
 // Step 4: the wrist, from the rotation the arm leaves to it.
@@ -257,7 +262,104 @@ void step_wrist_joints(Chapter& chapter, const PaulIkResult& result) {
                      "defined; q4 keeps its current value and q6 takes the rest.\n";
 }
 
-// Step 5: the four solutions, and the one a motion from the current configuration goes to
+// The wrist centre (frame 5's origin) in symbols, and how the arm's joints follow from it.
+void print_symbolic_wrist_centre(const Robot& robot, const symbolic::SymbolicChainPoses& chain,
+                                 SymbolicForms& forms) {
+    GiNaC::matrix P_w(3, 1);
+    for (unsigned r = 0; r < 3; ++r) P_w(r, 0) = chain.M_0[5](r, 3);
+    forms.print("Pw", P_w);
+    const bool named = is_course_robot(robot);
+    const std::string h = named ? "h" : "d2", w = named ? "w" : "d3";
+    print_paragraph(fmt::format(
+        "Pw = (xw, yw, zw) of the goal gives {0} = zw and {1} = ±√(xw² + yw²): q1 = atan2(yw, xw) "
+        "with {1} = +√(xw² + yw²), or q1 = atan2(yw, xw) + 180° with {1} = -√(xw² + yw²); then "
+        "q2 = {0} - {2:.2f} m and q3 = {1} - {3:.2f} m.",
+        h, w, robot.joints[1].dh.d, robot.joints[2].dh.d));
+}
+
+// "C5" when the wrist's column and row share cos q5 (the course robot's), "S5" for sin q5.
+std::string shared_factor_name(const symbolic::SymbolicWristSolution& wrist,
+                               int first_wrist_joint) {
+    return fmt::format("{}{}", wrist.middle_entry.sine ? "C" : "S",
+                       first_wrist_joint + wrist.middle + 1);
+}
+
+// The notes' two distinct columns in the lesson's numbering: their NS1 = NS3 is the +r arm with
+// -√ (the factor negative), their NS2 = NS4 the -r arm with +√.
+void print_notes_column_order(const std::vector<int>& arm_of, const std::vector<int>& branch_of) {
+    std::string notes_1 = "?", notes_2 = "?";
+    for (std::size_t k = 0; k < arm_of.size(); ++k) {
+        if (arm_of[k] == 0 && branch_of[k] == 1) notes_1 = fmt::format("NS{}", k + 1);
+        if (arm_of[k] == 1 && branch_of[k] == 0) notes_2 = fmt::format("NS{}", k + 1);
+    }
+    print_paragraph(fmt::format(
+        "The notes' columns in the lesson's order: their NS1 and NS3 (the same formulas: +r, "
+        "-√) are the lesson's {}, their NS2 and NS4 (-r, +√) the lesson's {}; the lesson's NS1, "
+        "NS2 are +r and NS3, NS4 -r, each with both wrist branches.",
+        notes_1, notes_2));
+}
+
+// The wrist's atan2 table read off R36, and which branch each of NS1..NS4 is.
+nlohmann::json print_symbolic_ik_table(const Robot& robot,
+                                       const symbolic::SymbolicWristSolution& wrist,
+                                       const PaulIkResult& result) {
+    const double d3_at_zero = robot.joints[2].dh.d;
+    const std::string arm_text[2] = {
+        fmt::format("q1 = atan2(yw, xw), q3 = √(xw² + yw²) - {:.2f} m", d3_at_zero),
+        fmt::format("q1 = atan2(yw, xw) + 180°, q3 = -√(xw² + yw²) - {:.2f} m", d3_at_zero)};
+    std::cout << "Arm +r: " << arm_text[0] << "\nArm -r: " << arm_text[1] << '\n';
+    const std::string factor_name = shared_factor_name(wrist, 3);
+    for (int branch = 0; branch < 2; ++branch) {
+        std::cout << fmt::format("Wrist branch {} ({} {} 0):\n", branch + 1, factor_name,
+                                 branch == 0 ? ">" : "<");
+        for (const std::string& formula : wrist.formulas[branch])
+            std::cout << "  " << formula << '\n';
+    }
+    std::vector<std::string> header = {""}, arms = {"arm"}, branches = {"wrist branch"};
+    std::vector<int> arm_of, branch_of;
+    nlohmann::json table = nlohmann::json::array();
+    for (std::size_t k = 0; k < result.solutions.size(); ++k) {
+        const double q_middle = result.solutions[k].q[3 + wrist.middle];
+        const double factor = wrist.middle_entry.sine ? std::cos(q_middle) : std::sin(q_middle);
+        arm_of.push_back(k < 2 ? 0 : 1);
+        branch_of.push_back(factor >= 0.0 ? 0 : 1);
+        header.push_back(fmt::format("NS{}", k + 1));
+        arms.push_back(arm_of.back() == 0 ? "+r" : "-r");
+        branches.push_back(fmt::format("{} ({} {} 0)", branch_of.back() + 1, factor_name,
+                                       branch_of.back() == 0 ? ">" : "<"));
+        table.push_back({{"name", header.back()},
+                         {"arm", arm_text[arm_of.back()]},
+                         {"wrist", wrist.formulas[branch_of.back()]}});
+    }
+    print_table(header, {arms, branches});
+    print_notes_column_order(arm_of, branch_of);
+    return table;
+}
+
+// Step 5: the derivation in symbols, as the notes write it (corrected); the table as JSON.
+nlohmann::json step_symbolic_derivation(Chapter& chapter, const Robot& robot,
+                                        const PaulIkResult& result,
+                                        const symbolic::SymbolicChainPoses& chain,
+                                        SymbolicForms& forms) {
+    chapter.step("The derivation in symbols: Pw, R03⁻¹, R36 and the atan2 table");
+    std::cout << forms.describe_symbols() << '\n';
+    print_symbolic_wrist_centre(robot, chain, forms);
+    const GiNaC::matrix R_0_3 = symbolic::rotation_of(chain.M_0[3]);
+    forms.print("R03⁻¹ = R03ᵀ", R_0_3.transpose());
+    const GiNaC::matrix R_3_6 =
+        symbolic::rotation_of(symbolic::compute_symbolic_relative_pose(robot, chain, 3, 6));
+    forms.print("R36", R_3_6);
+    const auto wrist = symbolic::find_symbolic_wrist_solution(
+        R_3_6, {chain.symbols.q[3], chain.symbols.q[4], chain.symbols.q[5]});
+    if (!wrist) {
+        std::cout << "R36 has no entry that is ±sin or ±cos of one wrist joint alone: the wrist's "
+                     "atan2 table is left to the numbers above.\n";
+        return nlohmann::json::array();
+    }
+    return print_symbolic_ik_table(robot, *wrist, result);
+}
+
+// Step 6: the four solutions, and the one a motion from the current configuration goes to
 // (-1 when none is admissible).
 int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult& result,
                         const Eigen::VectorXd& q_current) {
@@ -273,7 +375,7 @@ int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult
     return nearest;
 }
 
-// Step 6 (the course robot only): where the notes' hand table gives another answer.
+// Step 7 (the course robot only): where the notes' hand table gives another answer.
 void step_course_hand_table(Chapter& chapter, const Robot& robot, const PaulIkResult& result) {
     chapter.step("The course notes' hand table");
     print_course_notes_part2(robot, result);
@@ -340,7 +442,7 @@ nlohmann::json draw_ik_solutions_picture(const LessonCli& cli, const Robot& robo
 void write_closed_form_json(const LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
                             const Eigen::VectorXd& q_current, const PaulIkResult& result,
                             int nearest, const ClosedFormCrossCheck& cross_check,
-                            const nlohmann::json& figures) {
+                            const nlohmann::json& figures, const nlohmann::json& symbolic) {
     nlohmann::json solutions = nlohmann::json::array();
     for (std::size_t k = 0; k < result.solutions.size(); ++k) {
         const IkSolution& solution = result.solutions[k];
@@ -350,20 +452,23 @@ void write_closed_form_json(const LessonCli& cli, const Robot& robot, const Eige
                              {"simbody_pose_error", cross_check.simbody_pose_errors[k]},
                              {"singular", solution.singular}});
     }
-    cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
-                    {"robot", robot.name},
-                    {"units", "SI: rad, m"},
-                    {"method", "closed form (Paul)"},
-                    {"goal", to_json_rows(goal)},
-                    {"q_current", to_json_array(q_current)},
-                    {"wrist_centre", to_json_array(result.steps.wrist_centre)},
-                    {"wrist_singular", result.wrist_singular},
-                    {"on_base_axis", result.on_base_axis},
-                    {"solutions", solutions},
-                    {"nearest", nearest},
-                    {"figures", figures},
-                    {"cross_checks", cross_check.checks.to_json()},
-                    {"all_passed", cross_check.checks.all_passed()}});
+    nlohmann::json document = {{"lesson", "lesson02_inverse_kinematics"},
+                               {"robot", robot.name},
+                               {"units", "SI: rad, m"},
+                               {"method", "closed form (Paul)"},
+                               {"goal", to_json_rows(goal)},
+                               {"q_current", to_json_array(q_current)},
+                               {"wrist_centre", to_json_array(result.steps.wrist_centre)},
+                               {"wrist_singular", result.wrist_singular},
+                               {"on_base_axis", result.on_base_axis},
+                               {"solutions", solutions},
+                               {"nearest", nearest},
+                               {"figures", figures},
+                               {"cross_checks", cross_check.checks.to_json()},
+                               {"all_passed", cross_check.checks.all_passed()}};
+    // The symbolic forms (GiNaC's plain syntax and LaTeX) and the atan2 table beside the numbers.
+    document.update(symbolic);
+    cli.write_json(document);
 }
 
 // Why no solution is admissible: each joint range a solution leaves, once.
@@ -394,12 +499,19 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     step_remove_tool(chapter, robot, result);
     step_arm_joints(chapter, robot, result.steps);
     step_wrist_joints(chapter, result);
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    SymbolicForms forms(chain.symbols);
+    const nlohmann::json ik_table = step_symbolic_derivation(chapter, robot, result, chain, forms);
+    nlohmann::json symbolic = forms.to_json();
+    symbolic["symbolic_ik_table"] = ik_table;
     const int nearest = step_four_solutions(chapter, robot, result, q_current);
     if (is_course_robot(robot)) step_course_hand_table(chapter, robot, result);
     const ClosedFormCrossCheck cross_check =
         step_closed_form_cross_check(chapter, robot, goal, result, q_current);
     const nlohmann::json figures = draw_ik_solutions_picture(cli, robot, result, nearest);
-    write_closed_form_json(cli, robot, goal, q_current, result, nearest, cross_check, figures);
+    write_closed_form_json(cli, robot, goal, q_current, result, nearest, cross_check, figures,
+                           symbolic);
     if (nearest < 0) throw InputError(describe_unreachable_goal(robot, result.solutions));
     return cross_check.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }

@@ -9,12 +9,15 @@
 
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "render/picture_checks.hpp"
 #include "support/random_states.hpp"
 #include "support/run_program.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/notes_text.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -250,12 +253,12 @@ TEST_CASE(
     INFO(course_run.out << course_run.err);
     REQUIRE(course_run.exit_code == 0);
     CHECK(step_titles(course_run.out) ==
-          std::vector<std::string>{"The goal pose of the tool, M0t",
-                                   "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre",
-                                   "q1, q2, q3 from the wrist centre",
-                                   "q4, q5, q6 from R36 = R03⁻¹ R06", "The four solutions",
-                                   "The course notes' hand table",
-                                   "Cross-check: each solution on the Simbody twin"});
+          std::vector<std::string>{
+              "The goal pose of the tool, M0t",
+              "Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre",
+              "q1, q2, q3 from the wrist centre", "q4, q5, q6 from R36 = R03⁻¹ R06",
+              "The derivation in symbols: Pw, R03⁻¹, R36 and the atan2 table", "The four solutions",
+              "The course notes' hand table", "Cross-check: each solution on the Simbody twin"});
 
     // The planar arm at q = (30°, -45°, 60°): outside Paul's family.
     const std::string planar = ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml";
@@ -303,5 +306,95 @@ TEST_CASE(
         const nlohmann::json& numerical_row = json.at("cross_checks").back();
         CHECK(numerical_row.at("quantity") == "numerical IK from the current q");
         CHECK(numerical_row.at("difference").get<double>() <= kInverseRoundTripTol);
+    }
+}
+
+namespace {
+
+// Columns of a line of UTF-8 text: its code points (√, ², ⁻¹ take one column each).
+std::size_t count_columns(const std::string& line) {
+    std::size_t columns = 0;
+    for (const unsigned char c : line) columns += (c & 0xC0) != 0x80;
+    return columns;
+}
+
+// The text of one step, from its banner to the next.
+std::string step_text(const std::string& out, const std::string& title) {
+    const std::size_t begin = out.find(title);
+    if (begin == std::string::npos) return "";
+    const std::size_t end = out.find("\nStep ", begin);
+    return out.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+const char* const kDerivationTitle =
+    "The derivation in symbols: Pw, R03⁻¹, R36 and the atan2 table";
+
+}  // namespace
+
+TEST_CASE("Lesson 2's JSON carries R36 and Pw in symbols, equal to the numbers of each solution",
+          "[lesson02]") {
+    const Robot robot = load_default_robot();
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    test::RandomStates random(2202);
+    for (int trial = 0; trial < 3; ++trial) {
+        // The worked example first, then goals of random configurations.
+        std::vector<std::string> arguments;
+        if (trial > 0) {
+            const Eigen::Matrix4d goal =
+                compute_forward_kinematics(robot, random.configuration(robot)).M_0_t.to_matrix();
+            arguments.push_back("--matrix");
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) arguments.push_back(fmt_double(goal(r, c)));
+        }
+        const nlohmann::json json = run_and_read(arguments, 0);
+        const nlohmann::json& R36 = json.at("symbolic").at("R36");
+        const nlohmann::json& Pw = json.at("symbolic").at("Pw");
+        REQUIRE(json.at("symbolic_ik_table").size() == 4);
+        for (const auto& solution : json.at("solutions")) {
+            Eigen::VectorXd q(6);
+            for (int i = 0; i < 6; ++i) q[i] = solution.at("q").at(i).get<double>();
+            const ChainPoses poses = compute_forward_kinematics(robot, q);
+            const Eigen::Matrix3d R_3_6 = compute_relative_pose(poses, 3, 6).R;
+            CAPTURE(trial, q);
+            for (int r = 0; r < 3; ++r) {
+                for (int c = 0; c < 3; ++c) {
+                    const GiNaC::ex entry =
+                        symbolic::parse_plain(R36.at(r).at(c).get<std::string>(), chain.symbols);
+                    CHECK(std::abs(symbolic::evaluate(entry, chain.symbols, q) - R_3_6(r, c)) <=
+                          kKinematicsTol);
+                }
+                const GiNaC::ex centre =
+                    symbolic::parse_plain(Pw.at(r).at(0).get<std::string>(), chain.symbols);
+                CHECK(std::abs(symbolic::evaluate(centre, chain.symbols, q) -
+                               json.at("wrist_centre").at(r).get<double>()) <= kPoseTol);
+            }
+        }
+    }
+}
+
+TEST_CASE("Lesson 2 prints the corrected atan2 table and no longer says the notes drop the offsets",
+          "[lesson02]") {
+    const auto result = test::run_program(kLesson, {"--no-figures"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK(result.out.find("drop the DH offsets") == std::string::npos);
+    for (const char* formula :
+         {"q4 = atan2(R36(1,3), -R36(2,3))", "q5 = atan2(R36(3,3), √(1 - R36(3,3)²))",
+          "q6 = atan2(-R36(3,2), R36(3,1))", "q4 = atan2(-R36(1,3), R36(2,3))",
+          "q5 = atan2(R36(3,3), -√(1 - R36(3,3)²))", "q6 = atan2(R36(3,2), -R36(3,1))",
+          "q1 = atan2(yw, xw) + 180°, q3 = -√(xw² + yw²) - 0.50 m",
+          "The notes' columns in the lesson's order"})
+        CHECK_THAT(result.out, Contains(formula));
+    // The wrist centre in the notes' h and w, and R36's third column and row.
+    const std::string derivation = step_text(result.out, kDerivationTitle);
+    REQUIRE_FALSE(derivation.empty());
+    CHECK_THAT(derivation, Contains("C1*w"));
+    CHECK_THAT(derivation, Contains("S4*C5"));
+    CHECK_THAT(derivation, Contains("-C5*S6"));
+    std::istringstream lines(derivation);
+    for (std::string line; std::getline(lines, line);) {
+        CAPTURE(line);
+        CHECK(count_columns(line) <= 96);
     }
 }
