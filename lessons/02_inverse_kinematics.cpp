@@ -336,12 +336,10 @@ nlohmann::json print_symbolic_ik_table(const Robot& robot,
     return table;
 }
 
-// Step 5: the derivation in symbols, as the notes write it (corrected); the table as JSON.
-nlohmann::json step_symbolic_derivation(Chapter& chapter, const Robot& robot,
-                                        const PaulIkResult& result,
-                                        const symbolic::SymbolicChainPoses& chain,
-                                        SymbolicForms& forms) {
-    chapter.step("The derivation in symbols: Pw, R03⁻¹, R36 and the atan2 table");
+// The forms of step 5, printed; the atan2 table as JSON.
+nlohmann::json print_symbolic_derivation(const Robot& robot, const PaulIkResult& result,
+                                         const symbolic::SymbolicChainPoses& chain,
+                                         SymbolicForms& forms) {
     std::cout << forms.describe_symbols() << '\n';
     print_symbolic_wrist_centre(robot, chain, forms);
     const GiNaC::matrix R_0_3 = symbolic::rotation_of(chain.M_0[3]);
@@ -357,6 +355,20 @@ nlohmann::json step_symbolic_derivation(Chapter& chapter, const Robot& robot,
         return nlohmann::json::array();
     }
     return print_symbolic_ik_table(robot, *wrist, result);
+}
+
+// Step 5: the derivation in symbols, as the notes write it (corrected). Returns the JSON's
+// "symbolic" and "symbolic_latex" (SymbolicForms) and "symbolic_ik_table".
+nlohmann::json step_symbolic_derivation(Chapter& chapter, const Robot& robot,
+                                        const PaulIkResult& result) {
+    chapter.step("The derivation in symbols: Pw, R03⁻¹, R36 and the atan2 table");
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    SymbolicForms forms(chain.symbols);
+    const nlohmann::json ik_table = print_symbolic_derivation(robot, result, chain, forms);
+    nlohmann::json symbolic = forms.to_json();
+    symbolic["symbolic_ik_table"] = ik_table;
+    return symbolic;
 }
 
 // Step 6: the four solutions, and the one a motion from the current configuration goes to
@@ -499,12 +511,7 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     step_remove_tool(chapter, robot, result);
     step_arm_joints(chapter, robot, result.steps);
     step_wrist_joints(chapter, result);
-    const symbolic::SymbolicChainPoses chain =
-        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
-    SymbolicForms forms(chain.symbols);
-    const nlohmann::json ik_table = step_symbolic_derivation(chapter, robot, result, chain, forms);
-    nlohmann::json symbolic = forms.to_json();
-    symbolic["symbolic_ik_table"] = ik_table;
+    const nlohmann::json symbolic = step_symbolic_derivation(chapter, robot, result);
     const int nearest = step_four_solutions(chapter, robot, result, q_current);
     if (is_course_robot(robot)) step_course_hand_table(chapter, robot, result);
     const ClosedFormCrossCheck cross_check =
