@@ -39,7 +39,10 @@
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "model/dh.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/symbolic_jacobian.hpp"
 #include "velocity/damped_bound.hpp"
 #include "velocity/inverse_velocity.hpp"
 #include "velocity/jacobian.hpp"
@@ -481,6 +484,105 @@ nlohmann::json step_jacobian(Chapter& chapter, int n, const VelocityKinematics& 
     return print_analytic_jacobians(now, qd);
 }
 
+// Whether det J is formed in symbols: a square J, printed forms, and a DH table whose twists and
+// constant angles are multiples of 90° (exact forms: seconds; any other angle: far longer).
+bool forms_symbolic_determinant(const Robot& robot) {
+    if (robot.dof() != 6 || !prints_symbolic_forms(robot)) return false;
+    const auto right_angle = [](double angle) {
+        return std::abs(std::remainder(angle, kPi / 2)) <= kPoseTol;
+    };
+    return std::all_of(robot.joints.begin(), robot.joints.end(), [&](const Joint& joint) {
+        return right_angle(joint.dh.alpha()) && right_angle(joint.dh.theta);
+    });
+}
+
+// "(a, b, c)" of a 3-vector of a column, as the notes write it, wrapped after `label`.
+std::string show_symbolic_vector(const GiNaC::matrix& J_0, int column, unsigned first_row,
+                                 const symbolic::ChainSymbols& symbols, const std::string& label) {
+    std::string text = "(";
+    for (unsigned r = first_row; r < first_row + 3; ++r)
+        text += (r == first_row ? "" : ", ") + symbolic::to_notes_text(J_0(r, column), symbols);
+    return label + wrap_expression(text + ")", 96 - label.size(), 96, label.size() + 1);
+}
+
+// Column i of J named with its rule, its angular part over its linear part.
+void print_symbolic_column(const Robot& robot, const GiNaC::matrix& J_0, int i,
+                           const symbolic::ChainSymbols& symbols) {
+    const int a = joint_axis_frame(robot.convention, i);
+    const bool revolute = robot.joints[i - 1].dh.type == JointType::Revolute;
+    std::cout << fmt::format("Column {} ({}): ", i, to_string(robot.joints[i - 1].dh.type))
+              << (revolute ? fmt::format("[z{0}; z{0} × (P - O{0})]\n", a)
+                           : fmt::format("[0; z{}]\n", a));
+    if (revolute)
+        std::cout << show_symbolic_vector(J_0, i - 1, 0, symbols, fmt::format("  ω: z{} = ", a))
+                  << '\n';
+    else
+        std::cout << "  ω: 0\n";
+    const std::string linear =
+        revolute ? fmt::format("  v: z{0} × (P - O{0}) = ", a) : fmt::format("  v: z{} = ", a);
+    std::cout << show_symbolic_vector(J_0, i - 1, 3, symbols, linear) << '\n';
+}
+
+// "q5 = ±90°" for a factor cos(q5), "w = 0" for a named length: where one factor of det J
+// vanishes.
+std::string describe_vanishing(const GiNaC::ex& factor, const symbolic::ChainSymbols& symbols) {
+    for (std::size_t k = 0; k < symbols.q.size(); ++k) {
+        const std::string q = fmt::format("q{}", k + 1);
+        if (factor.is_equal(GiNaC::cos(symbols.q[k]))) return q + " = ±90°";
+        if (factor.is_equal(GiNaC::sin(symbols.q[k]))) return q + " = 0° or 180°";
+    }
+    const std::string text = symbolic::to_notes_text(factor, symbols);
+    if (symbols.definitions.count(factor))
+        return fmt::format("{} = 0 ({} = {})", text, text,
+                           symbolic::to_notes_text(symbols.definitions.at(factor), symbols));
+    return text + " = 0";
+}
+
+// det J factored, and the singular configurations read off its factors.
+void print_symbolic_determinant(const Robot& robot, const GiNaC::matrix& J_0,
+                                const symbolic::ChainSymbols& symbols, SymbolicForms& forms) {
+    const GiNaC::ex det = symbolic::compute_symbolic_jacobian_determinant(robot, J_0, symbols);
+    std::cout << '\n';
+    forms.print("det J", det);
+    forms.keep("detJ", det);
+    std::vector<std::string> zeros;
+    const GiNaC::ex factors = GiNaC::is_a<GiNaC::mul>(det) ? det : GiNaC::ex(GiNaC::lst{det});
+    for (const GiNaC::ex& factor : factors) {
+        if (GiNaC::is_a<GiNaC::numeric>(factor)) continue;
+        // A squared factor vanishes where its base does.
+        const bool power = GiNaC::is_a<GiNaC::power>(factor);
+        zeros.push_back(describe_vanishing(power ? factor.op(0) : factor, symbols));
+    }
+    std::sort(zeros.begin(), zeros.end());  // GiNaC's order of factors varies from run to run
+    std::string list;
+    for (std::size_t k = 0; k < zeros.size(); ++k)
+        list += (k == 0 ? "" : k + 1 == zeros.size() ? " or " : ", ") + zeros[k];
+    print_paragraph(fmt::format(
+        "det J is a product: it vanishes where one factor does, so the robot is singular "
+        "where {}, whatever the other joints (step 8 finds these on the robot).",
+        list));
+}
+
+// Step 6, in symbols: J's columns as the notes build them and, where it is formed exactly,
+// det J factored; returns the forms' JSON ("J0", "detJ").
+nlohmann::json print_symbolic_jacobian(const Robot& robot) {
+    if (!prints_symbolic_forms(robot)) return nullptr;
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const GiNaC::matrix J_0 = symbolic::compute_symbolic_jacobian(robot, poses);
+    SymbolicForms forms(poses.symbols);
+    print_paragraph(fmt::format(
+        "\nThe same J in symbols ({}), column by column as the course builds it: z(a) and "
+        "O(a) are the axis and origin of the frame a whose z axis is the joint's (the third and "
+        "fourth columns of M0a), P the TCP.",
+        forms.describe_symbols()));
+    for (int i = 1; i <= robot.dof(); ++i) print_symbolic_column(robot, J_0, i, poses.symbols);
+    forms.keep("J0", J_0);
+    if (forms_symbolic_determinant(robot))
+        print_symbolic_determinant(robot, J_0, poses.symbols, forms);
+    return forms.to_json();
+}
+
 // Step 7: the joint velocities back from the tool twist.
 InverseSolution step_inverse_velocity(Chapter& chapter, const Robot& robot,
                                       const LessonState& state, const VelocityKinematics& now) {
@@ -579,6 +681,7 @@ DrawnPicture draw_tcp_velocity(LessonCli& cli, const Robot& robot, const Eigen::
 // What the steps computed, for the lesson's JSON.
 struct LessonResults {
     nlohmann::json analytic, singularities, course_notes;
+    nlohmann::json symbolic;  // {"symbolic", "symbolic_latex"}, null when not printed
     InverseSolution inverse;
     CheckedAgainstTwin checked;
     DrawnPicture picture;
@@ -598,7 +701,7 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
                                  : nlohmann::json(nullptr)},
         {"manipulability", now.properties.manipulability}};
     const InverseSolution& inverse = results.inverse;
-    return {
+    nlohmann::json lesson = {
         {"lesson", "lesson03_velocity"},
         {"robot", robot.name},
         {"units", "SI: rad, m, s"},
@@ -629,6 +732,8 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
         {"arrow_scales", results.picture.arrow_scales},
         {"cross_checks", results.checked.checks.to_json()},
         {"all_passed", results.checked.checks.all_passed()}};
+    if (results.symbolic.is_object()) lesson.update(results.symbolic);
+    return lesson;
 }
 
 // The chapter's outline: one call per printed step.
@@ -646,6 +751,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     step_tool_centre_point(chapter, n, now);
     LessonResults results;
     results.analytic = step_jacobian(chapter, n, now, state.qd);
+    results.symbolic = print_symbolic_jacobian(robot);
     results.inverse = step_inverse_velocity(chapter, robot, state, now);
     results.singularities = step_singular_configurations(chapter, robot, state, now);
     results.course_notes = step_course_notes(chapter, robot, state, now);
