@@ -37,7 +37,9 @@
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "model/dh.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/symbolic_velocity.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/damped_bound.hpp"
 #include "velocity/dh_derivatives.hpp"
@@ -125,6 +127,40 @@ void step_acceleration_matrices(Chapter& chapter, int n, const AccelerationKinem
         print_matrix(fmt::format("H0{}", i), now.accelerations.H_0[i]);
         std::cout << '\n';
     }
+}
+
+// The joint whose Coriolis term teaches most: on the course robot joint 3, the radial arm
+// sliding on the turning column (2 ω × v, the textbook's Coriolis acceleration); elsewhere joint
+// 2, the first one carried by a moving link. 0 when no joint is (one joint).
+int choose_coriolis_joint(const Robot& robot) {
+    if (is_course_robot(robot)) return 3;
+    return robot.dof() >= 2 ? 2 : 0;
+}
+
+// Step 3, in symbols: W0,i-1, W(i-1,i) and 2 W0,i-1 W(i-1,i) for one joint; returns the forms'
+// JSON, null when nothing is printed.
+nlohmann::json print_symbolic_coriolis_term(const Robot& robot) {
+    const int i = choose_coriolis_joint(robot);
+    if (!prints_symbolic_forms(robot) || i == 0) return nullptr;
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const symbolic::SymbolicChainVelocities v = symbolic::compute_symbolic_velocities(robot, poses);
+    SymbolicForms forms(poses.symbols);
+    print_paragraph(fmt::format(
+        "The Coriolis term of joint {0} in symbols ({1}, qdk = q̇k): W0{2} = Σ(k ≤ {2}) L0k q̇k "
+        "and W({2},{0}) = L0{0} q̇{0}, with L0k = M0a · L(k) · M0a⁻¹ (a the frame of joint k's "
+        "axis), and their product:",
+        i, forms.describe_symbols(), i - 1));
+    forms.print(fmt::format("W0{}", i - 1), v.W_0[i - 1]);
+    forms.print(fmt::format("W{}{}", i - 1, i), v.W_im1_i_in_0[i]);
+    const GiNaC::matrix coriolis = symbolic::compute_symbolic_coriolis_term(robot, poses, v, i);
+    forms.print(fmt::format("2W0{0}W{0}{1}", i - 1, i), coriolis);
+    if (is_course_robot(robot))
+        print_paragraph(
+            "Its last column is 2 ω × v: the arm's slide q̇3 along z2 = (C1, S1, 0), turned by "
+            "the column's q̇1 about z0, accelerates the arm sideways by 2 q̇1 q̇3 (-S1, C1, 0), "
+            "even when neither joint accelerates.");
+    return forms.to_json();
 }
 
 // Route 2's matrices and how far they are from route 1's.
@@ -319,6 +355,7 @@ struct LessonResults {
     CourseRoute course_route;
     InverseSolution inverse;
     nlohmann::json course_notes;
+    nlohmann::json symbolic;  // {"symbolic", "symbolic_latex"}, null when not printed
     CheckedAgainstTwin checked;
     DrawnPicture picture;
 };
@@ -335,7 +372,7 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
         M_ddot_json.push_back(to_json_rows(route.M_ddot_im1_i[i]));
     }
     const InverseSolution& inverse = results.inverse;
-    return {{"lesson", "lesson04_acceleration"},
+    nlohmann::json lesson = {{"lesson", "lesson04_acceleration"},
             {"robot", robot.name},
             {"units", "SI: rad, m, s"},
             {"q", to_json_array(state.q)},
@@ -363,6 +400,8 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
             {"arrow_scales", results.picture.arrow_scales},
             {"cross_checks", results.checked.checks.to_json()},
             {"all_passed", results.checked.checks.all_passed()}};
+    if (results.symbolic.is_object()) lesson.update(results.symbolic);
+    return lesson;
 }
 
 // The chapter's outline: one call per printed step.
@@ -377,6 +416,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     step_from_lesson_3(chapter, n, now);
     step_acceleration_matrices(chapter, n, now);
     LessonResults results;
+    results.symbolic = print_symbolic_coriolis_term(robot);
     results.course_route = step_course_route(chapter, robot, state, now);
     step_link_accelerations(chapter, n, now);
     step_tool_centre_point(chapter, state, now);

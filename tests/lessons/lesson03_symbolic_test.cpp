@@ -30,10 +30,17 @@ Eigen::VectorXd to_vector(const nlohmann::json& values) {
     return v;
 }
 
-// Characters, not bytes: the forms print ×, ω and °.
 std::size_t count_code_points(const std::string& line) {
+    // Columns on a terminal: UTF-8 lead bytes, less the combining marks (U+0300..U+036F, the dot
+    // of q̇), which sit on the character before them.
     std::size_t count = 0;
-    for (const unsigned char c : line) count += (c & 0xC0) != 0x80;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+        const auto byte = static_cast<unsigned char>(line[k]);
+        if ((byte & 0xC0) == 0x80) continue;
+        const bool combining = k + 1 < line.size() && (byte == 0xCC || byte == 0xCD) &&
+                               (byte == 0xCC || static_cast<unsigned char>(line[k + 1]) < 0xB0);
+        count += !combining;
+    }
     return count;
 }
 
