@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <iostream>
 
 #include "io/course_units.hpp"
@@ -13,6 +14,10 @@
 #include "math/homogeneous.hpp"
 #include "math/matrix_views.hpp"
 #include "math/units.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/symbolic_jacobian.hpp"
+#include "symbolic/symbolic_velocity.hpp"
+#include "symbolic/trig_simplify.hpp"
 #include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
@@ -388,8 +393,112 @@ namespace robomech {
 
 namespace {
 
+// The course robot's chain in symbols, shared by the Part 3 formulas' symbolic readings (made
+// once per table: a GiNaC symbol is equal only to itself, so both readings must use these).
+struct Part3Symbols {
+    symbolic::SymbolicChainPoses poses;
+    symbolic::SymbolicChainVelocities velocities;
+    std::vector<GiNaC::symbol> qdd;  // q̈1..q̈6
+    std::vector<GiNaC::symbol> angles;
+    GiNaC::matrix J_0;
+};
+using Part3SymbolsPtr = std::shared_ptr<const Part3Symbols>;
+
+Part3SymbolsPtr make_part3_symbols(const Robot& course_robot) {
+    auto s = std::make_shared<Part3Symbols>();
+    s->poses = symbolic::compute_symbolic_forward_kinematics(course_robot,
+                                                             {{"", "h", "w", "", "", ""}, false});
+    s->velocities = symbolic::compute_symbolic_velocities(course_robot, s->poses);
+    for (int i = 1; i <= course_robot.dof(); ++i)
+        s->qdd.emplace_back("qdd" + std::to_string(i), "\\ddot{q}_{" + std::to_string(i) + "}");
+    s->angles = symbolic::revolute_variables(course_robot, s->poses.symbols);
+    s->J_0 = symbolic::compute_symbolic_jacobian(course_robot, s->poses);
+    return s;
+}
+
+SymbolicReadings make_readings(const Part3SymbolsPtr& s, const GiNaC::matrix& printed,
+                               const GiNaC::matrix& correct) {
+    return {printed, correct, s->poses.symbols, s->angles};
+}
+
+GiNaC::matrix column_of(const GiNaC::matrix& m, unsigned column, unsigned rows = 3) {
+    GiNaC::matrix v(rows, 1);
+    for (unsigned r = 0; r < rows; ++r) v(r, 0) = m(r, column);
+    return v;
+}
+
+GiNaC::matrix cross(const GiNaC::matrix& u, const GiNaC::matrix& v) {
+    return GiNaC::matrix{{u(1, 0) * v(2, 0) - u(2, 0) * v(1, 0)},
+                         {u(2, 0) * v(0, 0) - u(0, 0) * v(2, 0)},
+                         {u(0, 0) * v(1, 0) - u(1, 0) * v(0, 0)}};
+}
+
+GiNaC::matrix skew(const GiNaC::matrix& u) {
+    return GiNaC::matrix{
+        {0, -u(2, 0), u(1, 0)}, {u(2, 0), 0, -u(0, 0)}, {-u(1, 0), u(0, 0), 0}};
+}
+
+// [A b; 0 0] from a 3 x 3 block and a 3-vector.
+GiNaC::matrix make_motion_matrix(const GiNaC::matrix& A, const GiNaC::matrix& b) {
+    GiNaC::matrix M(4, 4);
+    for (unsigned r = 0; r < 3; ++r) {
+        for (unsigned c = 0; c < 3; ++c) M(r, c) = A(r, c);
+        M(r, 3) = b(r, 0);
+    }
+    return M;
+}
+
+// Each 4 x 4 of `blocks` (joints 1..6) one under the other.
+GiNaC::matrix stack(const std::vector<GiNaC::matrix>& blocks) {
+    GiNaC::matrix stacked(4 * static_cast<unsigned>(blocks.size()), 4);
+    for (unsigned k = 0; k < blocks.size(); ++k)
+        for (unsigned r = 0; r < 4; ++r)
+            for (unsigned c = 0; c < 4; ++c) stacked(4 * k + r, c) = blocks[k](r, c);
+    return stacked;
+}
+
+// A screw as the notes build it, M0,i-1 · L(i) · M(i-1,0), and the same from the axis z and
+// origin O of frame i-1 alone: [[z]× O × z] for a revolute joint, [0 z] for a prismatic one.
+std::function<SymbolicReadings()> part3_screw_readings(const Robot& robot,
+                                                       const Part3SymbolsPtr& s) {
+    return [robot, s] {
+        std::vector<GiNaC::matrix> printed, correct;
+        for (int i = 1; i <= 6; ++i) {
+            const GiNaC::matrix& M = s->poses.M_0[i - 1];
+            const JointType type = robot.joints[i - 1].dh.type;
+            printed.push_back(M.mul(symbolic::make_symbolic_screw_in_own_frame(type))
+                                  .mul(symbolic::invert_rigid(M)));
+            const GiNaC::matrix z = column_of(M, 2), O = column_of(M, 3);
+            correct.push_back(type == JointType::Revolute
+                                  ? make_motion_matrix(skew(z), cross(O, z))
+                                  : make_motion_matrix(GiNaC::matrix(3, 3), z));
+        }
+        return make_readings(s, stack(printed), stack(correct));
+    };
+}
+
+// W06 with L12 read as Legnani's L(1,2) in frame 0 (joint 2's screw, M01 · L(2) · M10), and
+// W06 from the Jacobian alone: ω = Jω q̇, and the point at the origin moves with Ṗ - ω × P.
+std::function<SymbolicReadings()> part3_hand_velocity_readings(const Part3SymbolsPtr& s) {
+    return [s] {
+        GiNaC::matrix printed(4, 4), q_dot(6, 1);
+        for (int i = 1; i <= 6; ++i) {
+            printed = printed.add(s->velocities.L_0[i].mul_scalar(s->velocities.qd[i - 1]));
+            q_dot(i - 1, 0) = s->velocities.qd[i - 1];
+        }
+        const GiNaC::matrix twist = s->J_0.mul(q_dot);
+        const GiNaC::matrix omega = column_of(twist, 0), P = column_of(s->poses.M_0_t, 3);
+        GiNaC::matrix P_dot(3, 1);
+        for (unsigned r = 0; r < 3; ++r) P_dot(r, 0) = twist(r + 3, 0);
+        const GiNaC::matrix correct =
+            make_motion_matrix(skew(omega), P_dot.sub(cross(omega, P)));
+        return make_readings(s, printed, correct);
+    };
+}
+
 // Screw matrices, a screw in another frame and the velocity matrix of the hand.
-std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
+std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas(const Robot& course_robot,
+                                                                 const Part3SymbolsPtr& symbols) {
     std::vector<CourseNotesFormula<Part3State>> formulas;
     formulas.push_back({"screw matrices in frame 0", "L0i = M0,i-1 · Li · M(i-1,0)", "the same", "",
                         [](const Part3State& s) {
@@ -406,7 +515,8 @@ std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
                             for (int i = 1; i <= 6; ++i)
                                 stacked.middleRows<4>(4 * (i - 1)) = s.screws.L_0[i].to_matrix();
                             return stacked;
-                        }});
+                        },
+                        part3_screw_readings(course_robot, symbols)});
     formulas.push_back(
         {"a screw seen from another frame", "L(2) = M21 · L(1) · M12", "the same", "",
          // The screw of joint 6 seen from frame 1, carried to frame 2 by the printed rule.
@@ -419,26 +529,41 @@ std::vector<CourseNotesFormula<Part3State>> part3_screw_formulas() {
          [](const Part3State& s) -> Eigen::MatrixXd {
              return change_frame(invert_homogeneous(s.poses.M_0[2].to_matrix()),
                                  s.screws.L_0[6].to_matrix());
+         },
+         [symbols] {
+             const symbolic::SymbolicChainPoses& poses = symbols->poses;
+             const GiNaC::matrix L_in_1 = symbolic::invert_rigid(poses.M_0[1])
+                                              .mul(symbols->velocities.L_0[6])
+                                              .mul(poses.M_0[1]);
+             const GiNaC::matrix M_2_1 = symbolic::invert_rigid(poses.M_im1_i[2]);
+             return make_readings(symbols, M_2_1.mul(L_in_1).mul(poses.M_im1_i[2]),
+                                  symbolic::invert_rigid(poses.M_0[2])
+                                      .mul(symbols->velocities.L_0[6])
+                                      .mul(poses.M_0[2]));
          }});
     formulas.push_back(
         {"velocity matrix of the hand", "W01 = L01·q̇1, W12 = L12·q̇2, W0i = W0,i-1 + W(i-1,i)",
-         "W(i-1,i) = L0i·q̇i",
-         "W12 = L12·q̇2 takes joint 2's screw in frame 1; added to W01 it must be in frame 0: "
-         "W(1,2) = L02·q̇2",
-         // Each joint's screw in its own frame (L12 = joint 2 in frame 1, ...), summed.
+         "the same, L12 read as Legnani's L(1,2) in frame 0: joint 2's screw M01·L(2)·M10, "
+         "which the notes' own names call L02",
+         "",
+         // Legnani's two indices name the relative motion (link 2 on link 1), the frame being 0
+         // throughout: L12 = M01 · L(2) · M10, the notes' L02. Summed joint by joint.
          [](const Part3State& s) -> Eigen::MatrixXd {
              Eigen::Matrix4d W = Eigen::Matrix4d::Zero();
              for (int i = 1; i <= 6; ++i)
-                 W += make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() * s.qd[i - 1];
+                 W += s.poses.M_0[i - 1].to_matrix() *
+                      make_screw_matrix_in_own_frame(s.screws.types[i]).to_matrix() *
+                      invert_homogeneous(s.poses.M_0[i - 1].to_matrix()) * s.qd[i - 1];
              return W;
          },
-         [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6].to_matrix(); }});
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.velocities.W_0[6].to_matrix(); },
+         part3_hand_velocity_readings(symbols)});
     return formulas;
 }
 
 // The velocities of points (the wrist centre, the TCP), the Jacobian and its inverse.
 std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
-    const Robot& course_robot) {
+    const Robot& course_robot, const Part3SymbolsPtr& symbols) {
     const Eigen::Matrix4d M_6_t = course_robot.M_n_t.to_matrix();  // the TCP, 0.10 m along Z6
     const auto tcp_in_6 = [M_6_t] { return Eigen::Vector4d(M_6_t.col(3)); };
     std::vector<CourseNotesFormula<Part3State>> formulas;
@@ -452,6 +577,11 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
              return s.velocities.W_0[6].apply(s.poses.M_0[6].p);
+         },
+         [symbols] {
+             const GiNaC::matrix& W = symbols->velocities.W_0[6];
+             const GiNaC::matrix O_6 = column_of(symbols->poses.M_0[6], 3, 4);
+             return make_readings(symbols, column_of(W, 3), column_of(W.mul(O_6), 0));
          }});
     formulas.push_back({"position of the TCP", "P(0) = W0i · P(i)", "P(0) = M0i · P(i)",
                         "W0i gives the velocity of a point, not its position: P(0) = M06 · P(6)",
@@ -460,6 +590,12 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
                         },
                         [tcp_in_6](const Part3State& s) -> Eigen::MatrixXd {
                             return (s.poses.M_0[6].to_matrix() * tcp_in_6()).head<3>();
+                        },
+                        [symbols] {
+                            const GiNaC::matrix P_6 = column_of(symbols->poses.M_n_t, 3, 4);
+                            return make_readings(
+                                symbols, column_of(symbols->velocities.W_0[6].mul(P_6), 0),
+                                column_of(symbols->poses.M_0[6].mul(P_6), 0));
                         }});
     formulas.push_back(
         {"velocity of the TCP", "Ṗ(0) = W06 · P(0)", "the same", "",
@@ -468,6 +604,16 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
              return s.velocities.W_0.back().apply(s.poses.M_0_t.p);
+         },
+         // Against the Jacobian's linear rows: Ṗ = Jv q̇.
+         [symbols] {
+             GiNaC::matrix q_dot(6, 1), P_dot(3, 1);
+             for (unsigned k = 0; k < 6; ++k) q_dot(k, 0) = symbols->velocities.qd[k];
+             const GiNaC::matrix twist = symbols->J_0.mul(q_dot);
+             for (unsigned r = 0; r < 3; ++r) P_dot(r, 0) = twist(r + 3, 0);
+             const GiNaC::matrix P_0 = column_of(symbols->poses.M_0_t, 3, 4);
+             return make_readings(symbols, column_of(symbols->velocities.W_0[6].mul(P_0), 0),
+                                  P_dot);
          }});
     formulas.push_back({"size of the Jacobian",
                         "\"number of joint x number of joint\"",
@@ -486,13 +632,69 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
     return formulas;
 }
 
+// M̈(i-1,i) = (∂²M/∂qi²) q̇i² + (∂M/∂qi) q̈i, entry by entry in the q alone.
+GiNaC::matrix differentiate_twice(const Part3SymbolsPtr& s, int i) {
+    const GiNaC::symbol& q = s->poses.symbols.q[i - 1];
+    const GiNaC::ex qd = s->velocities.qd[i - 1], qdd = s->qdd[i - 1];
+    GiNaC::matrix M_ddot(4, 4);
+    for (unsigned r = 0; r < 4; ++r)
+        for (unsigned c = 0; c < 4; ++c) {
+            const GiNaC::ex m = symbolic::expand_definitions(s->poses.M_im1_i[i](r, c),
+                                                             s->poses.symbols);
+            M_ddot(r, c) = m.diff(q, 2) * qd * qd + m.diff(q) * qdd;
+        }
+    return M_ddot;
+}
+
+// H(i-1,i) = L0i q̈i + (L0i q̇i)², joint i's own term of the screw recursion.
+GiNaC::matrix own_acceleration_term(const Part3SymbolsPtr& s, int i) {
+    const GiNaC::matrix& L = s->velocities.L_0[i];
+    const GiNaC::ex qd = s->velocities.qd[i - 1];
+    return L.mul_scalar(s->qdd[i - 1]).add(L.mul(L).mul_scalar(qd * qd));
+}
+
+// The recursion's step as the notes print it against the screws' (the other two terms, H0,i-1
+// and 2 W0,i-1 W(i-1,i), are common): M0,i-1 M̈(i-1,i) M(i,0) and L0i q̈i + (L0i q̇i)², i = 1..6.
+std::function<SymbolicReadings()> part3_acceleration_step_readings(const Part3SymbolsPtr& s) {
+    return [s] {
+        std::vector<GiNaC::matrix> printed, correct;
+        for (int i = 1; i <= 6; ++i) {
+            printed.push_back(s->poses.M_0[i - 1]
+                                  .mul(differentiate_twice(s, i))
+                                  .mul(symbolic::invert_rigid(s->poses.M_0[i])));
+            correct.push_back(own_acceleration_term(s, i));
+        }
+        return make_readings(s, stack(printed), stack(correct));
+    };
+}
+
+// A link's motion in general symbols: ω, α and the acceleration a of the point at the origin.
+struct GeneralLinkMotion {
+    GiNaC::matrix omega, alpha, a;
+    GiNaC::matrix H;  // [[α]× + [ω]×²  a; 0 0]
+};
+
+GeneralLinkMotion make_general_link_motion() {
+    const auto vector = [](const std::string& name) {
+        return GiNaC::matrix{{GiNaC::symbol(name + "x")},
+                             {GiNaC::symbol(name + "y")},
+                             {GiNaC::symbol(name + "z")}};
+    };
+    GeneralLinkMotion m{vector("omega"), vector("alpha"), vector("a"), {}};
+    m.H = make_motion_matrix(skew(m.alpha).add(skew(m.omega).mul(skew(m.omega))), m.a);
+    return m;
+}
+
 const CourseNotesLayout kPart3Layout{3, true, SlipLineDetail::SlipOnly, "", ""};
 
 }  // namespace
 
 std::vector<CourseNotesFormula<Part3State>> course_notes_part3_velocity(const Robot& course_robot) {
-    std::vector<CourseNotesFormula<Part3State>> formulas = part3_screw_formulas();
-    for (auto& f : part3_point_velocity_formulas(course_robot)) formulas.push_back(std::move(f));
+    const Part3SymbolsPtr symbols = make_part3_symbols(course_robot);
+    std::vector<CourseNotesFormula<Part3State>> formulas =
+        part3_screw_formulas(course_robot, symbols);
+    for (auto& f : part3_point_velocity_formulas(course_robot, symbols))
+        formulas.push_back(std::move(f));
     return formulas;
 }
 
@@ -510,6 +712,7 @@ nlohmann::json print_course_notes_part3_acceleration(const Robot& course_robot,
 
 std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
     const Robot& course_robot) {
+    const Part3SymbolsPtr symbols = make_part3_symbols(course_robot);
     std::vector<CourseNotesFormula<Part3State>> formulas;
     formulas.push_back({"acceleration matrices",
                         "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
@@ -521,7 +724,8 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         },
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return s.accelerations.H_0[6].to_matrix();
-                        }});
+                        },
+                        part3_acceleration_step_readings(symbols)});
     formulas.push_back(
         {"acceleration matrix of link 1", "H01 = d²M01/dt²", "H01 = (d²M01/dt²) · M(1,0)",
          "the general formula with M00 = I gives H01 = M̈01 · M10; M̈01 alone equals it only at "
@@ -534,6 +738,10 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
          },
          [](const Part3State& s) -> Eigen::MatrixXd {
              return s.accelerations.H_0[1].to_matrix();
+         },
+         [symbols] {
+             return make_readings(symbols, differentiate_twice(symbols, 1),
+                                  own_acceleration_term(symbols, 1));
          }});
     formulas.push_back({"second derivative of M(i-1,i)",
                         "d²M/dt² = (d²(dM(i-1,i))/d²t)·(dQ/dt)² + (dM(i-1,i)/dt)·(d²Q/dt²)",
@@ -551,6 +759,16 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         },
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return make_angular_acceleration(s.accelerations.H_0[6]);
+                        },
+                        // Any link: W = [[ω]× v], so H - W² leaves [α]× in the rotation block.
+                        [symbols] {
+                            const GeneralLinkMotion m = make_general_link_motion();
+                            const GiNaC::matrix v{{GiNaC::symbol("vx")}, {GiNaC::symbol("vy")},
+                                                  {GiNaC::symbol("vz")}};
+                            const GiNaC::matrix W = make_motion_matrix(skew(m.omega), v);
+                            const GiNaC::matrix D = m.H.sub(W.mul(W));
+                            return make_readings(
+                                symbols, GiNaC::matrix{{D(2, 1)}, {D(0, 2)}, {D(1, 0)}}, m.alpha);
                         }});
     formulas.push_back({"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
                         [](const Part3State& s) -> Eigen::MatrixXd {
@@ -560,6 +778,16 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         },
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return s.accelerations.H_0.back().apply(s.poses.M_0_t.p);
+                        },
+                        // Any point P of any link: P̈ = a + α × P + ω × (ω × P).
+                        [symbols] {
+                            const GeneralLinkMotion m = make_general_link_motion();
+                            const GiNaC::matrix P{{GiNaC::symbol("Px")}, {GiNaC::symbol("Py")},
+                                                  {GiNaC::symbol("Pz")}, {1}};
+                            const GiNaC::matrix P3 = column_of(P, 0);
+                            return make_readings(
+                                symbols, column_of(m.H.mul(P), 0),
+                                m.a.add(cross(m.alpha, P3)).add(cross(m.omega, cross(m.omega, P3))));
                         }});
     return formulas;
 }

@@ -122,6 +122,8 @@ TEST_CASE("The notes printer reports a formula made wrong on purpose", "[course_
     CHECK(right.json.at(0).at("difference").get<double>() <= kKinematicsTol);
 
     // One entry of the printed screw matrices off by 1e-3: marked as a slip, it is named with it.
+    // The numbers alone judge it here (its symbolic readings would decide otherwise).
+    table.front().symbolic = nullptr;
     const auto right_value = table.front().printed_value;
     table.front().printed_value = [right_value](const Part3State& x) -> Eigen::MatrixXd {
         Eigen::MatrixXd value = right_value(x);

@@ -86,7 +86,6 @@ TEST_CASE("Lesson 3 at Qin: every step, the cross-check, and a JSON with the iss
                              "Course notes, Part 3, position of the TCP",
                              "Course notes, Part 3, size of the Jacobian",
                              "Course notes, Part 3, inverse velocity",
-                             "Course notes, Part 3, velocity matrix of the hand",
                              "Cross-check against the Simbody twin",
                              "All cross-checks pass."})
         CHECK_THAT(result.out, Contains(text));
