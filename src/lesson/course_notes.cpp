@@ -685,6 +685,29 @@ GeneralLinkMotion make_general_link_motion() {
     return m;
 }
 
+// Any link: W = [[ω]× v], so H - W² leaves [α]× in the rotation block.
+std::function<SymbolicReadings()> part3_angular_acceleration_readings(const Part3SymbolsPtr& s) {
+    return [s] {
+        const GeneralLinkMotion m = make_general_link_motion();
+        const GiNaC::matrix v{{GiNaC::symbol("vx")}, {GiNaC::symbol("vy")}, {GiNaC::symbol("vz")}};
+        const GiNaC::matrix W = make_motion_matrix(skew(m.omega), v);
+        const GiNaC::matrix D = m.H.sub(W.mul(W));
+        return make_readings(s, GiNaC::matrix{{D(2, 1)}, {D(0, 2)}, {D(1, 0)}}, m.alpha);
+    };
+}
+
+// Any point P of any link: P̈ = H P against a + α × P + ω × (ω × P).
+std::function<SymbolicReadings()> part3_point_acceleration_readings(const Part3SymbolsPtr& s) {
+    return [s] {
+        const GeneralLinkMotion m = make_general_link_motion();
+        const GiNaC::matrix P{
+            {GiNaC::symbol("Px")}, {GiNaC::symbol("Py")}, {GiNaC::symbol("Pz")}, {1}};
+        const GiNaC::matrix P3 = column_of(P, 0);
+        return make_readings(s, column_of(m.H.mul(P), 0),
+                             m.a.add(cross(m.alpha, P3)).add(cross(m.omega, cross(m.omega, P3))));
+    };
+}
+
 const CourseNotesLayout kPart3Layout{3, true, SlipLineDetail::SlipOnly, "", ""};
 
 }  // namespace
@@ -760,16 +783,7 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return make_angular_acceleration(s.accelerations.H_0[6]);
                         },
-                        // Any link: W = [[ω]× v], so H - W² leaves [α]× in the rotation block.
-                        [symbols] {
-                            const GeneralLinkMotion m = make_general_link_motion();
-                            const GiNaC::matrix v{{GiNaC::symbol("vx")}, {GiNaC::symbol("vy")},
-                                                  {GiNaC::symbol("vz")}};
-                            const GiNaC::matrix W = make_motion_matrix(skew(m.omega), v);
-                            const GiNaC::matrix D = m.H.sub(W.mul(W));
-                            return make_readings(
-                                symbols, GiNaC::matrix{{D(2, 1)}, {D(0, 2)}, {D(1, 0)}}, m.alpha);
-                        }});
+                        part3_angular_acceleration_readings(symbols)});
     formulas.push_back({"acceleration of the TCP", "P̈(0) = H06 · P(0)", "the same", "",
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return (s.accelerations.H_0[6].to_matrix() *
@@ -779,16 +793,7 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         [](const Part3State& s) -> Eigen::MatrixXd {
                             return s.accelerations.H_0.back().apply(s.poses.M_0_t.p);
                         },
-                        // Any point P of any link: P̈ = a + α × P + ω × (ω × P).
-                        [symbols] {
-                            const GeneralLinkMotion m = make_general_link_motion();
-                            const GiNaC::matrix P{{GiNaC::symbol("Px")}, {GiNaC::symbol("Py")},
-                                                  {GiNaC::symbol("Pz")}, {1}};
-                            const GiNaC::matrix P3 = column_of(P, 0);
-                            return make_readings(
-                                symbols, column_of(m.H.mul(P), 0),
-                                m.a.add(cross(m.alpha, P3)).add(cross(m.omega, cross(m.omega, P3))));
-                        }});
+                        part3_point_acceleration_readings(symbols)});
     return formulas;
 }
 
