@@ -489,7 +489,7 @@ nlohmann::json step_jacobian(Chapter& chapter, int n, const VelocityKinematics& 
 bool forms_symbolic_determinant(const Robot& robot) {
     if (robot.dof() != 6 || !prints_symbolic_forms(robot)) return false;
     const auto right_angle = [](double angle) {
-        return std::abs(std::remainder(angle, kPi / 2)) <= kPoseTol;
+        return std::abs(std::remainder(angle, kPi / 2)) <= kKinematicsTol;  // as symbolic folds them
     };
     return std::all_of(robot.joints.begin(), robot.joints.end(), [&](const Joint& joint) {
         return right_angle(joint.dh.alpha()) && right_angle(joint.dh.theta);
