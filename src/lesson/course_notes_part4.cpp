@@ -32,6 +32,28 @@ double asymmetric_velocity_factor(double W) {
     return 84.0 * std::pow(W, 4) - 168.0 * std::pow(W, 5) + 84.0 * std::pow(W, 6);
 }
 
+// The symbols the readings are written in: S = |DQ|, the limits v_max, a = a_max, d = d_max, and
+// for the laws in time the duration T and the instant t. Positive, so √(S/a)·√a = √S.
+struct Part4Symbols {
+    GiNaC::possymbol S{"S"}, v{"v_max"}, a{"a"}, d{"d"}, T{"T"}, t{"t"};
+};
+const Part4Symbols& part4_symbols() {
+    static const Part4Symbols symbols;
+    return symbols;
+}
+
+// Gives the last formula added its two readings as expressions; `equal_rates` reads both with
+// d = a (the notes' assumption, and this robot's).
+void add_readings(std::vector<Part4Formula>& formulas, const GiNaC::ex& printed,
+                  const GiNaC::ex& correct, bool equal_rates = false) {
+    const Part4Symbols& x = part4_symbols();
+    const GiNaC::exmap rates = equal_rates ? GiNaC::exmap{{x.d, x.a}} : GiNaC::exmap{};
+    symbolic::ChainSymbols symbols;
+    symbols.named = {x.S, x.v, x.a, x.d, x.T, x.t};
+    const GiNaC::matrix p{{printed.subs(rates)}}, c{{correct.subs(rates)}};
+    formulas.back().symbolic = [p, c, symbols] { return SymbolicReadings{p, c, symbols, {}}; };
+}
+
 using ScalarOf = std::function<double(const Example&)>;
 
 // One row of the table: the scalar evaluators are read as 1x1 values.
@@ -55,16 +77,31 @@ void add(std::vector<Part4Formula>& formulas, std::string name, Part4Quantity qu
     formulas.push_back(std::move(f));
 }
 
-// S_lim and the minimum time T_i of the trapezoid's three cases.
-std::vector<Part4Formula> trapezoid_time_formulas() {
-    std::vector<Part4Formula> formulas;
+// S_lim, the distance of one ramp (where the notes' derivation slips) and the minimum time T_i of
+// the trapezoid's three cases.
+void add_limiting_displacement_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
     add(
         formulas, "limiting displacement S_lim", Part4Quantity::LimitingDisplacement,
-        "S_lim = v_max²/a_max  (\"from S = ½at², v = at\")", "S_lim = v_max²/2·(1/a + 1/d)",
-        "ignores d: each ramp covers v²/(2·its rate), so S = ½at² with v = at gives v²/(2a) per "
-        "ramp; v²/a is right only when a = d",
-        unequal_rates(0.0), [](const Example& e) { return e.v_max * e.v_max / e.a_max; },
+        "S_lim = v_max²/a_max  (a = d)", "S_lim = v_max²/2·(1/a + 1/d)  (= v_max²/a at a = d)", "",
+        equal_rates(0.0), [](const Example& e) { return e.v_max * e.v_max / e.a_max; },
         [](const Example& e) { return 0.5 * e.v_max * e.v_max * (1.0 / e.a_max + 1.0 / e.d_max); });
+    add_readings(formulas, x.v * x.v / x.a, x.v * x.v / 2 * (1 / x.a + 1 / x.d), true);
+    add(
+        formulas, "one ramp's distance (S = ½at², v = at)", Part4Quantity::RampDisplacement,
+        "S = v²/a  (\"from the two equations above\")", "S = v²/(2a)",
+        "the two equations give v²/(2a), the ramp up alone; S_lim = v²/a holds because the ramp "
+        "down adds v²/(2d) = v²/(2a)",
+        equal_rates(1.0), [](const Example& e) { return e.v_max * e.v_max / e.a_max; },
+        [](const Example& e) {
+            const double t = e.v_max / e.a_max;
+            return 0.5 * e.a_max * t * t;
+        });
+    add_readings(formulas, x.v * x.v / x.a, x.v * x.v / (2 * x.a));
+}
+
+void add_cruise_time_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
     add(
         formulas, "case 1 time (v_max reached)", Part4Quantity::CruiseTime,
         "T = S/v_max + ½·v_max·(1/a + 1/d)", "T = S/v_max + ½·v_max·(1/a + 1/d)", "",
@@ -77,6 +114,9 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
             const double cruise = (e.S - 0.5 * e.v_max * (t_a + t_d)) / e.v_max;
             return t_a + cruise + t_d;
         });
+    const GiNaC::ex t_a = x.v / x.a, t_d = x.v / x.d;
+    add_readings(formulas, x.S / x.v + x.v / 2 * (1 / x.a + 1 / x.d),
+                 t_a + (x.S - x.v * (t_a + t_d) / 2) / x.v + t_d);
     add(
         formulas, "case 1 time, a = d", Part4Quantity::CruiseTimeEqualRates,
         "T = S/v_max + v_max/a_max", "T = S/v_max + v_max/a_max", "", equal_rates(1.0),
@@ -84,6 +124,12 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
         [](const Example& e) {
             return 2.0 * e.v_max / e.a_max + (e.S - e.v_max * e.v_max / e.a_max) / e.v_max;
         });
+    add_readings(formulas, x.S / x.v + x.v / x.a, 2 * x.v / x.a + (x.S - x.v * x.v / x.a) / x.v,
+                 true);
+}
+
+void add_triangular_time_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
     add(
         formulas, "case 2 time (triangular)", Part4Quantity::TriangularTime,
         "T = sqrt(a/d + d/a)·sqrt(2S/(a + d))",
@@ -99,27 +145,48 @@ std::vector<Part4Formula> trapezoid_time_formulas() {
             const double V = std::sqrt(2.0 * e.S / (1.0 / e.a_max + 1.0 / e.d_max));
             return V / e.a_max + V / e.d_max;
         });
+    // Read at a = d, as the example is: the general difference is no shorter to read.
+    add_readings(formulas,
+                 GiNaC::sqrt(x.a / x.d + x.d / x.a) * GiNaC::sqrt(2 * x.S / (x.a + x.d)),
+                 GiNaC::sqrt(2 * x.S * (1 / x.a + 1 / x.d)), true);
     add(
         formulas, "case 2 time, a = d", Part4Quantity::TriangularTimeEqualRates,
         "T = 2·sqrt(S/a_max)", "T = 2·sqrt(S/a_max)", "", equal_rates(0.2),
         [](const Example& e) { return 2.0 * std::sqrt(e.S / e.a_max); },
         [](const Example& e) { return 2.0 * std::sqrt(e.S * e.a_max) / e.a_max; });
+    add_readings(formulas, 2 * GiNaC::sqrt(x.S / x.a),
+                 GiNaC::sqrt(2 * x.S * (1 / x.a + 1 / x.d)), true);
+}
+
+void add_borderline_time_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
     add(
         formulas, "case 3 time (borderline)", Part4Quantity::BorderlineTime,
         "T = V_max·(1/A_a + 1/A_d)", "T = V_max·(1/A_a + 1/A_d)", "", unequal_rates(0.1875),
         [](const Example& e) { return e.v_max * (1.0 / e.a_max + 1.0 / e.d_max); },
         [](const Example& e) { return e.v_max / e.a_max + e.v_max / e.d_max; });
+    add_readings(formulas, x.v * (1 / x.a + 1 / x.d), x.v / x.a + x.v / x.d);
     add(
         formulas, "case 3 time, a = d", Part4Quantity::BorderlineTimeEqualRates,
         "T = V_max·(2/A_max)", "T = V_max·(2/A_max)", "", equal_rates(0.25),
         [](const Example& e) { return e.v_max * 2.0 / e.a_max; },
         [](const Example& e) { return e.v_max / e.a_max + e.v_max / e.a_max; });
+    add_readings(formulas, x.v * 2 / x.a, x.v / x.a + x.v / x.d, true);
+}
+
+std::vector<Part4Formula> trapezoid_time_formulas() {
+    std::vector<Part4Formula> formulas;
+    add_limiting_displacement_formulas(formulas);
+    add_cruise_time_formulas(formulas);
+    add_triangular_time_formulas(formulas);
+    add_borderline_time_formulas(formulas);
     return formulas;
 }
 
 // What the triangular case reaches at its minimum time.
 std::vector<Part4Formula> triangle_peak_formulas() {
     std::vector<Part4Formula> formulas;
+    const Part4Symbols& x = part4_symbols();
     const double T_triangle = 2.0 * std::sqrt(0.2);  // case 2 minimum time of S = 0.2 m, a = d = 1
     add(
         formulas, "case 2 reached acceleration A_r", Part4Quantity::TriangularAcceleration,
@@ -128,6 +195,7 @@ std::vector<Part4Formula> triangle_peak_formulas() {
         "of a_max",
         equal_rates(0.2, T_triangle), [](const Example& e) { return 2.0 * e.S / (e.T * e.T); },
         [](const Example& e) { return 4.0 * e.S / (e.T * e.T); });
+    add_readings(formulas, 2 * x.S / (x.T * x.T), 4 * x.S / (x.T * x.T));
     add(
         formulas, "case 2 reached velocity V_r", Part4Quantity::TriangularVelocity,
         "V_r = A_r·T_i/2  (with the printed A_r = 2·DQ/T_i²)", "V_r = A_r·T_i/2 = 2·DQ/T_i",
@@ -135,6 +203,7 @@ std::vector<Part4Formula> triangle_peak_formulas() {
         equal_rates(0.2, T_triangle),
         [](const Example& e) { return 2.0 * e.S / (e.T * e.T) * e.T / 2.0; },
         [](const Example& e) { return 2.0 * e.S / e.T; });
+    add_readings(formulas, 2 * x.S / (x.T * x.T) * x.T / 2, 2 * x.S / x.T);
 
     return formulas;
 }
@@ -142,6 +211,8 @@ std::vector<Part4Formula> triangle_peak_formulas() {
 // The quintic: the instant of its acceleration peak, its minimum times, q̇, q̈ and the jerk.
 std::vector<Part4Formula> quintic_formulas() {
     std::vector<Part4Formula> formulas;
+    const Part4Symbols& x = part4_symbols();
+    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
     add(
         formulas, "quintic acceleration peak instant W", Part4Quantity::QuinticAccelerationInstant,
         "W = (360 − √43200)/760", "W = (360 − √43200)/720 = (3 − √3)/6",
@@ -163,6 +234,7 @@ std::vector<Part4Formula> quintic_formulas() {
         "T_iv = 15/8·DQ/V_max", "", equal_rates(1.0),
         [](const Example& e) { return 30.0 * e.S / (16.0 * e.v_max); },
         [](const Example& e) { return 1.875 * e.S / e.v_max; });
+    add_readings(formulas, 30 * x.S / (16 * x.v), GiNaC::numeric(15, 8) * x.S / x.v);
     add(
         formulas, "quintic q̇(t), (1)", Part4Quantity::QuinticVelocity,
         "q̇ = DQ/T³·(30t² − 60/T·t³ + 30/T²·t⁴)", "q̇ = DQ/T·30τ²(1 − τ)²", "",
@@ -176,6 +248,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / e.T * 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
         });
+    add_readings(formulas, x.S / pow(T, 3) * (30 * pow(t, 2) - 60 / T * pow(t, 3) + 30 / pow(T, 2) * pow(t, 4)),
+                 x.S / T * 30 * pow(tau, 2) * pow(1 - tau, 2));
     add(
         formulas, "quintic q̈(t), (2)", Part4Quantity::QuinticAcceleration,
         "q̈ = DQ/T³·(60t − 180/T·t² + 120/T²·t³)", "q̈ = DQ/T²·60τ(1 − τ)(1 − 2τ)", "",
@@ -188,6 +262,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / (e.T * e.T) * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau);
         });
+    add_readings(formulas, x.S / pow(T, 3) * (60 * t - 180 / T * pow(t, 2) + 120 / pow(T, 2) * pow(t, 3)),
+                 x.S / pow(T, 2) * 60 * tau * (1 - tau) * (1 - 2 * tau));
     add(
         formulas, "quintic jerk(t), (3)", Part4Quantity::QuinticJerk,
         "jerk = DQ/T³·(60 − 360/T·t + 360/T²·t²)", "jerk = DQ/T³·60(1 − 6τ + 6τ²)", "",
@@ -200,6 +276,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / (e.T * e.T * e.T) * 60.0 * (1.0 - 6.0 * tau + 6.0 * tau * tau);
         });
+    add_readings(formulas, x.S / pow(T, 3) * (60 - 360 / T * t + 360 / pow(T, 2) * pow(t, 2)),
+                 x.S / pow(T, 3) * 60 * (1 - 6 * tau + 6 * pow(tau, 2)));
 
     return formulas;
 }
@@ -207,6 +285,9 @@ std::vector<Part4Formula> quintic_formulas() {
 // The asymmetric law (fast start, gentle stop): the same quantities as the quintic's.
 std::vector<Part4Formula> asymmetric_formulas() {
     std::vector<Part4Formula> formulas;
+    const Part4Symbols& x = part4_symbols();
+    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
+    const GiNaC::ex half = GiNaC::numeric(1, 2);
     add(
         formulas, "asymmetric acceleration peak W_a = √τ_a",
         Part4Quantity::AsymmetricAccelerationInstant, "W_a = (630 − √58212)/1008",
@@ -230,6 +311,9 @@ std::vector<Part4Formula> asymmetric_formulas() {
         "T_iv = 1344/729·DQ/V_max  (peak at τ = 4/9)", "", equal_rates(1.0),
         [](const Example& e) { return e.S / e.v_max * asymmetric_velocity_factor(2.0 / 3.0); },
         [](const Example& e) { return 1344.0 / 729.0 * e.S / e.v_max; });
+    const GiNaC::ex W_i = GiNaC::numeric(2, 3);
+    add_readings(formulas, x.S / x.v * (84 * pow(W_i, 4) - 168 * pow(W_i, 5) + 84 * pow(W_i, 6)),
+                 GiNaC::numeric(1344, 729) * x.S / x.v);
     add(
         formulas, "asymmetric q̇(t), (1)", Part4Quantity::AsymmetricVelocity,
         "q̇ = DQ/T³·(84t² − 168/√T·t^(5/2) + 84/T·t³)", "q̇ = DQ/T·84τ²(1 − √τ)²", "",
@@ -243,6 +327,9 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / e.T * 84.0 * tau * tau * (1.0 - r) * (1.0 - r);
         });
+    add_readings(formulas,
+                 x.S / pow(T, 3) * (84 * pow(t, 2) - 168 / sqrt(T) * pow(t, 5 * half) + 84 / T * pow(t, 3)),
+                 x.S / T * 84 * pow(tau, 2) * pow(1 - sqrt(tau), 2));
     add(
         formulas, "asymmetric q̈(t), (2)", Part4Quantity::AsymmetricAcceleration,
         "q̈ = DQ/T³·(168t − 420/√T·t^(3/2) + 252/T·t²)", "q̈ = DQ/T²·84τ(1 − √τ)(2 − 3√τ)", "",
@@ -256,6 +343,9 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / (e.T * e.T) * 84.0 * tau * (1.0 - r) * (2.0 - 3.0 * r);
         });
+    add_readings(formulas,
+                 x.S / pow(T, 3) * (168 * t - 420 / sqrt(T) * pow(t, 3 * half) + 252 / T * pow(t, 2)),
+                 x.S / pow(T, 2) * 84 * tau * (1 - sqrt(tau)) * (2 - 3 * sqrt(tau)));
     add(
         formulas, "asymmetric jerk(t), (3)", Part4Quantity::AsymmetricJerk,
         "jerk = DQ/T³·(168 − 630/√T·t^(1/2) + 504/T·t)", "jerk = DQ/T³·42(4 − 15√τ + 12τ)", "",
@@ -269,6 +359,8 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T;
             return e.S / (e.T * e.T * e.T) * 42.0 * (4.0 - 15.0 * std::sqrt(tau) + 12.0 * tau);
         });
+    add_readings(formulas, x.S / pow(T, 3) * (168 - 630 / sqrt(T) * sqrt(t) + 504 / T * t),
+                 x.S / pow(T, 3) * 42 * (4 - 15 * sqrt(tau) + 12 * tau));
     return formulas;
 }
 
@@ -285,6 +377,7 @@ std::vector<Part4Formula> course_notes_part4_formulas() {
 std::string part4_unit(Part4Quantity quantity) {
     switch (quantity) {
         case Part4Quantity::LimitingDisplacement:
+        case Part4Quantity::RampDisplacement:
             return " m";
         case Part4Quantity::TriangularAcceleration:
         case Part4Quantity::QuinticAcceleration:

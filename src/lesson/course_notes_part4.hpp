@@ -16,7 +16,8 @@ namespace robomech {
 
 // Which library quantity a printed formula gives (the test maps each to the library's value).
 enum class Part4Quantity {
-    LimitingDisplacement,           // S_lim
+    LimitingDisplacement,           // S_lim (a = d, the notes' assumption)
+    RampDisplacement,               // the distance of the ramp up, v_max²/(2a)
     CruiseTime,                     // trapezoid case 1, T_i (S > S_lim)
     CruiseTimeEqualRates,           //   the same with a = d
     TriangularTime,                 // case 2, T_i (S < S_lim)

@@ -12,6 +12,7 @@
 #include "trajectory/asymmetric.hpp"
 #include "trajectory/polynomial.hpp"
 #include "trajectory/profile.hpp"
+#include "trajectory/trapezoid.hpp"
 #include "trajectory/trajectory_checks.hpp"
 
 using namespace robomech;
@@ -27,6 +28,10 @@ double library_value(Part4Quantity quantity, const Part4Example& e) {
     switch (quantity) {
         case Part4Quantity::LimitingDisplacement:
             return make_limiting_displacement(L);
+        case Part4Quantity::RampDisplacement: {
+            const TrapezoidRamps ramps = plan_trapezoid_minimum_time(e.S, L);
+            return 0.5 * ramps.V * ramps.t_a;
+        }
         case Part4Quantity::CruiseTime:
         case Part4Quantity::CruiseTimeEqualRates:
         case Part4Quantity::TriangularTime:
@@ -84,6 +89,7 @@ Part4Example random_example(Part4Quantity quantity, test::RandomStates& random) 
     e.a_max = random.uniform(0.1, 5.0);
     e.d_max = random.uniform(0.1, 5.0);
     switch (quantity) {
+        case Part4Quantity::LimitingDisplacement:
         case Part4Quantity::CruiseTimeEqualRates:
         case Part4Quantity::TriangularTimeEqualRates:
         case Part4Quantity::BorderlineTimeEqualRates:
@@ -97,6 +103,7 @@ Part4Example random_example(Part4Quantity quantity, test::RandomStates& random) 
     const double S_lim = make_limiting_displacement(limits_of(e));
     e.S = random.uniform(0.01, 5.0);
     switch (quantity) {
+        case Part4Quantity::RampDisplacement:
         case Part4Quantity::CruiseTime:
         case Part4Quantity::CruiseTimeEqualRates:
             e.S = S_lim * random.uniform(1.01, 10.0);
@@ -157,7 +164,7 @@ double scale_of(Part4Quantity quantity, const Part4Example& e, double value) {
 
 TEST_CASE("Course notes Part 4: each slip differs at its example, the rest agree", "[notes]") {
     const auto formulas = course_notes_part4_formulas();
-    REQUIRE(formulas.size() == 21);
+    REQUIRE(formulas.size() == 22);
     int slips = 0;
     for (const Part4Formula& f : formulas) {
         const double printed = f.printed_value(f.example)(0, 0);
@@ -173,7 +180,7 @@ TEST_CASE("Course notes Part 4: each slip differs at its example, the rest agree
             CHECK(gap(printed, correct, scale) > 1e-3);
         }
     }
-    // The triangular time, S_lim with a ≠ d, A_r and V_r of case 2, the quintic's W and T_ia.
+    // The triangular time, one ramp's distance (v²/a for v²/(2a)), A_r and V_r of case 2, the quintic's W and T_ia.
     CHECK(slips == 6);
 }
 
@@ -206,4 +213,75 @@ TEST_CASE("Course notes Part 4: right formulas hold across their domain", "[note
         CHECK(worst_library <= 1e-11);
         CHECK(worst_printed <= 1e-11);
     }
+}
+
+namespace {
+
+// printed - correct of the formula named `name`, and the symbols S, v_max, a, d, T, t it is in.
+struct SymbolicSlip {
+    GiNaC::ex difference;
+    GiNaC::ex S, v, a, d, T, t;
+    // Whether the difference is `expected` (both expanded; the symbols are positive).
+    bool is(const GiNaC::ex& expected) const {
+        return GiNaC::expand(difference - expected).is_zero();
+    }
+};
+
+// The symbol called `name` in e (the readings hold positive symbols; a copy into
+// ChainSymbols::named is a plain symbol, which GiNaC does not take as the same).
+GiNaC::ex find_symbol(const GiNaC::ex& e, const std::string& name) {
+    for (GiNaC::const_preorder_iterator i = e.preorder_begin(); i != e.preorder_end(); ++i)
+        if (GiNaC::is_a<GiNaC::symbol>(*i) && GiNaC::ex_to<GiNaC::symbol>(*i).get_name() == name)
+            return *i;
+    return GiNaC::symbol(name);  // not in e: any symbol of that name
+}
+
+SymbolicSlip symbolic_slip_of(const std::string& name) {
+    for (const Part4Formula& f : course_notes_part4_formulas()) {
+        if (f.name != name) continue;
+        REQUIRE(f.symbolic);
+        const SymbolicReadings r = f.symbolic();
+        const GiNaC::ex both = r.printed(0, 0) + 2 * r.correct(0, 0);
+        const auto s = [&](const char* n) { return find_symbol(both, n); };
+        return {GiNaC::expand(r.printed(0, 0) - r.correct(0, 0)), s("S"), s("v_max"), s("a"),
+                s("d"), s("T"), s("t")};
+    }
+    FAIL("no formula " << name);
+    return {};
+}
+
+}  // namespace
+
+TEST_CASE("Course notes Part 4 judged symbolically: right formulas are identical", "[notes]") {
+    int judged = 0;
+    for (const Part4Formula& f : course_notes_part4_formulas()) {
+        if (!f.symbolic) continue;
+        ++judged;
+        CAPTURE(f.name, f.slip);
+        const std::vector<std::string> difference = compare_symbolically(f.symbolic());
+        CHECK(difference.empty() == f.slip.empty());
+    }
+    // All but the quintic's W and T_ia and the asymmetric W_a and T_ia (numbers with roots).
+    CHECK(judged == 18);
+}
+
+TEST_CASE("Part 4 slip: one ramp covers v²/(2a), not v²/a, while S_lim = v²/a is right at a = d",
+          "[notes]") {
+    CHECK(symbolic_slip_of("limiting displacement S_lim").is(0));
+    const SymbolicSlip ramp = symbolic_slip_of("one ramp's distance (S = ½at², v = at)");
+    CHECK(ramp.is(ramp.v * ramp.v / (2 * ramp.a)));
+}
+
+TEST_CASE("Part 4 slip: the triangular time has (a² + d²) for (a + d)²", "[notes]") {
+    // At a = d: sqrt(2)·sqrt(S/a) printed for 2·sqrt(S/a).
+    const SymbolicSlip triangle = symbolic_slip_of("case 2 time (triangular)");
+    CHECK(triangle.is((GiNaC::sqrt(GiNaC::ex(2)) - 2) * GiNaC::sqrt(triangle.S / triangle.a)));
+}
+
+TEST_CASE("Part 4 slip: the triangle's A_r is half of 4·DQ/T_i², and V_r inherits it",
+          "[notes]") {
+    const SymbolicSlip A_r = symbolic_slip_of("case 2 reached acceleration A_r");
+    CHECK(A_r.is(-2 * A_r.S / (A_r.T * A_r.T)));
+    const SymbolicSlip V_r = symbolic_slip_of("case 2 reached velocity V_r");
+    CHECK(V_r.is(-V_r.S / V_r.T));
 }
