@@ -40,10 +40,13 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/symbolic_laws.hpp"
 #include "trajectory/cartesian_line.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"
@@ -394,6 +397,62 @@ TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind,
     return files;
 }
 
+// ---- Step 3b: the laws s(τ) as the notes derive them ---------------------------------------
+
+// τ, τ_a and τ_d of the laws, each standing for a plain symbol (tau, tau_a, tau_d) that the
+// JSON strings are written in, so a reader's parser reads them back.
+symbolic::ChainSymbols make_law_symbols() {
+    symbolic::ChainSymbols symbols;
+    const std::vector<std::pair<GiNaC::ex, std::string>> names{
+        {symbolic::law_tau(), "tau"}, {symbolic::law_tau_a(), "tau_a"},
+        {symbolic::law_tau_d(), "tau_d"}};
+    for (const auto& [law_symbol, plain_name] : names) {
+        const GiNaC::symbol plain(plain_name);
+        symbols.q.push_back(plain);
+        symbols.definitions[law_symbol] = plain;
+    }
+    return symbols;
+}
+
+// One law: s and its derivatives on each piece, then the peaks the minimum times divide by.
+void print_symbolic_law(const symbolic::SymbolicLaw& law, const symbolic::ChainSymbols& symbols,
+                        SymbolicForms& forms) {
+    const bool pieces = law.pieces.size() > 1;
+    for (const symbolic::LawPiece& piece : law.pieces) {
+        const std::string on =
+            pieces ? fmt::format(" on [{}, {}]", symbolic::to_notes_text(piece.tau_begin, symbols),
+                                 symbolic::to_notes_text(piece.tau_end, symbols))
+                   : "";
+        forms.print(law.name + " s(τ)" + on, piece.s);
+        forms.print(law.name + " s'(τ)" + on, piece.ds);
+        forms.print(law.name + " s''(τ)" + on, piece.dds);
+        if (!pieces) forms.print(law.name + " s'''(τ)", piece.ddds);
+    }
+    const std::vector<std::pair<std::string, const symbolic::LawPeak*>> peaks{
+        {"c_v = max s'", &law.velocity},
+        {"c_a = max s''", &law.acceleration},
+        {"c_d = max -s''", &law.deceleration}};
+    for (const auto& [what, peak] : peaks) {
+        forms.print(law.name + " " + what, peak->value);
+        forms.print(law.name + " τ at " + what.substr(0, 3), peak->tau);
+    }
+}
+
+nlohmann::json step_symbolic_laws() {
+    print_paragraph(
+        "Each law as an expression in τ = t/T, derived from what defines it: the polynomials "
+        "solve their boundary conditions (lsolve), the notes' asymmetric law fixes the "
+        "coefficients of τ³, τ^(7/2), τ⁴ by s(1) = 1, s'(1) = s''(1) = 0, the trapezoid integrates "
+        "its three constant accelerations. Each peak is where the next derivative vanishes (or "
+        "an end): c_v, c_a, c_d are the constants T_v = c_v·DQ/v_max, T_a = sqrt(c_a·DQ/a_max) "
+        "use.");
+    const symbolic::ChainSymbols symbols = make_law_symbols();
+    SymbolicForms forms(symbols);
+    for (const symbolic::SymbolicLaw& law : symbolic::make_symbolic_laws())
+        print_symbolic_law(law, symbols, forms);
+    return forms.to_json();
+}
+
 // ---- Step 6: the same motion with every law --------------------------------------------------
 
 nlohmann::json step_every_law(const Robot& robot, const LessonMotion& motion) {
@@ -621,7 +680,7 @@ TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin,
 
 // What the steps found, for the JSON.
 struct Findings {
-    nlohmann::json trapezoid_cases, all_profiles, course_notes, cartesian;
+    nlohmann::json trapezoid_cases, all_profiles, course_notes, cartesian, symbolic_laws;
     SampledMotion sampled;
     TrajectoryFiles files;
     TwinMotionGaps gaps;
@@ -684,6 +743,8 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     step_goal_of_motion(robot, motion);
     chapter.step(fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
     step_minimum_times(robot, kind, motion);
+    chapter.step("The laws s(τ) and their derivatives, symbolically");
+    found.symbolic_laws = step_symbolic_laws();
     chapter.step("All joints synchronised to T: the reached V_r, A_r and the peak ratios");
     found.sampled = step_synchronise(robot, kind, motion.plan, typed.frames);
     chapter.step("Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
@@ -702,6 +763,7 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     found.gaps = step_twin_and_limits(robot, twin, motion, found.sampled, checks);
     nlohmann::json json = make_lesson_json(robot, typed, motion, found, outputs, checks);
     if (cartesian) json["cartesian"] = found.cartesian;
+    json.update(found.symbolic_laws);
     cli.write_json(json);
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
