@@ -195,7 +195,7 @@ nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs
         "1/d). Case 1, S > S_lim: T = S/v_max + v_max/2·(1/a + 1/d). Case 2, S < S_lim (a "
         "triangle, v_max never reached): T = sqrt(2S·(1/a + 1/d)), 2·sqrt(S/a) when a = d. Case "
         "3, S = S_lim: T = v_max·(1/a + 1/d). At the minimum time A = a_max and D = d_max.");
-    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}  →  S_lim = {}\n",
+    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}\n  →  S_lim = {}\n",
                              joint_label(robot, j), show(robot, j, limits.v_max, "/s"),
                              show(robot, j, limits.a_max, "/s²"),
                              show(robot, j, limits.d_max, "/s²"), show(robot, j, S_lim));
@@ -203,10 +203,10 @@ nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs
                                               {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
                                               {TrapezoidCase::Borderline, S_lim, {}, {}}};
     const nlohmann::json json = tabulate_trapezoid_cases(robot, j, examples, checks);
-    std::cout << fmt::format(
+    print_paragraph(fmt::format(
         "In case 2 the profile never cruises (t_c = 0) and tops out at "
-        "V_r = {} < v_max; case 3 just touches v_max.\n",
-        show(robot, j, examples[1].profile.ramps.V, "/s"));
+        "V_r = {} < v_max; case 3 just touches v_max.",
+        show(robot, j, examples[1].profile.ramps.V, "/s")));
     plot_trapezoid_cases(robot, j, examples, nf, outputs);
     return json;
 }
@@ -326,12 +326,12 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
     print_table(header, rows);
     if (plan.setting_joint >= 0) {
         const JointPlan& setting = plan.joints[plan.setting_joint];
-        std::cout << fmt::format(
+        print_paragraph(fmt::format(
             "Joint {} sets T and keeps its minimum-time motion: V_r/v_max = {:.9f}, "
             "max(A_r/a_max, D_r/d_max) = {:.9f}. The frames sample the law, so their peaks can "
-            "only fall short of the exact ones.\n",
+            "only fall short of the exact ones.",
             joint_label(robot, plan.setting_joint), setting.velocity_ratio,
-            setting.acceleration_ratio);
+            setting.acceleration_ratio));
     }
 }
 

@@ -3,6 +3,7 @@
 // every peak ratio <= 1 + 1e-9, the joint that sets T on a limit, the Simbody twin on the same
 // tool path), Trajectory.mat read back with matio, the trapezoid's three cases, the course notes'
 // slips, the straight line, the figures, and bad input.
+#include <ginac/ginac.h>
 #include <matio.h>
 
 #include <catch2/catch.hpp>
@@ -13,12 +14,16 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "io/robot_file.hpp"
 #include "lesson/course_notes_part4.hpp"
 #include "math/tolerances.hpp"
 #include "render/picture_checks.hpp"
 #include "support/run_program.hpp"
+#include "trajectory/asymmetric.hpp"
+#include "trajectory/cycloidal.hpp"
+#include "trajectory/polynomial.hpp"
 #include "trajectory/synchronise.hpp"
 
 using namespace robomech;
@@ -269,5 +274,92 @@ TEST_CASE("Lesson 5 refuses bad input with exit code 2", "[lesson05][errors]") {
         CAPTURE(c.arguments, result.err);
         CHECK(result.exit_code == 2);
         CHECK_THAT(result.err, Contains(c.says));
+    }
+}
+
+namespace {
+
+// Columns of a UTF-8 line: its code points (τ, ² and → are one column each).
+std::size_t columns_of(const std::string& line) {
+    std::size_t columns = 0;
+    for (const unsigned char c : line) columns += (c & 0xC0) != 0x80;
+    return columns;
+}
+
+// A law's JSON string read back with tau, tau_a, tau_d and evaluated there.
+double evaluate_json_form(const nlohmann::json& json, const std::string& key, double tau,
+                          double tau_a = 0.0, double tau_d = 0.0) {
+    const GiNaC::symbol t("tau"), t_a("tau_a"), t_d("tau_d");
+    GiNaC::symtab table{{"tau", t}, {"tau_a", t_a}, {"tau_d", t_d}};
+    GiNaC::parser reader(table, true);
+    const GiNaC::ex e = reader(json.at("symbolic").at(key).get<std::string>());
+    const GiNaC::ex value = GiNaC::evalf(e.subs(GiNaC::lst{t == tau, t_a == tau_a, t_d == tau_d}));
+    return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+}
+
+void check_json_law(const nlohmann::json& json, const std::string& law,
+                    ShapeState (*numeric_law)(double)) {
+    CAPTURE(law);
+    for (int k = 0; k <= 1000; ++k) {
+        const double tau = k / 1000.0;
+        const ShapeState expected = numeric_law(tau);
+        const auto close = [&](const std::string& which, double value) {
+            CHECK(evaluate_json_form(json, law + " " + which, tau) ==
+                  Approx(value).margin(kTrajectoryExactTol * std::max(1.0, std::abs(value))));
+        };
+        close("s(τ)", expected.s);
+        close("s'(τ)", expected.ds);
+        close("s''(τ)", expected.dds);
+        close("s'''(τ)", expected.ddds);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("Lesson 5: the laws' symbolic strings evaluate to trajectory/'s laws", "[lesson05]") {
+    const ScratchFolder folder("lesson05");
+    const LessonRun run = run_lesson(folder.path, {"--no-figures"});
+    REQUIRE(run.result.exit_code == 0);
+    check_json_law(run.json, "quintic", evaluate_quintic_shape);
+    check_json_law(run.json, "cubic", evaluate_cubic_shape);
+    check_json_law(run.json, "septic", evaluate_septic_shape);
+    check_json_law(run.json, "asymmetric", evaluate_asymmetric_shape);
+    check_json_law(run.json, "cycloidal", evaluate_cycloidal_shape);
+    CHECK(evaluate_json_form(run.json, "quintic c_v = max s'", 0.0) ==
+          Approx(15.0 / 8.0).margin(kTrajectoryExactTol));
+    CHECK(evaluate_json_form(run.json, "asymmetric τ at c_v", 0.0) ==
+          Approx(4.0 / 9.0).margin(kTrajectoryExactTol));
+    // The trapezoid's cruise piece at τ_a = τ_d = 1/3 (the minimum-power ramps): s' = 3/2.
+    CHECK(evaluate_json_form(run.json, "trapezoid s'(τ) on [τ_a, 1 - τ_d]", 0.5, 1.0 / 3,
+                             1.0 / 3) == Approx(1.5).margin(kTrajectoryExactTol));
+    CHECK(run.json.at("symbolic_latex").contains("quintic s(τ)"));
+    CHECK_THAT(run.result.out, Contains("quintic s(τ) = 10*τ^3 - 15*τ^4 + 6*τ^5"));
+}
+
+TEST_CASE("Lesson 5: the laws and the lines it writes itself fit in 96 columns", "[lesson05]") {
+    const ScratchFolder folder("lesson05");
+    const LessonRun run = run_lesson(folder.path, {"--no-figures"});
+    REQUIRE(run.result.exit_code == 0);
+    const std::string& out = run.result.out;
+    const std::size_t begin = out.find("The laws s(τ) and their derivatives");
+    const std::size_t end = out.find("Step", begin);
+    REQUIRE(begin != std::string::npos);
+    std::istringstream laws(out.substr(begin, end - begin));
+    int lines = 0;
+    for (std::string line; std::getline(laws, line); ++lines) {
+        CAPTURE(line);
+        CHECK(columns_of(line) <= 96);
+    }
+    CHECK(lines > 60);
+    // The paragraphs around the trapezoid's table and the synchronised plan's.
+    std::istringstream all(out);
+    for (std::string line; std::getline(all, line);) {
+        if (line.find("never cruises") == std::string::npos &&
+            line.find("S_lim = 0.2500 m") == std::string::npos &&
+            line.find("minimum-time motion") == std::string::npos)
+            continue;
+        if (line.rfind("case ", 0) == 0) continue;  // a row of the cases table
+        CAPTURE(line);
+        CHECK(columns_of(line) <= 96);
     }
 }
