@@ -414,27 +414,42 @@ symbolic::ChainSymbols make_law_symbols() {
     return symbols;
 }
 
+// Prints the laws' forms as the notes write them (SymbolicForms) and keeps them for the JSON with
+// their terms in sorted order, so two runs write the same file.
+struct LawForms {
+    const symbolic::ChainSymbols& symbols;
+    SymbolicForms printed;
+    nlohmann::json json = {{"symbolic", nlohmann::json::object()},
+                           {"symbolic_latex", nlohmann::json::object()}};
+
+    void show(const std::string& name, const GiNaC::ex& e) {
+        printed.print(name, e);
+        json["symbolic"][name] = symbolic::write_sorted_plain(e.subs(symbols.definitions));
+        json["symbolic_latex"][name] = symbolic::write_sorted_latex(e);
+    }
+};
+
 // One law: s and its derivatives on each piece, then the peaks the minimum times divide by.
-void print_symbolic_law(const symbolic::SymbolicLaw& law, const symbolic::ChainSymbols& symbols,
-                        SymbolicForms& forms) {
+void print_symbolic_law(const symbolic::SymbolicLaw& law, LawForms& forms) {
     const bool pieces = law.pieces.size() > 1;
     for (const symbolic::LawPiece& piece : law.pieces) {
         const std::string on =
-            pieces ? fmt::format(" on [{}, {}]", symbolic::to_notes_text(piece.tau_begin, symbols),
-                                 symbolic::to_notes_text(piece.tau_end, symbols))
+            pieces ? fmt::format(" on [{}, {}]",
+                                 symbolic::to_notes_text(piece.tau_begin, forms.symbols),
+                                 symbolic::to_notes_text(piece.tau_end, forms.symbols))
                    : "";
-        forms.print(law.name + " s(τ)" + on, piece.s);
-        forms.print(law.name + " s'(τ)" + on, piece.ds);
-        forms.print(law.name + " s''(τ)" + on, piece.dds);
-        if (!pieces) forms.print(law.name + " s'''(τ)", piece.ddds);
+        forms.show(law.name + " s(τ)" + on, piece.s);
+        forms.show(law.name + " s'(τ)" + on, piece.ds);
+        forms.show(law.name + " s''(τ)" + on, piece.dds);
+        if (!pieces) forms.show(law.name + " s'''(τ)", piece.ddds);
     }
     const std::vector<std::pair<std::string, const symbolic::LawPeak*>> peaks{
         {"c_v = max s'", &law.velocity},
         {"c_a = max s''", &law.acceleration},
         {"c_d = max -s''", &law.deceleration}};
     for (const auto& [what, peak] : peaks) {
-        forms.print(law.name + " " + what, peak->value);
-        forms.print(law.name + " τ at " + what.substr(0, 3), peak->tau);
+        forms.show(law.name + " " + what, peak->value);
+        forms.show(law.name + " τ at " + what.substr(0, 3), peak->tau);
     }
 }
 
@@ -447,10 +462,10 @@ nlohmann::json step_symbolic_laws() {
         "an end): c_v, c_a, c_d are the constants T_v = c_v·DQ/v_max, T_a = sqrt(c_a·DQ/a_max) "
         "use.");
     const symbolic::ChainSymbols symbols = make_law_symbols();
-    SymbolicForms forms(symbols);
+    LawForms forms{symbols, SymbolicForms(symbols)};
     for (const symbolic::SymbolicLaw& law : symbolic::make_symbolic_laws())
-        print_symbolic_law(law, symbols, forms);
-    return forms.to_json();
+        print_symbolic_law(law, forms);
+    return forms.json;
 }
 
 // ---- Step 6: the same motion with every law --------------------------------------------------

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "symbolic/symbolic_laws.hpp"
 
+#include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 namespace robomech::symbolic {
@@ -167,13 +169,20 @@ SymbolicLaw make_symbolic_trapezoid_law() {
     const ex s_d = piece_from(end_c, s_c.subs(tau == end_c), s_c.diff(tau).subs(tau == end_c), -D);
     const GiNaC::lst equations{s_d.subs(tau == 1) == 1, s_d.diff(tau).subs(tau == 1) == 0};
     const ex solved = GiNaC::lsolve(equations, GiNaC::lst{A, D});
-    const auto finish = [&](const ex& s) { return GiNaC::normal(GiNaC::expand(s.subs(solved))); };
+    // The solution written in one fixed form (GiNaC's normal form of it varies from run to run
+    // with its term order), checked against what lsolve found.
+    const ex cruise = 2 / (2 - tau_a - tau_d);  // s' while cruising: V·T/S
+    const GiNaC::exmap rates{{A, cruise / tau_a}, {D, cruise / tau_d}};
+    for (const auto& [unknown, value] : rates)
+        if (!GiNaC::normal(unknown.subs(solved) - value).is_zero())
+            throw std::logic_error("symbolic_laws: the trapezoid's rates differ from lsolve's");
+    const auto finish = [&](const ex& s) { return GiNaC::expand(s.subs(rates)); };
     SymbolicLaw law;
     law.name = "trapezoid";
     law.pieces = {make_piece(finish(s_a), 0, end_a), make_piece(finish(s_c), end_a, end_c),
                   make_piece(finish(s_d), end_c, 1)};
     for (LawPiece& piece : law.pieces)
-        for (ex* e : {&piece.ds, &piece.dds, &piece.ddds}) *e = GiNaC::normal(*e);
+        for (ex* e : {&piece.ds, &piece.dds, &piece.ddds}) *e = GiNaC::expand(*e);
     law.velocity = LawPeak{end_a, law.pieces[1].ds};
     law.acceleration = LawPeak{0, law.pieces[0].dds};
     law.deceleration = LawPeak{1, -law.pieces[2].dds};
@@ -185,5 +194,52 @@ std::vector<SymbolicLaw> make_symbolic_laws() {
             make_symbolic_septic_law(),     make_symbolic_asymmetric_law(),
             make_symbolic_cycloidal_law(),  make_symbolic_trapezoid_law()};
 }
+
+}  // namespace robomech::symbolic
+
+namespace robomech::symbolic {
+namespace {
+
+std::string write_sorted(const GiNaC::ex& e, bool latex);
+
+std::string write_atom(const GiNaC::ex& e, bool latex) {
+    std::ostringstream text;
+    if (latex)
+        e.print(GiNaC::print_latex(text));
+    else
+        e.print(GiNaC::print_dflt(text));
+    return text.str();
+}
+
+// Each operand written, sorted and joined by `separator`.
+std::string write_sorted_operands(const GiNaC::ex& e, bool latex, const std::string& separator) {
+    std::vector<std::string> parts;
+    for (const GiNaC::ex& operand : e) parts.push_back(write_sorted(operand, latex));
+    std::sort(parts.begin(), parts.end());
+    std::string joined;
+    for (const std::string& part : parts) joined += (joined.empty() ? "" : separator) + part;
+    return joined;
+}
+
+std::string write_sorted(const GiNaC::ex& e, bool latex) {
+    if (GiNaC::is_a<GiNaC::add>(e))
+        return "(" + write_sorted_operands(e, latex, latex ? " + " : "+") + ")";
+    if (GiNaC::is_a<GiNaC::mul>(e)) return write_sorted_operands(e, latex, latex ? " \\cdot " : "*");
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+        const std::string base = write_sorted(e.op(0), latex), power = write_sorted(e.op(1), latex);
+        return latex ? "{" + base + "}^{" + power + "}" : "(" + base + ")^(" + power + ")";
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        return (latex ? "\\" : "") + name + "(" + write_sorted(e.op(0), latex) + ")";
+    }
+    const std::string atom = write_atom(e, latex);
+    return GiNaC::is_a<GiNaC::numeric>(e) ? "(" + atom + ")" : atom;
+}
+
+}  // namespace
+
+std::string write_sorted_plain(const GiNaC::ex& e) { return write_sorted(e, false); }
+std::string write_sorted_latex(const GiNaC::ex& e) { return write_sorted(e, true); }
 
 }  // namespace robomech::symbolic

@@ -58,3 +58,13 @@ SymbolicLaw make_symbolic_trapezoid_law();
 std::vector<SymbolicLaw> make_symbolic_laws();
 
 }  // namespace robomech::symbolic
+
+namespace robomech::symbolic {
+
+// e written with its terms and factors in sorted order, the same in every run (GiNaC orders
+// them by hashes that move with the library's load address): in GiNaC's plain syntax, which its
+// parser reads back, or in LaTeX.
+std::string write_sorted_plain(const GiNaC::ex& e);
+std::string write_sorted_latex(const GiNaC::ex& e);
+
+}  // namespace robomech::symbolic
