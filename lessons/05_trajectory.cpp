@@ -40,10 +40,13 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/symbolic_laws.hpp"
 #include "trajectory/cartesian_line.hpp"
 #include "trajectory/sampling.hpp"
 #include "trajectory/synchronise.hpp"
@@ -192,7 +195,7 @@ nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs
         "1/d). Case 1, S > S_lim: T = S/v_max + v_max/2·(1/a + 1/d). Case 2, S < S_lim (a "
         "triangle, v_max never reached): T = sqrt(2S·(1/a + 1/d)), 2·sqrt(S/a) when a = d. Case "
         "3, S = S_lim: T = v_max·(1/a + 1/d). At the minimum time A = a_max and D = d_max.");
-    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}  →  S_lim = {}\n",
+    std::cout << fmt::format("Joint {}: v_max = {}, a_max = {}, d_max = {}\n  →  S_lim = {}\n",
                              joint_label(robot, j), show(robot, j, limits.v_max, "/s"),
                              show(robot, j, limits.a_max, "/s²"),
                              show(robot, j, limits.d_max, "/s²"), show(robot, j, S_lim));
@@ -200,10 +203,10 @@ nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs
                                               {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
                                               {TrapezoidCase::Borderline, S_lim, {}, {}}};
     const nlohmann::json json = tabulate_trapezoid_cases(robot, j, examples, checks);
-    std::cout << fmt::format(
+    print_paragraph(fmt::format(
         "In case 2 the profile never cruises (t_c = 0) and tops out at "
-        "V_r = {} < v_max; case 3 just touches v_max.\n",
-        show(robot, j, examples[1].profile.ramps.V, "/s"));
+        "V_r = {} < v_max; case 3 just touches v_max.",
+        show(robot, j, examples[1].profile.ramps.V, "/s")));
     plot_trapezoid_cases(robot, j, examples, nf, outputs);
     return json;
 }
@@ -323,12 +326,12 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
     print_table(header, rows);
     if (plan.setting_joint >= 0) {
         const JointPlan& setting = plan.joints[plan.setting_joint];
-        std::cout << fmt::format(
+        print_paragraph(fmt::format(
             "Joint {} sets T and keeps its minimum-time motion: V_r/v_max = {:.9f}, "
             "max(A_r/a_max, D_r/d_max) = {:.9f}. The frames sample the law, so their peaks can "
-            "only fall short of the exact ones.\n",
+            "only fall short of the exact ones.",
             joint_label(robot, plan.setting_joint), setting.velocity_ratio,
-            setting.acceleration_ratio);
+            setting.acceleration_ratio));
     }
 }
 
@@ -392,6 +395,77 @@ TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind,
         robot.dof(), frames, frames - 1, files.mat_path, samples.execution_time, files.csv_path);
     draw_sampled_motion(robot, kind, plan, samples, outputs);
     return files;
+}
+
+// ---- Step 3b: the laws s(τ) as the notes derive them ---------------------------------------
+
+// τ, τ_a and τ_d of the laws, each standing for a plain symbol (tau, tau_a, tau_d) that the
+// JSON strings are written in, so a reader's parser reads them back.
+symbolic::ChainSymbols make_law_symbols() {
+    symbolic::ChainSymbols symbols;
+    const std::vector<std::pair<GiNaC::ex, std::string>> names{
+        {symbolic::law_tau(), "tau"}, {symbolic::law_tau_a(), "tau_a"},
+        {symbolic::law_tau_d(), "tau_d"}};
+    for (const auto& [law_symbol, plain_name] : names) {
+        const GiNaC::symbol plain(plain_name);
+        symbols.q.push_back(plain);
+        symbols.definitions[law_symbol] = plain;
+    }
+    return symbols;
+}
+
+// Prints the laws' forms as the notes write them (SymbolicForms) and keeps them for the JSON with
+// their terms in sorted order, so two runs write the same file.
+struct LawForms {
+    const symbolic::ChainSymbols& symbols;
+    SymbolicForms printed;
+    nlohmann::json json = {{"symbolic", nlohmann::json::object()},
+                           {"symbolic_latex", nlohmann::json::object()}};
+
+    void show(const std::string& name, const GiNaC::ex& e) {
+        printed.print(name, e);
+        json["symbolic"][name] = symbolic::write_sorted_plain(e.subs(symbols.definitions));
+        json["symbolic_latex"][name] = symbolic::write_sorted_latex(e);
+    }
+};
+
+// One law: s and its derivatives on each piece, then the peaks the minimum times divide by.
+void print_symbolic_law(const symbolic::SymbolicLaw& law, LawForms& forms) {
+    const bool pieces = law.pieces.size() > 1;
+    for (const symbolic::LawPiece& piece : law.pieces) {
+        const std::string on =
+            pieces ? fmt::format(" on [{}, {}]",
+                                 symbolic::to_notes_text(piece.tau_begin, forms.symbols),
+                                 symbolic::to_notes_text(piece.tau_end, forms.symbols))
+                   : "";
+        forms.show(law.name + " s(τ)" + on, piece.s);
+        forms.show(law.name + " s'(τ)" + on, piece.ds);
+        forms.show(law.name + " s''(τ)" + on, piece.dds);
+        if (!pieces) forms.show(law.name + " s'''(τ)", piece.ddds);
+    }
+    const std::vector<std::pair<std::string, const symbolic::LawPeak*>> peaks{
+        {"c_v = max s'", &law.velocity},
+        {"c_a = max s''", &law.acceleration},
+        {"c_d = max -s''", &law.deceleration}};
+    for (const auto& [what, peak] : peaks) {
+        forms.show(law.name + " " + what, peak->value);
+        forms.show(law.name + " τ at " + what.substr(0, 3), peak->tau);
+    }
+}
+
+nlohmann::json step_symbolic_laws() {
+    print_paragraph(
+        "Each law as an expression in τ = t/T, derived from what defines it: the polynomials "
+        "solve their boundary conditions (lsolve), the notes' asymmetric law fixes the "
+        "coefficients of τ³, τ^(7/2), τ⁴ by s(1) = 1, s'(1) = s''(1) = 0, the trapezoid integrates "
+        "its three constant accelerations. Each peak is where the next derivative vanishes (or "
+        "an end): c_v, c_a, c_d are the constants T_v = c_v·DQ/v_max, T_a = sqrt(c_a·DQ/a_max) "
+        "use.");
+    const symbolic::ChainSymbols symbols = make_law_symbols();
+    LawForms forms{symbols, SymbolicForms(symbols)};
+    for (const symbolic::SymbolicLaw& law : symbolic::make_symbolic_laws())
+        print_symbolic_law(law, forms);
+    return forms.json;
 }
 
 // ---- Step 6: the same motion with every law --------------------------------------------------
@@ -621,7 +695,7 @@ TwinMotionGaps step_twin_and_limits(const Robot& robot, const SimbodyTwin& twin,
 
 // What the steps found, for the JSON.
 struct Findings {
-    nlohmann::json trapezoid_cases, all_profiles, course_notes, cartesian;
+    nlohmann::json trapezoid_cases, all_profiles, course_notes, cartesian, symbolic_laws;
     SampledMotion sampled;
     TrajectoryFiles files;
     TwinMotionGaps gaps;
@@ -684,6 +758,8 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     step_goal_of_motion(robot, motion);
     chapter.step(fmt::format("Each joint's minimum time T_i ({} law)", profile_kind_name(kind)));
     step_minimum_times(robot, kind, motion);
+    chapter.step("The laws s(τ) and their derivatives, symbolically");
+    found.symbolic_laws = step_symbolic_laws();
     chapter.step("All joints synchronised to T: the reached V_r, A_r and the peak ratios");
     found.sampled = step_synchronise(robot, kind, motion.plan, typed.frames);
     chapter.step("Sampled on frames: Q, Qd, Qdd, and Trajectory.mat");
@@ -702,6 +778,7 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     found.gaps = step_twin_and_limits(robot, twin, motion, found.sampled, checks);
     nlohmann::json json = make_lesson_json(robot, typed, motion, found, outputs, checks);
     if (cartesian) json["cartesian"] = found.cartesian;
+    json.update(found.symbolic_laws);
     cli.write_json(json);
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
