@@ -42,9 +42,12 @@
 #include "lesson/mesh_masses.hpp"
 #include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
+#include "symbolic/symbolic_actions.hpp"
+#include "symbolic/symbolic_dynamics.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
@@ -372,6 +375,68 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup,
     return notes_json;
 }
 
+// The first `k` rows and columns of a square matrix (the first joints' block of M, of g, of c).
+GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
+    GiNaC::matrix block(rows, cols);
+    for (unsigned r = 0; r < rows; ++r)
+        for (unsigned c = 0; c < cols; ++c) block(r, c) = m(r, c);
+    return block;
+}
+
+// J(i) in m, the centre of mass and the inertia tensor, and the weight's action on link 2 in
+// those names and the pose, as the notes build them.
+void print_named_pseudo_inertia(SymbolicForms& forms, const Robot& robot,
+                                const symbolic::SymbolicChainPoses& poses) {
+    const symbolic::NamedPseudoInertia named = symbolic::make_named_pseudo_inertia("");
+    print_paragraph(
+        "J(i) in the link's mass m, its centre of mass (xG, yG, zG) in the link frame and "
+        "its inertia tensor Ixx .. Iyz about the centre of mass (Ixy = -∫xy dm), the same "
+        "for every link:");
+    forms.print("J_named", named.J);
+    const int link = std::min(2, robot.dof());
+    const symbolic::NamedPseudoInertia of_link =
+        symbolic::make_named_pseudo_inertia(std::to_string(link));
+    print_paragraph(fmt::format(
+        "The weight's action on link {}, Φg{} = skew{{Hg J0{}}}, J0{} = M0{} J({}) M0{}ᵀ (the "
+        "term the inverse dynamics adds for gravity; F = m g, C = c × m g):",
+        link, link, link, link, link, link, link));
+    forms.print(fmt::format("Phi_g{}", link),
+                symbolic::compute_symbolic_gravity_action(robot, poses, link, of_link.J));
+}
+
+// M(q), g and c of the first three joints in closed form; F = -c - g.
+void print_joint_space_forms(SymbolicForms& forms, const LessonSetup& setup,
+                             const symbolic::SymbolicChainPoses& poses) {
+    const Robot& robot = setup.robot;
+    const symbolic::SymbolicJointSpaceDynamics dynamics =
+        symbolic::compute_symbolic_joint_space_dynamics(robot, poses, setup.motors);
+    const unsigned k = static_cast<unsigned>(std::min(3, robot.dof()));
+    print_paragraph(fmt::format(
+        "M(q) q̈ = F(q, q̇) + φ with F = -c - g: the first {} joints' block of M (m_ij = "
+        "trace{{L0i Ĵh L0jᵀ}}{}), the weight's share g = ∂U/∂q and the velocity products "
+        "c_i = Σ Γijk q̇j q̇k (qdj = q̇j) in closed form:",
+        k, setup.motors ? ", the motors' armature on the diagonal" : ", no armature"));
+    forms.print("M", leading_block(dynamics.M, k, k));
+    forms.keep("M_full", dynamics.M);
+    forms.print("g", leading_block(dynamics.g, k, 1));
+    forms.print("c", leading_block(dynamics.c, k, 1));
+}
+
+// The chapter's matrices in symbols, for robots small enough to print.
+nlohmann::json step_symbolic_forms(Chapter& chapter, const LessonSetup& setup) {
+    const Robot& robot = setup.robot;
+    if (!prints_symbolic_forms(robot) || robot.dof() > symbolic::kMaxSymbolicDynamicsJoints)
+        return nlohmann::json::object();
+    chapter.step("The closed forms: J(i), the weight's action, M(q), g and c");
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    SymbolicForms forms(poses.symbols);
+    std::cout << "(" << forms.describe_symbols() << ")\n";
+    print_named_pseudo_inertia(forms, robot, poses);
+    print_joint_space_forms(forms, setup, poses);
+    return forms.to_json();
+}
+
 std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& robot,
                                        const AlongTheMotion& along) {
     const int n = robot.dof(), frames = static_cast<int>(along.t.size());
@@ -435,6 +500,7 @@ nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& 
             {"potential_energy", to_json_array(along.potential.transpose())},
             {"equivalent_inertia", to_json_rows(along.equivalent)},
             {"mass_matrix_start", to_json_rows(instant.at_start.M)},
+            {"q_start", to_json_array(instant.start.q)},
             {"simbody_phi_max_abs_diff", along.phi_gap},
             {"simbody_phi_max_abs", along.phi_scale},
             {"simbody_energy_max_abs_diff", along.energy_gap},
@@ -446,7 +512,8 @@ nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& 
 }
 
 // The chapter's outline: the motion, the pseudo-inertias, one instant in detail, the whole
-// motion against Simbody and the power balance, the notes' formulas, the figures.
+// motion against Simbody and the power balance, the notes' formulas, the closed forms, the
+// figures.
 int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
         const WrenchOptions& wrench) {
     const LessonSetup setup = read_setup(robot_file, typed, wrench);
@@ -465,10 +532,13 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
     CrossCheckTable checks;
     const AlongTheMotion along = step_along_the_motion(chapter, setup, instant, checks);
     const nlohmann::json notes_json = step_course_notes(chapter, setup, instant);
+    const nlohmann::json symbolic_json = step_symbolic_forms(chapter, setup);
     const nlohmann::json figures = step_figures(chapter, cli, robot, along);
 
-    cli.write_json(
-        make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks));
+    nlohmann::json json =
+        make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks);
+    json.update(symbolic_json);
+    cli.write_json(json);
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 
