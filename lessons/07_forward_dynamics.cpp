@@ -36,11 +36,13 @@
 #include "lesson/mesh_masses.hpp"
 #include "lesson/motion_options.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
+#include "symbolic/symbolic_dynamics.hpp"
 
 namespace {
 
@@ -99,6 +101,35 @@ JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
     std::cout << fmt::format("The motion: {}, synchronised from Qin to {}, T = {:.4f} s.\n",
                              profile_kind_name(run.kind), run.motion.q_final_origin, run.T());
     return at_start;
+}
+
+// The first `rows` x `cols` entries of a matrix (the first joints' block of M, of F).
+GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
+    GiNaC::matrix block(rows, cols);
+    for (unsigned r = 0; r < rows; ++r)
+        for (unsigned c = 0; c < cols; ++c) block(r, c) = m(r, c);
+    return block;
+}
+
+// The same M and F of the first three joints in closed form, for robots small enough to print:
+// what the numbers above are at Qin, and at any other state.
+nlohmann::json print_closed_forms(const MotionRun& run) {
+    const Robot& robot = run.robot;
+    if (!prints_symbolic_forms(robot) || robot.dof() > symbolic::kMaxSymbolicDynamicsJoints)
+        return nlohmann::json::object();
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const symbolic::SymbolicJointSpaceDynamics dynamics =
+        symbolic::compute_symbolic_joint_space_dynamics(robot, poses, run.dynamics.armature);
+    const unsigned k = static_cast<unsigned>(std::min(3, robot.dof()));
+    SymbolicForms forms(poses.symbols);
+    print_paragraph(fmt::format(
+        "The same in closed form, the first {} joints' block of M and their F = -c - g (c the "
+        "velocity products, zero at rest, g the weight's share; qdj = q̇j; {}):",
+        k, forms.describe_symbols()));
+    forms.print("M", leading_block(dynamics.M, k, k));
+    forms.print("F", leading_block(dynamics.F, k, 1));
+    return forms.to_json();
 }
 
 // ---- Step 2: open loop ---------------------------------------------------------------------
@@ -281,6 +312,7 @@ struct Findings {
     double relative_drift = 0.0;
     double simbody_gap = 0.0;
     nlohmann::json figures = nlohmann::json::array(), animation, mesh_masses;
+    nlohmann::json symbolic = nlohmann::json::object();  // {"symbolic", "symbolic_latex"}
 };
 
 nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
@@ -312,6 +344,7 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"all_passed", checks.all_passed()}};
     if (found.feedback_error)
         json["feedback_tracking_error_max"] = to_json_array(*found.feedback_error);
+    json.update(found.symbolic);
     return json;
 }
 
@@ -343,6 +376,7 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
     CrossCheckTable checks;
     chapter.step("The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
     found.at_start = step_equation_of_motion(lesson);
+    found.symbolic = print_closed_forms(lesson);
     chapter.step("The planned actions, open loop, integrated from Qin");
     found.open_loop = step_open_loop(lesson, checks);
     if (feedback) {
