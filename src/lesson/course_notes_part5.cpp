@@ -8,9 +8,13 @@
 #include "dynamics/mass_matrix.hpp"
 #include "dynamics/pseudo_inertia.hpp"
 #include "lesson/course_notes_report.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
 #include "math/matrix_views.hpp"
+#include "symbolic/symbolic_chain.hpp"
+#include "symbolic/symbolic_dynamics.hpp"
+#include "symbolic/trig_simplify.hpp"
 
 namespace robomech {
 namespace {
@@ -45,6 +49,79 @@ Eigen::Matrix4d printed_pseudo_inertia(const LinkInertia& link) {
     I.block<1, 3>(3, 0) = link.mass * link.com_in_link.transpose();
     I(3, 3) = link.mass;
     return I;
+}
+
+// ---- The symbolic readings: both forms as expressions, judged whatever the numbers ----------
+
+// The 4x4 pseudo-inertia from the tensor about the frame's origin (the notes' J, its entries as
+// symbols, Jxy the matrix entry -∫xy dm), with the third diagonal term and the (1,3) pair given.
+GiNaC::matrix pseudo_inertia_from_tensor(const GiNaC::symbol (&J)[6], const GiNaC::ex& I33,
+                                         const GiNaC::ex& I13, const GiNaC::symbol (&h)[4]) {
+    const GiNaC::symbol &Jxx = J[0], &Jyy = J[1], &Jzz = J[2], &Jxy = J[3], &Jyz = J[5];
+    const GiNaC::ex half = GiNaC::numeric(1, 2);
+    const GiNaC::ex &m = h[0], mx = h[0] * h[1], my = h[0] * h[2], mz = h[0] * h[3];
+    return GiNaC::matrix(4, 4,
+                         GiNaC::lst{half * (-Jxx + Jyy + Jzz), -Jxy, I13, mx,
+                                    -Jxy, half * (Jxx - Jyy + Jzz), -Jyz, my,
+                                    I13, -Jyz, I33, mz,
+                                    mx, my, mz, m});
+}
+
+// The notes' Ixx, Iyy, "Ixx" again and Ixz = -Jzz against Izz = (Jxx + Jyy - Jzz)/2, Ixz = -Jxz.
+SymbolicReadings pseudo_inertia_readings() {
+    const GiNaC::symbol J[6] = {GiNaC::symbol("Jxx"), GiNaC::symbol("Jyy"), GiNaC::symbol("Jzz"),
+                                GiNaC::symbol("Jxy"), GiNaC::symbol("Jxz"), GiNaC::symbol("Jyz")};
+    const GiNaC::symbol h[4] = {GiNaC::symbol("m"), GiNaC::symbol("xG"), GiNaC::symbol("yG"),
+                                GiNaC::symbol("zG")};
+    const GiNaC::ex half = GiNaC::numeric(1, 2);
+    SymbolicReadings readings;
+    readings.printed =
+        pseudo_inertia_from_tensor(J, half * (-J[0] + J[1] + J[2]), -J[2], h);
+    readings.correct = pseudo_inertia_from_tensor(J, half * (J[0] + J[1] - J[2]), -J[4], h);
+    return readings;
+}
+
+// Link 1's kinetic energy as the summary prints it (Wi0ᵀ = -W0iᵀ) and as the main text does:
+// W01 = L01 q̇1 (joint 1 turns about z0), I1(0) = M01 I1(1) M01ᵀ with I1(1) named (m1, xG1, ...).
+SymbolicReadings kinetic_energy_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses = symbolic::compute_symbolic_forward_kinematics(robot);
+    const GiNaC::symbol qd1("qd1", "\\dot{q}_{1}");
+    GiNaC::matrix W(4, 4);
+    W(0, 1) = -qd1;
+    W(1, 0) = qd1;
+    const GiNaC::matrix J_1 = symbolic::make_named_pseudo_inertia("1").J;
+    const GiNaC::matrix J_0_1 = poses.M_0[1].mul(J_1).mul(poses.M_0[1].transpose());
+    const auto energy = [&](const GiNaC::matrix& right) {
+        return GiNaC::matrix(1, 1, GiNaC::lst{GiNaC::numeric(1, 2) * W.mul(J_0_1).mul(right.transpose()).trace()});
+    };
+    SymbolicReadings readings;
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.printed = energy(W.mul_scalar(-1));
+    readings.correct = energy(W);
+    return readings;
+}
+
+// The first three joints' F with the velocity-product sum added, as printed, and taken away, as
+// derived: that sum is c (the velocity products) and the weight's trace is -g, so the printed F
+// reads c - g where -c - g is meant (symbolic/symbolic_dynamics.hpp forms c and g by a second
+// route, Christoffel symbols and the potential).
+SymbolicReadings f_vector_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const symbolic::SymbolicJointSpaceDynamics dynamics =
+        symbolic::compute_symbolic_joint_space_dynamics(robot, poses, false);
+    const unsigned rows = static_cast<unsigned>(std::min(3, robot.dof()));
+    SymbolicReadings readings;
+    readings.printed = GiNaC::matrix(rows, 1);
+    readings.correct = GiNaC::matrix(rows, 1);
+    for (unsigned r = 0; r < rows; ++r) {
+        readings.printed(r, 0) = dynamics.c(r, 0) - dynamics.g(r, 0);
+        readings.correct(r, 0) = dynamics.F(r, 0);
+    }
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    return readings;
 }
 
 // Ĵi = Σ_{j ≥ i} J0j, and H*j = H0j at q̈ = 0 (the velocity products alone).
@@ -136,6 +213,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
                  library[i] = to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
              return stack(library, 1);
          }});
+    formulas.back().symbolic = pseudo_inertia_readings;
     formulas.push_back({"pseudo-inertias in frame 0", "Ii(0) = M0i · Ii(i) · M0iᵀ", "the same", "",
                         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
                             std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
@@ -212,6 +290,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& r
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_joint_space_dynamics(robot, s.q, s.qd).F;
          }});
+    formulas.back().symbolic = [robot] { return f_vector_readings(robot); };
     formulas.push_back({"action matrices",
                         "Φ*i = -skew{H0i Ii} + skew{Hg Ii} + Φ*i+1 + Φ̃i, from i = 6 down",
                         "the same", "",
@@ -265,6 +344,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_energy(robot, s.velocities, s.J_0).kinetic;
          }});
+    formulas.back().symbolic = [robot] { return kinetic_energy_readings(robot); };
     formulas.push_back(
         {"gravity's acceleration matrix", "\"Ii(0) = M0i · Hi(i) · M0iᵗ\"",
          "Hg(0) = M0i · Hg(i) · M(i,0)",

@@ -10,6 +10,10 @@
 #include "lesson/course_notes_report.hpp"
 #include "math/tolerances.hpp"
 #include "support/random_states.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/joint_space_dynamics.hpp"
+#include "symbolic/evaluate.hpp"
+#include "symbolic/symbolic_dynamics.hpp"
 
 using namespace robomech;
 
@@ -57,5 +61,94 @@ TEST_CASE("Course notes Part 5: the evaluation flags exactly the slips that show
     for (const EvaluatedFormula& e : evaluated) {
         CAPTURE(e.name);
         CHECK(e.agrees == e.slip.empty());
+    }
+}
+
+namespace {
+
+const CourseNotesFormula<Part5State>& formula_named(
+    const std::vector<CourseNotesFormula<Part5State>>& formulas, const std::string& name) {
+    for (const CourseNotesFormula<Part5State>& f : formulas)
+        if (f.name == name) return f;
+    FAIL("no Part 5 formula named " << name);
+    return formulas.front();
+}
+
+// Each symbol of e that `values` names (m1, xG1, qd1, ...) given its value: the readings make
+// their own symbols, equal to the test's by name only.
+GiNaC::exmap values_by_name(const GiNaC::ex& e, const std::map<std::string, double>& values) {
+    GiNaC::exmap by_symbol;
+    for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it)) {
+            const auto found = values.find(GiNaC::ex_to<GiNaC::symbol>(*it).get_name());
+            if (found != values.end()) by_symbol[*it] = found->second;
+        }
+    return by_symbol;
+}
+
+}  // namespace
+
+TEST_CASE("Course notes Part 5: the pseudo-inertia's two slips show symbol by symbol",
+          "[course_notes]") {
+    const auto formulas = course_notes_part5_dynamics(load_default_robot());
+    const CourseNotesFormula<Part5State>& f =
+        formula_named(formulas, "pseudo-inertia from the inertia tensor");
+    REQUIRE(f.symbolic);
+    // Izz printed as Ixx's formula: (-Jxx+Jyy+Jzz)/2 - (Jxx+Jyy-Jzz)/2; Ixz = -Jzz for -Jxz.
+    CHECK(compare_symbolically(f.symbolic()) ==
+          std::vector<std::string>{"(1,3): Jxz - Jzz", "(3,1): Jxz - Jzz", "(3,3): -Jxx + Jzz"});
+}
+
+TEST_CASE("Course notes Part 5: the printed F's velocity sign costs 2c, held to the numbers",
+          "[course_notes]") {
+    const Robot robot = load_default_robot();
+    const auto formulas = course_notes_part5_dynamics(robot);
+    const CourseNotesFormula<Part5State>& f = formula_named(formulas, "the F vector");
+    REQUIRE(f.symbolic);
+    const SymbolicReadings readings = f.symbolic();
+    REQUIRE(compare_symbolically(readings).size() == 3);
+    test::RandomStates random(515);
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+        std::map<std::string, double> rates;
+        for (int i = 0; i < robot.dof(); ++i) rates["qd" + std::to_string(i + 1)] = qd[i];
+        // c = F at rest - F moving (the numeric matrix method).
+        const Eigen::VectorXd c =
+            compute_joint_space_dynamics(robot, q, Eigen::VectorXd::Zero(robot.dof())).F -
+            compute_joint_space_dynamics(robot, q, qd).F;
+        for (unsigned r = 0; r < 3; ++r) {
+            const GiNaC::ex gap = readings.printed(r, 0) - readings.correct(r, 0);
+            CAPTURE(k, r);
+            CHECK(symbolic::evaluate(gap, readings.symbols, q, values_by_name(gap, rates)) ==
+                  Approx(2.0 * c[r]).margin(kDynamicsTol * std::max(1.0, std::abs(c[r]))));
+        }
+    }
+}
+
+TEST_CASE("Course notes Part 5: the summary's kinetic energy is -E, so printed - correct = -2E",
+          "[course_notes]") {
+    const Robot robot = load_default_robot();
+    const auto formulas = course_notes_part5_dynamics(robot);
+    const CourseNotesFormula<Part5State>& f = formula_named(formulas, "kinetic energy (summary)");
+    REQUIRE(f.symbolic);
+    const SymbolicReadings readings = f.symbolic();
+    REQUIRE(compare_symbolically(readings).size() == 1);
+    const symbolic::NamedPseudoInertia named = symbolic::make_named_pseudo_inertia("1");
+    std::map<std::string, double> values;
+    for (const auto& [symbol, value] : named.values_of(make_link_inertia(robot, 1)))
+        values[GiNaC::ex_to<GiNaC::symbol>(symbol).get_name()] =
+            GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(value)).to_double();
+    test::RandomStates random(516);
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::VectorXd q = random.configuration(robot);
+        Eigen::VectorXd qd = Eigen::VectorXd::Zero(robot.dof());
+        qd[0] = random.velocities(robot)[0];  // link 1 moves with joint 1 alone
+        values["qd1"] = qd[0];
+        const Part5State s = make_part5_state(robot, q, qd, Eigen::VectorXd::Zero(robot.dof()));
+        const double E1 = compute_energy(robot, s.velocities, s.J_0).kinetic[0];
+        const GiNaC::ex gap = readings.printed(0, 0) - readings.correct(0, 0);
+        CAPTURE(k);
+        CHECK(symbolic::evaluate(gap, readings.symbols, q, values_by_name(gap, values)) ==
+              Approx(-2.0 * E1).margin(kDynamicsTol * std::max(1.0, E1)));
     }
 }
