@@ -14,6 +14,8 @@
 #include "math/tolerances.hpp"
 #include "support/random_states.hpp"
 #include "symbolic/evaluate.hpp"
+#include "symbolic/notes_text.hpp"
+#include "symbolic/plain_order.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 
 using namespace robomech;
@@ -82,4 +84,26 @@ TEST_CASE("the weight's symbolic action refuses a link outside the chain") {
                       std::invalid_argument);
     REQUIRE_THROWS_AS(compute_symbolic_gravity_action(robot, poses, 7, make_pseudo_inertia({})),
                       std::invalid_argument);
+}
+
+TEST_CASE("the ordered plain syntax reads back to the same expression, whatever GiNaC's order") {
+    test::RandomStates random(11);
+    const Robot robot = load_default_robot();
+    const SymbolicChainPoses poses =
+        compute_symbolic_forward_kinematics(robot, {{"", "h", "w", "", "", ""}, false});
+    const GiNaC::matrix Phi = compute_symbolic_gravity_action(
+        robot, poses, 2, make_pseudo_inertia(make_link_inertia(robot, 2)));
+    for (unsigned r = 0; r < 4; ++r)
+        for (unsigned c = 0; c < 4; ++c) {
+            const std::string text = to_ordered_plain(Phi(r, c), poses.symbols);
+            CAPTURE(r, c, text);
+            const GiNaC::ex back = parse_plain(text, poses.symbols);
+            REQUIRE(GiNaC::expand(back - expand_definitions(Phi(r, c), poses.symbols)) == 0);
+            // The same text from the sum written in another order.
+            const GiNaC::ex shuffled = GiNaC::expand(expand_definitions(Phi(r, c), poses.symbols));
+            REQUIRE(to_ordered_plain(shuffled, poses.symbols) == to_ordered_plain(back, poses.symbols));
+        }
+    const GiNaC::symbol a("a"), b("b");
+    REQUIRE(to_ordered_plain(b * a - GiNaC::numeric(3, 4) * GiNaC::sin(a), {}) ==
+            "(((-3/4)*sin(a))+(a*b))");
 }
