@@ -34,12 +34,12 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "model/dh.hpp"
-#include "lesson/symbolic_forms.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "symbolic/notes_text.hpp"
 #include "symbolic/symbolic_jacobian.hpp"
@@ -489,7 +489,8 @@ nlohmann::json step_jacobian(Chapter& chapter, int n, const VelocityKinematics& 
 bool forms_symbolic_determinant(const Robot& robot) {
     if (robot.dof() != 6 || !prints_symbolic_forms(robot)) return false;
     const auto right_angle = [](double angle) {
-        return std::abs(std::remainder(angle, kPi / 2)) <= kKinematicsTol;  // as symbolic folds them
+        return std::abs(std::remainder(angle, kPi / 2)) <=
+               kKinematicsTol;  // as symbolic folds them
     };
     return std::all_of(robot.joints.begin(), robot.joints.end(), [&](const Joint& joint) {
         return right_angle(joint.dh.alpha()) && right_angle(joint.dh.theta);

@@ -34,10 +34,10 @@
 #include "lesson/lesson_pictures.hpp"
 #include "lesson/lesson_state.hpp"
 #include "lesson/narration.hpp"
+#include "lesson/symbolic_forms.hpp"
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "model/dh.hpp"
-#include "lesson/symbolic_forms.hpp"
 #include "simbody/simbody_twin.hpp"
 #include "symbolic/symbolic_velocity.hpp"
 #include "velocity/acceleration.hpp"
@@ -373,33 +373,33 @@ nlohmann::json make_lesson_json(const Robot& robot, const LessonState& state,
     }
     const InverseSolution& inverse = results.inverse;
     nlohmann::json lesson = {{"lesson", "lesson04_acceleration"},
-            {"robot", robot.name},
-            {"units", "SI: rad, m, s"},
-            {"q", to_json_array(state.q)},
-            {"qd", to_json_array(state.qd)},
-            {"qdd", to_json_array(state.qdd)},
-            {"H0i", H_json},
-            {"H0i_course_route", H_route_json},
-            {"M_dot_prev_i", M_dot_json},
-            {"M_ddot_prev_i", M_ddot_json},
-            {"routes_max_abs_diff", results.course_route.gap},
-            {"tcp_acceleration", to_json_array(now.tcp.P_ddot_0)},
-            {"tcp_angular_acceleration", to_json_array(now.tcp.omega_dot_0)},
-            {"jdot_qd", to_json_array(now.J_dot_qd)},
-            {"inverse_acceleration",
-             {{"method", to_string(inverse.method)},
-              {"singular", inverse.singular()},
-              {"measure", inverse.measure},
-              {"tiny", state.inverse.tiny},
-              {"damping", inverse.damping},
-              {"qdd", to_json_array(inverse.x)},
-              {"residual", inverse.residual}}},
-            {"course_notes", results.course_notes},
-            {"simbody_max_abs_diff", results.checked.simbody_max},
-            {"figures", results.picture.figures},
-            {"arrow_scales", results.picture.arrow_scales},
-            {"cross_checks", results.checked.checks.to_json()},
-            {"all_passed", results.checked.checks.all_passed()}};
+                             {"robot", robot.name},
+                             {"units", "SI: rad, m, s"},
+                             {"q", to_json_array(state.q)},
+                             {"qd", to_json_array(state.qd)},
+                             {"qdd", to_json_array(state.qdd)},
+                             {"H0i", H_json},
+                             {"H0i_course_route", H_route_json},
+                             {"M_dot_prev_i", M_dot_json},
+                             {"M_ddot_prev_i", M_ddot_json},
+                             {"routes_max_abs_diff", results.course_route.gap},
+                             {"tcp_acceleration", to_json_array(now.tcp.P_ddot_0)},
+                             {"tcp_angular_acceleration", to_json_array(now.tcp.omega_dot_0)},
+                             {"jdot_qd", to_json_array(now.J_dot_qd)},
+                             {"inverse_acceleration",
+                              {{"method", to_string(inverse.method)},
+                               {"singular", inverse.singular()},
+                               {"measure", inverse.measure},
+                               {"tiny", state.inverse.tiny},
+                               {"damping", inverse.damping},
+                               {"qdd", to_json_array(inverse.x)},
+                               {"residual", inverse.residual}}},
+                             {"course_notes", results.course_notes},
+                             {"simbody_max_abs_diff", results.checked.simbody_max},
+                             {"figures", results.picture.figures},
+                             {"arrow_scales", results.picture.arrow_scales},
+                             {"cross_checks", results.checked.checks.to_json()},
+                             {"all_passed", results.checked.checks.all_passed()}};
     if (results.symbolic.is_object()) lesson.update(results.symbolic);
     return lesson;
 }

@@ -203,10 +203,10 @@ nlohmann::json step_trapezoid_cases(const Robot& robot, int nf, Outputs& outputs
                                               {TrapezoidCase::Triangular, 0.4 * S_lim, {}, {}},
                                               {TrapezoidCase::Borderline, S_lim, {}, {}}};
     const nlohmann::json json = tabulate_trapezoid_cases(robot, j, examples, checks);
-    print_paragraph(fmt::format(
-        "In case 2 the profile never cruises (t_c = 0) and tops out at "
-        "V_r = {} < v_max; case 3 just touches v_max.",
-        show(robot, j, examples[1].profile.ramps.V, "/s")));
+    print_paragraph(
+        fmt::format("In case 2 the profile never cruises (t_c = 0) and tops out at "
+                    "V_r = {} < v_max; case 3 just touches v_max.",
+                    show(robot, j, examples[1].profile.ramps.V, "/s")));
     plot_trapezoid_cases(robot, j, examples, nf, outputs);
     return json;
 }
@@ -403,9 +403,9 @@ TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind,
 // JSON strings are written in, so a reader's parser reads them back.
 symbolic::ChainSymbols make_law_symbols() {
     symbolic::ChainSymbols symbols;
-    const std::vector<std::pair<GiNaC::ex, std::string>> names{
-        {symbolic::law_tau(), "tau"}, {symbolic::law_tau_a(), "tau_a"},
-        {symbolic::law_tau_d(), "tau_d"}};
+    const std::vector<std::pair<GiNaC::ex, std::string>> names{{symbolic::law_tau(), "tau"},
+                                                               {symbolic::law_tau_a(), "tau_a"},
+                                                               {symbolic::law_tau_d(), "tau_d"}};
     for (const auto& [law_symbol, plain_name] : names) {
         const GiNaC::symbol plain(plain_name);
         symbols.q.push_back(plain);
@@ -414,19 +414,12 @@ symbolic::ChainSymbols make_law_symbols() {
     return symbols;
 }
 
-// Prints the laws' forms as the notes write them (SymbolicForms) and keeps them for the JSON with
-// their terms in sorted order, so two runs write the same file.
+// The laws' forms: printed as the notes write them, kept for the JSON (lesson/symbolic_forms.hpp).
 struct LawForms {
     const symbolic::ChainSymbols& symbols;
     SymbolicForms printed;
-    nlohmann::json json = {{"symbolic", nlohmann::json::object()},
-                           {"symbolic_latex", nlohmann::json::object()}};
 
-    void show(const std::string& name, const GiNaC::ex& e) {
-        printed.print(name, e);
-        json["symbolic"][name] = symbolic::write_sorted_plain(e.subs(symbols.definitions));
-        json["symbolic_latex"][name] = symbolic::write_sorted_latex(e);
-    }
+    void show(const std::string& name, const GiNaC::ex& e) { printed.print(name, e); }
 };
 
 // One law: s and its derivatives on each piece, then the peaks the minimum times divide by.
@@ -465,7 +458,7 @@ nlohmann::json step_symbolic_laws() {
     LawForms forms{symbols, SymbolicForms(symbols)};
     for (const symbolic::SymbolicLaw& law : symbolic::make_symbolic_laws())
         print_symbolic_law(law, forms);
-    return forms.json;
+    return forms.printed.to_json();
 }
 
 // ---- Step 6: the same motion with every law --------------------------------------------------

@@ -46,9 +46,8 @@
 #include "math/input_error.hpp"
 #include "math/tolerances.hpp"
 #include "simbody/simbody_twin.hpp"
-#include "symbolic/symbolic_actions.hpp"
 #include "symbolic/notes_text.hpp"
-#include "symbolic/plain_order.hpp"
+#include "symbolic/symbolic_actions.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
@@ -377,27 +376,6 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup,
     return notes_json;
 }
 
-// The forms a step printed, kept to write the JSON's plain strings in a fixed order: GiNaC's
-// own order changes from run to run (symbolic/plain_order.hpp).
-struct ShownForms {
-    SymbolicForms& forms;
-    std::vector<std::pair<std::string, GiNaC::matrix>> shown;
-    void print(const std::string& name, const GiNaC::matrix& m) {
-        forms.print(name, m);
-        shown.emplace_back(name, m);
-    }
-    void keep(const std::string& name, const GiNaC::matrix& m) {
-        forms.keep(name, m);
-        shown.emplace_back(name, m);
-    }
-    nlohmann::json to_json(const symbolic::ChainSymbols& symbols) const {
-        nlohmann::json json = forms.to_json();
-        for (const auto& [name, m] : shown)
-            json["symbolic"][name] = symbolic::write_entries(m, symbols, symbolic::to_ordered_plain);
-        return json;
-    }
-};
-
 // The first `k` rows and columns of a square matrix (the first joints' block of M, of g, of c).
 GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
     GiNaC::matrix block(rows, cols);
@@ -408,7 +386,7 @@ GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols
 
 // J(i) in m, the centre of mass and the inertia tensor, and the weight's action on link 2 in
 // those names and the pose, as the notes build them.
-void print_named_pseudo_inertia(ShownForms& forms, const Robot& robot,
+void print_named_pseudo_inertia(SymbolicForms& forms, const Robot& robot,
                                 const symbolic::SymbolicChainPoses& poses) {
     const symbolic::NamedPseudoInertia named = symbolic::make_named_pseudo_inertia("");
     print_paragraph(
@@ -428,7 +406,7 @@ void print_named_pseudo_inertia(ShownForms& forms, const Robot& robot,
 }
 
 // M(q), g and c of the first three joints in closed form; F = -c - g.
-void print_joint_space_forms(ShownForms& forms, const LessonSetup& setup,
+void print_joint_space_forms(SymbolicForms& forms, const LessonSetup& setup,
                              const symbolic::SymbolicChainPoses& poses) {
     const Robot& robot = setup.robot;
     const symbolic::SymbolicJointSpaceDynamics dynamics =
@@ -455,10 +433,10 @@ nlohmann::json step_symbolic_forms(Chapter& chapter, const LessonSetup& setup) {
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     SymbolicForms forms(poses.symbols);
     std::cout << "(" << forms.describe_symbols() << ")\n";
-    ShownForms shown{forms, {}};
+    SymbolicForms& shown = forms;
     print_named_pseudo_inertia(shown, robot, poses);
     print_joint_space_forms(shown, setup, poses);
-    return shown.to_json(poses.symbols);
+    return shown.to_json();
 }
 
 std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& robot,

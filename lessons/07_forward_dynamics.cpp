@@ -43,7 +43,6 @@
 #include "simulation/action_laws.hpp"
 #include "simulation/forward_dynamics_integration.hpp"
 #include "symbolic/notes_text.hpp"
-#include "symbolic/plain_order.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 
 namespace {
@@ -105,27 +104,6 @@ JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
     return at_start;
 }
 
-// The forms a step printed, kept to write the JSON's plain strings in a fixed order: GiNaC's
-// own order changes from run to run (symbolic/plain_order.hpp).
-struct ShownForms {
-    SymbolicForms& forms;
-    std::vector<std::pair<std::string, GiNaC::matrix>> shown;
-    void print(const std::string& name, const GiNaC::matrix& m) {
-        forms.print(name, m);
-        shown.emplace_back(name, m);
-    }
-    void keep(const std::string& name, const GiNaC::matrix& m) {
-        forms.keep(name, m);
-        shown.emplace_back(name, m);
-    }
-    nlohmann::json to_json(const symbolic::ChainSymbols& symbols) const {
-        nlohmann::json json = forms.to_json();
-        for (const auto& [name, m] : shown)
-            json["symbolic"][name] = symbolic::write_entries(m, symbols, symbolic::to_ordered_plain);
-        return json;
-    }
-};
-
 // The first `rows` x `cols` entries of a matrix (the first joints' block of M, of F).
 GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
     GiNaC::matrix block(rows, cols);
@@ -150,10 +128,10 @@ nlohmann::json print_closed_forms(const MotionRun& run) {
         "The same in closed form, the first {} joints' block of M and their F = -c - g (c the "
         "velocity products, zero at rest, g the weight's share; qdj = q̇j; {}):",
         k, forms.describe_symbols()));
-    ShownForms shown{forms, {}};
+    SymbolicForms& shown = forms;
     shown.print("M", leading_block(dynamics.M, k, k));
     shown.print("F", leading_block(dynamics.F, k, 1));
-    return shown.to_json(poses.symbols);
+    return shown.to_json();
 }
 
 // ---- Step 2: open loop ---------------------------------------------------------------------

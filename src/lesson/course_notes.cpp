@@ -535,8 +535,7 @@ GiNaC::matrix cross(const GiNaC::matrix& u, const GiNaC::matrix& v) {
 }
 
 GiNaC::matrix skew(const GiNaC::matrix& u) {
-    return GiNaC::matrix{
-        {0, -u(2, 0), u(1, 0)}, {u(2, 0), 0, -u(0, 0)}, {-u(1, 0), u(0, 0), 0}};
+    return GiNaC::matrix{{0, -u(2, 0), u(1, 0)}, {u(2, 0), 0, -u(0, 0)}, {-u(1, 0), u(0, 0), 0}};
 }
 
 // [A b; 0 0] from a 3 x 3 block and a 3-vector.
@@ -591,8 +590,7 @@ std::function<SymbolicReadings()> part3_hand_velocity_readings(const Part3Symbol
         const GiNaC::matrix omega = column_of(twist, 0), P = column_of(s->poses.M_0_t, 3);
         GiNaC::matrix P_dot(3, 1);
         for (unsigned r = 0; r < 3; ++r) P_dot(r, 0) = twist(r + 3, 0);
-        const GiNaC::matrix correct =
-            make_motion_matrix(skew(omega), P_dot.sub(cross(omega, P)));
+        const GiNaC::matrix correct = make_motion_matrix(skew(omega), P_dot.sub(cross(omega, P)));
         return make_readings(s, printed, correct);
     };
 }
@@ -694,9 +692,9 @@ std::vector<CourseNotesFormula<Part3State>> part3_point_velocity_formulas(
                         },
                         [symbols] {
                             const GiNaC::matrix P_6 = column_of(symbols->poses.M_n_t, 3, 4);
-                            return make_readings(
-                                symbols, column_of(symbols->velocities.W_0[6].mul(P_6), 0),
-                                column_of(symbols->poses.M_0[6].mul(P_6), 0));
+                            return make_readings(symbols,
+                                                 column_of(symbols->velocities.W_0[6].mul(P_6), 0),
+                                                 column_of(symbols->poses.M_0[6].mul(P_6), 0));
                         }});
     formulas.push_back(
         {"velocity of the TCP", "Ṗ(0) = W06 · P(0)", "the same", "",
@@ -740,8 +738,8 @@ GiNaC::matrix differentiate_twice(const Part3SymbolsPtr& s, int i) {
     GiNaC::matrix M_ddot(4, 4);
     for (unsigned r = 0; r < 4; ++r)
         for (unsigned c = 0; c < 4; ++c) {
-            const GiNaC::ex m = symbolic::expand_definitions(s->poses.M_im1_i[i](r, c),
-                                                             s->poses.symbols);
+            const GiNaC::ex m =
+                symbolic::expand_definitions(s->poses.M_im1_i[i](r, c), s->poses.symbols);
             M_ddot(r, c) = m.diff(q, 2) * qd * qd + m.diff(q) * qdd;
         }
     return M_ddot;
@@ -777,9 +775,8 @@ struct GeneralLinkMotion {
 
 GeneralLinkMotion make_general_link_motion() {
     const auto vector = [](const std::string& name) {
-        return GiNaC::matrix{{GiNaC::symbol(name + "x")},
-                             {GiNaC::symbol(name + "y")},
-                             {GiNaC::symbol(name + "z")}};
+        return GiNaC::matrix{
+            {GiNaC::symbol(name + "x")}, {GiNaC::symbol(name + "y")}, {GiNaC::symbol(name + "z")}};
     };
     GeneralLinkMotion m{vector("omega"), vector("alpha"), vector("a"), {}};
     m.H = make_motion_matrix(skew(m.alpha).add(skew(m.omega).mul(skew(m.omega))), m.a);
@@ -838,18 +835,17 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
     const Robot& course_robot) {
     const Part3SymbolsPtr symbols = make_part3_symbols(course_robot);
     std::vector<CourseNotesFormula<Part3State>> formulas;
-    formulas.push_back({"acceleration matrices",
-                        "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
-                        "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",
-                        [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
-                            const DhDerivativeRoute route =
-                                compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
-                            return route.accelerations.H_0[6].to_matrix();
-                        },
-                        [](const Part3State& s) -> Eigen::MatrixXd {
-                            return s.accelerations.H_0[6].to_matrix();
-                        },
-                        part3_acceleration_step_readings(symbols)});
+    formulas.push_back(
+        {"acceleration matrices",
+         "H0i = H0,i-1 + M0,i-1 · (d²M(i-1,i)/dt²) · M(i,0) + 2 W0,i-1 W(i-1,i)",
+         "H0i = H0,i-1 + L0i q̈i + (L0i q̇i)² + 2 W0,i-1 W(i-1,i)", "",
+         [robot = course_robot](const Part3State& s) -> Eigen::MatrixXd {
+             const DhDerivativeRoute route =
+                 compute_motion_by_dh_derivatives(robot, s.poses, s.q, s.qd, s.qdd);
+             return route.accelerations.H_0[6].to_matrix();
+         },
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[6].to_matrix(); },
+         part3_acceleration_step_readings(symbols)});
     formulas.push_back(
         {"acceleration matrix of link 1", "H01 = d²M01/dt²", "H01 = (d²M01/dt²) · M(1,0)",
          "the general formula with M00 = I gives H01 = M̈01 · M10; M̈01 alone equals it only at "
@@ -860,9 +856,7 @@ std::vector<CourseNotesFormula<Part3State>> course_notes_part3_acceleration(
                         s.qd[0] +
                     make_dh_transform_derivative(robot.convention, row, s.q[0]) * s.qdd[0];
          },
-         [](const Part3State& s) -> Eigen::MatrixXd {
-             return s.accelerations.H_0[1].to_matrix();
-         },
+         [](const Part3State& s) -> Eigen::MatrixXd { return s.accelerations.H_0[1].to_matrix(); },
          [symbols] {
              return make_readings(symbols, differentiate_twice(symbols, 1),
                                   own_acceleration_term(symbols, 1));

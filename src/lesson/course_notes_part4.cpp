@@ -146,16 +146,15 @@ void add_triangular_time_formulas(std::vector<Part4Formula>& formulas) {
             return V / e.a_max + V / e.d_max;
         });
     // Read at a = d, as the example is: the general difference is no shorter to read.
-    add_readings(formulas,
-                 GiNaC::sqrt(x.a / x.d + x.d / x.a) * GiNaC::sqrt(2 * x.S / (x.a + x.d)),
+    add_readings(formulas, GiNaC::sqrt(x.a / x.d + x.d / x.a) * GiNaC::sqrt(2 * x.S / (x.a + x.d)),
                  GiNaC::sqrt(2 * x.S * (1 / x.a + 1 / x.d)), true);
     add(
         formulas, "case 2 time, a = d", Part4Quantity::TriangularTimeEqualRates,
         "T = 2·sqrt(S/a_max)", "T = 2·sqrt(S/a_max)", "", equal_rates(0.2),
         [](const Example& e) { return 2.0 * std::sqrt(e.S / e.a_max); },
         [](const Example& e) { return 2.0 * std::sqrt(e.S * e.a_max) / e.a_max; });
-    add_readings(formulas, 2 * GiNaC::sqrt(x.S / x.a),
-                 GiNaC::sqrt(2 * x.S * (1 / x.a + 1 / x.d)), true);
+    add_readings(formulas, 2 * GiNaC::sqrt(x.S / x.a), GiNaC::sqrt(2 * x.S * (1 / x.a + 1 / x.d)),
+                 true);
 }
 
 void add_borderline_time_formulas(std::vector<Part4Formula>& formulas) {
@@ -248,8 +247,10 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / e.T * 30.0 * tau * tau * (1.0 - tau) * (1.0 - tau);
         });
-    add_readings(formulas, x.S / pow(T, 3) * (30 * pow(t, 2) - 60 / T * pow(t, 3) + 30 / pow(T, 2) * pow(t, 4)),
-                 x.S / T * 30 * pow(tau, 2) * pow(1 - tau, 2));
+    add_readings(
+        formulas,
+        x.S / pow(T, 3) * (30 * pow(t, 2) - 60 / T * pow(t, 3) + 30 / pow(T, 2) * pow(t, 4)),
+        x.S / T * 30 * pow(tau, 2) * pow(1 - tau, 2));
     add(
         formulas, "quintic q̈(t), (2)", Part4Quantity::QuinticAcceleration,
         "q̈ = DQ/T³·(60t − 180/T·t² + 120/T²·t³)", "q̈ = DQ/T²·60τ(1 − τ)(1 − 2τ)", "",
@@ -262,7 +263,8 @@ std::vector<Part4Formula> quintic_formulas() {
             const double tau = e.t / e.T;
             return e.S / (e.T * e.T) * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau);
         });
-    add_readings(formulas, x.S / pow(T, 3) * (60 * t - 180 / T * pow(t, 2) + 120 / pow(T, 2) * pow(t, 3)),
+    add_readings(formulas,
+                 x.S / pow(T, 3) * (60 * t - 180 / T * pow(t, 2) + 120 / pow(T, 2) * pow(t, 3)),
                  x.S / pow(T, 2) * 60 * tau * (1 - tau) * (1 - 2 * tau));
     add(
         formulas, "quintic jerk(t), (3)", Part4Quantity::QuinticJerk,
@@ -282,12 +284,10 @@ std::vector<Part4Formula> quintic_formulas() {
     return formulas;
 }
 
-// The asymmetric law (fast start, gentle stop): the same quantities as the quintic's.
-std::vector<Part4Formula> asymmetric_formulas() {
-    std::vector<Part4Formula> formulas;
+// The asymmetric law (fast start, gentle stop): the same quantities as the quintic's — first
+// the instant of its acceleration peak and the two minimum times.
+void add_asymmetric_time_formulas(std::vector<Part4Formula>& formulas) {
     const Part4Symbols& x = part4_symbols();
-    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
-    const GiNaC::ex half = GiNaC::numeric(1, 2);
     add(
         formulas, "asymmetric acceleration peak W_a = √τ_a",
         Part4Quantity::AsymmetricAccelerationInstant, "W_a = (630 − √58212)/1008",
@@ -314,6 +314,13 @@ std::vector<Part4Formula> asymmetric_formulas() {
     const GiNaC::ex W_i = GiNaC::numeric(2, 3);
     add_readings(formulas, x.S / x.v * (84 * pow(W_i, 4) - 168 * pow(W_i, 5) + 84 * pow(W_i, 6)),
                  GiNaC::numeric(1344, 729) * x.S / x.v);
+}
+
+// Then the law's rates: q̇, q̈ and the jerk along the motion.
+void add_asymmetric_motion_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
+    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
+    const GiNaC::ex half = GiNaC::numeric(1, 2);
     add(
         formulas, "asymmetric q̇(t), (1)", Part4Quantity::AsymmetricVelocity,
         "q̇ = DQ/T³·(84t² − 168/√T·t^(5/2) + 84/T·t³)", "q̇ = DQ/T·84τ²(1 − √τ)²", "",
@@ -327,9 +334,10 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / e.T * 84.0 * tau * tau * (1.0 - r) * (1.0 - r);
         });
-    add_readings(formulas,
-                 x.S / pow(T, 3) * (84 * pow(t, 2) - 168 / sqrt(T) * pow(t, 5 * half) + 84 / T * pow(t, 3)),
-                 x.S / T * 84 * pow(tau, 2) * pow(1 - sqrt(tau), 2));
+    add_readings(
+        formulas,
+        x.S / pow(T, 3) * (84 * pow(t, 2) - 168 / sqrt(T) * pow(t, 5 * half) + 84 / T * pow(t, 3)),
+        x.S / T * 84 * pow(tau, 2) * pow(1 - sqrt(tau), 2));
     add(
         formulas, "asymmetric q̈(t), (2)", Part4Quantity::AsymmetricAcceleration,
         "q̈ = DQ/T³·(168t − 420/√T·t^(3/2) + 252/T·t²)", "q̈ = DQ/T²·84τ(1 − √τ)(2 − 3√τ)", "",
@@ -343,9 +351,10 @@ std::vector<Part4Formula> asymmetric_formulas() {
             const double tau = e.t / e.T, r = std::sqrt(tau);
             return e.S / (e.T * e.T) * 84.0 * tau * (1.0 - r) * (2.0 - 3.0 * r);
         });
-    add_readings(formulas,
-                 x.S / pow(T, 3) * (168 * t - 420 / sqrt(T) * pow(t, 3 * half) + 252 / T * pow(t, 2)),
-                 x.S / pow(T, 2) * 84 * tau * (1 - sqrt(tau)) * (2 - 3 * sqrt(tau)));
+    add_readings(
+        formulas,
+        x.S / pow(T, 3) * (168 * t - 420 / sqrt(T) * pow(t, 3 * half) + 252 / T * pow(t, 2)),
+        x.S / pow(T, 2) * 84 * tau * (1 - sqrt(tau)) * (2 - 3 * sqrt(tau)));
     add(
         formulas, "asymmetric jerk(t), (3)", Part4Quantity::AsymmetricJerk,
         "jerk = DQ/T³·(168 − 630/√T·t^(1/2) + 504/T·t)", "jerk = DQ/T³·42(4 − 15√τ + 12τ)", "",
@@ -361,6 +370,12 @@ std::vector<Part4Formula> asymmetric_formulas() {
         });
     add_readings(formulas, x.S / pow(T, 3) * (168 - 630 / sqrt(T) * sqrt(t) + 504 / T * t),
                  x.S / pow(T, 3) * 42 * (4 - 15 * sqrt(tau) + 12 * tau));
+}
+
+std::vector<Part4Formula> asymmetric_formulas() {
+    std::vector<Part4Formula> formulas;
+    add_asymmetric_time_formulas(formulas);
+    add_asymmetric_motion_formulas(formulas);
     return formulas;
 }
 

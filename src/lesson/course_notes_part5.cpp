@@ -60,11 +60,10 @@ GiNaC::matrix pseudo_inertia_from_tensor(const GiNaC::symbol (&J)[6], const GiNa
     const GiNaC::symbol &Jxx = J[0], &Jyy = J[1], &Jzz = J[2], &Jxy = J[3], &Jyz = J[5];
     const GiNaC::ex half = GiNaC::numeric(1, 2);
     const GiNaC::ex &m = h[0], mx = h[0] * h[1], my = h[0] * h[2], mz = h[0] * h[3];
-    return GiNaC::matrix(4, 4,
-                         GiNaC::lst{half * (-Jxx + Jyy + Jzz), -Jxy, I13, mx,
-                                    -Jxy, half * (Jxx - Jyy + Jzz), -Jyz, my,
-                                    I13, -Jyz, I33, mz,
-                                    mx, my, mz, m});
+    return GiNaC::matrix(
+        4, 4,
+        GiNaC::lst{half * (-Jxx + Jyy + Jzz), -Jxy, I13, mx, -Jxy, half * (Jxx - Jyy + Jzz), -Jyz,
+                   my, I13, -Jyz, I33, mz, mx, my, mz, m});
 }
 
 // The notes' Ixx, Iyy, "Ixx" again and Ixz = -Jzz against Izz = (Jxx + Jyy - Jzz)/2, Ixz = -Jxz.
@@ -75,8 +74,7 @@ SymbolicReadings pseudo_inertia_readings() {
                                 GiNaC::symbol("zG")};
     const GiNaC::ex half = GiNaC::numeric(1, 2);
     SymbolicReadings readings;
-    readings.printed =
-        pseudo_inertia_from_tensor(J, half * (-J[0] + J[1] + J[2]), -J[2], h);
+    readings.printed = pseudo_inertia_from_tensor(J, half * (-J[0] + J[1] + J[2]), -J[2], h);
     readings.correct = pseudo_inertia_from_tensor(J, half * (J[0] + J[1] - J[2]), -J[4], h);
     return readings;
 }
@@ -92,7 +90,8 @@ SymbolicReadings kinetic_energy_readings(const Robot& robot) {
     const GiNaC::matrix J_1 = symbolic::make_named_pseudo_inertia("1").J;
     const GiNaC::matrix J_0_1 = poses.M_0[1].mul(J_1).mul(poses.M_0[1].transpose());
     const auto energy = [&](const GiNaC::matrix& right) {
-        return GiNaC::matrix(1, 1, GiNaC::lst{GiNaC::numeric(1, 2) * W.mul(J_0_1).mul(right.transpose()).trace()});
+        return GiNaC::matrix(
+            1, 1, GiNaC::lst{GiNaC::numeric(1, 2) * W.mul(J_0_1).mul(right.transpose()).trace()});
     };
     SymbolicReadings readings;
     readings.symbols = poses.symbols;

@@ -137,11 +137,14 @@ std::string write(const GiNaC::ex& e, const Spelling& spelling) {
         return write_bracketed(e.op(0), spelling) +
                (spelling.latex ? "^{" + exponent + "}" : "^" + exponent);
     }
-    if (spelling.plain && GiNaC::is_a<GiNaC::function>(e)) {
-        std::string text = GiNaC::ex_to<GiNaC::function>(e).get_name() + "(";
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+        // Written here too, arguments and all: GiNaC would print cos(2*Pi*τ) as cos(2*τ*Pi) in
+        // another run.
+        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+        std::string text = spelling.latex ? "\\" + name + "\\left(" : name + "(";
         for (std::size_t k = 0; k < e.nops(); ++k)
             text += (k ? "," : "") + write(e.op(k), spelling);
-        return text + ")";
+        return text + (spelling.latex ? "\\right)" : ")");
     }
     std::ostringstream text;  // a function the notes have no abbreviation for: GiNaC's spelling
     if (spelling.latex)

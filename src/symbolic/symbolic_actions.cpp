@@ -14,9 +14,7 @@ GiNaC::matrix make_symbolic_gravity_acceleration_matrix(const Eigen::Vector3d& g
     return Hg;
 }
 
-GiNaC::matrix make_skew_part(const GiNaC::matrix& X) {
-    return X.sub(X.transpose());
-}
+GiNaC::matrix make_skew_part(const GiNaC::matrix& X) { return X.sub(X.transpose()); }
 
 GiNaC::matrix compute_symbolic_gravity_action(const Robot& robot, const SymbolicChainPoses& poses,
                                               int i, const GiNaC::matrix& J) {

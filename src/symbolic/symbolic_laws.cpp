@@ -128,8 +128,8 @@ SymbolicLaw make_symbolic_septic_law() { return make_boundary_polynomial_law("se
 SymbolicLaw make_symbolic_asymmetric_law() {
     const GiNaC::symbol& tau = law_tau();
     const GiNaC::symbol c3("c3"), c72("c72"), c4("c4");
-    const ex s = c3 * GiNaC::pow(tau, 3) + c72 * GiNaC::pow(tau, numeric(7, 2)) +
-                 c4 * GiNaC::pow(tau, 4);
+    const ex s =
+        c3 * GiNaC::pow(tau, 3) + c72 * GiNaC::pow(tau, numeric(7, 2)) + c4 * GiNaC::pow(tau, 4);
     const GiNaC::lst equations{s.subs(tau == 1) == 1, s.diff(tau).subs(tau == 1) == 0,
                                s.diff(tau, 2).subs(tau == 1) == 0};
     SymbolicLaw law;
@@ -190,56 +190,9 @@ SymbolicLaw make_symbolic_trapezoid_law() {
 }
 
 std::vector<SymbolicLaw> make_symbolic_laws() {
-    return {make_symbolic_cubic_law(),      make_symbolic_quintic_law(),
-            make_symbolic_septic_law(),     make_symbolic_asymmetric_law(),
-            make_symbolic_cycloidal_law(),  make_symbolic_trapezoid_law()};
+    return {make_symbolic_cubic_law(),     make_symbolic_quintic_law(),
+            make_symbolic_septic_law(),    make_symbolic_asymmetric_law(),
+            make_symbolic_cycloidal_law(), make_symbolic_trapezoid_law()};
 }
-
-}  // namespace robomech::symbolic
-
-namespace robomech::symbolic {
-namespace {
-
-std::string write_sorted(const GiNaC::ex& e, bool latex);
-
-std::string write_atom(const GiNaC::ex& e, bool latex) {
-    std::ostringstream text;
-    if (latex)
-        e.print(GiNaC::print_latex(text));
-    else
-        e.print(GiNaC::print_dflt(text));
-    return text.str();
-}
-
-// Each operand written, sorted and joined by `separator`.
-std::string write_sorted_operands(const GiNaC::ex& e, bool latex, const std::string& separator) {
-    std::vector<std::string> parts;
-    for (const GiNaC::ex& operand : e) parts.push_back(write_sorted(operand, latex));
-    std::sort(parts.begin(), parts.end());
-    std::string joined;
-    for (const std::string& part : parts) joined += (joined.empty() ? "" : separator) + part;
-    return joined;
-}
-
-std::string write_sorted(const GiNaC::ex& e, bool latex) {
-    if (GiNaC::is_a<GiNaC::add>(e))
-        return "(" + write_sorted_operands(e, latex, latex ? " + " : "+") + ")";
-    if (GiNaC::is_a<GiNaC::mul>(e)) return write_sorted_operands(e, latex, latex ? " \\cdot " : "*");
-    if (GiNaC::is_a<GiNaC::power>(e)) {
-        const std::string base = write_sorted(e.op(0), latex), power = write_sorted(e.op(1), latex);
-        return latex ? "{" + base + "}^{" + power + "}" : "(" + base + ")^(" + power + ")";
-    }
-    if (GiNaC::is_a<GiNaC::function>(e)) {
-        const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-        return (latex ? "\\" : "") + name + "(" + write_sorted(e.op(0), latex) + ")";
-    }
-    const std::string atom = write_atom(e, latex);
-    return GiNaC::is_a<GiNaC::numeric>(e) ? "(" + atom + ")" : atom;
-}
-
-}  // namespace
-
-std::string write_sorted_plain(const GiNaC::ex& e) { return write_sorted(e, false); }
-std::string write_sorted_latex(const GiNaC::ex& e) { return write_sorted(e, true); }
 
 }  // namespace robomech::symbolic

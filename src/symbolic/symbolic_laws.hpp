@@ -33,11 +33,11 @@ struct LawPeak {
 };
 
 struct SymbolicLaw {
-    std::string name;               // "quintic", ...
-    std::vector<LawPiece> pieces;   // one for the smooth laws, in τ order
-    LawPeak velocity;               // c_v = max s'
-    LawPeak acceleration;           // c_a = max s''
-    LawPeak deceleration;           // c_d = max −s''
+    std::string name;              // "quintic", ...
+    std::vector<LawPiece> pieces;  // one for the smooth laws, in τ order
+    LawPeak velocity;              // c_v = max s'
+    LawPeak acceleration;          // c_a = max s''
+    LawPeak deceleration;          // c_d = max −s''
 };
 
 // τ, the variable of every law (a positive symbol, so √τ·√τ = τ).
@@ -56,15 +56,5 @@ SymbolicLaw make_symbolic_trapezoid_law();
 
 // Every law above, the smooth ones first.
 std::vector<SymbolicLaw> make_symbolic_laws();
-
-}  // namespace robomech::symbolic
-
-namespace robomech::symbolic {
-
-// e written with its terms and factors in sorted order, the same in every run (GiNaC orders
-// them by hashes that move with the library's load address): in GiNaC's plain syntax, which its
-// parser reads back, or in LaTeX.
-std::string write_sorted_plain(const GiNaC::ex& e);
-std::string write_sorted_latex(const GiNaC::ex& e);
 
 }  // namespace robomech::symbolic

@@ -33,9 +33,9 @@ SymbolicChainVelocities compute_symbolic_velocities(const Robot& robot,
         // The frame whose z axis is joint i's: i-1 in the standard convention, i in Craig's.
         const GiNaC::matrix& M_0_a =
             poses.M_0[robot.convention == DhConvention::Modified ? i : i - 1];
-        const GiNaC::matrix L = M_0_a.mul(make_symbolic_screw_in_own_frame(
-                                              robot.joints[i - 1].dh.type))
-                                    .mul(invert_rigid(M_0_a));
+        const GiNaC::matrix L =
+            M_0_a.mul(make_symbolic_screw_in_own_frame(robot.joints[i - 1].dh.type))
+                .mul(invert_rigid(M_0_a));
         v.L_0.push_back(simplify_trig(L, angles));
         v.W_im1_i_in_0.push_back(v.L_0[i].mul_scalar(v.qd.back()));
         v.W_0.push_back(simplify_trig(v.W_0[i - 1].add(v.W_im1_i_in_0[i]), angles));
@@ -56,8 +56,8 @@ GiNaC::exmap make_rate_values(const SymbolicChainVelocities& velocities,
                               const Eigen::VectorXd& qd) {
     if (qd.size() != static_cast<Eigen::Index>(velocities.qd.size()))
         throw std::invalid_argument("make_rate_values: qd has " + std::to_string(qd.size()) +
-                                    " entries, the chain " +
-                                    std::to_string(velocities.qd.size()) + " joints");
+                                    " entries, the chain " + std::to_string(velocities.qd.size()) +
+                                    " joints");
     GiNaC::exmap values;
     for (std::size_t k = 0; k < velocities.qd.size(); ++k)
         values[velocities.qd[k]] = qd[static_cast<Eigen::Index>(k)];

@@ -41,7 +41,6 @@ GiNaC::matrix compute_symbolic_coriolis_term(const Robot& robot, const SymbolicC
                                              const SymbolicChainVelocities& velocities, int i);
 
 // The rates' values, for evaluate (symbolic/evaluate.hpp): qd_k -> qd[k].
-GiNaC::exmap make_rate_values(const SymbolicChainVelocities& velocities,
-                              const Eigen::VectorXd& qd);
+GiNaC::exmap make_rate_values(const SymbolicChainVelocities& velocities, const Eigen::VectorXd& qd);
 
 }  // namespace robomech::symbolic

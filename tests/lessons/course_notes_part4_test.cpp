@@ -12,8 +12,8 @@
 #include "trajectory/asymmetric.hpp"
 #include "trajectory/polynomial.hpp"
 #include "trajectory/profile.hpp"
-#include "trajectory/trapezoid.hpp"
 #include "trajectory/trajectory_checks.hpp"
+#include "trajectory/trapezoid.hpp"
 
 using namespace robomech;
 using robomech::kTrajectoryExactTol;
@@ -180,7 +180,8 @@ TEST_CASE("Course notes Part 4: each slip differs at its example, the rest agree
             CHECK(gap(printed, correct, scale) > 1e-3);
         }
     }
-    // The triangular time, one ramp's distance (v²/a for v²/(2a)), A_r and V_r of case 2, the quintic's W and T_ia.
+    // The triangular time, one ramp's distance (v²/a for v²/(2a)), A_r and V_r of case 2, the
+    // quintic's W and T_ia.
     CHECK(slips == 6);
 }
 
@@ -243,8 +244,13 @@ SymbolicSlip symbolic_slip_of(const std::string& name) {
         const SymbolicReadings r = f.symbolic();
         const GiNaC::ex both = r.printed(0, 0) + 2 * r.correct(0, 0);
         const auto s = [&](const char* n) { return find_symbol(both, n); };
-        return {GiNaC::expand(r.printed(0, 0) - r.correct(0, 0)), s("S"), s("v_max"), s("a"),
-                s("d"), s("T"), s("t")};
+        return {GiNaC::expand(r.printed(0, 0) - r.correct(0, 0)),
+                s("S"),
+                s("v_max"),
+                s("a"),
+                s("d"),
+                s("T"),
+                s("t")};
     }
     FAIL("no formula " << name);
     return {};
@@ -278,8 +284,7 @@ TEST_CASE("Part 4 slip: the triangular time has (a² + d²) for (a + d)²", "[no
     CHECK(triangle.is((GiNaC::sqrt(GiNaC::ex(2)) - 2) * GiNaC::sqrt(triangle.S / triangle.a)));
 }
 
-TEST_CASE("Part 4 slip: the triangle's A_r is half of 4·DQ/T_i², and V_r inherits it",
-          "[notes]") {
+TEST_CASE("Part 4 slip: the triangle's A_r is half of 4·DQ/T_i², and V_r inherits it", "[notes]") {
     const SymbolicSlip A_r = symbolic_slip_of("case 2 reached acceleration A_r");
     CHECK(A_r.is(-2 * A_r.S / (A_r.T * A_r.T)));
     const SymbolicSlip V_r = symbolic_slip_of("case 2 reached velocity V_r");

@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 
+#include "dynamics/energy.hpp"
+#include "dynamics/joint_space_dynamics.hpp"
 #include "io/robot_file.hpp"
 #include "lesson/course_notes_report.hpp"
 #include "math/tolerances.hpp"
 #include "support/random_states.hpp"
-#include "dynamics/energy.hpp"
-#include "dynamics/joint_space_dynamics.hpp"
 #include "symbolic/evaluate.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 

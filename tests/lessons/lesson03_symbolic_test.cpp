@@ -93,8 +93,7 @@ TEST_CASE("Lesson 3's symbolic J and det J evaluate to its numbers", "[lesson03]
     }
     const std::string det = json.at("symbolic").at("detJ").get<std::string>();
     CAPTURE(det);
-    CHECK(std::abs(symbolic::evaluate(symbolic::parse_plain(det, poses.symbols), poses.symbols,
-                                      q) -
+    CHECK(std::abs(symbolic::evaluate(symbolic::parse_plain(det, poses.symbols), poses.symbols, q) -
                    json.at("det_jacobian").get<double>()) <= kKinematicsTol);
     CHECK(json.at("symbolic_latex").contains("J0"));
     std::filesystem::remove_all(folder);
@@ -119,7 +118,8 @@ TEST_CASE("Lesson 3 prints J's columns by their rules and reads the singularitie
 TEST_CASE("Lesson 3 on a 3-joint arm prints J's columns in symbols, and no det J",
           "[lesson03][symbolic]") {
     const auto result = test::run_program(
-        kLesson, {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_modified.yaml", "--no-figures"});
+        kLesson,
+        {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_modified.yaml", "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("Column 3 (revolute): [z3; z3 × (P - O3)]"));

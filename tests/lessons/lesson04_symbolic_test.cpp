@@ -75,8 +75,7 @@ TEST_CASE("Lesson 4's symbolic Coriolis term evaluates to 2 W02 W(2,3)", "[lesso
     const Robot robot = load_default_robot();
     const ChainVelocities W =
         compute_velocities(compute_screws(robot, compute_forward_kinematics(robot, q)), qd);
-    const Eigen::Matrix4d expected =
-        2 * W.W_0[2].to_matrix() * W.W_im1_i_in_0[3].to_matrix();
+    const Eigen::Matrix4d expected = 2 * W.W_0[2].to_matrix() * W.W_im1_i_in_0[3].to_matrix();
     REQUIRE(expected.cwiseAbs().maxCoeff() > 0.01);  // the state makes the term show
     const nlohmann::json& rows = json.at("symbolic").at("2W02W23");
     REQUIRE(rows.size() == 4);
@@ -99,7 +98,8 @@ TEST_CASE("Lesson 4's symbolic Coriolis term evaluates to 2 W02 W(2,3)", "[lesso
 
 TEST_CASE("Lesson 4 on a 3-joint arm prints joint 2's Coriolis term", "[lesson04][symbolic]") {
     const auto result = test::run_program(
-        kLesson, {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml", "--no-figures"});
+        kLesson,
+        {"--robot", ROBOMECH_SOURCE_DIR "/robots/planar_3r_standard.yaml", "--no-figures"});
     INFO(result.out << result.err);
     REQUIRE(result.exit_code == 0);
     CHECK_THAT(result.out, Contains("The Coriolis term of joint 2 in symbols"));

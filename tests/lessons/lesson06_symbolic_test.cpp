@@ -27,7 +27,8 @@ struct LessonRun {
 
 LessonRun run_lesson(std::vector<std::string> arguments) {
     const std::string folder = test::make_temporary_folder("lesson06_symbolic");
-    for (const char* more : {"--json", "", "--no-figures", "--frames", "11"}) arguments.push_back(more);
+    for (const char* more : {"--json", "", "--no-figures", "--frames", "11"})
+        arguments.push_back(more);
     arguments[arguments.size() - 4] = folder + "/out.json";
     const auto result = test::run_program(kLesson, arguments);
     INFO(result.out << result.err);
@@ -91,7 +92,8 @@ TEST_CASE("Lesson 6's symbolic M block evaluates to the numeric M at t = 0", "[l
             }
         // The armature (3 kg on joint 2, kg m² on the others) is on the diagonal only with motors.
         const double M22 = symbolic::evaluate(
-            symbolic::parse_plain(M_plain[1][1].get<std::string>(), poses.symbols), poses.symbols, q);
+            symbolic::parse_plain(M_plain[1][1].get<std::string>(), poses.symbols), poses.symbols,
+            q);
         CHECK(M22 == Approx(motors ? 29.8 : 26.8).margin(kDynamicsTol));
         for (const char* key : {"J_named", "Phi_g2", "g", "c"})
             CHECK(run.json.at("symbolic").contains(key));

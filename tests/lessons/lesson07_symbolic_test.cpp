@@ -77,9 +77,9 @@ TEST_CASE("Lesson 7's symbolic M block and F evaluate to its numbers at the star
     const Robot robot = load_default_robot();
     const symbolic::SymbolicChainPoses poses = symbolic::compute_symbolic_forward_kinematics(robot);
     for (const bool motors : {true, false}) {
-        const LessonRun run = run_lesson(motors ? std::vector<std::string>{"--frames", "11"}
-                                                : std::vector<std::string>{"--frames", "11",
-                                                                           "--no-motors"});
+        const LessonRun run =
+            run_lesson(motors ? std::vector<std::string>{"--frames", "11"}
+                              : std::vector<std::string>{"--frames", "11", "--no-motors"});
         const nlohmann::json& symbolic = run.json.at("symbolic");
         const Eigen::VectorXd q = read_vector(run.json.at("q_initial"));
         const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(robot.dof());

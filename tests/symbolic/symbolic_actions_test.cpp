@@ -15,7 +15,6 @@
 #include "support/random_states.hpp"
 #include "symbolic/evaluate.hpp"
 #include "symbolic/notes_text.hpp"
-#include "symbolic/plain_order.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 
 using namespace robomech;
@@ -44,8 +43,8 @@ TEST_CASE("the weight's symbolic action on each link equals skew{Hg J0i} of the 
         compute_symbolic_forward_kinematics(robot, {{"", "h", "w", "", "", ""}, false});
     std::vector<GiNaC::matrix> actions(robot.dof() + 1);
     for (int i = 1; i <= robot.dof(); ++i)
-        actions[i] = compute_symbolic_gravity_action(robot, poses, i,
-                                                     make_pseudo_inertia(make_link_inertia(robot, i)));
+        actions[i] = compute_symbolic_gravity_action(
+            robot, poses, i, make_pseudo_inertia(make_link_inertia(robot, i)));
     for (int k = 0; k < kStates; ++k) {
         const Eigen::VectorXd q = random.configuration(robot);
         for (int i = 1; i <= robot.dof(); ++i) {
@@ -66,8 +65,8 @@ TEST_CASE("the weight's action written with the named pseudo-inertia reads m g a
         const GiNaC::exmap values = named.values_of(make_link_inertia(robot, i));
         // The force column is m g whatever the pose: frame 0's gravity times the link's mass.
         for (int r = 0; r < 3; ++r)
-            REQUIRE(GiNaC::expand(Phi(r, 3) -
-                                  named.m * make_exact_number(robot.gravity_in_0[r])) == 0);
+            REQUIRE(GiNaC::expand(Phi(r, 3) - named.m * make_exact_number(robot.gravity_in_0[r])) ==
+                    0);
         for (int k = 0; k < 20; ++k) {
             const Eigen::VectorXd q = random.configuration(robot);
             CAPTURE(i, k, q.transpose());
@@ -95,15 +94,14 @@ TEST_CASE("the ordered plain syntax reads back to the same expression, whatever 
         robot, poses, 2, make_pseudo_inertia(make_link_inertia(robot, 2)));
     for (unsigned r = 0; r < 4; ++r)
         for (unsigned c = 0; c < 4; ++c) {
-            const std::string text = to_ordered_plain(Phi(r, c), poses.symbols);
+            const std::string text = to_plain(Phi(r, c), poses.symbols);
             CAPTURE(r, c, text);
             const GiNaC::ex back = parse_plain(text, poses.symbols);
             REQUIRE(GiNaC::expand(back - expand_definitions(Phi(r, c), poses.symbols)) == 0);
             // The same text from the sum written in another order.
             const GiNaC::ex shuffled = GiNaC::expand(expand_definitions(Phi(r, c), poses.symbols));
-            REQUIRE(to_ordered_plain(shuffled, poses.symbols) == to_ordered_plain(back, poses.symbols));
+            REQUIRE(to_plain(shuffled, poses.symbols) == to_plain(back, poses.symbols));
         }
     const GiNaC::symbol a("a"), b("b");
-    REQUIRE(to_ordered_plain(b * a - GiNaC::numeric(3, 4) * GiNaC::sin(a), {}) ==
-            "(((-3/4)*sin(a))+(a*b))");
+    REQUIRE(to_plain(b * a - GiNaC::numeric(3, 4) * GiNaC::sin(a), {}) == "a*b - 3/4*sin(a)");
 }

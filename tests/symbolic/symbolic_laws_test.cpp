@@ -73,7 +73,8 @@ TEST_CASE("each smooth law and its derivatives equal trajectory/'s at 1001 value
 
 TEST_CASE("the laws read as the notes and trajectory/ write them") {
     const GiNaC::ex tau = law_tau();
-    const GiNaC::ex quintic = 10 * GiNaC::pow(tau, 3) - 15 * GiNaC::pow(tau, 4) + 6 * GiNaC::pow(tau, 5);
+    const GiNaC::ex quintic =
+        10 * GiNaC::pow(tau, 3) - 15 * GiNaC::pow(tau, 4) + 6 * GiNaC::pow(tau, 5);
     CHECK((make_symbolic_quintic_law().pieces[0].s - quintic).expand().is_zero());
     const GiNaC::ex asymmetric = 28 * GiNaC::pow(tau, 3) -
                                  48 * GiNaC::pow(tau, GiNaC::numeric(7, 2)) +
@@ -117,9 +118,9 @@ TEST_CASE("the trapezoid's pieces equal evaluate_trapezoid at 1001 instants") {
     const SymbolicLaw law = make_symbolic_trapezoid_law();
     // A cruise (a != d), a triangle and the minimum-power ramps of a longer duration.
     const JointLimits limits{-10.0, 10.0, 0.5, 1.0, 2.0};
-    const std::vector<TrapezoidRamps> plans{
-        plan_trapezoid_minimum_time(1.0, limits), plan_trapezoid_minimum_time(0.1, limits),
-        plan_trapezoid_with_duration(1.0, limits, 6.0)};
+    const std::vector<TrapezoidRamps> plans{plan_trapezoid_minimum_time(1.0, limits),
+                                            plan_trapezoid_minimum_time(0.1, limits),
+                                            plan_trapezoid_with_duration(1.0, limits, 6.0)};
     for (const TrapezoidRamps& ramps : plans) {
         const GiNaC::exmap ramps_at{{law_tau_a(), ramps.t_a / ramps.T},
                                     {law_tau_d(), ramps.t_d / ramps.T}};
@@ -136,7 +137,9 @@ TEST_CASE("the trapezoid's pieces equal evaluate_trapezoid at 1001 instants") {
             check_close(value_of(law.pieces[p].dds, at), expected.a * ramps.T * ramps.T / ramps.S);
         }
         check_close(value_of(law.velocity.value, ramps_at), ramps.V * ramps.T / ramps.S);
-        check_close(value_of(law.acceleration.value, ramps_at), ramps.A * ramps.T * ramps.T / ramps.S);
-        check_close(value_of(law.deceleration.value, ramps_at), ramps.D * ramps.T * ramps.T / ramps.S);
+        check_close(value_of(law.acceleration.value, ramps_at),
+                    ramps.A * ramps.T * ramps.T / ramps.S);
+        check_close(value_of(law.deceleration.value, ramps_at),
+                    ramps.D * ramps.T * ramps.T / ramps.S);
     }
 }
