@@ -229,11 +229,23 @@ TEST_CASE("report executable: the symbolic forms render as mathematics, offline,
     CHECK(loaded.out.find("$$") == std::string::npos);
     CHECK(html.find("http://") == std::string::npos);
     CHECK(html.find("https://") == std::string::npos);
-    // A screenshot of the first lesson's forms, for the eye (kept in the test's folder).
+    // A page of lesson 1's forms alone, photographed: KaTeX drew them (not blank, dark glyphs
+    // on white over a good part of the page).
+    const std::size_t begin = html.find("<h3>Symbolic forms</h3>");
+    const std::size_t end = html.find("</section>", begin);
+    REQUIRE(begin != std::string::npos);
+    const std::string head = html.substr(0, html.find("<body>") + 6);
+    const std::string script = html.substr(html.rfind("<script>"));
+    const fs::path forms_page = index.parent_path() / "forms.html";
+    std::ofstream(forms_page, std::ios::binary)
+        << head << "<main>" << html.substr(begin, end - begin) << "</main>" << script;
     const fs::path shot = folder / "forms.png";
-    run_chromium(fs::path(index.string() + "#lesson01_dh_frames"),
-                 {"--window-size=1280,2400", "--hide-scrollbars", "--screenshot=" + shot.string()});
-    CHECK(fs::exists(shot));
+    run_chromium(forms_page, {"--window-size=1100,1500", "--hide-scrollbars",
+                              "--virtual-time-budget=8000", "--screenshot=" + shot.string()});
+    REQUIRE(fs::exists(shot));
+    const Image screenshot = read_png(shot.string());
+    CHECK_FALSE(is_blank(screenshot));
+    CHECK(count_pixels_near(screenshot, {0x00, 0x00, 0x00}, 80) > 2000);  // the formulas' ink
     fs::remove_all(folder);
 }
 
