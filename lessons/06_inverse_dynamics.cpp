@@ -376,14 +376,6 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup,
     return notes_json;
 }
 
-// The first `k` rows and columns of a square matrix (the first joints' block of M, of g, of c).
-GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
-    GiNaC::matrix block(rows, cols);
-    for (unsigned r = 0; r < rows; ++r)
-        for (unsigned c = 0; c < cols; ++c) block(r, c) = m(r, c);
-    return block;
-}
-
 // J(i) in m, the centre of mass and the inertia tensor, and the weight's action on link 2 in
 // those names and the pose, as the notes build them.
 void print_named_pseudo_inertia(SymbolicForms& forms, const Robot& robot,
@@ -417,10 +409,10 @@ void print_joint_space_forms(SymbolicForms& forms, const LessonSetup& setup,
         "trace{{L0i Ĵh L0jᵀ}}{}), the weight's share g = ∂U/∂q and the velocity products "
         "c_i = Σ Γijk q̇j q̇k (qdj = q̇j) in closed form:",
         k, setup.motors ? ", the motors' armature on the diagonal" : ", no armature"));
-    forms.print("M", leading_block(dynamics.M, k, k));
+    forms.print("M", symbolic::leading_block(dynamics.M, k, k));
     forms.keep("M_full", dynamics.M);
-    forms.print("g", leading_block(dynamics.g, k, 1));
-    forms.print("c", leading_block(dynamics.c, k, 1));
+    forms.print("g", symbolic::leading_block(dynamics.g, k, 1));
+    forms.print("c", symbolic::leading_block(dynamics.c, k, 1));
 }
 
 // The chapter's matrices in symbols, for robots small enough to print.

@@ -104,14 +104,6 @@ JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
     return at_start;
 }
 
-// The first `rows` x `cols` entries of a matrix (the first joints' block of M, of F).
-GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
-    GiNaC::matrix block(rows, cols);
-    for (unsigned r = 0; r < rows; ++r)
-        for (unsigned c = 0; c < cols; ++c) block(r, c) = m(r, c);
-    return block;
-}
-
 // The same M and F of the first three joints in closed form, for robots small enough to print:
 // what the numbers above are at Qin, and at any other state.
 nlohmann::json print_closed_forms(const MotionRun& run) {
@@ -129,8 +121,8 @@ nlohmann::json print_closed_forms(const MotionRun& run) {
         "velocity products, zero at rest, g the weight's share; qdj = q̇j; {}):",
         k, forms.describe_symbols()));
     SymbolicForms& shown = forms;
-    shown.print("M", leading_block(dynamics.M, k, k));
-    shown.print("F", leading_block(dynamics.F, k, 1));
+    shown.print("M", symbolic::leading_block(dynamics.M, k, k));
+    shown.print("F", symbolic::leading_block(dynamics.F, k, 1));
     return shown.to_json();
 }
 

@@ -19,4 +19,12 @@ nlohmann::json to_json_array(const Eigen::VectorXd& v) {
     return values;
 }
 
+nlohmann::json make_inverse_solution_json(const InverseSolution& inverse, double tiny,
+                                          const std::string& unknown) {
+    return {{"method", to_string(inverse.method)}, {"singular", inverse.singular()},
+            {"measure", inverse.measure},          {"tiny", tiny},
+            {"damping", inverse.damping},          {unknown, to_json_array(inverse.x)},
+            {"residual", inverse.residual}};
+}
+
 }  // namespace robomech

@@ -4,7 +4,10 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <utility>
+
+#include "velocity/inverse_velocity.hpp"
 
 namespace robomech {
 
@@ -15,5 +18,11 @@ template <typename Structured, typename = decltype(std::declval<const Structured
 nlohmann::json to_json_rows(const Structured& X) {
     return to_json_rows(Eigen::MatrixXd(X.to_matrix()));
 }
+
+// Lessons 3 and 4's inverse (velocity or acceleration): how it was solved and what it gave,
+// `unknown` naming the result ("qd", "qdd"); `tiny` is the measure below which J counts as
+// singular.
+nlohmann::json make_inverse_solution_json(const InverseSolution& inverse, double tiny,
+                                          const std::string& unknown);
 
 }  // namespace robomech

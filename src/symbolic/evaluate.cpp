@@ -30,6 +30,17 @@ double evaluate_with(const GiNaC::ex& e, const ChainSymbols& symbols, const GiNa
 
 }  // namespace
 
+GiNaC::exmap make_values(const std::vector<GiNaC::symbol>& symbols, const Eigen::VectorXd& values,
+                         const std::string& what) {
+    if (values.size() != static_cast<Eigen::Index>(symbols.size()))
+        throw std::invalid_argument(what + ": " + std::to_string(values.size()) + " values for " +
+                                    std::to_string(symbols.size()) + " symbols");
+    GiNaC::exmap map;
+    for (std::size_t k = 0; k < symbols.size(); ++k)
+        map[symbols[k]] = GiNaC::numeric(values[static_cast<Eigen::Index>(k)]);
+    return map;
+}
+
 GiNaC::ex expand_definitions(const GiNaC::ex& e, const ChainSymbols& symbols) {
     return e.subs(symbols.definitions);
 }

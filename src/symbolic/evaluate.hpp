@@ -7,10 +7,17 @@
 #include <ginac/ginac.h>
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "symbolic/symbolic_chain.hpp"
 
 namespace robomech::symbolic {
+
+// Each symbol with its number, symbols[k] -> values[k]: the joint rates' values, say. Throws
+// std::invalid_argument naming `what` when the sizes differ.
+GiNaC::exmap make_values(const std::vector<GiNaC::symbol>& symbols, const Eigen::VectorXd& values,
+                         const std::string& what);
 
 // e with every named quantity replaced by its definition: an expression in q1..qn alone.
 GiNaC::ex expand_definitions(const GiNaC::ex& e, const ChainSymbols& symbols);

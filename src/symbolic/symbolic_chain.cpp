@@ -144,6 +144,13 @@ GiNaC::ex collapse_definitions(const GiNaC::ex& e, const ChainSymbols& symbols) 
     return GiNaC::expand(e.subs(by_name));
 }
 
+GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols) {
+    GiNaC::matrix block(rows, cols);
+    for (unsigned r = 0; r < rows; ++r)
+        for (unsigned c = 0; c < cols; ++c) block(r, c) = m(r, c);
+    return block;
+}
+
 GiNaC::matrix invert_rigid(const GiNaC::matrix& pose) {
     GiNaC::matrix inverse = GiNaC::ex_to<GiNaC::matrix>(GiNaC::unit_matrix(4));
     for (unsigned r = 0; r < 3; ++r) {

@@ -60,6 +60,9 @@ SymbolicChainPoses compute_symbolic_forward_kinematics(const Robot& robot,
 // when h == q2 + 0.8): the form a derivative in the q alone reads as in the notes.
 GiNaC::ex collapse_definitions(const GiNaC::ex& e, const ChainSymbols& symbols);
 
+// The first `rows` x `cols` entries of m: the first joints' block of M(q), of F.
+GiNaC::matrix leading_block(const GiNaC::matrix& m, unsigned rows, unsigned cols);
+
 // The inverse of a rigid pose [R p; 0 1]: [Rᵀ -Rᵀp; 0 1] (no division appears).
 GiNaC::matrix invert_rigid(const GiNaC::matrix& pose);
 

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "symbolic/evaluate.hpp"
 #include "symbolic/trig_simplify.hpp"
 
 namespace robomech::symbolic {
@@ -186,14 +187,7 @@ SymbolicJointSpaceDynamics compute_symbolic_joint_space_dynamics(const Robot& ro
 
 GiNaC::exmap make_rate_values(const SymbolicJointSpaceDynamics& dynamics,
                               const Eigen::VectorXd& qd) {
-    if (qd.size() != static_cast<Eigen::Index>(dynamics.qd.size()))
-        throw std::invalid_argument("make_rate_values: " + std::to_string(qd.size()) +
-                                    " joint rates for " + std::to_string(dynamics.qd.size()) +
-                                    " joints");
-    GiNaC::exmap values;
-    for (std::size_t i = 0; i < dynamics.qd.size(); ++i)
-        values[dynamics.qd[i]] = qd[static_cast<Eigen::Index>(i)];
-    return values;
+    return make_values(dynamics.qd, qd, "make_rate_values");
 }
 
 }  // namespace robomech::symbolic

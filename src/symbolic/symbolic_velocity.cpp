@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "symbolic/evaluate.hpp"
 #include "symbolic/trig_simplify.hpp"
 
 namespace robomech::symbolic {
@@ -54,14 +55,7 @@ GiNaC::matrix compute_symbolic_coriolis_term(const Robot& robot, const SymbolicC
 
 GiNaC::exmap make_rate_values(const SymbolicChainVelocities& velocities,
                               const Eigen::VectorXd& qd) {
-    if (qd.size() != static_cast<Eigen::Index>(velocities.qd.size()))
-        throw std::invalid_argument("make_rate_values: qd has " + std::to_string(qd.size()) +
-                                    " entries, the chain " + std::to_string(velocities.qd.size()) +
-                                    " joints");
-    GiNaC::exmap values;
-    for (std::size_t k = 0; k < velocities.qd.size(); ++k)
-        values[velocities.qd[k]] = qd[static_cast<Eigen::Index>(k)];
-    return values;
+    return make_values(velocities.qd, qd, "make_rate_values");
 }
 
 }  // namespace robomech::symbolic
