@@ -106,6 +106,23 @@ NumericalIkResult step_numerical_solution(Chapter& chapter, const Robot& robot,
     return result;
 }
 
+// What the numerical search solved, in symbols: the tool pose M0t(q) written in Ci, Si, set
+// equal to the goal — the equations a closed form would solve by hand, here too many or too
+// coupled for Paul's steps. Returns "symbolic" / "symbolic_latex" for the JSON (empty beyond
+// symbolic::kMaxPrintedJoints joints).
+nlohmann::json step_equations_solved(Chapter& chapter, const Robot& robot) {
+    if (!prints_symbolic_forms(robot)) return nlohmann::json::object();
+    chapter.step("The equations it solved, in symbols: M0t(q) = M0t goal");
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    SymbolicForms forms(chain.symbols);
+    print_paragraph("In the robot's symbols (" + forms.describe_symbols() +
+                    "), each entry of M0t(q) must equal the goal's; the search above solved "
+                    "them numerically.");
+    forms.print("M0t", chain.M_0_t);
+    return forms.to_json();
+}
+
 struct NumericalCrossCheck {
     CrossCheckTable checks;
     double simbody_pose_error = 0.0;
@@ -141,23 +158,25 @@ nlohmann::json draw_numerical_search_picture(const LessonCli& cli, const Robot& 
 
 void write_numerical_json(const LessonCli& cli, const Robot& robot, const Eigen::Matrix4d& goal,
                           const NumericalIkResult& result, const NumericalCrossCheck& cross_check,
-                          const nlohmann::json& figures) {
-    cli.write_json({{"lesson", "lesson02_inverse_kinematics"},
-                    {"robot", robot.name},
-                    {"units", "SI: rad, m"},
-                    {"method", "numerical (damped least squares)"},
-                    {"goal", to_json_rows(goal)},
-                    {"converged", result.converged},
-                    {"solutions",
-                     {{{"q", to_json_array(result.solution.q)},
-                       {"admissible", result.solution.admissible},
-                       {"pose_error", result.solution.pose_error},
-                       {"simbody_pose_error", cross_check.simbody_pose_error},
-                       {"singular", false}}}},
-                    {"nearest", result.converged && result.solution.admissible ? 0 : -1},
-                    {"figures", figures},
-                    {"cross_checks", cross_check.checks.to_json()},
-                    {"all_passed", cross_check.checks.all_passed()}});
+                          const nlohmann::json& figures, const nlohmann::json& symbolic) {
+    nlohmann::json document = {{"lesson", "lesson02_inverse_kinematics"},
+                               {"robot", robot.name},
+                               {"units", "SI: rad, m"},
+                               {"method", "numerical (damped least squares)"},
+                               {"goal", to_json_rows(goal)},
+                               {"converged", result.converged},
+                               {"solutions",
+                                {{{"q", to_json_array(result.solution.q)},
+                                  {"admissible", result.solution.admissible},
+                                  {"pose_error", result.solution.pose_error},
+                                  {"simbody_pose_error", cross_check.simbody_pose_error},
+                                  {"singular", false}}}},
+                               {"nearest", result.converged && result.solution.admissible ? 0 : -1},
+                               {"figures", figures},
+                               {"cross_checks", cross_check.checks.to_json()},
+                               {"all_passed", cross_check.checks.all_passed()}};
+    document.update(symbolic);
+    cli.write_json(document);
 }
 
 // The outline for a robot outside Paul's family.
@@ -166,11 +185,12 @@ int run_numerical(Chapter& chapter, const LessonCli& cli, const Robot& robot,
                   const std::string& mismatch) {
     const NumericalIkResult result =
         step_numerical_solution(chapter, robot, goal, q_current, mismatch);
+    const nlohmann::json symbolic = step_equations_solved(chapter, robot);
     const NumericalCrossCheck cross_check =
         step_numerical_cross_check(chapter, robot, goal, result);
     const nlohmann::json figures =
         draw_numerical_search_picture(cli, robot, q_current, result, goal);
-    write_numerical_json(cli, robot, goal, result, cross_check, figures);
+    write_numerical_json(cli, robot, goal, result, cross_check, figures, symbolic);
     if (!result.converged)
         throw InputError("the numerical inverse kinematics found no configuration for the goal (" +
                          result.reason + ")");

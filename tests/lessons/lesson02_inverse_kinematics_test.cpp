@@ -206,6 +206,22 @@ TEST_CASE("Lesson 2 falls back to numerical IK for a robot outside the family", 
     const nlohmann::json json = run_and_read(arguments, 0);
     CHECK(json.at("solutions").at(0).at("pose_error").get<double>() <= 1e-10);
     CHECK(json.at("solutions").at(0).at("simbody_pose_error").get<double>() <= 1e-10);
+    // The equations it solved, in symbols: the JSON's M0t(q), read back and evaluated at the
+    // solution, is the goal.
+    CHECK_THAT(result.out, Contains("The equations it solved, in symbols"));
+    const symbolic::SymbolicChainPoses chain =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const auto& solution = json.at("solutions").at(0).at("q");
+    Eigen::VectorXd q_found(3);
+    for (int i = 0; i < 3; ++i) q_found[i] = solution.at(i).get<double>();
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            const std::string plain = json.at("symbolic").at("M0t").at(r).at(c);
+            CAPTURE(r, c, plain);
+            CHECK(std::abs(symbolic::evaluate(symbolic::parse_plain(plain, chain.symbols),
+                                              chain.symbols, q_found) -
+                           goal(r, c)) <= kPoseTol);
+        }
 }
 
 TEST_CASE("Lesson 2 draws the numerical search's start and result for a robot outside the family",
@@ -275,6 +291,7 @@ TEST_CASE(
     CHECK(
         step_titles(planar_run.out) ==
         std::vector<std::string>{"Paul's closed form does not apply: numerical inverse kinematics",
+                                 "The equations it solved, in symbols: M0t(q) = M0t goal",
                                  "Cross-check on the Simbody twin"});
 }
 
