@@ -66,4 +66,11 @@ SynchronisedPlan plan_synchronised(const Robot& robot, ProfileKind kind,
     return plan_synchronised(kind, q_initial, q_final, limits, names);
 }
 
+double find_peak_acceleration_time(const SynchronisedPlan& plan) {
+    if (plan.setting_joint < 0) return 0.0;
+    const Profile& profile = plan.joints[plan.setting_joint].profile;
+    if (profile.kind == ProfileKind::Trapezoidal) return 0.5 * profile.ramps.t_a;
+    return make_shape_extrema(profile.kind).tau_acceleration * plan.T;
+}
+
 }  // namespace robomech

@@ -46,4 +46,10 @@ SynchronisedPlan plan_synchronised(const Robot& robot, ProfileKind kind,
                                    const Eigen::VectorXd& q_initial,
                                    const Eigen::VectorXd& q_final);
 
+// The instant the setting joint speeds up hardest, in s: τ_a·T for a shape (its c_a peak,
+// make_shape_extrema), the middle of the first ramp for a trapezoid, 0 when every joint rests.
+// Where the lessons look at the dynamics: q̈ ≠ 0 there, so what multiplies q̈ shows. The cubic
+// speeds up hardest at its start (q̈ = 6·DQ/T²·(1 − 2τ)), so for it the instant is t = 0.
+double find_peak_acceleration_time(const SynchronisedPlan& plan);
+
 }  // namespace robomech

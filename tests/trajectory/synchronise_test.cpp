@@ -74,6 +74,45 @@ TEST_CASE("Synchronised joints all end at T within their limits", "[synchronise]
     }
 }
 
+TEST_CASE("The setting joint speeds up hardest at find_peak_acceleration_time", "[synchronise]") {
+    test::RandomStates random(733);
+    for (const ProfileKind kind : all_profile_kinds()) {
+        for (int k = 0; k < 200; ++k) {
+            const int n = static_cast<int>(random.uniform(1.0, 7.0));
+            Eigen::VectorXd q0(n), q1(n);
+            std::vector<JointLimits> limits;
+            std::vector<std::string> names;
+            for (int i = 0; i < n; ++i) {
+                const test::RandomMotion m = test::random_motion(random);
+                q0[i] = m.q_initial;
+                q1[i] = m.q_initial + m.displacement;
+                limits.push_back(m.limits);
+                names.push_back("joint " + std::to_string(i + 1));
+            }
+            const SynchronisedPlan plan = plan_synchronised(kind, q0, q1, limits, names);
+            if (plan.setting_joint < 0) continue;
+            const double t = find_peak_acceleration_time(plan);
+            const JointPlan& slowest = plan.joints[plan.setting_joint];
+            CAPTURE(profile_kind_name(kind), k, plan.T, t, slowest.A_r);
+            // Inside the first half; only the cubic peaks at its very start.
+            CHECK((kind == ProfileKind::Cubic ? t == 0.0 : t > 0.0));
+            CHECK(t < 0.5 * plan.T);
+            // |q̈| there is the reached peak A_r, and no sampled instant is higher.
+            const double at_t = std::abs(evaluate_profile(slowest.profile, t).qdd);
+            CHECK(at_t == Approx(slowest.A_r).epsilon(kTrajectoryLimitTol));
+            for (int j = 0; j <= 100; ++j) {
+                const double elsewhere =
+                    std::abs(evaluate_profile(slowest.profile, plan.T * j / 200.0).qdd);
+                CHECK(elsewhere <= at_t * (1.0 + kTrajectoryLimitTol));
+            }
+        }
+    }
+    const Eigen::VectorXd q = Eigen::VectorXd::Constant(2, 0.4);
+    const std::vector<JointLimits> limits(2, JointLimits{-1, 1, 0.5, 1.0, 1.0});
+    CHECK(find_peak_acceleration_time(
+              plan_synchronised(ProfileKind::Quintic, q, q, limits, {"a", "b"})) == 0.0);
+}
+
 TEST_CASE("A plan where no joint moves has T = 0 and no setting joint", "[synchronise]") {
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(3, 0.4);
     const std::vector<JointLimits> limits(3, JointLimits{-1, 1, 0.5, 1.0, 1.0});
