@@ -14,6 +14,12 @@ ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector
     return make_action_matrix(force, moment, poses.M_0_t.p);
 }
 
+ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i, const AccelerationMatrix& H_g,
+                                 const PseudoInertiaMatrix& J_0_i) {
+    // Gravity's term joins the inertia's: skew{Hg J} - skew{H J} = -skew{(H - Hg) J}.
+    return -skew_product(H_0_i - H_g, J_0_i);
+}
+
 void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                               const std::vector<PseudoInertiaMatrix>& J_0,
                               const ChainAccelerations& accelerations, const Eigen::VectorXd& qdd,
@@ -30,8 +36,7 @@ void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
     actions.Phi_star_0[0] = ActionMatrix();
     ActionMatrix Phi_star = options.external_on_last_link;  // Φ̃n, the action beyond link n
     for (int i = n; i >= 1; --i) {
-        // Gravity's term joins the inertia's: skew{Hg J} - skew{H J} = -skew{(H - Hg) J}.
-        Phi_star = Phi_star - skew_product(accelerations.H_0[i] - H_g, J_0[i]);
+        Phi_star = Phi_star + compute_link_action(accelerations.H_0[i], H_g, J_0[i]);
         actions.Phi_star_0[i] = Phi_star;
         actions.phi[i - 1] = -pseudo_scalar_product(Phi_star, screws.L_0[i]);
         if (options.armature) actions.phi[i - 1] += robot.joints[i - 1].armature * qdd[i - 1];

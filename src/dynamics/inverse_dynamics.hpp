@@ -29,6 +29,11 @@ AccelerationMatrix make_gravity_acceleration_matrix(const Eigen::Vector3d& gravi
 ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector3d& force,
                                     const Eigen::Vector3d& moment);
 
+// Link i's own action matrix, what its inertia and weight ask of the chain at its base:
+// Φi = -skew{H0i J0i} + skew{Hg J0i} = -skew{(H0i - Hg) J0i}; Φ*i = Φi + Φ*i+1.
+ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i, const AccelerationMatrix& H_g,
+                                 const PseudoInertiaMatrix& J_0_i);
+
 struct InverseDynamicsOptions {
     bool gravity = true;
     bool armature = false;  // add armature_i · q̈_i (the motors' reflected rotor inertia)

@@ -107,6 +107,23 @@ JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen:
     return {data.M, data.F};
 }
 
+ForceParts compute_force_parts(const Robot& robot, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& qd, const InverseDynamicsOptions& options) {
+    check_size(qd, robot.dof(), "compute_force_parts", "qd");
+    const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(robot.dof());
+    InverseDynamicsOptions alone;  // no external action, no armature (q̈ = 0 anyway)
+    alone.gravity = false;
+    ChainDynamicsData data;
+    ForceParts parts;
+    parts.velocity_products = -compute_joint_actions(robot, q, qd, at_rest, alone, data);
+    alone.external_on_last_link = options.external_on_last_link;
+    parts.external = -compute_joint_actions(robot, q, at_rest, at_rest, alone, data);
+    alone.external_on_last_link = ActionMatrix{};
+    alone.gravity = options.gravity;
+    parts.weight = -compute_joint_actions(robot, q, at_rest, at_rest, alone, data);
+    return parts;
+}
+
 Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
                                          const InverseDynamicsOptions& options,

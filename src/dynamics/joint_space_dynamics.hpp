@@ -83,6 +83,20 @@ JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen:
                                                 const Eigen::VectorXd& qd,
                                                 const InverseDynamicsOptions& options = {});
 
+// The course's F split by its causes, each the -φ of that cause alone at q̈ = 0 (φ is linear in
+// the weight and the external action and holds the velocities only in its velocity products):
+//   F = weight + velocity_products + external.
+// weight: -φ(q, 0, 0) with gravity only (-g, the weight's share; zero when options.gravity is
+// off); velocity_products: -φ(q, q̇, 0) without gravity or external action, the centrifugal and
+// Coriolis terms the H0i* carry (-c); external: the share of options.external_on_last_link.
+struct ForceParts {
+    Eigen::VectorXd weight, velocity_products, external;
+    Eigen::VectorXd total() const { return weight + velocity_products + external; }
+};
+ForceParts compute_force_parts(const Robot& robot, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& qd,
+                               const InverseDynamicsOptions& options = {});
+
 // q̈ = M⁻¹ (F + φ). Throws std::runtime_error if M is not positive definite. The factorisation
 // runs in place on data.M.
 Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "dynamics/energy.hpp"
+#include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/pseudo_inertia.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
@@ -81,6 +82,44 @@ TEST_CASE("Forward dynamics against Simbody's", "[dynamics][forward][simbody]") 
             CAPTURE(robot.name, q, qd, phi);
             CHECK((qdd - qdd_simbody).cwiseAbs().maxCoeff() <=
                   kDynamicsTol * std::max(1.0, qdd_simbody.cwiseAbs().maxCoeff()));
+        }
+    }
+}
+
+TEST_CASE("F split by its causes: the parts add to F, each against Simbody",
+          "[dynamics][forward][simbody]") {
+    test::RandomStates random(149);
+    for (const Robot& robot : random.robots_under_test(load_default_robot())) {
+        const SimbodyTwin twin(robot);
+        const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.dof());
+        for (int k = 0; k < 10; ++k) {
+            const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+            const Eigen::Vector3d force = random.uniform_vector(3, -30, 30);
+            const Eigen::Vector3d moment = random.uniform_vector(3, -5, 5);
+            InverseDynamicsOptions options;
+            options.external_on_last_link =
+                make_tcp_action_matrix(compute_forward_kinematics(robot, q), force, moment);
+            const ForceParts parts = compute_force_parts(robot, q, qd, options);
+            const Eigen::VectorXd F = compute_joint_space_dynamics(robot, q, qd, options).F;
+            const Eigen::VectorXd g_simbody = twin.calc_inverse_dynamics(q, rest, rest);
+            const Eigen::VectorXd c_simbody = twin.calc_inverse_dynamics(q, qd, rest) - g_simbody;
+            const Eigen::VectorXd pushed_simbody =
+                twin.calc_inverse_dynamics(q, rest, rest, force, moment) - g_simbody;
+            const double scale = std::max(1.0, F.cwiseAbs().maxCoeff());
+            CAPTURE(robot.name, q, qd, parts.weight, parts.velocity_products, parts.external);
+            CHECK((parts.total() - F).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            CHECK((parts.weight + g_simbody).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            CHECK((parts.velocity_products + c_simbody).cwiseAbs().maxCoeff() <=
+                  kDynamicsTol * scale);
+            CHECK((parts.external + pushed_simbody).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            // The velocity products are quadratic in q̇; without gravity the weight is gone.
+            const Eigen::VectorXd doubled =
+                compute_force_parts(robot, q, 2.0 * qd).velocity_products;
+            CHECK((doubled - 4.0 * parts.velocity_products).cwiseAbs().maxCoeff() <=
+                  kDynamicsTol * scale);
+            InverseDynamicsOptions weightless;
+            weightless.gravity = false;
+            CHECK(compute_force_parts(robot, q, qd, weightless).weight.isZero(0.0));
         }
     }
 }
