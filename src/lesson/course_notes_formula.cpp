@@ -5,6 +5,7 @@
 
 #include "symbolic/evaluate.hpp"
 #include "symbolic/notes_text.hpp"
+#include "symbolic/radicals.hpp"
 #include "symbolic/trig_simplify.hpp"
 
 namespace robomech {
@@ -17,9 +18,10 @@ std::vector<std::string> compare_symbolically(const SymbolicReadings& readings) 
     const bool scalar = printed.rows() == 1 && printed.cols() == 1;
     for (unsigned r = 0; r < printed.rows(); ++r) {
         for (unsigned c = 0; c < printed.cols(); ++c) {
-            const GiNaC::ex in_q = symbolic::simplify_trig(
-                symbolic::expand_definitions(printed(r, c) - correct(r, c), readings.symbols),
-                readings.angles);
+            const GiNaC::ex in_q =
+                symbolic::simplify_trig(symbolic::simplify_radicals(symbolic::expand_definitions(
+                                            printed(r, c) - correct(r, c), readings.symbols)),
+                                        readings.angles);
             if (in_q.is_zero()) continue;
             const std::string text = symbolic::to_notes_text(
                 symbolic::simplify_trig(symbolic::collapse_definitions(in_q, readings.symbols),

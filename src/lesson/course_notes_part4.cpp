@@ -207,17 +207,19 @@ std::vector<Part4Formula> triangle_peak_formulas() {
     return formulas;
 }
 
-// The quintic: the instant of its acceleration peak, its minimum times, q̇, q̈ and the jerk.
-std::vector<Part4Formula> quintic_formulas() {
-    std::vector<Part4Formula> formulas;
+// The quintic: the instant of its acceleration peak and its two minimum times.
+void add_quintic_time_formulas(std::vector<Part4Formula>& formulas) {
     const Part4Symbols& x = part4_symbols();
-    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
     add(
         formulas, "quintic acceleration peak instant W", Part4Quantity::QuinticAccelerationInstant,
         "W = (360 − √43200)/760", "W = (360 − √43200)/720 = (3 − √3)/6",
         "the roots of 360W² − 360W + 60 = 0 are (360 ± √43200)/(2·360): 720, not 760",
         equal_rates(1.0), [](const Example&) { return quintic_w_printed(); },
         [](const Example&) { return quintic_w_correct(); });
+    const GiNaC::ex root_43200 = GiNaC::sqrt(GiNaC::ex(43200));
+    const GiNaC::ex W_printed = (360 - root_43200) / 760;
+    const GiNaC::ex W_correct = (3 - GiNaC::sqrt(GiNaC::ex(3))) / 6;
+    add_readings(formulas, W_printed, W_correct);
     add(
         formulas, "quintic T_ia", Part4Quantity::QuinticAccelerationTime,
         "T_ia = sqrt(DQ/A_max·(60W − 180W² + 120W³)), W = (360 − √43200)/760",
@@ -228,12 +230,23 @@ std::vector<Part4Formula> quintic_formulas() {
             return std::sqrt(e.S / e.a_max * quintic_acceleration_factor(quintic_w_printed()));
         },
         [](const Example& e) { return std::sqrt(10.0 / std::sqrt(3.0) * e.S / e.a_max); });
+    const auto quintic_factor = [](const GiNaC::ex& W) {
+        return 60 * W - 180 * pow(W, 2) + 120 * pow(W, 3);
+    };
+    add_readings(formulas, GiNaC::sqrt(x.S / x.a * quintic_factor(W_printed)),
+                 GiNaC::sqrt(x.S / x.a * quintic_factor(W_correct)));
     add(
         formulas, "quintic T_iv", Part4Quantity::QuinticVelocityTime, "T_iv = 30·DQ/(16·V_max)",
         "T_iv = 15/8·DQ/V_max", "", equal_rates(1.0),
         [](const Example& e) { return 30.0 * e.S / (16.0 * e.v_max); },
         [](const Example& e) { return 1.875 * e.S / e.v_max; });
     add_readings(formulas, 30 * x.S / (16 * x.v), GiNaC::numeric(15, 8) * x.S / x.v);
+}
+
+// The quintic: q̇, q̈ and the jerk as functions of time.
+void add_quintic_motion_formulas(std::vector<Part4Formula>& formulas) {
+    const Part4Symbols& x = part4_symbols();
+    const GiNaC::ex t = x.t, T = x.T, tau = x.t / x.T;
     add(
         formulas, "quintic q̇(t), (1)", Part4Quantity::QuinticVelocity,
         "q̇ = DQ/T³·(30t² − 60/T·t³ + 30/T²·t⁴)", "q̇ = DQ/T·30τ²(1 − τ)²", "",
@@ -280,7 +293,13 @@ std::vector<Part4Formula> quintic_formulas() {
         });
     add_readings(formulas, x.S / pow(T, 3) * (60 - 360 / T * t + 360 / pow(T, 2) * pow(t, 2)),
                  x.S / pow(T, 3) * 60 * (1 - 6 * tau + 6 * pow(tau, 2)));
+}
 
+// The quintic: the instant of its acceleration peak, its minimum times, q̇, q̈ and the jerk.
+std::vector<Part4Formula> quintic_formulas() {
+    std::vector<Part4Formula> formulas;
+    add_quintic_time_formulas(formulas);
+    add_quintic_motion_formulas(formulas);
     return formulas;
 }
 
@@ -294,6 +313,9 @@ void add_asymmetric_time_formulas(std::vector<Part4Formula>& formulas) {
         "√τ_a = (15 − √33)/24", "", equal_rates(1.0),
         [](const Example&) { return asymmetric_w_a(); },
         [](const Example&) { return (15.0 - std::sqrt(33.0)) / 24.0; });
+    const GiNaC::ex W_a = (630 - GiNaC::sqrt(GiNaC::ex(58212))) / 1008;
+    const GiNaC::ex r = (15 - GiNaC::sqrt(GiNaC::ex(33))) / 24;
+    add_readings(formulas, W_a, r);
     add(
         formulas, "asymmetric T_ia", Part4Quantity::AsymmetricAccelerationTime,
         "T_ia = sqrt(DQ/A_max·(168W_a² − 420W_a³ + 252W_a⁴))",
@@ -305,6 +327,10 @@ void add_asymmetric_time_formulas(std::vector<Part4Formula>& formulas) {
             const double r = (15.0 - std::sqrt(33.0)) / 24.0;
             return std::sqrt(84.0 * r * r * (1.0 - r) * (2.0 - 3.0 * r) * e.S / e.a_max);
         });
+    add_readings(
+        formulas,
+        GiNaC::sqrt(x.S / x.a * (168 * pow(W_a, 2) - 420 * pow(W_a, 3) + 252 * pow(W_a, 4))),
+        GiNaC::sqrt(84 * pow(r, 2) * (1 - r) * (2 - 3 * r) * x.S / x.a));
     add(
         formulas, "asymmetric T_iv", Part4Quantity::AsymmetricVelocityTime,
         "T_iv = DQ/V_max·(84W_i⁴ − 168W_i⁵ + 84W_i⁶)  (W_i not defined; it must be √τ_v = 2/3)",

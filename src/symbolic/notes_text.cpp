@@ -19,6 +19,24 @@ struct Spelling {
     bool plain = false;
 };
 
+// Denominators up to this are a derivation's fractions; a computed number's binary fraction
+// has a denominator of 2^30 and more.
+constexpr long kLargestWrittenDenominator = 10000;
+
+// The places of an exact rational's decimal, when it has one of at most 12 (4/5: 1); 0 if not.
+int count_decimal_places(const GiNaC::numeric& n) {
+    for (int places = 1; places <= 12; ++places)
+        if ((GiNaC::numeric(10).power(places) / n.denom()).is_integer()) return places;
+    return 0;
+}
+
+// A fraction a derivation makes (1/38, 1/3), written as one, as by hand: not a decimal, and
+// not a computed number's binary fraction.
+bool is_written_fraction(const GiNaC::numeric& n) {
+    return n.is_rational() && !n.is_integer() && count_decimal_places(n) == 0 &&
+           n.denom() <= kLargestWrittenDenominator;
+}
+
 // The decimal of an exact rational with a power-of-ten denominator (4/5 -> "0.8", as the robot
 // file wrote it); GiNaC's own spelling otherwise.
 std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
@@ -28,9 +46,12 @@ std::string write_number(const GiNaC::numeric& n, const Spelling& spelling) {
         return exact.str();
     }
     if (n.is_rational() && !n.is_integer()) {
-        for (int places = 1; places <= 12; ++places)
-            if ((GiNaC::numeric(10).power(places) / n.denom()).is_integer())
-                return fmt::format("{:.{}f}", n.to_double(), places);
+        if (const int places = count_decimal_places(n))
+            return fmt::format("{:.{}f}", n.to_double(), places);
+        if (is_written_fraction(n))
+            return spelling.latex
+                       ? fmt::format("\\frac{{{}}}{{{}}}", n.numer().to_long(), n.denom().to_long())
+                       : fmt::format("{}/{}", n.numer().to_long(), n.denom().to_long());
         // A binary fraction of a computed number: six significant digits, as a table would.
         return fmt::format("{:.6g}", n.to_double());
     }
@@ -74,28 +95,66 @@ std::string write_bracketed(const GiNaC::ex& e, const Spelling& spelling) {
     return spelling.latex ? "\\left(" + text + "\\right)" : "(" + text + ")";
 }
 
-std::string write_product(const GiNaC::ex& product, const Spelling& spelling) {
+// The factors of a product, numerator and denominator apart: a^-1 and a^(-1/2) go below
+// the line as a and sqrt(a), as by hand (the plain spelling keeps GiNaC's powers).
+struct ProductParts {
     GiNaC::numeric coefficient = 1;
-    std::vector<GiNaC::ex> factors;
+    std::vector<GiNaC::ex> above, below;
+};
+
+ProductParts split_product(const GiNaC::ex& product, const Spelling& spelling) {
+    ProductParts parts;
     for (const GiNaC::ex& factor : product) {
         if (GiNaC::is_a<GiNaC::numeric>(factor))
-            coefficient *= GiNaC::ex_to<GiNaC::numeric>(factor);
+            parts.coefficient *= GiNaC::ex_to<GiNaC::numeric>(factor);
+        else if (!spelling.plain && GiNaC::is_a<GiNaC::power>(factor) &&
+                 factor.op(1).info(GiNaC::info_flags::negative))
+            parts.below.push_back(GiNaC::pow(factor.op(0), -factor.op(1)));
         else
-            factors.push_back(factor);
+            parts.above.push_back(factor);
     }
-    std::stable_sort(factors.begin(), factors.end(), [](const GiNaC::ex& a, const GiNaC::ex& b) {
+    const auto by_rank = [](const GiNaC::ex& a, const GiNaC::ex& b) {
         return factor_rank(a) < factor_rank(b);
-    });
+    };
+    std::stable_sort(parts.above.begin(), parts.above.end(), by_rank);
+    std::stable_sort(parts.below.begin(), parts.below.end(), by_rank);
+    return parts;
+}
+
+// multiplier·factors, "-" for -1, nothing for 1 (unless there is nothing else: then "1").
+std::string write_factors(const GiNaC::numeric& multiplier, const std::vector<GiNaC::ex>& factors,
+                          const Spelling& spelling) {
+    const std::string times = spelling.latex ? " " : "*";
     std::string text;
-    if (coefficient == -1)
+    if (multiplier == -1 && !factors.empty())
         text = "-";
-    else if (coefficient != 1)
-        text = write_number(coefficient, spelling) + (spelling.latex ? " " : "*");
+    else if (multiplier != 1 || factors.empty())
+        text = write_number(multiplier, spelling) + (factors.empty() ? "" : times);
     for (std::size_t k = 0; k < factors.size(); ++k)
-        text += (k ? (spelling.latex ? " " : "*") : "") +
-                (GiNaC::is_a<GiNaC::add>(factors[k]) ? write_bracketed(factors[k], spelling)
-                                                     : write(factors[k], spelling));
+        text += (k ? times : "") + (GiNaC::is_a<GiNaC::add>(factors[k])
+                                        ? write_bracketed(factors[k], spelling)
+                                        : write(factors[k], spelling));
     return text;
+}
+
+std::string write_product(const GiNaC::ex& product, const Spelling& spelling) {
+    const ProductParts parts = split_product(product, spelling);
+    const GiNaC::numeric& coefficient = parts.coefficient;
+    // A derivation's fraction divides the product: sqrt(3)/114, not 1/114*sqrt(3).
+    const bool fraction = !spelling.plain && is_written_fraction(coefficient) &&
+                          !(parts.above.empty() && parts.below.empty());
+    if (!fraction && parts.below.empty()) return write_factors(coefficient, parts.above, spelling);
+    const std::string above =
+        write_factors(fraction ? coefficient.numer() : coefficient, parts.above, spelling);
+    const GiNaC::numeric below_number = fraction ? coefficient.denom() : GiNaC::numeric(1);
+    const std::string below = write_factors(below_number, parts.below, spelling);
+    if (spelling.latex) {
+        const bool negative = above.rfind('-', 0) == 0;
+        return (negative ? "-" : "") +
+               fmt::format("\\frac{{{}}}{{{}}}", above.substr(negative ? 1 : 0), below);
+    }
+    const bool one_factor_below = parts.below.size() + (below_number != 1) == 1;
+    return (above == "-" ? "-1" : above) + "/" + (one_factor_below ? below : "(" + below + ")");
 }
 
 // A sum's terms in the order of their first factors; the constant term last, as the notes
@@ -131,6 +190,9 @@ std::string write(const GiNaC::ex& e, const Spelling& spelling) {
     if (GiNaC::is_a<GiNaC::add>(e)) return write_sum(e, spelling);
     if (GiNaC::is_a<GiNaC::mul>(e)) return write_product(e, spelling);
     if (GiNaC::is_a<GiNaC::power>(e)) {
+        if (!spelling.plain && e.op(1).is_equal(GiNaC::numeric(1, 2)))  // √3, not 3^0.5
+            return spelling.latex ? "\\sqrt{" + write(e.op(0), spelling) + "}"
+                                  : "sqrt(" + write(e.op(0), spelling) + ")";
         std::string exponent = write(e.op(1), spelling);
         if (spelling.plain && !e.op(1).info(GiNaC::info_flags::posint))
             exponent = "(" + exponent + ")";

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "symbolic/radicals.hpp"
 #include "trajectory/asymmetric.hpp"
 #include "trajectory/polynomial.hpp"
 #include "trajectory/profile.hpp"
@@ -222,9 +223,10 @@ namespace {
 struct SymbolicSlip {
     GiNaC::ex difference;
     GiNaC::ex S, v, a, d, T, t;
-    // Whether the difference is `expected` (both expanded; the symbols are positive).
+    // Whether the difference is `expected` (both expanded, roots simplified as the lessons do;
+    // the symbols are positive).
     bool is(const GiNaC::ex& expected) const {
-        return GiNaC::expand(difference - expected).is_zero();
+        return symbolic::simplify_radicals(GiNaC::expand(difference - expected)).is_zero();
     }
 };
 
@@ -267,8 +269,17 @@ TEST_CASE("Course notes Part 4 judged symbolically: right formulas are identical
         const std::vector<std::string> difference = compare_symbolically(f.symbolic());
         CHECK(difference.empty() == f.slip.empty());
     }
-    // All but the quintic's W and T_ia and the asymmetric W_a and T_ia (numbers with roots).
-    CHECK(judged == 18);
+    // Every formula of the table, the ones with roots in their numbers too.
+    CHECK(judged == 22);
+}
+
+TEST_CASE("Part 4 slip: the quintic's W divides by 760 for 720 while √58212 = 42√33 is right",
+          "[notes]") {
+    // (360 − √43200)/760 − (3 − √3)/6 with √43200 = 120√3: (360 − 120√3)·(1/760 − 1/720).
+    const GiNaC::ex root3 = GiNaC::sqrt(GiNaC::ex(3));
+    const SymbolicSlip W = symbolic_slip_of("quintic acceleration peak instant W");
+    CHECK(W.is((360 - 120 * root3) * (GiNaC::numeric(1, 760) - GiNaC::numeric(1, 720))));
+    CHECK(symbolic_slip_of("asymmetric acceleration peak W_a = √τ_a").is(0));
 }
 
 TEST_CASE("Part 4 slip: one ramp covers v²/(2a), not v²/a, while S_lim = v²/a is right at a = d",
