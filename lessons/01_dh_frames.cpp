@@ -329,6 +329,12 @@ int run(LessonCli& cli, const std::vector<std::string>& q_text, const Robot& rob
     const SimbodyCrossCheck simbody =
         step_simbody_cross_check(chapter, robot, q, poses, tool_angles);
     const nlohmann::json figures = draw_dh_frames_picture(cli, robot, q);
+    chapter.take_away(
+        "Four numbers per joint (θ, d, a, α), one of them the joint variable, fix every frame: "
+        "M(i-1,i) is a product of two screw motions, and the tool's pose is the product "
+        "M01·M12·…·Mnt. Read a matrix by its columns: the first three are the new frame's axes "
+        "seen in the old one, the fourth its origin. In symbols each entry is a short sum of "
+        "products of Ci and Si, which is how the notes write it and how their slips are found.");
     write_lesson_json(cli, robot, q, poses, tool_angles, simbody, figures, symbolic_forms);
     return simbody.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }

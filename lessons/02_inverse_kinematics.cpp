@@ -149,9 +149,9 @@ nlohmann::json draw_numerical_search_picture(const LessonCli& cli, const Robot& 
     if (!cli.figures_enabled()) return figures;
     const std::string picture = cli.output_folder() + "/ik_solutions.png";
     write_numerical_ik_picture(robot, q_current, result, goal, picture);
-    std::cout << "\nPicture: " << picture
-              << " (where the search started, greyed, and what it found; the goal frame as "
-                 "arrows)\n";
+    print_paragraph("\nPicture: " + picture +
+                    " (where the search started, greyed, and what it found; the goal frame as "
+                    "arrows)");
     figures.push_back(picture);
     return figures;
 }
@@ -190,6 +190,11 @@ int run_numerical(Chapter& chapter, const LessonCli& cli, const Robot& robot,
         step_numerical_cross_check(chapter, robot, goal, result);
     const nlohmann::json figures =
         draw_numerical_search_picture(cli, robot, q_current, result, goal);
+    chapter.take_away(
+        "Without a closed form, a numerical search walks the Jacobian from the current "
+        "configuration to the goal: it finds one solution, the one near where it starts, and "
+        "says nothing about the others. A converged search is checked like a closed form, by "
+        "putting its joints back through the forward kinematics.");
     write_numerical_json(cli, robot, goal, result, cross_check, figures, symbolic);
     if (!result.converged)
         throw InputError("the numerical inverse kinematics found no configuration for the goal (" +
@@ -224,9 +229,10 @@ void step_goal_pose(Chapter& chapter, const Robot& robot, const Eigen::Matrix4d&
                              goal_euler.branch_1[0] * kDegreesPerRadian,
                              goal_euler.branch_1[1] * kDegreesPerRadian,
                              goal_euler.branch_1[2] * kDegreesPerRadian);
-    std::cout << "Current configuration (decides the free joints at a singularity, and which "
-                 "solution the motion takes): "
-              << format_joint_values(robot, q_current) << '\n';
+    print_paragraph(
+        "Current configuration (decides the free joints at a singularity, and which solution "
+        "the motion takes): " +
+        format_joint_values(robot, q_current));
 }
 
 // Step 2: remove the tool, which leaves the last frame and the wrist centre.
@@ -235,11 +241,11 @@ void step_remove_tool(Chapter& chapter, const Robot& robot, const PaulIkResult& 
     chapter.step("Remove the tool: M06 = M0t · M6t⁻¹ and the wrist centre");
     print_matrix("M6t", robot.M_n_t.to_matrix());
     print_matrix("M06", steps.M_0_n);
-    std::cout << fmt::format(
+    print_paragraph(fmt::format(
         "Wrist centre Pw = ({:.4f}, {:.4f}, {:.4f}) m: radius r = sqrt(x² + y²) = {:.4f} m, "
-        "height z = {:.4f} m\n",
+        "height z = {:.4f} m",
         steps.wrist_centre.x(), steps.wrist_centre.y(), steps.wrist_centre.z(), steps.radius,
-        steps.height);
+        steps.height));
     if (result.on_base_axis)
         std::cout << "The wrist centre lies on Z0: q1 is free and keeps its current value.\n";
 }
@@ -257,8 +263,8 @@ void step_arm_joints(Chapter& chapter, const Robot& robot, const PaulSteps& step
         d2_at_zero, d3_at_zero));
     for (const PaulArmBranch& arm : steps.arm)
         std::cout << fmt::format(
-            "  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m, "
-            "q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
+            "  {} radius: q1 = {:.4f}°, q2 = {:.4f} - {:.2f} = {:.4f} m,\n"
+            "                   q3 = {}{:.4f} - {:.2f} = {:.4f} m\n",
             arm.radius_sign > 0 ? "positive" : "negative", arm.q_arm[0] * kDegreesPerRadian,
             steps.height, d2_at_zero, arm.q_arm[1], arm.radius_sign > 0 ? "" : "-", steps.radius,
             d3_at_zero, arm.q_arm[2]);
@@ -399,11 +405,10 @@ int step_four_solutions(Chapter& chapter, const Robot& robot, const PaulIkResult
     const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
     print_solution_table(robot, result.solutions, nearest);
     if (nearest >= 0)
-        std::cout << fmt::format(
-            "\nThe motion of lesson 5 goes to NS{}: of the admissible "
-            "solutions, the one the slowest joint reaches first from the "
-            "current configuration.\n",
-            nearest + 1);
+        print_paragraph(fmt::format(
+            "\nThe motion of lesson 5 goes to NS{}: of the admissible solutions, the one the "
+            "slowest joint reaches first from the current configuration.",
+            nearest + 1));
     return nearest;
 }
 
@@ -465,8 +470,8 @@ nlohmann::json draw_ik_solutions_picture(const LessonCli& cli, const Robot& robo
     if (!cli.figures_enabled()) return figures;
     const std::string picture = cli.output_folder() + "/ik_solutions.png";
     write_ik_solutions_picture(robot, result.solutions, nearest, picture);
-    std::cout << "\nPicture: " << picture
-              << " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)\n";
+    print_paragraph("\nPicture: " + picture +
+                    " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)");
     figures.push_back(picture);
     return figures;
 }
@@ -537,6 +542,13 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     const ClosedFormCrossCheck cross_check =
         step_closed_form_cross_check(chapter, robot, goal, result, q_current);
     const nlohmann::json figures = draw_ik_solutions_picture(cli, robot, result, nearest);
+    chapter.take_away(
+        "A spherical wrist splits the problem in two: the wrist centre fixes the arm's joints, "
+        "R36 = R03ᵀ R the wrist's. Each split has two branches, so a goal has up to four "
+        "solutions; the joint ranges decide which are admissible, and the nearest admissible one "
+        "is the one to drive to. At a wrist singularity (the axes of joints 4 and 6 in line) the "
+        "goal is still reached, but only q4 + q6 (or q4 - q6) is fixed: a whole family of "
+        "joint values gives one pose.");
     write_closed_form_json(cli, robot, goal, q_current, result, nearest, cross_check, figures,
                            symbolic);
     if (nearest < 0) throw InputError(describe_unreachable_goal(robot, result.solutions));

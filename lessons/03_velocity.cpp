@@ -101,13 +101,27 @@ VelocityKinematics compute_all(const Robot& robot, const Eigen::VectorXd& q,
     return k;
 }
 
+// A singular J: σmin is rounding next to σmax (the exact value is 0, its inverse does not exist).
+bool is_singular(const JacobianProperties& p) {
+    const double largest = p.singular_values.size() ? p.singular_values[0] : 0.0;
+    return !(p.condition_number * kRoundingTol < 1.0) ||
+           p.singular_values.tail<1>()[0] <= kRoundingTol * largest;
+}
+
 void print_properties(const JacobianProperties& p, int n) {
-    if (p.determinant) std::cout << fmt::format("det J = {:.6f}\n", *p.determinant);
+    const bool singular = is_singular(p);
+    if (p.determinant)
+        std::cout << (singular ? fmt::format("det J ≈ 0 ({:.1e}, rounding of an exact 0)\n",
+                                             *p.determinant)
+                               : fmt::format("det J = {:.6f}\n", *p.determinant));
     std::string sigma;
     for (Eigen::Index k = 0; k < p.singular_values.size(); ++k)
         sigma += fmt::format("{}{:.4f}", k ? ", " : "", p.singular_values[k]);
     std::cout << "singular values σ = " << sigma << '\n'
-              << fmt::format("condition number σmax/σmin = {:.4g}\n", p.condition_number)
+              << (singular
+                      ? std::string("condition number σmax/σmin = ∞ (σmin ≈ 0: J is "
+                                    "singular)\n")
+                      : fmt::format("condition number σmax/σmin = {:.4g}\n", p.condition_number))
               << fmt::format("manipulability {} = {:.6f}\n", n >= 6 ? "√det(J Jᵀ)" : "√det(Jᵀ J)",
                              p.manipulability);
 }
@@ -165,8 +179,13 @@ void print_determinant_factors(const Robot& robot, const Eigen::VectorXd& q,
          {"wrist, det B", "u4 · (u5 × u6), the wrist axes", fmt::format("{:.6f}", w.wrist_factor),
           fmt::format("sin θ5 = cos q5 = {:.6f}",
                       std::sin(joint_theta(robot.joints[4].dh, q[4])))}});
-    std::cout << fmt::format("-det C · det B = {:.6f}, det J = {:.6f}: det J = -d3 · cos q5.\n\n",
-                             -w.arm_factor * w.wrist_factor, *now.properties.determinant);
+    // A product of an exact zero prints as -0.000000 at six decimals: say 0 there.
+    const auto show_determinant = [](double value) {
+        return std::abs(value) < kRoundingTol ? std::string("0") : fmt::format("{:.6f}", value);
+    };
+    std::cout << fmt::format("-det C · det B = {}, det J = {}: det J = -d3 · cos q5.\n\n",
+                             show_determinant(-w.arm_factor * w.wrist_factor),
+                             show_determinant(*now.properties.determinant));
 }
 
 // Step 8 on the course robot, second part: the wrist and shoulder singularities, found on the
@@ -208,24 +227,53 @@ void print_where_singular(const Robot& robot, const Eigen::VectorXd& q,
         list_joints_not_depended_on(ranges, singular_joints)));
 }
 
+// At the wrist singularity the axes of joints 4 and 6 are in line: the motion that moves nothing
+// turns them equally and oppositely, and damped least squares (the smallest q̇) shares the turn
+// about their common axis equally between them. Said only when the numbers show it.
+void print_wrist_split(const Eigen::VectorXd& null, const Eigen::VectorXd& damped) {
+    if (null.size() != 6) return;
+    const double others =
+        std::max({std::abs(null[0]), std::abs(null[1]), std::abs(null[2]), std::abs(null[4])});
+    const bool only_4_and_6 = others <= kRoundingTol && std::abs(null[3]) > 0.5 &&
+                              std::abs(std::abs(null[3]) - std::abs(null[5])) <= kRoundingTol;
+    if (!only_4_and_6) return;
+    const bool same_sense = null[3] * null[5] > 0.0;
+    print_paragraph(fmt::format(
+        "Only joints 4 and 6 move in it, equally, q̇4 = {}q̇6: their axes are in line, so the two "
+        "turns cancel and only q4 {} q6 matters. That is why damped least squares, which looks "
+        "for the smallest joint velocities, shares the turn about the common axis equally: "
+        "q̇4 = {}q̇6 = {:.4f}°/s.",
+        same_sense ? "" : "-", same_sense ? "-" : "+", same_sense ? "-" : "",
+        damped[3] * kDegreesPerRadian));
+}
+
 // Step 8 on the course robot, last part: the lesson's tool twist asked for at the wrist
 // singularity, everything else as now.
 nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
                                                  const Eigen::VectorXd& q_singular,
-                                                 const VelocityKinematics& now,
-                                                 const InverseKinematicsOptions& options) {
+                                                 const LessonState& state,
+                                                 const VelocityKinematics& now) {
+    const InverseKinematicsOptions& options = state.inverse;
     const VelocityKinematics at = compute_all(robot, q_singular, Eigen::VectorXd::Zero(6));
     const Eigen::VectorXd twist = to_twist(now.tcp);
     const InverseSolution damped = compute_inverse_velocity(at.J, twist, options);
-    std::cout << "\nAt q5 = " << show_degrees(q_singular[4]) << "° ("
-              << format_joint_values(robot, q_singular) << "):\n"
-              << fmt::format("det J = {:.3e} < tiny = {:g}: {}.\n", *at.properties.determinant,
+    const bool lesson_state = (q_singular - state.q).cwiseAbs().maxCoeff() <= kRoundingTol;
+    print_paragraph("\nAt q5 = " + show_degrees(q_singular[4]) + "° (" +
+                    format_joint_values(robot, q_singular) + "):");
+    std::cout << fmt::format("det J = {:.3e} < tiny = {:g}: {}.\n", *at.properties.determinant,
                              options.tiny, damped.singular() ? "SINGULAR" : "not singular");
-    print_paragraph(
-        fmt::format("Asking for the same tool twist (ω, Ṗ) as above, {} gives finite "
-                    "joint velocities:",
-                    show_method(damped)));
-    std::cout << "  " << format_joint_rates(robot, damped.x, JointRate::Velocity) << '\n';
+    if (lesson_state) {
+        print_paragraph(
+            "This is the lesson's own state: step 7's damped joint velocities are the ones for "
+            "the same tool twist here.");
+    } else {
+        print_paragraph(
+            fmt::format("Asking for the same tool twist (ω, Ṗ) as above, {} gives finite "
+                        "joint velocities:",
+                        show_method(damped)));
+        std::cout << wrap_text("  ", format_joint_rates(robot, damped.x, JointRate::Velocity), 2)
+                  << '\n';
+    }
     print_paragraph(fmt::format(
         "|J q̇ - (ω, Ṗ)| = {:.3e} is the part of the twist this J cannot give; |q̇| = {:.4f} stays "
         "below the damping's bound |v| / 2λ = {:.4f}.",
@@ -236,6 +284,7 @@ nlohmann::json print_damped_at_wrist_singularity(const Robot& robot,
                     "it is σmin = {:.1e}):",
                     at.properties.singular_values.tail<1>()[0]));
     std::cout << "  " << show(null) << '\n';
+    print_wrist_split(null, damped.x);
     print_paragraph(
         "The tool twist (ω; Ṗ) no joint velocity can give, per unit (J is taken at the TCP, so the "
         "lost turn about Z3 × Z4 through W comes with a velocity of the TCP):");
@@ -257,7 +306,7 @@ nlohmann::json explain_course_singularities(const Robot& robot, const LessonStat
     print_determinant_factors(robot, state.q, now, w);
     print_where_singular(robot, state.q, wrist, shoulder, ranges);
     const nlohmann::json at_singular =
-        print_damped_at_wrist_singularity(robot, wrist.q_singular, now, state.inverse);
+        print_damped_at_wrist_singularity(robot, wrist.q_singular, state, now);
     return {{"det_jacobian", *now.properties.determinant},
             {"arm_factor", w.arm_factor},
             {"wrist_factor", w.wrist_factor},
@@ -384,8 +433,9 @@ CheckedAgainstTwin cross_check(const Robot& robot, const Eigen::VectorXd& q,
 // Step 1: where the robot is and how fast its joints move.
 void step_state(Chapter& chapter, const Robot& robot, const LessonState& state) {
     chapter.step("The state: joint values q and joint velocities q̇");
-    std::cout << "q  = " << format_joint_values(robot, state.q) << '\n'
-              << "q̇  = " << format_joint_rates(robot, state.qd, JointRate::Velocity) << '\n';
+    std::cout << wrap_text("q  = ", format_joint_values(robot, state.q), 5) << '\n'
+              << wrap_text("q̇  = ", format_joint_rates(robot, state.qd, JointRate::Velocity), 5)
+              << '\n';
     if (!state.qd_given) std::cout << "(q̇ is the lesson's default; --qd gives your own.)\n";
 }
 
@@ -424,7 +474,7 @@ void step_screws_in_base_frame(Chapter& chapter, const Robot& robot,
         std::cout << fmt::format("Joint {} ({}): axis direction {}", i, to_string(axis.type),
                                  show(axis.direction));
         if (axis.type == JointType::Revolute)
-            std::cout << fmt::format(", through {} m", show(axis.point));
+            std::cout << fmt::format(",\n  through {} m", show(axis.point));
         std::cout << '\n';
         print_matrix(fmt::format("L0{}", i), now.screws.L_0[i]);
         std::cout << '\n';
@@ -479,7 +529,7 @@ nlohmann::json step_jacobian(Chapter& chapter, int n, const VelocityKinematics& 
         "robot, not across robots.");
     print_paragraph(
         "\nAnalytic Jacobians J_A: rows 1-3 the rates of the tool's Euler angles, "
-        "(φ̇, θ̇, ψ̇) = E(φ, θ, ψ)⁻¹ ω with ω = E (φ̇, θ̇, ψ̇) (jacobian.hpp), rows 4-6 "
+        "(φ̇, θ̇, ψ̇) = E(φ, θ, ψ)⁻¹ ω with ω = E (φ̇, θ̇, ψ̇); rows 4-6 "
         "as in J.");
     return print_analytic_jacobians(now, qd);
 }
@@ -604,9 +654,12 @@ InverseSolution step_inverse_velocity(Chapter& chapter, const Robot& robot,
             "SINGULAR configuration: the joint velocities below are the damped ones. They cannot "
             "round-trip to the q̇ given: at a singularity J has a null space (step 8), and damped "
             "least squares returns the smallest joint velocities that give nearly the same twist.");
-    std::cout << "q̇ = " << format_joint_rates(robot, inverse.x, JointRate::Velocity) << '\n'
-              << fmt::format("round trip: max |q̇ - q̇ given| = {:.3e}, |J q̇ - (ω, Ṗ)| = {:.3e}\n",
-                             max_abs(inverse.x - state.qd), inverse.residual);
+    std::cout << wrap_text("q̇ = ", format_joint_rates(robot, inverse.x, JointRate::Velocity), 4)
+              << '\n'
+              << fmt::format(
+                     "round trip: max |q̇ - q̇ given| = {:.3e} (rad/s or m/s),\n"
+                     "            |J q̇ - (ω, Ṗ)| = {:.3e} (rad/s and m/s)\n",
+                     max_abs(inverse.x - state.qd), inverse.residual);
     if (n > 6)
         print_paragraph(
             "The robot is redundant: J⁺ gives the smallest joint velocities with the "
@@ -671,9 +724,9 @@ DrawnPicture draw_tcp_velocity(LessonCli& cli, const Robot& robot, const Eigen::
         {{"v", "the TCP's linear velocity", now.tcp.P_dot_0, "m/s", {0.0, 0.6, 0.6}, "teal"},
          {"ω", "its angular velocity", now.tcp.omega_0, "rad/s", {0.75, 0.1, 0.65}, "magenta"}},
         "Lesson 3: the TCP's velocity, arrows from the TCP", picture);
-    std::cout << fmt::format(
-        "\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)\n", picture,
-        scales[0], scales[1]);
+    print_paragraph(
+        fmt::format("\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)",
+                    picture, scales[0], scales[1]));
     drawn.figures.push_back(picture);
     drawn.arrow_scales = {{"v_m_per_m_per_s", scales[0]}, {"omega_m_per_rad_per_s", scales[1]}};
     return drawn;
@@ -751,6 +804,12 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     results.course_notes = step_course_notes(chapter, robot, state, now);
     results.checked = step_cross_check(chapter, robot, state, now, results.inverse);
     results.picture = draw_tcp_velocity(cli, robot, state.q, now);
+    chapter.take_away(
+        "Velocities add along the chain as matrices: W0i = W0,i-1 + L0i q̇i, one screw L0i per "
+        "joint, and Ṁ0i = W0i M0i. The Jacobian's columns are those screws read at the tool, so "
+        "it is linear in q̇ and depends on q alone. Where det J = 0 the tool loses a direction "
+        "of motion and the inverse velocity needs damping; for a spherical wrist that happens "
+        "when the axes of joints 4 and 6 line up, whatever the arm does.");
     cli.write_json(make_lesson_json(robot, state, now, results));
     return results.checked.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }

@@ -99,9 +99,12 @@ AccelerationKinematics compute_all(const Robot& robot, const LessonState& state)
 // Step 1: the state.
 void step_state(Chapter& chapter, const Robot& robot, const LessonState& state) {
     chapter.step("The state: q, q̇ and q̈");
-    std::cout << "q  = " << format_joint_values(robot, state.q) << '\n'
-              << "q̇  = " << format_joint_rates(robot, state.qd, JointRate::Velocity) << '\n'
-              << "q̈  = " << format_joint_rates(robot, state.qdd, JointRate::Acceleration) << '\n';
+    std::cout << wrap_text("q  = ", format_joint_values(robot, state.q), 5) << '\n'
+              << wrap_text("q̇  = ", format_joint_rates(robot, state.qd, JointRate::Velocity), 5)
+              << '\n'
+              << wrap_text("q̈  = ", format_joint_rates(robot, state.qdd, JointRate::Acceleration),
+                           5)
+              << '\n';
     if (!state.qd_given || !state.qdd_given)
         std::cout << "(Defaults of the lesson where --qd / --qdd were not given.)\n";
 }
@@ -252,7 +255,8 @@ InverseSolution step_inverse_acceleration(Chapter& chapter, const Robot& robot,
                                                               "configuration",
                                                               inverse.damping)
                                                 : "")
-              << "q̈ = " << format_joint_rates(robot, inverse.x, JointRate::Acceleration) << '\n'
+              << wrap_text("q̈ = ", format_joint_rates(robot, inverse.x, JointRate::Acceleration), 4)
+              << '\n'
               << fmt::format("round trip: max |q̈ - q̈ given| = {:.3e}, residual = {:.3e}\n",
                              max_abs(inverse.x - state.qdd), inverse.residual);
     if (inverse.singular())
@@ -342,9 +346,9 @@ DrawnPicture draw_tcp_acceleration(LessonCli& cli, const Robot& robot, const Eig
           {0.75, 0.1, 0.65},
           "magenta"}},
         "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
-    std::cout << fmt::format(
-        "\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)\n", picture,
-        scales[0], scales[1]);
+    print_paragraph(
+        fmt::format("\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)",
+                    picture, scales[0], scales[1]));
     drawn.figures.push_back(picture);
     drawn.arrow_scales = {{"a_m_per_m_per_s2", scales[0]}, {"alpha_m_per_rad_per_s2", scales[1]}};
     return drawn;
@@ -419,6 +423,12 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     results.checked =
         step_cross_check(chapter, robot, state, now, results.course_route.gap, results.inverse);
     results.picture = draw_tcp_acceleration(cli, robot, state.q, now);
+    chapter.take_away(
+        "Accelerations need one more matrix per link: H0i = Ẇ0i + W0i², so M̈0i = H0i M0i. "
+        "Adding a joint adds its own acceleration L0i q̈i, its centripetal part L0i² q̇i², and "
+        "the Coriolis term 2 W0,i-1 W(i-1,i), which is there because the joint's velocity is "
+        "seen from a frame that already moves. q̈ = 0 does not mean the tool does not "
+        "accelerate.");
     cli.write_json(make_lesson_json(robot, state, now, results));
     return results.checked.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }

@@ -117,10 +117,10 @@ nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j,
         const TrapezoidRamps& r = e.profile.ramps;
         rows.push_back({trapezoid_case_name(e.recognised),
                         fmt::format("{} = {}", S_choice[c], show(robot, j, e.S)),
-                        fmt::format("{:.4f} s", r.T), show(robot, j, r.V, "/s"),
+                        fmt::format("{:.4f}", r.T), show(robot, j, r.V, "/s"),
                         show(robot, j, r.A, "/s²"), show(robot, j, r.D, "/s²"),
-                        fmt::format("{:.4f} s", r.t_a), fmt::format("{:.4f} s", r.t_c),
-                        fmt::format("{:.4f} s", r.t_d)});
+                        fmt::format("{:.4f}", r.t_a), fmt::format("{:.4f}", r.t_c),
+                        fmt::format("{:.4f}", r.t_d)});
         // The time against the course's formula of the same case, evaluated by hand.
         const Part4Quantity quantity =
             e.intended == TrapezoidCase::CruiseReached ? Part4Quantity::CruiseTime
@@ -145,7 +145,7 @@ nlohmann::json tabulate_trapezoid_cases(const Robot& robot, int j,
                         {"t_c", r.t_c},
                         {"t_d", r.t_d}});
     }
-    print_table({"case", "S", "T", "V_r", "A_r", "D_r", "t_a", "t_c", "t_d"}, rows);
+    print_table({"case", "S", "T [s]", "V_r", "A_r", "D_r", "t_a [s]", "t_c [s]", "t_d [s]"}, rows);
     checks.add("trapezoid T, three cases (relative)", "the Part 4 formula of each case, by hand",
                formula_gap, kTrajectoryExactTol);
     checks.add("trapezoid case of 2.4, 0.4 and 1·S_lim", "classify_trapezoid (1 = a mismatch)",
@@ -254,18 +254,22 @@ void step_minimum_times(const Robot& robot, ProfileKind kind, const LessonMotion
         } else {
             const ShapeMinimumTimes times =
                 make_shape_minimum_times(*extrema, std::abs(DQ), limits);
-            row.push_back(fmt::format("{:.4f} s", times.T_v));
-            row.push_back(fmt::format("{:.4f} s", times.T_a));
-            row.push_back(fmt::format("{:.4f} s", times.T_d));
+            row.push_back(fmt::format("{:.4f}", times.T_v));
+            row.push_back(fmt::format("{:.4f}", times.T_a));
+            row.push_back(fmt::format("{:.4f}", times.T_d));
         }
-        row.push_back(fmt::format("{:.4f} s", plan.T_min));
-        row.push_back(timing_case_name(plan.timing_case));
+        row.push_back(fmt::format("{:.4f}", plan.T_min));
+        // The table names the time by its symbol (the header defines it); T's line spells it.
+        const std::string timing = timing_case_name(plan.timing_case);
+        row.push_back(trapezoid ? timing : timing.substr(0, timing.find(" (")));
         rows.push_back(row);
     }
     if (trapezoid)
-        print_table({"joint", "DQ", "v_max", "a_max", "S_lim", "T_i", "case"}, rows);
+        print_table({"joint", "DQ", "v_max", "a_max", "S_lim", "T_i [s]", "case"}, rows);
     else
-        print_table({"joint", "DQ", "v_max", "a_max", "T_v", "T_a", "T_d", "T_i", "set by"}, rows);
+        print_table(
+            {"joint", "DQ", "v_max", "a_max", "T_v [s]", "T_a [s]", "T_d [s]", "T_i [s]", "set by"},
+            rows);
     const int k = motion.plan.setting_joint;
     if (k >= 0)
         std::cout << fmt::format("T = max T_i = {:.4f} s, set by joint {}: {}.\n", motion.plan.T,
@@ -301,9 +305,9 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
             show(robot, i, joint.V_r, "/s"),
             show(robot, i, joint.A_r, "/s²"),
             show(robot, i, joint.D_r, "/s²"),
-            fmt::format("{:.9f}", joint.velocity_ratio),
-            fmt::format("{:.9f}", joint.acceleration_ratio),
-            fmt::format("{:.6f} / {:.6f}", sampled.velocity[i], sampled.acceleration[i])};
+            fmt::format("{:.4f}", joint.velocity_ratio),
+            fmt::format("{:.4f}", joint.acceleration_ratio),
+            fmt::format("{:.4f} / {:.4f}", sampled.velocity[i], sampled.acceleration[i])};
         if (kind == ProfileKind::Trapezoidal) {
             const TrapezoidRamps& r = joint.profile.ramps;
             row.push_back(fmt::format("{:.4f} / {:.4f} / {:.4f} s", r.t_a, r.t_c, r.t_d));
@@ -327,8 +331,8 @@ void print_synchronised(const Robot& robot, ProfileKind kind, const Synchronised
     if (plan.setting_joint >= 0) {
         const JointPlan& setting = plan.joints[plan.setting_joint];
         print_paragraph(fmt::format(
-            "Joint {} sets T and keeps its minimum-time motion: V_r/v_max = {:.9f}, "
-            "max(A_r/a_max, D_r/d_max) = {:.9f}. The frames sample the law, so their peaks can "
+            "Joint {} sets T and keeps its minimum-time motion: V_r/v_max = {:.4f}, "
+            "max(A_r/a_max, D_r/d_max) = {:.4f}. The frames sample the law, so their peaks can "
             "only fall short of the exact ones.",
             joint_label(robot, plan.setting_joint), setting.velocity_ratio,
             setting.acceleration_ratio));
@@ -376,7 +380,7 @@ void draw_sampled_motion(const Robot& robot, ProfileKind kind, const Synchronise
                     "of Q",
                     law, plan.T),
         picture);
-    std::cout << "Picture: " << picture << "  (the TCP path from the start to the end pose)\n";
+    print_paragraph("Picture: " + picture + "  (the TCP path from the start to the end pose)");
     outputs.figures.push_back(picture);
 }
 
@@ -388,11 +392,13 @@ TrajectoryFiles step_sampled_frames(const Robot& robot, ProfileKind kind,
     write_trajectory_mat(files.mat_path, samples, "--output (Trajectory.mat)");
     write_trajectory_csv(files.csv_path, samples, "--output (Trajectory.csv)");
     const int frames = static_cast<int>(samples.t.size());
-    std::cout << fmt::format(
-        "Q, Qd, Qdd are {} × {} arrays (joints × frames) at t_k = T·k/{}, SI units.\n"
-        "MATLAB / Octave: load('{}') gives Q, Qd, Qdd, t and execution_time = {:.4f} s.\n"
-        "The same frames as CSV: {}\n",
-        robot.dof(), frames, frames - 1, files.mat_path, samples.execution_time, files.csv_path);
+    print_paragraph(
+        fmt::format("Q, Qd, Qdd are {} × {} arrays (joints × frames) at t_k = T·k/{}, SI units.",
+                    robot.dof(), frames, frames - 1));
+    print_paragraph(fmt::format(
+        "MATLAB / Octave: load('{}') gives Q, Qd, Qdd, t and execution_time = {:.4f} s.",
+        files.mat_path, samples.execution_time));
+    print_paragraph("The same frames as CSV: " + files.csv_path);
     draw_sampled_motion(robot, kind, plan, samples, outputs);
     return files;
 }
@@ -769,6 +775,12 @@ int run(LessonCli& cli, const Robot& robot, const MotionValues& typed, bool cart
     }
     chapter.step("Cross-checks: the Simbody twin driven along the motion, and the limits");
     found.gaps = step_twin_and_limits(robot, twin, motion, found.sampled, checks);
+    chapter.take_away(
+        "Every law is q(t) = Qin + DQ·s(t/T): the shape s sets the peak constants c_v and c_a, "
+        "the joint's limits then set the shortest T. The trapezoid reaches its cruise speed only "
+        "when the move is longer than S_lim; otherwise it is a triangle. The slowest joint "
+        "sets T for all, and the others are stretched to end with it, which lowers their "
+        "peaks: synchronised joints start and stop together.");
     nlohmann::json json = make_lesson_json(robot, typed, motion, found, outputs, checks);
     if (cartesian) json["cartesian"] = found.cartesian;
     json.update(found.symbolic_laws);

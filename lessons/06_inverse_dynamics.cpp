@@ -32,6 +32,7 @@
 #include "dynamics/tool_wrench.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
+#include "io/joint_rates.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/course_notes_part5.hpp"
@@ -49,6 +50,7 @@
 #include "symbolic/notes_text.hpp"
 #include "symbolic/symbolic_actions.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
+#include "trajectory/synchronise.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
@@ -59,8 +61,13 @@ using namespace robomech;
 
 // Everything the lesson prints at one instant, by the matrix method.
 struct Instant {
+    ChainPoses poses;
+    ChainScrews screws;
+    ChainVelocities velocities;
+    ChainAccelerations accelerations;
+    std::vector<PseudoInertiaMatrix> J_0;
     JointActions actions;        // without the motors' armature (what Simbody models)
-    Eigen::VectorXd phi_motors;  // with armature
+    Eigen::VectorXd phi_motors;  // with armature (equal to phi under --no-motors)
     ChainEnergy energy;
     Eigen::VectorXd equivalent_inertia;
     Eigen::MatrixXd M;
@@ -68,18 +75,21 @@ struct Instant {
 
 Instant compute_instant(const Robot& robot, const PlannedState& s, bool motors,
                         const ToolWrench& wrench) {
-    const ChainPoses poses = compute_forward_kinematics(robot, s.q);
-    const ChainScrews screws = compute_screws(robot, poses);
-    const ChainVelocities velocities = compute_velocities(screws, s.qd);
-    const ChainAccelerations accelerations = compute_accelerations(screws, velocities, s.qdd);
-    const std::vector<PseudoInertiaMatrix> J_0 = compute_pseudo_inertias_in_0(robot, poses);
     Instant instant;
-    instant.actions = compute_inverse_dynamics(robot, screws, J_0, accelerations, s.qdd,
-                                               make_tool_wrench_options(poses, wrench));
-    instant.phi_motors = instant.actions.phi + compute_armature_actions(robot, s.qdd);
-    instant.energy = compute_energy(robot, velocities, J_0);
-    instant.equivalent_inertia = compute_equivalent_inertias(robot, poses, motors);
-    instant.M = compute_mass_matrix(robot, screws, compute_composite_pseudo_inertias(J_0), motors);
+    instant.poses = compute_forward_kinematics(robot, s.q);
+    instant.screws = compute_screws(robot, instant.poses);
+    instant.velocities = compute_velocities(instant.screws, s.qd);
+    instant.accelerations = compute_accelerations(instant.screws, instant.velocities, s.qdd);
+    instant.J_0 = compute_pseudo_inertias_in_0(robot, instant.poses);
+    instant.actions =
+        compute_inverse_dynamics(robot, instant.screws, instant.J_0, instant.accelerations, s.qdd,
+                                 make_tool_wrench_options(instant.poses, wrench));
+    instant.phi_motors = instant.actions.phi;
+    if (motors) instant.phi_motors += compute_armature_actions(robot, s.qdd);
+    instant.energy = compute_energy(robot, instant.velocities, instant.J_0);
+    instant.equivalent_inertia = compute_equivalent_inertias(robot, instant.poses, motors);
+    instant.M = compute_mass_matrix(robot, instant.screws,
+                                    compute_composite_pseudo_inertias(instant.J_0), motors);
     return instant;
 }
 
@@ -144,11 +154,11 @@ void print_tool_wrench(const LessonSetup& setup) {
 void step_the_motion(Chapter& chapter, const LessonSetup& setup) {
     chapter.step("The motion");
     const Robot& robot = setup.robot;
-    std::cout << "From  " << format_joint_values(robot, setup.motion.q_initial) << "\nto    "
-              << format_joint_values(robot, setup.motion.q_final) << "\n("
-              << setup.motion.q_final_origin << "), " << profile_kind_name(setup.kind)
-              << " profile, all joints synchronised: T = " << fmt::format("{:.4f} s", setup.T())
-              << ", sampled on " << setup.frames << " frames.\n";
+    std::cout << wrap_text("From  ", format_joint_values(robot, setup.motion.q_initial), 6) << '\n'
+              << wrap_text("to    ", format_joint_values(robot, setup.motion.q_final), 6) << '\n';
+    print_paragraph(fmt::format(
+        "({}), {} profile, all joints synchronised: T = {:.4f} s, sampled on {} frames.",
+        setup.motion.q_final_origin, profile_kind_name(setup.kind), setup.T(), setup.frames));
 }
 
 void step_pseudo_inertias(Chapter& chapter, const Robot& robot) {
@@ -157,31 +167,70 @@ void step_pseudo_inertias(Chapter& chapter, const Robot& robot) {
         "J = ∫ [x y z 1]ᵀ [x y z 1] dm: the second moments, the first moments m·xG "
         "and the mass, about the link frame's origin. Jxx = (-Ixx + Iyy + Izz)/2 from "
         "the inertia tensor about the same origin. The notes name the two the other way "
-        "round (their I is this J, their J the tensor); step 5 checks their formulas.");
+        "round (their I is this J, their J the tensor); a later step checks their formulas. "
+        "Key: the upper-left 3x3 holds ∫ x xᵀ dm in kg m², the fourth column and row m·xG in "
+        "kg m, the corner m in kg.");
     for (int i = 1; i <= robot.dof(); ++i)
         print_matrix(fmt::format("J({})", i), to_pseudo_inertia(make_link_inertia(robot, i)));
 }
 
-// Step 3's results the later steps use.
+// Step 3's results the later steps use: the instant where the setting joint speeds up hardest
+// (q̈ ≠ 0, so the inertial terms and the armature show), and the start at rest.
 struct OneInstant {
-    PlannedState start, middle;
-    Instant at_start, at_middle;
-    std::optional<ToolWrenchShare> wrench_share;  // at T/2, when a wrench is given
+    PlannedState start, chosen;
+    double t = 0.0;
+    Instant at_start, at_chosen;
+    std::optional<ToolWrenchShare> wrench_share;  // at the chosen instant, when a wrench is given
 };
 
-void print_actions_at(const Robot& robot, const Instant& instant, bool wrench_given) {
+// Step 4's link, and its own action's force against Simbody's: F = m (g - a_G), the weight
+// less mass times the acceleration of the centre of mass.
+struct MethodPieces {
+    int link = 1;
+    double force_gap = 0.0, force_scale = 1.0;  // N
+};
+
+void print_actions_at(const LessonSetup& setup, const Instant& instant) {
+    const Robot& robot = setup.robot;
     std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i) {
+        std::vector<std::string> row{
+            fmt::format("φ{}", i + 1),
+            fmt::format("{:.4f} {}", instant.actions.phi[i], action_unit(robot, i))};
+        if (setup.motors)
+            row.push_back(fmt::format("{:.4f} {}", instant.phi_motors[i], action_unit(robot, i)));
+        row.push_back(fmt::format("{:.4f} J", instant.energy.kinetic[i]));
+        row.push_back(
+            fmt::format("{:.4f} {}", instant.equivalent_inertia[i], inertia_unit(robot, i)));
+        rows.push_back(row);
+    }
+    std::vector<std::string> header{
+        "joint", setup.wrench.given() ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links)"};
+    if (setup.motors) header.push_back("with motors' armature");
+    header.push_back("link kinetic energy");
+    header.push_back(setup.motors ? "equivalent inertia (with armature)" : "equivalent inertia");
+    print_table(header, rows);
+}
+
+// What the motors' armature adds: armature_i·q̈_i to φi and armature_i to the equivalent inertia
+// and the diagonal of M.
+void print_armature_share(const LessonSetup& setup, const OneInstant& instant) {
+    const Robot& robot = setup.robot;
+    if (!setup.motors) {
+        std::cout << "(--no-motors: the motors' armature is left out of φ, M(q) and the "
+                     "equivalent inertias.)\n";
+        return;
+    }
+    const Eigen::VectorXd armature = compute_armature_matrix(robot).diagonal();
+    std::vector<std::string> parts;
     for (int i = 0; i < robot.dof(); ++i)
-        rows.push_back(
-            {fmt::format("φ{}", i + 1),
-             fmt::format("{:.4f} {}", instant.actions.phi[i], action_unit(robot, i)),
-             fmt::format("{:.4f} {}", instant.phi_motors[i], action_unit(robot, i)),
-             fmt::format("{:.4f} J", instant.energy.kinetic[i]),
-             fmt::format("{:.4f} {}", instant.equivalent_inertia[i], inertia_unit(robot, i))});
-    print_table(
-        {"joint", wrench_given ? "φ = -Φ*•L (links, tool wrench)" : "φ = -Φ*•L (links only)",
-         "with motors' armature", "link kinetic energy", "equivalent inertia"},
-        rows);
+        if (armature[i] != 0.0)
+            parts.push_back(fmt::format("{} {:g} {}", i + 1, armature[i], inertia_unit(robot, i)));
+    if (parts.empty()) return;
+    print_paragraph(fmt::format(
+        "The motors' armature (each rotor's inertia seen through its gearbox) adds armature_i·q̈i "
+        "to φi and armature_i to the equivalent inertia and to M's diagonal; joint {}.",
+        fmt::join(parts, ", joint ")));
 }
 
 // The tool wrench's share of φ: by virtual work it is -J_tᵀ [C; F].
@@ -204,27 +253,118 @@ ToolWrenchShare print_tool_wrench_share(const LessonSetup& setup, const PlannedS
     return share;
 }
 
+OneInstant choose_instant(const LessonSetup& setup) {
+    OneInstant instant;
+    instant.t = find_peak_acceleration_time(setup.motion.plan);
+    instant.start = setup.at(0.0);
+    instant.chosen = setup.at(instant.t);
+    instant.at_start = compute_instant(setup.robot, instant.start, setup.motors, setup.wrench);
+    instant.at_chosen = compute_instant(setup.robot, instant.chosen, setup.motors, setup.wrench);
+    return instant;
+}
+
 OneInstant step_one_instant(Chapter& chapter, const LessonSetup& setup) {
     const Robot& robot = setup.robot;
-    OneInstant instant;
-    instant.start = setup.at(0.0);
-    instant.middle = setup.at(0.5 * setup.T());
-    instant.at_start = compute_instant(robot, instant.start, setup.motors, setup.wrench);
-    instant.at_middle = compute_instant(robot, instant.middle, setup.motors, setup.wrench);
-    chapter.step(fmt::format("One instant in detail: t = T/2 = {:.4f} s", 0.5 * setup.T()));
-    std::cout << "q = " << format_joint_values(robot, instant.middle.q) << '\n';
+    OneInstant instant = choose_instant(setup);
+    const double fraction = setup.T() > 0.0 ? instant.t / setup.T() : 0.0;
+    chapter.step(
+        fmt::format("One instant in detail: t = {:.4f} s = {:.3f} T", instant.t, fraction));
+    print_paragraph(
+        "The instant where the slowest joint speeds up hardest: q̈ ≠ 0, so the inertial terms "
+        "of Φ* (and the motors' armature) show; at T/2 a symmetric law has q̈ = 0.");
+    std::cout << wrap_text("q = ", format_joint_values(robot, instant.chosen.q), 4) << '\n'
+              << wrap_text(
+                     "q̇ = ", format_joint_rates(robot, instant.chosen.qd, JointRate::Velocity), 4)
+              << '\n'
+              << wrap_text(
+                     "q̈ = ", format_joint_rates(robot, instant.chosen.qdd, JointRate::Acceleration),
+                     4)
+              << '\n';
+    print_paragraph(
+        "Φ*i, the action links i..n need from link i-1, in frame 0. Key: the upper-left 3x3 is "
+        "[C]× with the moment C in N m (about frame 0's origin), the fourth column the force F "
+        "in N, the bottom row -Fᵀ.");
     for (int i = robot.dof(); i >= 1; --i)
-        print_matrix(fmt::format("Φ*{}", i), instant.at_middle.actions.Phi_star_0[i]);
-    print_actions_at(robot, instant.at_middle, setup.wrench.given());
-    if (setup.motors && instant.middle.qdd.cwiseAbs().maxCoeff() <= kRoundingTol)
-        std::cout << "(At T/2 every q̈i is zero, so the armature, which adds armature_i·q̈i, adds "
-                     "nothing here; it shows along the motion in step 4.)\n";
-    if (setup.wrench.given()) instant.wrench_share = print_tool_wrench_share(setup, instant.middle);
+        print_matrix(fmt::format("Φ*{}", i), instant.at_chosen.actions.Phi_star_0[i]);
+    print_actions_at(setup, instant.at_chosen);
+    print_armature_share(setup, instant);
+    if (setup.wrench.given()) instant.wrench_share = print_tool_wrench_share(setup, instant.chosen);
     std::cout << fmt::format(
         "Kinetic energy {:.4f} J, potential energy {:.4f} J (zero at frame 0's origin)\n",
-        instant.at_middle.energy.kinetic_total, instant.at_middle.energy.potential_total);
-    print_matrix("M(q) at t = 0", instant.at_start.M);
+        instant.at_chosen.energy.kinetic_total, instant.at_chosen.energy.potential_total);
+    std::cout << fmt::format("M(q) at the same instant{}:\n",
+                             setup.motors ? ", with the armature on the diagonal" : "");
+    print_matrix("M(q)", instant.at_chosen.M);
     return instant;
+}
+
+// The matrices of the method for one link at step 3's instant, each with its key, and the three
+// operators with a worked example: what step 3's table was computed from.
+void print_operators() {
+    print_paragraph(
+        "The method's three operators: skew{A} = A - Aᵀ; trace{A} = Σ a_ii; and the "
+        "pseudo-scalar product A•B = a14 b14 + a24 b24 + a34 b34 + a32 b32 + a13 b13 + a21 b21, "
+        "which for an action matrix Φ = [[C]× F; -Fᵀ 0] and a screw L = [[ω]× v; 0 0] is "
+        "C·ω + F·v, the power Φ's moment and force spend along L.");
+}
+
+MethodPieces compare_own_force(const LessonSetup& setup, const OneInstant& instant, int k,
+                               const ActionMatrix& own) {
+    const LinkInertia link = make_link_inertia(setup.robot, k);
+    const SimbodyTwin twin(setup.robot);
+    const PlannedState& s = instant.chosen;
+    const Eigen::Vector3d a_G =
+        twin.calc_station_acceleration(s.q, s.qd, s.qdd, k, link.com_in_link);
+    const Eigen::Vector3d expected = link.mass * (setup.robot.gravity_in_0 - a_G);
+    MethodPieces pieces;
+    pieces.link = k;
+    pieces.force_gap = (own.F - expected).cwiseAbs().maxCoeff();
+    pieces.force_scale = std::max(1.0, expected.cwiseAbs().maxCoeff());
+    return pieces;
+}
+
+MethodPieces print_link_pieces(const LessonSetup& setup, const OneInstant& instant, int k) {
+    const Robot& robot = setup.robot;
+    const Instant& at = instant.at_chosen;
+    const AccelerationMatrix H_g = make_gravity_acceleration_matrix(robot.gravity_in_0);
+    print_matrix("Hg", H_g);
+    std::cout << "  (gravity's acceleration matrix: g in frame 0 in the fourth column, m/s²)\n";
+    print_matrix(fmt::format("J0{} = M0{} J({}) M0{}ᵀ", k, k, k, k), at.J_0[k]);
+    std::cout << fmt::format(
+        "  (the notes' I{}(0); key: upper-left 3x3 ∫ x xᵀ dm in kg m², fourth column m·xG in kg "
+        "m,\n   corner m in kg)\n",
+        k);
+    const CompositePseudoInertias composites = compute_composite_pseudo_inertias(at.J_0);
+    print_matrix(fmt::format("Î{} = Σ_(j≥{}) J0j", k, k), composites.J_hat[k]);
+    std::cout << fmt::format("  (links {}..{} together, what joint {} carries; the same key)\n", k,
+                             robot.dof(), k);
+    const ChainAccelerations velocity_products =
+        compute_accelerations(at.screws, at.velocities, Eigen::VectorXd::Zero(robot.dof()));
+    print_matrix(fmt::format("H*{} = H0{} at q̈ = 0", k, k), velocity_products.H_0[k]);
+    std::cout << "  (the velocity products alone: 1/s² in the upper-left 3x3, m/s² in the fourth "
+                 "column)\n";
+    const ActionMatrix own = compute_link_action(at.accelerations.H_0[k], H_g, at.J_0[k]);
+    print_matrix(fmt::format("Φ{} = -skew{{H0{} J0{}}} + skew{{Hg J0{}}}", k, k, k, k), own);
+    std::cout << fmt::format(
+        "  (link {}'s own action; key: upper-left [C]× in N m, fourth column F in N, bottom row "
+        "-Fᵀ;\n   Φ*{} = Φ{} + Φ*{})\n",
+        k, k, k, k + 1);
+    const ActionMatrix& Phi_star = at.actions.Phi_star_0[k];
+    const MotionMatrix& L = at.screws.L_0[k];
+    const double power = pseudo_scalar_product(Phi_star, L);
+    std::cout << fmt::format(
+        "φ{} = -Φ*{} • L0{} = -(C·ω + F·v) = -({:.4f} + {:.4f}) = {:.4f} {}, as in step 3's "
+        "table.\n",
+        k, k, k, Phi_star.C.dot(L.omega), Phi_star.F.dot(L.v), -power, action_unit(robot, k - 1));
+    return compare_own_force(setup, instant, k, own);
+}
+
+MethodPieces step_method_pieces(Chapter& chapter, const LessonSetup& setup,
+                                const OneInstant& instant) {
+    const int k = std::min(3, setup.robot.dof());
+    chapter.step(fmt::format("The method's pieces at the same instant, for link {}", k));
+    print_operators();
+    return print_link_pieces(setup, instant, k);
 }
 
 // The motion sampled on the lesson's frames, and how it compares with Simbody and with the
@@ -271,20 +411,20 @@ void record_power_balance(const LessonSetup& setup, AlongTheMotion& along) {
     }
 }
 
-// M(q) at both ends against Simbody's calcM, which has no motors: their armature diagonal is
-// taken off ours first.
+// M(q) at the chosen instant and at the end against Simbody's calcM, which has no motors: their
+// armature diagonal is taken off ours first.
 void record_mass_matrices(const LessonSetup& setup, const SimbodyTwin& twin,
                           const OneInstant& instant, AlongTheMotion& along) {
     const Robot& robot = setup.robot;
     const Eigen::MatrixXd motors_part = setup.motors
                                             ? compute_armature_matrix(robot)
                                             : Eigen::MatrixXd::Zero(robot.dof(), robot.dof());
-    const Eigen::MatrixXd M_simbody_start = twin.calc_mass_matrix(instant.start.q);
-    along.mass_gap = (instant.at_start.M - M_simbody_start - motors_part).cwiseAbs().maxCoeff();
+    const Eigen::MatrixXd M_simbody = twin.calc_mass_matrix(instant.chosen.q);
+    along.mass_gap = (instant.at_chosen.M - M_simbody - motors_part).cwiseAbs().maxCoeff();
     const PlannedState end = setup.at(setup.T());
     along.mass_gap_end = max_abs_difference(compute_instant(robot, end, false, setup.wrench).M,
                                             twin.calc_mass_matrix(end.q));
-    along.mass_scale = std::max(1.0, M_simbody_start.cwiseAbs().maxCoeff());
+    along.mass_scale = std::max(1.0, M_simbody.cwiseAbs().maxCoeff());
 }
 
 AlongTheMotion sample_the_motion(const LessonSetup& setup, const OneInstant& instant) {
@@ -304,17 +444,20 @@ AlongTheMotion sample_the_motion(const LessonSetup& setup, const OneInstant& ins
 }
 
 CrossCheckTable make_cross_checks(const LessonSetup& setup, const OneInstant& instant,
-                                  const AlongTheMotion& along) {
+                                  const MethodPieces& pieces, const AlongTheMotion& along) {
     const bool pushed = setup.wrench.given();
     CrossCheckTable checks;
+    checks.add(
+        fmt::format("the force of link {}'s own action Φ{} (relative)", pieces.link, pieces.link),
+        "m (g - a_G), Simbody's a_G", pieces.force_gap / pieces.force_scale, kDynamicsTol);
     checks.add(
         fmt::format("φ at {} frames (relative to max |φ| = {:.3g})", setup.frames, along.phi_scale),
         "Simbody inverse dynamics", along.phi_gap / std::max(along.phi_scale, 1e-300),
         kDynamicsTol);
     checks.add("kinetic energy ½ trace{W J Wᵀ} (relative)", "Simbody calcKineticEnergy",
                along.energy_gap / std::max(along.energy_scale, 1e-300), kDynamicsTol);
-    checks.add("M(q) at t = 0 (relative)", "Simbody calcM", along.mass_gap / along.mass_scale,
-               kMassMatrixTol);
+    checks.add(fmt::format("M(q) at t = {:.4f} s (relative)", instant.t), "Simbody calcM",
+               along.mass_gap / along.mass_scale, kMassMatrixTol);
     checks.add("M(q) at t = T (relative)", "Simbody calcM", along.mass_gap_end / along.mass_scale,
                kMassMatrixTol);
     checks.add(pushed ? "power Σ φ q̇ + [C; F]ᵀ J_t q̇ (relative)" : "power Σ φ q̇ (relative)",
@@ -322,11 +465,12 @@ CrossCheckTable make_cross_checks(const LessonSetup& setup, const OneInstant& in
                along.power_gap / std::max(along.power_scale, 1e-300), kFiniteDifferenceTol);
     checks.add(
         "equivalent inertia (course's route)", "diagonal of M(q)",
-        max_abs_difference(instant.at_start.equivalent_inertia, instant.at_start.M.diagonal()) /
+        max_abs_difference(instant.at_chosen.equivalent_inertia, instant.at_chosen.M.diagonal()) /
             along.mass_scale,
         kDynamicsTol);
     if (instant.wrench_share)
-        checks.add("the tool wrench's share of φ at t = T/2", "-J_tᵀ [C; F]",
+        checks.add(fmt::format("the tool wrench's share of φ at t = {:.4f} s", instant.t),
+                   "-J_tᵀ [C; F]",
                    instant.wrench_share->max_abs_difference() / instant.wrench_share->scale(),
                    kDynamicsTol);
     return checks;
@@ -335,27 +479,30 @@ CrossCheckTable make_cross_checks(const LessonSetup& setup, const OneInstant& in
 void print_peaks(const LessonSetup& setup, const AlongTheMotion& along) {
     const Robot& robot = setup.robot;
     std::vector<std::vector<std::string>> peaks;
-    for (int i = 0; i < robot.dof(); ++i)
+    for (int i = 0; i < robot.dof(); ++i) {
         peaks.push_back({fmt::format("φ{}", i + 1),
                          fmt::format("{:.4f} {}", along.phi.row(i).cwiseAbs().maxCoeff(),
-                                     action_unit(robot, i)),
-                         fmt::format("{:.4f} {}", along.phi_motors.row(i).cwiseAbs().maxCoeff(),
                                      action_unit(robot, i))});
-    print_table(
-        {"joint", setup.wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)",
-         "peak |φ| with armature"},
-        peaks);
+        if (setup.motors)
+            peaks.back().push_back(fmt::format(
+                "{:.4f} {}", along.phi_motors.row(i).cwiseAbs().maxCoeff(), action_unit(robot, i)));
+    }
+    std::vector<std::string> header{
+        "joint", setup.wrench.given() ? "peak |φ| (links, tool wrench)" : "peak |φ| (links)"};
+    if (setup.motors) header.push_back("peak |φ| with armature");
+    print_table(header, peaks);
     std::cout << fmt::format(
         "Peak kinetic energy {:.4f} J; potential energy from {:.4f} J to {:.4f} J\n",
         along.kinetic.maxCoeff(), along.potential[0], along.potential[setup.frames - 1]);
 }
 
 AlongTheMotion step_along_the_motion(Chapter& chapter, const LessonSetup& setup,
-                                     const OneInstant& instant, CrossCheckTable& checks) {
+                                     const OneInstant& instant, const MethodPieces& pieces,
+                                     CrossCheckTable& checks) {
     chapter.step("Along the motion: actions, energy, power balance, and Simbody");
     AlongTheMotion along = sample_the_motion(setup, instant);
     print_peaks(setup, along);
-    checks = make_cross_checks(setup, instant, along);
+    checks = make_cross_checks(setup, instant, pieces, along);
     checks.print("");
     return along;
 }
@@ -366,13 +513,14 @@ nlohmann::json step_course_notes(Chapter& chapter, const LessonSetup& setup,
     const Robot& robot = setup.robot;
     nlohmann::json notes_json = nlohmann::json::array();
     if (!is_course_robot(robot)) return notes_json;
-    const PlannedState& middle = instant.middle;
-    chapter.step("The course notes' Part 5 formulas at t = T/2, as printed");
+    const PlannedState& chosen = instant.chosen;
+    chapter.step(
+        fmt::format("The course notes' Part 5 formulas at t = {:.4f} s, as printed", instant.t));
     if (setup.wrench.given())
         std::cout << "(Evaluated without the tool wrench, Φ̃ = 0, as in the notes' worked "
                      "example, and compared with the library's values for Φ̃ = 0.)\n";
     notes_json =
-        print_course_notes_part5(robot, make_part5_state(robot, middle.q, middle.qd, middle.qdd));
+        print_course_notes_part5(robot, make_part5_state(robot, chosen.q, chosen.qd, chosen.qdd));
     return notes_json;
 }
 
@@ -405,9 +553,11 @@ void print_joint_space_forms(SymbolicForms& forms, const LessonSetup& setup,
         symbolic::compute_symbolic_joint_space_dynamics(robot, poses, setup.motors);
     const unsigned k = static_cast<unsigned>(std::min(3, robot.dof()));
     print_paragraph(fmt::format(
-        "M(q) q̈ = F(q, q̇) + φ with F = -c - g: the first {} joints' block of M (m_ij = "
-        "trace{{L0i Ĵh L0jᵀ}}{}), the weight's share g = ∂U/∂q and the velocity products "
-        "c_i = Σ Γijk q̇j q̇k (qdj = q̇j) in closed form:",
+        "M(q) q̈ = F(q, q̇) + φ with F = -c - g (the notes write φ inside F; here it stands "
+        "apart, so F is what the robot does by itself): the first {} joints' block of M (m_ij = "
+        "trace{{L0i Îh L0jᵀ}}, Îh = Σ_(k≥h) J0k, h = max(i, j){}), the weight's share "
+        "g = ∂U/∂q and the velocity products c_i = Σ Γijk q̇j q̇k (Γ the Christoffel symbols of "
+        "M, qdj = q̇j) in closed form:",
         k, setup.motors ? ", the motors' armature on the diagonal" : ", no armature"));
     forms.print("M", symbolic::leading_block(dynamics.M, k, k));
     forms.keep("M_full", dynamics.M);
@@ -431,15 +581,17 @@ nlohmann::json step_symbolic_forms(Chapter& chapter, const LessonSetup& setup) {
     return shown.to_json();
 }
 
-std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& robot,
+std::vector<FigureFiles> write_figures(const std::string& folder, const LessonSetup& setup,
                                        const AlongTheMotion& along) {
+    const Robot& robot = setup.robot;
     const int n = robot.dof(), frames = static_cast<int>(along.t.size());
     const std::vector<double> time(along.t.data(), along.t.data() + along.t.size());
     std::vector<FigureFiles> written;
+    std::vector<std::pair<std::string, Eigen::MatrixXd>> actions{
+        {"links only", along.phi.transpose()}};
+    if (setup.motors) actions.push_back({"with motors' armature", along.phi_motors.transpose()});
     written.push_back(write_joint_comparison_plots(
-        folder, "joint_actions", "Joint actions along the motion", time,
-        {{"links only", along.phi.transpose()},
-         {"with motors' armature", along.phi_motors.transpose()}},
+        folder, "joint_actions", "Joint actions along the motion", time, actions,
         make_joint_labels(robot, "phi"), make_joint_units(robot, JointQuantity::Action)));
     Eigen::MatrixXd energies(frames, 3);
     energies.col(0) = along.kinetic.transpose();
@@ -458,12 +610,12 @@ std::vector<FigureFiles> write_figures(const std::string& folder, const Robot& r
     return written;
 }
 
-nlohmann::json step_figures(Chapter& chapter, LessonCli& cli, const Robot& robot,
+nlohmann::json step_figures(Chapter& chapter, LessonCli& cli, const LessonSetup& setup,
                             const AlongTheMotion& along) {
     nlohmann::json figures = nlohmann::json::array();
     if (!cli.figures_enabled()) return figures;
     chapter.step("Figures");
-    for (const FigureFiles& files : write_figures(cli.output_folder(), robot, along)) {
+    for (const FigureFiles& files : write_figures(cli.output_folder(), setup, along)) {
         for (const std::string& path : files.written()) {
             std::cout << "  " << path << '\n';
             figures.push_back(path);
@@ -471,6 +623,18 @@ nlohmann::json step_figures(Chapter& chapter, LessonCli& cli, const Robot& robot
         if (!files.plotted) std::cout << "  (" << files.message << ")\n";
     }
     return figures;
+}
+
+// Step 3's instant: when, the state, φ and M(q) there.
+nlohmann::json make_instant_json(const OneInstant& instant) {
+    return {{"t", instant.t},
+            {"q", to_json_array(instant.chosen.q)},
+            {"qd", to_json_array(instant.chosen.qd)},
+            {"qdd", to_json_array(instant.chosen.qdd)},
+            {"phi", to_json_array(instant.at_chosen.actions.phi)},
+            {"phi_with_motors", to_json_array(instant.at_chosen.phi_motors)},
+            {"equivalent_inertia", to_json_array(instant.at_chosen.equivalent_inertia)},
+            {"mass_matrix", to_json_rows(instant.at_chosen.M)}};
 }
 
 nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& mesh_masses_json,
@@ -489,10 +653,10 @@ nlohmann::json make_lesson_json(const LessonSetup& setup, const nlohmann::json& 
             {"T", setup.T()},
             {"t", to_json_array(along.t.transpose())},
             {"phi", to_json_rows(along.phi)},
-            {"phi_with_motors", to_json_rows(along.phi_motors)},
             {"kinetic_energy", to_json_array(along.kinetic.transpose())},
             {"potential_energy", to_json_array(along.potential.transpose())},
             {"equivalent_inertia", to_json_rows(along.equivalent)},
+            {"instant", make_instant_json(instant)},
             {"mass_matrix_start", to_json_rows(instant.at_start.M)},
             {"q_start", to_json_array(instant.start.q)},
             {"simbody_phi_max_abs_diff", along.phi_gap},
@@ -523,14 +687,22 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
     step_the_motion(chapter, setup);
     step_pseudo_inertias(chapter, robot);
     const OneInstant instant = step_one_instant(chapter, setup);
+    const MethodPieces pieces = step_method_pieces(chapter, setup, instant);
     CrossCheckTable checks;
-    const AlongTheMotion along = step_along_the_motion(chapter, setup, instant, checks);
+    const AlongTheMotion along = step_along_the_motion(chapter, setup, instant, pieces, checks);
     const nlohmann::json notes_json = step_course_notes(chapter, setup, instant);
     const nlohmann::json symbolic_json = step_symbolic_forms(chapter, setup);
-    const nlohmann::json figures = step_figures(chapter, cli, robot, along);
+    const nlohmann::json figures = step_figures(chapter, cli, setup, along);
+    chapter.take_away(
+        "An action matrix holds a force and a moment together, so one recursion from the tool "
+        "down, Φ*i = -skew{H0i J0i} + skew{Hg J0i} + Φ*i+1, gives every joint's action "
+        "φi = -Φ*i • L0i. The energy checks it without any other model: the power the motors "
+        "put in is what kinetic plus potential energy gain. Each motor feels the diagonal of "
+        "M(q), which changes with the pose, plus its own rotor's armature.");
 
     nlohmann::json json =
         make_lesson_json(setup, mesh_masses_json, instant, along, notes_json, figures, checks);
+    if (setup.motors) json["phi_with_motors"] = to_json_rows(along.phi_motors);
     json.update(symbolic_json);
     cli.write_json(json);
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;

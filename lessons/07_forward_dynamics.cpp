@@ -26,6 +26,7 @@
 #include "dynamics/joint_space_dynamics.hpp"
 #include "figures/line_plot.hpp"
 #include "io/course_units.hpp"
+#include "io/joint_rates.hpp"
 #include "io/progress_bar.hpp"
 #include "lesson/course_notes.hpp"
 #include "lesson/cross_check.hpp"
@@ -92,15 +93,17 @@ IntegrationOptions make_integration_options(const std::string& solver_name, doub
 
 JointSpaceDynamics step_equation_of_motion(const MotionRun& run) {
     print_paragraph(
-        "m_ij = trace{L0i Ĵh L0jᵀ} with h = max(i, j) and Ĵh = Σ_(k≥h) J0k; F collects "
+        "m_ij = trace{L0i Îh L0jᵀ} with h = max(i, j) and Îh = Σ_(k≥h) J0k; F collects "
         "everything that does not multiply q̈ (weight, centrifugal and Coriolis terms, "
-        "external actions), so F = -φ(q, q̇, q̈ = 0). The motion starts from rest at Qin.");
+        "external actions), so F = -φ(q, q̇, q̈ = 0). The notes write φ inside F; here it "
+        "stands apart, so F is what the robot does by itself. The motion starts from rest at "
+        "Qin.");
     const JointSpaceDynamics at_start =
         compute_joint_space_dynamics(run.robot, run.motion.q_initial, run.at_rest(), run.dynamics);
     print_matrix("M", at_start.M);
     print_matrix("F", at_start.F);
-    std::cout << fmt::format("The motion: {}, synchronised from Qin to {}, T = {:.4f} s.\n",
-                             profile_kind_name(run.kind), run.motion.q_final_origin, run.T());
+    print_paragraph(fmt::format("The motion: {}, synchronised from Qin to {}, T = {:.4f} s.",
+                                profile_kind_name(run.kind), run.motion.q_final_origin, run.T()));
     return at_start;
 }
 
@@ -126,7 +129,57 @@ nlohmann::json print_closed_forms(const MotionRun& run) {
     return shown.to_json();
 }
 
-// ---- Step 2: open loop ---------------------------------------------------------------------
+// ---- Step 2: F while the robot moves ------------------------------------------------------
+
+// F at T/2, where the joints move fastest, split by its causes, each part against Simbody (its
+// inverse dynamics at rest for the weight, the velocity-dependent rest for the products).
+struct MovingForce {
+    double t = 0.0;
+    ForceParts parts;
+    double weight_gap = 0.0, velocity_gap = 0.0, scale = 1.0;
+};
+
+std::vector<std::string> format_force_row(const Robot& robot, int i, const ForceParts& parts) {
+    const std::string unit = robot.joints[i].dh.type == JointType::Revolute ? "N m" : "N";
+    const auto cell = [&](double value) { return fmt::format("{:.4f} {}", value, unit); };
+    return {fmt::format("F{}", i + 1), cell(parts.weight[i]), cell(parts.velocity_products[i]),
+            cell(parts.external[i]), cell(parts.total()[i])};
+}
+
+MovingForce step_force_while_moving(const MotionRun& run, CrossCheckTable& checks) {
+    const Robot& robot = run.robot;
+    MovingForce found;
+    found.t = 0.5 * run.T();
+    const PlannedState s = evaluate_plan(run.motion.plan, found.t);
+    found.parts = compute_force_parts(robot, s.q, s.qd, run.dynamics);
+    print_paragraph(fmt::format(
+        "At rest F is the weight alone. At t = T/2 = {:.4f} s the joints move fastest, and F "
+        "splits into what causes it: the weight (-φ at rest), the velocity products (the "
+        "centrifugal and Coriolis terms the H*j carry, H*j = H0j at q̈ = 0: -φ(q, q̇, 0) "
+        "without gravity; the notes' F vector adds them with the wrong sign, as lesson 6 shows) "
+        "and the "
+        "external actions (none in this run).",
+        found.t));
+    std::cout << wrap_text("q = ", format_joint_values(robot, s.q), 4) << '\n'
+              << wrap_text("q̇ = ", format_joint_rates(robot, s.qd, JointRate::Velocity), 4) << '\n';
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < robot.dof(); ++i) rows.push_back(format_force_row(robot, i, found.parts));
+    print_table({"joint", "weight", "velocity products", "external", "F"}, rows);
+    const SimbodyTwin twin(robot);
+    const Eigen::VectorXd rest = run.at_rest();
+    const Eigen::VectorXd g_simbody = twin.calc_inverse_dynamics(s.q, rest, rest);
+    const Eigen::VectorXd c_simbody = twin.calc_inverse_dynamics(s.q, s.qd, rest) - g_simbody;
+    found.scale = std::max(1.0, found.parts.total().cwiseAbs().maxCoeff());
+    found.weight_gap = (found.parts.weight + g_simbody).cwiseAbs().maxCoeff();
+    found.velocity_gap = (found.parts.velocity_products + c_simbody).cwiseAbs().maxCoeff();
+    checks.add("F's weight part at T/2 (relative)", "Simbody inverse dynamics at rest",
+               found.weight_gap / found.scale, kDynamicsTol);
+    checks.add("F's velocity products at T/2 (relative)", "Simbody ID(q, q̇, 0) - ID(q, 0, 0)",
+               found.velocity_gap / found.scale, kDynamicsTol);
+    return found;
+}
+
+// ---- Step 3: open loop ---------------------------------------------------------------------
 
 struct Tracked {
     IntegratedMotion integrated;
@@ -151,7 +204,7 @@ Tracked step_open_loop(const MotionRun& run, CrossCheckTable& checks) {
     return open_loop;
 }
 
-// ---- Step 3 (with --feedback): computed torque -----------------------------------------------
+// ---- Step 4 (with --feedback): computed torque -----------------------------------------------
 
 Eigen::VectorXd step_computed_torque(const MotionRun& run, CrossCheckTable& checks) {
     print_paragraph(fmt::format(
@@ -172,7 +225,7 @@ Eigen::VectorXd step_computed_torque(const MotionRun& run, CrossCheckTable& chec
     return error;
 }
 
-// ---- Step 4: free motion keeps its energy ----------------------------------------------------
+// ---- Step 5: free motion keeps its energy ----------------------------------------------------
 
 double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
     Robot weightless = run.robot;
@@ -186,10 +239,10 @@ double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
     if (!free_motion.completed)
         throw InputError("the free-motion integration failed: " + free_motion.failure);
     const EnergyDrift drift = compute_energy_drift(weightless, free_motion, run.dynamics.armature);
-    std::cout << fmt::format(
-        "Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
-        "drift over {:.3f} s: {:.3e} (relative).\n",
-        drift.E0, run.T(), drift.relative_drift);
+    print_paragraph(
+        fmt::format("Starting with the plan's mid-motion velocities: E = {:.6f} J; largest "
+                    "drift over {:.3f} s: {:.3e} (relative).",
+                    drift.E0, run.T(), drift.relative_drift));
     if (run.adaptive())
         checks.add("free-motion energy drift (relative)", "energy conservation",
                    drift.relative_drift, kEnergyDriftTol);
@@ -201,7 +254,7 @@ double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
     return drift.relative_drift;
 }
 
-// ---- Step 5: Simbody integrates the same run -------------------------------------------------
+// ---- Step 6: Simbody integrates the same run -------------------------------------------------
 
 double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
     print_paragraph(
@@ -225,7 +278,7 @@ double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
     return simbody_gap;
 }
 
-// ---- Step 6 (with figures): planned against integrated, and the animation ---------------------
+// ---- Step 7 (with figures): planned against integrated, and the animation ---------------------
 
 void write_tracking_figures(const MotionRun& run, const IntegratedMotion& open_loop,
                             const std::string& folder, nlohmann::json& figures) {
@@ -275,11 +328,13 @@ nlohmann::json write_animation(const MotionRun& run, const IntegratedMotion& ope
         "Lesson 7: the integrated motion (" + to_string(run.options.solver) + ", open loop)",
         folder, animation_options);
     const VideoFiles& videos = animation.videos;
-    std::cout << fmt::format(
-        "  animation: {} frames of {}x{} at {:g} fps over {:.3f} s, rendered at {:.1f} frames "
-        "per second, in {}/\n",
-        animation.times.size(), frame_size.x(), frame_size.y(), fps, run.T(), animation.render_fps,
-        animation.frames_folder);
+    std::cout << wrap_text("  animation: ",
+                           fmt::format("{} frames of {}x{} at {:g} fps over {:.3f} s, rendered at "
+                                       "{:.1f} frames per second, in {}/",
+                                       animation.times.size(), frame_size.x(), frame_size.y(), fps,
+                                       run.T(), animation.render_fps, animation.frames_folder),
+                           4)
+              << '\n';
     if (!videos.mp4.empty()) std::cout << "  " << videos.mp4 << " (" << videos.mp4_codec << ")\n";
     if (!videos.gif.empty()) std::cout << "  " << videos.gif << '\n';
     if (!videos.message.empty()) std::cout << "  (" << videos.message << ")\n";
@@ -301,6 +356,7 @@ nlohmann::json write_animation(const MotionRun& run, const IntegratedMotion& ope
 // What the steps found, for the JSON.
 struct Findings {
     JointSpaceDynamics at_start;
+    MovingForce moving;
     Tracked open_loop;
     std::optional<Eigen::VectorXd> feedback_error;
     double relative_drift = 0.0;
@@ -331,6 +387,14 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"simbody_motion_max_abs_diff", found.simbody_gap},
         {"mass_matrix_start", to_json_rows(found.at_start.M)},
         {"F_start", to_json_array(found.at_start.F)},
+        {"F_moving",
+         {{"t", found.moving.t},
+          {"weight", to_json_array(found.moving.parts.weight)},
+          {"velocity_products", to_json_array(found.moving.parts.velocity_products)},
+          {"external", to_json_array(found.moving.parts.external)},
+          {"F", to_json_array(found.moving.parts.total())},
+          {"simbody_weight_max_abs_diff", found.moving.weight_gap},
+          {"simbody_velocity_products_max_abs_diff", found.moving.velocity_gap}}},
         {"figures", found.figures},
         {"animation", found.animation},
         {"mass_from_meshes", found.mesh_masses},
@@ -361,7 +425,7 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
 
     Chapter chapter(
         "Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
-        fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} frames", robot.name,
+        fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} samples", robot.name,
                     robot.dof(), to_string(options.solver),
                     options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
                     step_ratio, typed.frames));
@@ -371,6 +435,8 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
     chapter.step("The equation of motion at the start: M(q) q̈ = F(q, q̇) + φ");
     found.at_start = step_equation_of_motion(lesson);
     found.symbolic = print_closed_forms(lesson);
+    chapter.step("F while the robot moves: weight, velocity products, external");
+    found.moving = step_force_while_moving(lesson, checks);
     chapter.step("The planned actions, open loop, integrated from Qin");
     found.open_loop = step_open_loop(lesson, checks);
     if (feedback) {
@@ -389,6 +455,11 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
         found.animation = write_animation(lesson, found.open_loop.integrated, cli.output_folder(),
                                           fps, frame_size);
     }
+    chapter.take_away(
+        "M(q) q̈ = F + φ is an ordinary differential equation: given the actions, an ODE solver "
+        "gives the motion. Fed the actions lesson 6 computed, the robot follows the plan open "
+        "loop, to the solver's tolerance, which proves the inverse and forward dynamics agree. "
+        "A free motion that keeps its energy tells you whether to trust the solver.");
     cli.write_json(make_lesson_json(lesson, typed, found, checks));
     return checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }

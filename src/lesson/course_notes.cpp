@@ -11,6 +11,7 @@
 
 #include "io/course_units.hpp"
 #include "lesson/course_notes_report.hpp"
+#include "lesson/narration.hpp"
 #include "lesson/symbolic_forms.hpp"
 #include "math/euler_angles.hpp"
 #include "math/homogeneous.hpp"
@@ -228,8 +229,9 @@ nlohmann::json print_course_notes_part2(const Robot& course_robot, const PaulIkR
     for (std::size_t k = 0; k < evaluated.size(); ++k)
         evaluated[k].where = compare_with_library(course_robot, paul, printed[k], k);
     const nlohmann::json json = print_course_notes(kPart2Layout, evaluated);
-    std::cout << "(The printed NS3 repeats NS1's formulas and NS4 repeats NS2's, so the table has "
-                 "two distinct columns, not four.)\n";
+    print_paragraph(
+        "(The printed NS3 repeats NS1's formulas and NS4 repeats NS2's, so the table has two "
+        "distinct columns, not four.)");
     return json;
 }
 

@@ -53,39 +53,48 @@ std::string describe_symbolic_difference(const EvaluatedFormula& f) {
 
 }  // namespace
 
+// One labelled line of a slip: "    printed  <text>", wrapped under the text.
+std::string slip_field(const std::string& label, const std::string& text) {
+    return "\n" + wrap_text(fmt::format("    {:<8} ", label), text, 13);
+}
+
 std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormula& f) {
     if (!slip_shows(f)) return "";
     const std::string head = fmt::format("Course notes, Part {}, {}: ", layout.part, f.name);
     if (f.slip.empty() && f.judged_symbolically)
-        return head + "marked right, but its two readings differ (a transcription error).";
+        return wrap_text(head, "marked right, but its two readings differ (a transcription error).",
+                         4);
     if (f.slip.empty())
-        return head + fmt::format(
-                          "marked right, but its two readings differ here by {:.4g} (a "
-                          "transcription error).",
-                          f.difference);
+        return wrap_text(head,
+                         fmt::format("marked right, but its two readings differ here by {:.4g} "
+                                     "(a transcription error).",
+                                     f.difference),
+                         4);
     switch (layout.detail) {
         case SlipLineDetail::LargestEntry:
-            return head + fmt::format(
-                              "{} (largest entry off by {:.4f}; the correct {} is printed "
-                              "above).",
-                              f.slip, f.difference, f.name);
+            return wrap_text(head, f.slip + ".", 4) +
+                   slip_field("off by", fmt::format("{:.4f} in the largest entry; the correct {} "
+                                                    "is printed above",
+                                                    f.difference, f.name));
         case SlipLineDetail::BothValues:
             if (f.evaluated && f.printed_value.size() == 1)
-                return head + fmt::format(
-                                  "printed {} gives {:.6f}{}, right {} gives {:.6f}{} (at "
-                                  "{}) — {}.",
-                                  f.printed, f.printed_value(0, 0), f.unit, f.correct,
-                                  f.correct_value(0, 0), f.unit, f.where, f.slip);
-            return head + f.slip + ".";
+                return wrap_text(head,
+                                 fmt::format("printed {} gives {:.6f}{}", f.printed,
+                                             f.printed_value(0, 0), f.unit),
+                                 4) +
+                       slip_field("right", fmt::format("{} gives {:.6f}{}", f.correct,
+                                                       f.correct_value(0, 0), f.unit)) +
+                       slip_field("at", f.where) + slip_field("why", f.slip + ".");
+            return wrap_text(head, f.slip + ".", 4);
         case SlipLineDetail::JointsAndToolMiss:
-            return head + fmt::format(
-                              "the printed formulas give {}; its tool pose misses the goal "
-                              "by {:.3f} in M0t's largest entry, because {}.",
-                              f.where, f.difference, f.slip);
+            return wrap_text(head, "the printed formulas give " + f.where, 4) +
+                   slip_field("misses", fmt::format("the goal by {:.3f} in M0t's largest entry",
+                                                    f.difference)) +
+                   slip_field("why", f.slip + ".");
         case SlipLineDetail::SlipOnly:
             break;
     }
-    return head + f.slip + ".";
+    return wrap_text(head, f.slip + ".", 4);
 }
 
 nlohmann::json print_course_notes(const CourseNotesLayout& layout,
@@ -116,15 +125,7 @@ nlohmann::json print_course_notes(const CourseNotesLayout& layout,
         print_table({"quantity", "as printed", "here"}, rows);
         std::cout << '\n';
     }
-    for (const std::string& line : slips) {
-        const std::size_t symbolic_part = line.find('\n');
-        const std::string head = line.substr(0, symbolic_part);
-        if (layout.detail == SlipLineDetail::SlipOnly)
-            print_paragraph(head);
-        else
-            std::cout << head << '\n';
-        if (symbolic_part != std::string::npos) std::cout << line.substr(symbolic_part + 1) << '\n';
-    }
+    for (const std::string& text : slips) std::cout << text << '\n';
     if (slips.empty() && !layout.when_none_shows.empty())
         std::cout << layout.when_none_shows << '\n';
     if (!layout.right_ones_intro.empty())

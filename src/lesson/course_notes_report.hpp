@@ -14,14 +14,16 @@
 
 namespace robomech {
 
-// What a slip line says after "Course notes, Part <part>, <name>: ".
+// What a slip says after "Course notes, Part <part>, <name>: ", each labelled part on lines of
+// its own ("    right    ...").
 enum class SlipLineDetail {
-    SlipOnly,      // "<slip>."
-    LargestEntry,  // "<slip> (largest entry off by 1.3660; the correct <name> is printed above)."
-    BothValues,    // "printed <printed> gives <value><unit>, right <correct> gives ... (at <where>)
-                   //  — <slip>." (scalars)
-    JointsAndToolMiss,  // "the printed formulas give <where>; its tool pose misses the goal by
-                        //  <difference> in M0t's largest entry, because <slip>." (Part 2)
+    SlipOnly,           // "<slip>."
+    LargestEntry,       // "<slip>." / "off by   1.3660 in the largest entry; the correct <name> is
+                        //  printed above"
+    BothValues,         // "printed <printed> gives <value><unit>" / "right <correct> gives ..." /
+                        //  "at <where>" / "why <slip>." (scalars)
+    JointsAndToolMiss,  // "the printed formulas give <where>" / "misses the goal by <difference>
+                        //  in M0t's largest entry" / "why <slip>." (Part 2)
 };
 
 // How one Part is printed; each Part's file holds its own as data.
@@ -36,14 +38,15 @@ struct CourseNotesLayout {
 
 // A slip is reported when it shows at this state: a slip of wording always, an evaluated one when
 // the printed value does not agree; a formula marked right whose readings differ is reported as
-// a transcription error. Lines that carry numbers are not wrapped, so that each can be
-// found whole in the output. Returns one JSON object per formula, in the table's order: name,
-// printed, correct, slip, difference, printed_value and correct_value (a number for a 1x1 value,
-// rows for a matrix, null when there is nothing to evaluate).
+// a transcription error. Every line is wrapped at kNarrationWidth. Returns one JSON object per
+// formula, in the table's order: name, printed, correct, slip, difference, printed_value and
+// correct_value (a number for a 1x1 value, rows for a matrix, null when there is nothing to
+// evaluate).
 nlohmann::json print_course_notes(const CourseNotesLayout& layout,
                                   const std::vector<EvaluatedFormula>& formulas);
 
-// The one slip line, without the newline; empty when the formula's slip does not show.
+// The one slip's text, its lines wrapped, without a final newline; empty when the formula's slip
+// does not show.
 std::string make_slip_line(const CourseNotesLayout& layout, const EvaluatedFormula& formula);
 
 }  // namespace robomech

@@ -509,8 +509,13 @@ std::string lesson06_body(const SectionContext& context, const json& j) {
         out += subheading("The joint actions along the motion (links only)");
         out += html::table(header, rows, "numbers");
     }
-    if (const auto M = read_matrix(member(j, "mass_matrix_start")))
-        out += html::matrix("M(q) at t = 0", *M);
+    // M(q) where the lesson shows it: the instant of its step 3, where q̈ ≠ 0.
+    static const json no_instant;
+    const json* instant_or_null = member(j, "instant");
+    const json& instant = instant_or_null ? *instant_or_null : no_instant;
+    const auto t_instant = read_number(member(instant, "t"));
+    if (const auto M = read_matrix(member(instant, "mass_matrix")); M && t_instant)
+        out += html::matrix("M(q) at t = " + html::number(*t_instant, 4) + " s", *M);
     return out;
 }
 

@@ -5,6 +5,7 @@
 // purpose is reported, whether or not it is marked as a slip.
 #include <catch2/catch.hpp>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include "io/robot_file.hpp"
@@ -142,7 +143,9 @@ TEST_CASE("The notes printer reports a formula made wrong on purpose", "[course_
     table.front().slip.clear();
     const EvaluatedFormula judged = evaluate_course_notes_formula(table.front(), state);
     CHECK_FALSE(judged.agrees);
-    const std::string line = make_slip_line(layout, judged);
+    // The line is wrapped at the narration's width: read it with its breaks as spaces.
+    const std::string line =
+        std::regex_replace(make_slip_line(layout, judged), std::regex("\\s+"), " ");
     CHECK(line.find("Course notes, Part 3, screw matrices in frame 0: marked right, but its two "
                     "readings differ here by 0.001") == 0);
 

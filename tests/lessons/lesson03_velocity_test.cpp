@@ -169,6 +169,16 @@ TEST_CASE("Lesson 3 at q5 = 90° reports the singularity and prints finite joint
     CHECK(qd.allFinite());
     CHECK(qd.norm() < 10.0);
     CHECK(json.at("simbody_max_abs_diff").get<double>() <= kMotionTol);
+    // Told plainly: det J is zero, the condition number infinite, the residuals with their
+    // units, the damped rates once (step 8 points back to step 7), and the wrist's split.
+    CHECK_THAT(result.out, Contains("det J ≈ 0"));
+    CHECK_THAT(result.out, Contains("condition number σmax/σmin = ∞"));
+    CHECK_FALSE(Catch::Matchers::Contains("det J = -0.000000").match(result.out));
+    CHECK_THAT(result.out, Contains("(rad/s or m/s)"));
+    CHECK_THAT(result.out, Contains("This is the lesson's own state"));
+    CHECK_FALSE(Catch::Matchers::Contains("as above, damped least squares").match(result.out));
+    CHECK_THAT(result.out, Contains("Only joints 4 and 6 move in it"));
+    CHECK(qd[3] == Approx(qd[5]).epsilon(1e-9));  // the turn shared equally
     std::filesystem::remove_all(folder);
 }
 

@@ -13,6 +13,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -165,9 +166,10 @@ TEST_CASE("Lesson 5: the trapezoid's three cases and the course notes' slips", "
     REQUIRE(run.result.exit_code == 0);
     const std::string& out = run.result.out;
     CHECK_THAT(out, Contains("S_lim = 0.2500 m"));
-    CHECK_THAT(out, Contains("case 1 (v_max reached)  2.4·S_lim = 0.6000 m  1.7000 s"));
-    CHECK_THAT(out, Contains("case 2 (triangular)     0.4·S_lim = 0.1000 m  0.6325 s"));
-    CHECK_THAT(out, Contains("case 3 (borderline)     S_lim = 0.2500 m      1.0000 s"));
+    // Each case's row starts with its name, its S and its T [s] (the cells wrap below).
+    CHECK(std::regex_search(out, std::regex("case 1 +2\\.4·S_lim +1\\.7000 ")));
+    CHECK(std::regex_search(out, std::regex("case 2 +0\\.4·S_lim +0\\.6325 ")));
+    CHECK(std::regex_search(out, std::regex("case 3 +S_lim = +1\\.0000 ")));
     const nlohmann::json& cases = run.json.at("trapezoid_cases");
     REQUIRE(cases.size() == 3);
     const std::vector<std::string> names = {"case 1 (v_max reached)", "case 2 (triangular)",
@@ -196,7 +198,8 @@ TEST_CASE("Lesson 5: the trapezoid's three cases and the course notes' slips", "
     CHECK(lines == slips);
     CHECK(slips == 6);
     CHECK_THAT(
-        out, Contains("gives 0.200203, right W = (360 − √43200)/720 = (3 − √3)/6 gives 0.211325"));
+        std::regex_replace(out, std::regex("\\s+"), " "),
+        Contains("/760 gives 0.200203 right W = (360 − √43200)/720 = (3 − √3)/6 gives 0.211325"));
     CHECK(run.json.at("course_notes_part4").size() == course_notes_part4_formulas().size());
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Lesson 6 run as a student runs it.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -37,6 +38,7 @@ TEST_CASE("Lesson 6 on the worked example meets the acceptance tolerances", "[le
     CHECK(json.at("potential_energy").size() == static_cast<std::size_t>(frames));
     CHECK(json.at("equivalent_inertia").size() == 6);
     CHECK(json.at("mass_matrix_start").size() == 6);
+    CHECK(json.at("instant").at("mass_matrix").size() == 6);
     const double phi_max = json.at("simbody_phi_max_abs").get<double>();
     CHECK(phi_max > 100.0);  // the carriage carries ~30 kg against gravity
     CHECK(json.at("simbody_phi_max_abs_diff").get<double>() <= 1e-9 * phi_max);
@@ -45,7 +47,7 @@ TEST_CASE("Lesson 6 on the worked example meets the acceptance tolerances", "[le
     CHECK(json.at("all_passed").get<bool>());
     // At rest at both ends the kinetic energy is zero.
     CHECK(json.at("kinetic_energy").at(0).get<double>() == Approx(0.0).margin(1e-12));
-    // The notes' Part 5 formulas: the right ones agree at T/2, each slip shows.
+    // The notes' Part 5 formulas: the right ones agree at the lesson's instant, each slip shows.
     const nlohmann::json& notes = json.at("course_notes");
     REQUIRE(notes.size() == 13);
     for (const nlohmann::json& formula : notes) {
@@ -79,6 +81,58 @@ TEST_CASE("Lesson 6: payload and motors change what they should", "[lesson06]") 
     CHECK(empty.at("equivalent_inertia").at(1).at(0).get<double>() == Approx(24.8).epsilon(1e-12));
     CHECK(full.at("equivalent_inertia").at(1).at(0).get<double>() ==
           Approx(26.8 + 3.0).epsilon(1e-12));
+}
+
+TEST_CASE("Lesson 6 --no-motors takes the armature out of every number and label", "[lesson06]") {
+    const auto with_text = robomech::test::run_program(kLesson, {"--no-figures", "--frames", "11"});
+    const auto without_text =
+        robomech::test::run_program(kLesson, {"--no-figures", "--frames", "11", "--no-motors"});
+    REQUIRE(with_text.exit_code == 0);
+    REQUIRE(without_text.exit_code == 0);
+    CHECK_THAT(with_text.out, Contains("with motors' armature"));
+    CHECK_THAT(with_text.out, Contains("peak |φ| with armature"));
+    CHECK_FALSE(Catch::Matchers::Contains("with motors' armature").match(without_text.out));
+    CHECK_FALSE(Catch::Matchers::Contains("with armature").match(without_text.out));
+    CHECK_THAT(without_text.out, Contains("motors' armature left out"));
+
+    const nlohmann::json with = run_and_read({"--frames", "11"});
+    const nlohmann::json without = run_and_read({"--frames", "11", "--no-motors"});
+    CHECK(with.contains("phi_with_motors"));
+    CHECK_FALSE(without.contains("phi_with_motors"));
+    const nlohmann::json& at = with.at("instant");
+    const nlohmann::json& at_without = without.at("instant");
+    REQUIRE(at.at("t").get<double>() == at_without.at("t").get<double>());
+    int armed = 0;
+    for (std::size_t i = 0; i < 6; ++i) {
+        CAPTURE(i);
+        // The armature each motor adds: the same at every frame, on the diagonal of M, and times
+        // q̈i in φi at the instant (where q̈ ≠ 0); off the diagonal M does not change.
+        const double armature = with.at("equivalent_inertia").at(i).at(0).get<double>() -
+                                without.at("equivalent_inertia").at(i).at(0).get<double>();
+        CHECK(armature >= 0.0);
+        if (armature > 0.0) ++armed;
+        for (std::size_t k = 0; k < 11; ++k)
+            CHECK(with.at("equivalent_inertia").at(i).at(k).get<double>() -
+                      without.at("equivalent_inertia").at(i).at(k).get<double>() ==
+                  Approx(armature).margin(1e-9));
+        for (std::size_t j = 0; j < 6; ++j)
+            CHECK(at.at("mass_matrix").at(i).at(j).get<double>() -
+                      at_without.at("mass_matrix").at(i).at(j).get<double>() ==
+                  Approx(i == j ? armature : 0.0).margin(1e-9));
+        const double qdd = at.at("qdd").at(i).get<double>();
+        CHECK(at.at("phi_with_motors").at(i).get<double>() - at.at("phi").at(i).get<double>() ==
+              Approx(armature * qdd).margin(1e-9));
+        CHECK(at_without.at("phi_with_motors").at(i).get<double>() ==
+              at_without.at("phi").at(i).get<double>());
+        CHECK(at.at("phi").at(i).get<double>() ==
+              Approx(at_without.at("phi").at(i).get<double>()).margin(1e-9));
+    }
+    CHECK(armed >= 1);
+    // The instant is one where the joints accelerate, so the armature shows in φ.
+    double largest_qdd = 0.0;
+    for (const nlohmann::json& value : at.at("qdd"))
+        largest_qdd = std::max(largest_qdd, std::abs(value.get<double>()));
+    CHECK(largest_qdd > 0.1);
 }
 
 TEST_CASE("Lesson 6: a wrench on the tool costs -J_t transpose [C; F] in the joints",

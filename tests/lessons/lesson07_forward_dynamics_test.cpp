@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Lesson 7 run as a student runs it.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -51,6 +52,32 @@ TEST_CASE("Lesson 7 with dopri5 meets the acceptance tolerances", "[lesson07]") 
     CHECK(json.at("mass_matrix_start").size() == 6);
     CHECK(json.at("F_start").size() == 6);
     CHECK(json.at("steps").get<long>() > 10);
+    CHECK(json.at("all_passed").get<bool>());
+}
+
+TEST_CASE("Lesson 7 shows F at a moving instant, split into its parts, each against Simbody",
+          "[lesson07]") {
+    const nlohmann::json json = run_and_read({"--frames", "201"});
+    const nlohmann::json& moving = json.at("F_moving");
+    CHECK(moving.at("t").get<double>() ==
+          Approx(0.5 * json.at("T").get<double>()).margin(robomech::kTrajectoryExactTol));
+    double largest_velocity_part = 0.0, scale = 1.0;
+    for (std::size_t i = 0; i < 6; ++i) {
+        CAPTURE(i);
+        const double weight = moving.at("weight").at(i).get<double>();
+        const double velocity = moving.at("velocity_products").at(i).get<double>();
+        const double external = moving.at("external").at(i).get<double>();
+        CHECK(external == 0.0);  // nothing pushes on the tool in lesson 7
+        CHECK(moving.at("F").at(i).get<double>() ==
+              Approx(weight + velocity + external).margin(robomech::kRoundingTol));
+        largest_velocity_part = std::max(largest_velocity_part, std::abs(velocity));
+        scale = std::max(scale, std::abs(moving.at("F").at(i).get<double>()));
+    }
+    // The robot moves at T/2, so the velocity products are there to see.
+    CHECK(largest_velocity_part > 1e-3);
+    CHECK(moving.at("simbody_weight_max_abs_diff").get<double>() <= robomech::kDynamicsTol * scale);
+    CHECK(moving.at("simbody_velocity_products_max_abs_diff").get<double>() <=
+          robomech::kDynamicsTol * scale);
     CHECK(json.at("all_passed").get<bool>());
 }
 
