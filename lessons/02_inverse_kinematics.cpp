@@ -526,13 +526,22 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     const MotionValues values = motion_options.read(robot);
     const Eigen::Matrix4d goal = read_goal_pose(robot, values.goal_pose, matrix_text);
     const Eigen::VectorXd& q_current = values.q_initial;
-    Chapter chapter(
-        "Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
-        fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(), robot.source));
-    if (!mismatch.empty()) return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
-
-    step_goal_pose(chapter, robot, goal, q_current);
+    const auto open_chapter = [&] {
+        return Chapter(
+            "Lesson 2 — Inverse kinematics by Paul's method: all four solutions",
+            fmt::format("Robot '{}' ({} joints), from {}", robot.name, robot.dof(), robot.source));
+    };
+    if (!mismatch.empty()) {
+        Chapter chapter = open_chapter();
+        return run_numerical(chapter, cli, robot, goal, q_current, mismatch);
+    }
+    // A goal no admissible solution reaches is bad input: said first, before any narration.
     const PaulIkResult result = solve_paul_inverse_kinematics(robot, goal, q_current);
+    if (choose_nearest_admissible(robot, result.solutions, q_current) < 0)
+        throw InputError(describe_unreachable_goal(robot, result.solutions));
+
+    Chapter chapter = open_chapter();
+    step_goal_pose(chapter, robot, goal, q_current);
     step_remove_tool(chapter, robot, result);
     step_arm_joints(chapter, robot, result.steps);
     step_wrist_joints(chapter, result);
@@ -551,7 +560,6 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
         "joint values gives one pose.");
     write_closed_form_json(cli, robot, goal, q_current, result, nearest, cross_check, figures,
                            symbolic);
-    if (nearest < 0) throw InputError(describe_unreachable_goal(robot, result.solutions));
     return cross_check.checks.all_passed() ? 0 : kExitCrossCheckFailed;
 }
 

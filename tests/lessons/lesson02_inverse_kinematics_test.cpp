@@ -159,6 +159,9 @@ TEST_CASE("Lesson 2: an unreachable goal names the joint and the shortfall", "[l
     CHECK_THAT(result.err, Contains("cannot be reached"));
     CHECK_THAT(result.err,
                Contains("joint 2 (prismatic) would need q2 = 1.8000 m, 0.8000 m beyond"));
+    // Said before any narration: no step is printed, so no cross-check can FAIL.
+    CHECK_FALSE(Catch::Matchers::Contains("Step 1").match(result.out));
+    CHECK_FALSE(Catch::Matchers::Contains("FAIL").match(result.out));
 }
 
 TEST_CASE("Lesson 2 refuses bad goals with exit code 2", "[lesson02][errors]") {
