@@ -166,8 +166,10 @@ void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<Trapezoid
                              joint_label(robot, j),
                              show(robot, j, make_limiting_displacement(robot.joints[j].limits)));
     const std::string unit = robot.joints[j].dh.type == JointType::Revolute ? "rad" : "m";
-    PlotPanel q{"", "q − Qin [" + unit + "]", {}}, qd{"", "q̇ [" + unit + "/s]", {}},
-        qdd{"", "q̈ [" + unit + "/s²]", {}};
+    PlotPanel q, qd, qdd;
+    q.y_label = "q − Qin [" + unit + "]";
+    qd.y_label = "q̇ [" + unit + "/s]";
+    qdd.y_label = "q̈ [" + unit + "/s²]";
     for (const TrapezoidExample& e : examples) {
         const SampledTrajectory frames = sample_profiles({e.profile}, T_longest, nf);
         if (plot.x.empty()) plot.x = to_vector(frames.t);
@@ -177,6 +179,13 @@ void plot_trapezoid_cases(const Robot& robot, int j, const std::vector<Trapezoid
         qd.curves.push_back({label, to_vector(frames.Qd.row(0))});
         qdd.curves.push_back({label, to_vector(frames.Qdd.row(0))});
     }
+    // The limits the profile rides on, and where case 1's ramps end.
+    const JointLimits& limits = robot.joints[j].limits;
+    qd.levels = {{limits.v_max, "v_max"}};
+    qdd.levels = {{limits.a_max, "a_max"}, {-limits.d_max, "−d_max"}};
+    const TrapezoidRamps& cruise = examples.front().profile.ramps;
+    for (PlotPanel* panel : {&q, &qd, &qdd})
+        panel->marks = {{cruise.t_a, "case 1: t_a"}, {cruise.t_a + cruise.t_c, "t_a + t_c"}};
     plot.panels = {q, qd, qdd};
     plot.columns = 1;
     outputs.report(write_line_plot(outputs.cli.output_folder(), "trapezoid_cases", plot));

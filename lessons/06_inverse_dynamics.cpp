@@ -225,11 +225,14 @@ void print_armature_share(const LessonSetup& setup, const OneInstant& instant) {
     std::vector<std::string> parts;
     for (int i = 0; i < robot.dof(); ++i)
         if (armature[i] != 0.0)
-            parts.push_back(fmt::format("{} {:g} {}", i + 1, armature[i], inertia_unit(robot, i)));
+            parts.push_back(fmt::format("{}: {:g} of its {:.4g} {}", i + 1, armature[i],
+                                        instant.at_chosen.equivalent_inertia[i],
+                                        inertia_unit(robot, i)));
     if (parts.empty()) return;
     print_paragraph(fmt::format(
         "The motors' armature (each rotor's inertia seen through its gearbox) adds armature_i·q̈i "
-        "to φi and armature_i to the equivalent inertia and to M's diagonal; joint {}.",
+        "to φi and armature_i to the equivalent inertia and to M's diagonal. Of the equivalent "
+        "inertias above, the armature is joint {}.",
         fmt::join(parts, ", joint ")));
 }
 
@@ -584,7 +587,7 @@ nlohmann::json step_symbolic_forms(Chapter& chapter, const LessonSetup& setup) {
 std::vector<FigureFiles> write_figures(const std::string& folder, const LessonSetup& setup,
                                        const AlongTheMotion& along) {
     const Robot& robot = setup.robot;
-    const int n = robot.dof(), frames = static_cast<int>(along.t.size());
+    const int frames = static_cast<int>(along.t.size());
     const std::vector<double> time(along.t.data(), along.t.data() + along.t.size());
     std::vector<FigureFiles> written;
     std::vector<std::pair<std::string, Eigen::MatrixXd>> actions{
@@ -592,7 +595,7 @@ std::vector<FigureFiles> write_figures(const std::string& folder, const LessonSe
     if (setup.motors) actions.push_back({"with motors' armature", along.phi_motors.transpose()});
     written.push_back(write_joint_comparison_plots(
         folder, "joint_actions", "Joint actions along the motion", time, actions,
-        make_joint_labels(robot, "phi"), make_joint_units(robot, JointQuantity::Action)));
+        make_joint_labels(robot, "φ"), make_joint_units(robot, JointQuantity::Action)));
     Eigen::MatrixXd energies(frames, 3);
     energies.col(0) = along.kinetic.transpose();
     energies.col(1) =
@@ -601,12 +604,10 @@ std::vector<FigureFiles> write_figures(const std::string& folder, const LessonSe
     written.push_back(write_joint_plots(folder, "energy", "Energy along the motion", time, energies,
                                         {"kinetic E", "potential U - U(0)", "E + U - U(0)"},
                                         {"J", "J", "J"}));
-    std::vector<std::string> inertia_units;
-    for (int i = 0; i < n; ++i)
-        inertia_units.push_back(robot.joints[i].dh.type == JointType::Revolute ? "kg m^2" : "kg");
-    written.push_back(write_joint_plots(
-        folder, "equivalent_inertia", "Equivalent inertia each motor sees", time,
-        along.equivalent.transpose(), make_joint_labels(robot, "I_eq"), inertia_units));
+    written.push_back(
+        write_joint_plots(folder, "equivalent_inertia", "Equivalent inertia each motor sees", time,
+                          along.equivalent.transpose(), make_joint_labels(robot, "I_eq"),
+                          make_joint_units(robot, JointQuantity::Inertia)));
     return written;
 }
 

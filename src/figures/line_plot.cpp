@@ -3,9 +3,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
@@ -16,6 +21,10 @@
 namespace robomech {
 
 namespace {
+
+// A group whose span is below this fraction of its magnitude is flat: a constant and its
+// rounding, drawn as a constant.
+constexpr double kFlatSpan = 1e-9;
 
 // A gnuplot single-quoted string: no escapes inside, a quote written twice.
 std::string quoted(const std::string& text) {
@@ -43,6 +52,14 @@ void check_plot(const LinePlot& plot) {
     for (const PlotPanel& panel : plot.panels) {
         if (panel.curves.empty())
             throw std::invalid_argument("panel '" + panel.y_label + "' has no curve");
+        for (const PlotLevel& level : panel.levels)
+            if (!std::isfinite(level.y))
+                throw std::invalid_argument("level '" + level.name + "' of panel '" +
+                                            panel.y_label + "' is not a finite number");
+        for (const PlotMark& mark : panel.marks)
+            if (!std::isfinite(mark.x))
+                throw std::invalid_argument("mark '" + mark.name + "' of panel '" + panel.y_label +
+                                            "' is not a finite number");
         for (const PlotCurve& curve : panel.curves)
             if (curve.y.size() != plot.x.size())
                 throw std::invalid_argument(
@@ -67,9 +84,87 @@ std::string make_csv(const LinePlot& plot) {
     return text;
 }
 
+// A panel with a named curve has a key, and headroom above its curves so the key hides none.
+bool has_key(const PlotPanel& panel) {
+    return panel.curves.size() > 1 ||
+           (panel.curves.size() == 1 && !panel.curves.front().name.empty());
+}
+
+// A panel's y range: [lowest, highest] over its curves and levels.
+struct YRange {
+    double low = 0.0, high = 0.0;
+};
+
+YRange measure_panel(const PlotPanel& panel) {
+    YRange range{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    const auto include = [&](double y) {
+        if (!std::isfinite(y)) return;
+        range.low = std::min(range.low, y);
+        range.high = std::max(range.high, y);
+    };
+    for (const PlotCurve& curve : panel.curves)
+        for (const double y : curve.y) include(y);
+    for (const PlotLevel& level : panel.levels) include(level.y);
+    return range;
+}
+
+// The y range each panel is drawn on: its group's, widened by 5 % (and by the key's headroom
+// above it), or a flat group's ±10 %; none (gnuplot's autoscale) for an ungrouped panel.
+std::vector<std::optional<YRange>> choose_y_ranges(const LinePlot& plot) {
+    std::map<std::string, YRange> groups;
+    for (const PlotPanel& panel : plot.panels) {
+        if (panel.y_scale_group.empty()) continue;
+        const YRange own = measure_panel(panel);
+        if (!(own.low <= own.high)) continue;
+        const auto [at, added] = groups.emplace(panel.y_scale_group, own);
+        if (!added)
+            at->second = {std::min(at->second.low, own.low), std::max(at->second.high, own.high)};
+    }
+    std::vector<std::optional<YRange>> ranges;
+    for (const PlotPanel& panel : plot.panels) {
+        const auto group = groups.find(panel.y_scale_group);
+        if (panel.y_scale_group.empty() || group == groups.end()) {
+            ranges.emplace_back();
+            continue;
+        }
+        const YRange data = group->second;
+        const double magnitude = std::max(std::abs(data.low), std::abs(data.high));
+        const double span = data.high - data.low;
+        if (span <= kFlatSpan * magnitude || span == 0.0) {
+            const double middle = 0.5 * (data.low + data.high);
+            const double half = middle == 0.0 ? 1.0 : 0.1 * std::abs(middle);
+            ranges.push_back(YRange{middle - half, middle + half});
+            continue;
+        }
+        const double headroom = has_key(panel) ? 0.35 : 0.05;
+        ranges.push_back(YRange{data.low - 0.05 * span, data.high + headroom * span});
+    }
+    return ranges;
+}
+
+// The panel's levels and marks as gnuplot arrows and labels (the previous panel's cleared).
+std::string make_levels_and_marks(const PlotPanel& panel) {
+    std::string text = "unset arrow\nunset label\n";
+    for (const PlotLevel& level : panel.levels)
+        text += fmt::format(
+            "set arrow from graph 0, first {0:.10g} to graph 1, first {0:.10g} nohead dt 3 "
+            "lc rgb '#707070'\nset label {1} at graph 0.01, first {0:.10g} offset 0,0.6 "
+            "noenhanced tc rgb '#505050'\n",
+            level.y, quoted(level.name));
+    for (const PlotMark& mark : panel.marks)
+        text += fmt::format(
+            "set arrow from first {0:.10g}, graph 0 to first {0:.10g}, graph 1 nohead dt 2 "
+            "lc rgb '#a0a0a0'\nset label {1} at first {0:.10g}, graph 0.06 offset 0.4,0 "
+            "noenhanced tc rgb '#505050'\n",
+            mark.x, quoted(mark.name));
+    return text;
+}
+
 // The plotting commands, the same for every terminal.
 std::string make_plot_commands(const LinePlot& plot, const std::string& csv, int rows,
                                int columns) {
+    const std::vector<std::optional<YRange>> y_ranges = choose_y_ranges(plot);
+    std::size_t panel_index = 0;
     std::string text = fmt::format("set multiplot layout {},{} title {} noenhanced\n", rows,
                                    columns, quoted(plot.title));
     int column = 2;  // gnuplot counts CSV columns from 1; x is the first
@@ -78,11 +173,14 @@ std::string make_plot_commands(const LinePlot& plot, const std::string& csv, int
             "set title {} noenhanced\nset xlabel {} noenhanced\n"
             "set ylabel {} noenhanced\n",
             quoted(panel.title), quoted(plot.x_label), quoted(panel.y_label));
-        const bool key = panel.curves.size() > 1 ||
-                         (panel.curves.size() == 1 && !panel.curves.front().name.empty());
-        // Headroom above the curves for the key, so that it never hides one.
-        text += key ? "set key top right opaque noenhanced\nset offsets 0, 0, graph 0.35, 0\n"
+        text += has_key(panel)
+                    ? "set key top right opaque noenhanced\nset offsets 0, 0, graph 0.35, 0\n"
                     : "unset key\nset offsets 0, 0, 0, 0\n";
+        const std::optional<YRange>& y_range = y_ranges[panel_index++];
+        text += y_range ? fmt::format("set offsets 0, 0, 0, 0\nset yrange [{:.10g}:{:.10g}]\n",
+                                      y_range->low, y_range->high)
+                        : std::string("set autoscale y\n");
+        text += make_levels_and_marks(panel);
         text += "plot ";
         for (std::size_t c = 0; c < panel.curves.size(); ++c, ++column)
             text +=
@@ -210,6 +308,7 @@ FigureFiles write_joint_comparison_plots(
         PlotPanel panel;
         panel.title = "joint " + std::to_string(j + 1);
         panel.y_label = labels[j] + " [" + units[j] + "]";
+        panel.y_scale_group = units[j];
         for (const auto& [name, values] : sets) {
             if (values.cols() != n || values.rows() != static_cast<Eigen::Index>(t.size()))
                 throw std::invalid_argument(
@@ -255,6 +354,9 @@ std::vector<std::string> make_joint_units(const Robot& robot, JointQuantity quan
                 break;
             case JointQuantity::Action:
                 out.push_back(revolute ? "N m" : "N");
+                break;
+            case JointQuantity::Inertia:
+                out.push_back(revolute ? "kg m²" : "kg");
                 break;
         }
     }

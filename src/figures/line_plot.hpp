@@ -21,10 +21,29 @@ struct PlotCurve {
     std::vector<double> y;  // one value per x sample
 };
 
+// A horizontal line across a panel, named at its left end: a limit such as v_max.
+struct PlotLevel {
+    double y = 0.0;
+    std::string name;
+};
+
+// A vertical line through a panel at x, named at its top: an instant such as "end of ramp".
+struct PlotMark {
+    double x = 0.0;
+    std::string name;
+};
+
 struct PlotPanel {
     std::string title;    // above the panel ("joint 1"), may be empty
     std::string y_label;  // with its unit: "q1 [rad]"
     std::vector<PlotCurve> curves;
+    std::vector<PlotLevel> levels;
+    std::vector<PlotMark> marks;
+    // Panels of one non-empty group share one y range (joints of one unit: a 0.005 N m action
+    // looks as small beside a 19 N m one as it is); an empty group scales to its own curves. A
+    // flat group (a constant) is drawn about its value on a range of ±10 % (±1 about 0), never
+    // zoomed into its rounding.
+    std::string y_scale_group;
 };
 
 struct LinePlot {
@@ -60,7 +79,7 @@ FigureFiles write_line_plot(const std::string& folder, const std::string& stem,
                             const LinePlot& plot, const PlotOptions& options = {});
 
 // One panel per joint: column j of `series` against t (series.rows() == t.size()), labelled
-// "labels[j] [units[j]]", the figure titled `title`.
+// "labels[j] [units[j]]", the figure titled `title`; joints of one unit share one y range.
 FigureFiles write_joint_plots(const std::string& folder, const std::string& stem,
                               const std::string& title, const std::vector<double>& t,
                               const Eigen::MatrixXd& series, const std::vector<std::string>& labels,
@@ -76,11 +95,11 @@ FigureFiles write_joint_comparison_plots(
     const PlotOptions& options = {});
 
 // The quantity a joint plot shows, for its units.
-enum class JointQuantity { Position, Velocity, Acceleration, Action };
+enum class JointQuantity { Position, Velocity, Acceleration, Action, Inertia };
 
 // "q1".."qn" with the given prefix ("q", "tau").
 std::vector<std::string> make_joint_labels(const Robot& robot, const std::string& prefix);
-// Per joint, SI: rad | m, rad/s | m/s, rad/s² | m/s², N m | N.
+// Per joint, SI: rad | m, rad/s | m/s, rad/s² | m/s², N m | N, kg m² | kg.
 std::vector<std::string> make_joint_units(const Robot& robot, JointQuantity quantity);
 
 }  // namespace robomech

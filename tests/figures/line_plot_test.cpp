@@ -140,3 +140,74 @@ TEST_CASE("Bad plot input is refused before anything is written", "[figures]") {
     CHECK(make_joint_labels(robot, "tau")[5] == "tau6");
     std::filesystem::remove_all(folder);
 }
+
+namespace {
+
+// The y ranges the script sets, panel by panel ("" for a panel left to gnuplot's autoscale).
+std::vector<std::string> read_y_ranges(const std::string& script) {
+    std::vector<std::string> ranges;
+    const std::string commands = script.substr(0, script.find("unset multiplot"));
+    for (const std::string& line : lines_of(commands)) {
+        if (line.rfind("set yrange ", 0) == 0) ranges.push_back(line.substr(11));
+        if (line == "set autoscale y") ranges.push_back("");
+    }
+    return ranges;
+}
+
+}  // namespace
+
+TEST_CASE("Joints of one unit share a y range; a flat panel is drawn flat; levels and marks",
+          "[figures]") {
+    const Robot robot = load_default_robot();
+    const Samples s = make_samples(6);
+    const std::string folder = test::make_temporary_folder("figures-scale");
+    PlotOptions options;
+    options.gnuplot = folder + "/no-such-gnuplot";  // the script is what is checked
+    // Joint 6 tiny beside joint 1 (both N m); joint 2 alone in N.
+    Eigen::MatrixXd phi = s.q;
+    phi.col(5) *= 1e-4;
+    const FigureFiles files =
+        write_joint_plots(folder, "phi", "φ(t)", s.t, phi, make_joint_labels(robot, "φ"),
+                          make_joint_units(robot, JointQuantity::Action), options);
+    const std::vector<std::string> ranges = read_y_ranges(read_text(files.script));
+    REQUIRE(ranges.size() == 6);
+    // Revolute joints 1, 4, 5, 6 share the range of the largest of them (joint 6's values
+    // reach 6·1e-4, joint 5's 5: all drawn on joint 5's scale).
+    CHECK(ranges[0] == ranges[3]);
+    CHECK(ranges[0] == ranges[5]);
+    CHECK(ranges[1] != ranges[0]);  // joint 2 (N) on its own
+    CHECK(ranges[1] == ranges[2]);  // with joint 3, the other prismatic one
+
+    // A constant is drawn about its value, not zoomed into its last bits.
+    LinePlot flat;
+    flat.x = s.t;
+    PlotPanel panel;
+    panel.y_label = "I [kg]";
+    panel.y_scale_group = "kg";
+    panel.curves.push_back({"", std::vector<double>(s.t.size(), 29.8)});
+    panel.curves.front().y[3] += 1e-13;
+    panel.levels = {{30.0, "limit"}};
+    panel.marks = {{0.5, "half"}};
+    flat.panels = {panel};
+    const FigureFiles flat_files = write_line_plot(folder, "flat", flat, options);
+    const std::string script = read_text(flat_files.script);
+    const std::vector<std::string> flat_range = read_y_ranges(script);
+    REQUIRE(flat_range.size() == 1);
+    // The level (30) widens the group: [29.8, 30] plus 5 % below and above.
+    CHECK(flat_range[0] == "[29.79:30.01]");
+    CHECK_THAT(script, Contains("first 30 nohead"));
+    CHECK_THAT(script, Contains("'limit'"));
+    CHECK_THAT(script, Contains("set arrow from first 0.5, graph 0 to first 0.5, graph 1"));
+    CHECK_THAT(script, Contains("'half'"));
+    panel.levels.clear();
+    flat.panels = {panel};
+    const std::vector<std::string> constant =
+        read_y_ranges(read_text(write_line_plot(folder, "flat", flat, options).script));
+    REQUIRE(constant.size() == 1);
+    CHECK(constant[0] == "[26.82:32.78]");  // 29.8 ± 10 %
+    panel.levels = {{std::nan(""), "bad"}};
+    flat.panels = {panel};
+    CHECK_THROWS_AS(write_line_plot(folder, "bad", flat, options), std::invalid_argument);
+    CHECK(make_joint_units(robot, JointQuantity::Inertia)[0] == "kg m²");
+    std::filesystem::remove_all(folder);
+}
