@@ -44,6 +44,17 @@ TEST_CASE("Characters advance by 5 units, the degree sign and unknown ones are d
     CHECK(compute_text_width("") == 0.0);
     CHECK(compute_text_width("90\u00B0") ==
           Approx(3 * kStrokeAdvance - 1).epsilon(kRoundingTol));  // one glyph for °
-    CHECK(!make_text_strokes("\u00B0").empty());
+    // The degree sign is one closed ring at least half a digit wide and as tall as it is wide:
+    // a narrower one reads as a double quote at caption size.
+    const std::vector<StrokeLine> degree = make_text_strokes("\u00B0");
+    REQUIRE(degree.size() == 1);
+    CHECK(degree.front().front() == degree.front().back());
+    Eigen::Vector2d low = degree.front().front(), high = low;
+    for (const Eigen::Vector2d& p : degree.front()) {
+        low = low.cwiseMin(p);
+        high = high.cwiseMax(p);
+    }
+    CHECK(high.x() - low.x() >= 2.0);
+    CHECK(high.y() - low.y() == Approx(high.x() - low.x()).epsilon(kRoundingTol));
     CHECK(!make_text_strokes("#").empty());  // a box
 }
