@@ -465,13 +465,15 @@ ClosedFormCrossCheck step_closed_form_cross_check(Chapter& chapter, const Robot&
 
 // The picture: the four solutions side by side.
 nlohmann::json draw_ik_solutions_picture(const LessonCli& cli, const Robot& robot,
-                                         const PaulIkResult& result, int nearest) {
+                                         const Eigen::Matrix4d& goal, const PaulIkResult& result,
+                                         int nearest) {
     nlohmann::json figures = nlohmann::json::array();
     if (!cli.figures_enabled()) return figures;
     const std::string picture = cli.output_folder() + "/ik_solutions.png";
-    write_ik_solutions_picture(robot, result.solutions, nearest, picture);
+    write_ik_solutions_picture(robot, result.solutions, nearest, goal, picture);
     print_paragraph("\nPicture: " + picture +
-                    " (NS1..NS4 side by side, inadmissible ones greyed, the wrist enlarged)");
+                    " (NS1..NS4 side by side, inadmissible ones greyed, the goal frame drawn, the "
+                    "wrist enlarged)");
     figures.push_back(picture);
     return figures;
 }
@@ -550,7 +552,7 @@ int run(const LessonCli& cli, const MotionOptions& motion_options,
     if (is_course_robot(robot)) step_course_hand_table(chapter, robot, result);
     const ClosedFormCrossCheck cross_check =
         step_closed_form_cross_check(chapter, robot, goal, result, q_current);
-    const nlohmann::json figures = draw_ik_solutions_picture(cli, robot, result, nearest);
+    const nlohmann::json figures = draw_ik_solutions_picture(cli, robot, goal, result, nearest);
     chapter.take_away(
         "A spherical wrist splits the problem in two: the wrist centre fixes the arm's joints, "
         "R36 = R03ᵀ R the wrist's. Each split has two branches, so a goal has up to four "

@@ -7,12 +7,14 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "io/course_units.hpp"
 #include "io/number_text.hpp"
 #include "io/progress_bar.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/input_error.hpp"
+#include "math/tolerances.hpp"
 #include "render/animation_timing.hpp"
 #include "render/arrow_scale.hpp"
 #include "render/robot_renderer.hpp"
@@ -92,6 +94,26 @@ std::string describe_admissibility(const IkSolution& solution) {
     return verdict + " outside its range)";
 }
 
+// The goal frame as three arrows (x red, y green, z blue) `axis` long, named "goal".
+void add_goal_frame(Scene& scene, const Eigen::Matrix4d& goal, double axis) {
+    const Eigen::Vector3d origin = goal.topRightCorner<3, 1>();
+    const Eigen::Vector3d colours[3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
+    for (int k = 0; k < 3; ++k)
+        scene.add_arrow(origin, axis * goal.block<3, 1>(0, k), colours[k]).shaft_radius = 0.004;
+    scene.add_text(origin + Eigen::Vector3d(0, 0, 0.3 * axis), "goal");
+}
+
+// The earlier solution with the same arm joints (q1, q2, q3) as solution k, if any: the two
+// differ in the wrist alone, which the main view cannot show.
+std::optional<std::size_t> find_arm_twin(const std::vector<IkSolution>& solutions, std::size_t k) {
+    const Eigen::Index arm = std::min<Eigen::Index>(3, solutions[k].q.size());
+    for (std::size_t j = 0; j < k; ++j)
+        if ((solutions[j].q.head(arm) - solutions[k].q.head(arm)).cwiseAbs().maxCoeff() <
+            kKinematicsTol)
+            return j;
+    return std::nullopt;
+}
+
 }  // namespace
 
 RenderOptions make_ik_tile_options() {
@@ -102,7 +124,8 @@ RenderOptions make_ik_tile_options() {
 }
 
 void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution>& solutions,
-                                int chosen, const std::string& path, const RenderOptions& tile) {
+                                int chosen, const Eigen::Matrix4d& goal, const std::string& path,
+                                const RenderOptions& tile) {
     const RobotRenderer renderer(robot);
     std::vector<Scene> scenes;
     for (std::size_t k = 0; k < solutions.size(); ++k) {
@@ -112,6 +135,8 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
         Scene scene;
         scene.title = fmt::format("NS{}: {}\nq = {}", k + 1, verdict,
                                   format_short_joint_values(robot, solution.q));
+        if (const auto twin = find_arm_twin(solutions, k))
+            scene.title += fmt::format("\nNS{}'s arm, the wrist flipped: see the inset", *twin + 1);
         SceneRobot& shown = scene.add_robot(solution.q);
         shown.greyed = !solution.admissible;
         // The two wrist branches reach the same tool frame with the wrist turned the other way:
@@ -125,6 +150,8 @@ void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution
             std::max(0.05, 1.2 * reach);  // m: out of the meshes, in the inset
         scene.detail = SceneDetail{wrist, 1.8 * std::max(reach, shown.frame_axis_length),
                                    "the wrist: frames 4, 5 and t"};
+        // Longer than the tool frame's axes, so that both show where they coincide.
+        add_goal_frame(scene, goal, 1.6 * shown.frame_axis_length);
         scenes.push_back(scene);
     }
     write_png(path, renderer.render_tiled(scenes, 2, tile));
@@ -149,11 +176,7 @@ void write_numerical_ik_picture(const Robot& robot, const Eigen::VectorXd& q_sta
         shown.greyed = greyed;
         shown.show_tool_frame();
         shown.frame_axis_length = 0.6 * axis;
-        const Eigen::Vector3d origin = goal.topRightCorner<3, 1>();
-        const Eigen::Vector3d colours[3] = {{0.85, 0.1, 0.1}, {0.1, 0.6, 0.1}, {0.1, 0.2, 0.85}};
-        for (int k = 0; k < 3; ++k)
-            scene.add_arrow(origin, axis * goal.block<3, 1>(0, k), colours[k]).shaft_radius = 0.004;
-        scene.add_text(origin + Eigen::Vector3d(0, 0, 0.3 * axis), "goal");
+        add_goal_frame(scene, goal, axis);
         return scene;
     };
     const std::vector<Scene> scenes = {

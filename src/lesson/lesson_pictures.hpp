@@ -23,10 +23,11 @@ RenderOptions make_ik_tile_options();
 
 // Lesson 2: one tile per solution, two by two, through one camera, each titled "NS1:
 // admissible" or "NS3: inadmissible (q3 outside its range)" with its joint values; inadmissible
-// solutions greyed, the chosen one marked. Every tile shows the tool frame (the goal, the same in
-// all) and an inset of the wrist, where the wrist branches differ. `tile` sets each tile's size.
+// solutions greyed, the chosen one marked, a solution with an earlier one's arm titled as its
+// wrist flip. Every tile shows the goal frame (longer arrows) over the tool frame and an inset
+// of the wrist, where the wrist branches differ. `tile` sets each tile's size.
 void write_ik_solutions_picture(const Robot& robot, const std::vector<IkSolution>& solutions,
-                                int chosen, const std::string& path,
+                                int chosen, const Eigen::Matrix4d& goal, const std::string& path,
                                 const RenderOptions& tile = make_ik_tile_options());
 
 // Lesson 2 for a robot outside Paul's family: two tiles through one camera, the start of the
