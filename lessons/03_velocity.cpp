@@ -715,7 +715,7 @@ struct DrawnPicture {
 };
 
 DrawnPicture draw_tcp_velocity(LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
-                               const VelocityKinematics& now) {
+                               const Eigen::VectorXd& qd, const VelocityKinematics& now) {
     DrawnPicture drawn;
     if (!cli.figures_enabled()) return drawn;
     const std::string picture = cli.output_folder() + "/tcp_velocity.png";
@@ -723,7 +723,8 @@ DrawnPicture draw_tcp_velocity(LessonCli& cli, const Robot& robot, const Eigen::
         robot, q,
         {{"v", "the TCP's linear velocity", now.tcp.P_dot_0, "m/s", {0.0, 0.6, 0.6}, "teal"},
          {"ω", "its angular velocity", now.tcp.omega_0, "rad/s", {0.75, 0.1, 0.65}, "magenta"}},
-        "Lesson 3: the TCP's velocity, arrows from the TCP", picture);
+        "Lesson 3: the TCP's velocity, arrows from the TCP",
+        {"with dq/dt = " + format_short_joint_rates(robot, qd, 1)}, picture);
     print_paragraph(
         fmt::format("\nPicture: {} (the TCP's v drawn at {:g} m per m/s, ω at {:g} m per rad/s)",
                     picture, scales[0], scales[1]));
@@ -803,7 +804,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     results.singularities = step_singular_configurations(chapter, robot, state, now);
     results.course_notes = step_course_notes(chapter, robot, state, now);
     results.checked = step_cross_check(chapter, robot, state, now, results.inverse);
-    results.picture = draw_tcp_velocity(cli, robot, state.q, now);
+    results.picture = draw_tcp_velocity(cli, robot, state.q, state.qd, now);
     chapter.take_away(
         "Velocities add along the chain as matrices: W0i = W0,i-1 + L0i q̇i, one screw L0i per "
         "joint, and Ṁ0i = W0i M0i. The Jacobian's columns are those screws read at the tool, so "

@@ -332,6 +332,7 @@ struct DrawnPicture {
 };
 
 DrawnPicture draw_tcp_acceleration(LessonCli& cli, const Robot& robot, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                    const AccelerationKinematics& now) {
     DrawnPicture drawn;
     if (!cli.figures_enabled()) return drawn;
@@ -345,7 +346,10 @@ DrawnPicture draw_tcp_acceleration(LessonCli& cli, const Robot& robot, const Eig
           "rad/s²",
           {0.75, 0.1, 0.65},
           "magenta"}},
-        "Lesson 4: the TCP's acceleration, arrows from the TCP", picture);
+        "Lesson 4: the TCP's acceleration, arrows from the TCP",
+        {"with dq/dt = " + format_short_joint_rates(robot, qd, 1),
+         "and d²q/dt² = " + format_short_joint_rates(robot, qdd, 2)},
+        picture);
     print_paragraph(
         fmt::format("\nPicture: {} (the TCP's P̈ drawn at {:g} m per m/s², ω̇ at {:g} m per rad/s²)",
                     picture, scales[0], scales[1]));
@@ -422,7 +426,7 @@ int run(LessonCli& cli, const LessonStateTexts& texts, const Robot& robot) {
     results.course_notes = step_course_notes(chapter, robot, state, now);
     results.checked =
         step_cross_check(chapter, robot, state, now, results.course_route.gap, results.inverse);
-    results.picture = draw_tcp_acceleration(cli, robot, state.q, now);
+    results.picture = draw_tcp_acceleration(cli, robot, state.q, state.qd, state.qdd, now);
     chapter.take_away(
         "Accelerations need one more matrix per link: H0i = Ẇ0i + W0i², so M̈0i = H0i M0i. "
         "Adding a joint adds its own acceleration L0i q̈i, its centripetal part L0i² q̇i², and "

@@ -190,19 +190,35 @@ void write_numerical_ik_picture(const Robot& robot, const Eigen::VectorXd& q_sta
     write_png(path, renderer.render_tiled(scenes, 2, tile));
 }
 
+std::string format_short_joint_rates(const Robot& robot, const Eigen::VectorXd& rates, int order) {
+    const std::string per_second = order == 1 ? "/s" : "/s²";
+    std::string text = "(";
+    for (int i = 0; i < rates.size(); ++i) {
+        const JointType type = robot.joints[i].dh.type;
+        text += fmt::format("{}{:.{}f}{}{}", i ? ", " : "", to_course_units(type, rates[i]),
+                            type == JointType::Revolute ? 1 : 3, course_unit(type), per_second);
+    }
+    return text + ")";
+}
+
 std::vector<double> write_tcp_arrows_picture(const Robot& robot, const Eigen::VectorXd& q,
                                              const std::vector<TcpArrow>& arrows,
-                                             const std::string& title, const std::string& path,
+                                             const std::string& title,
+                                             const std::vector<std::string>& state_lines,
+                                             const std::string& path,
                                              const RenderOptions& options) {
     const RobotRenderer renderer(robot);
     Scene scene;
-    scene.add_robot(q);  // no triad: its red, green and blue axes would read as more arrows
+    // Frame 0 alone: the arrows' components are in it; a triad at the TCP would read as more
+    // arrows.
+    SceneRobot& shown = scene.add_robot(q).show_frames({0});
     scene.auto_detail = false;
     RenderOptions view = options;
     const Eigen::Vector3d P = tcp_of(robot, q);
     // Arrows up to 30% of the robot's size: long enough to read, short of hiding it.
     const Bounds robot_bounds = renderer.compute_scene_bounds(scene, view);
     const double target = 0.3 * (robot_bounds.hi - robot_bounds.lo).norm();
+    shown.frame_axis_length = 0.5 * target;  // out of the base's meshes, short of the arrows
     std::vector<double> scales;
     std::string legend = title;
     for (const TcpArrow& arrow : arrows) {
@@ -221,6 +237,7 @@ std::vector<double> write_tcp_arrows_picture(const Robot& robot, const Eigen::Ve
     }
     view.camera.azimuth_deg = choose_azimuth_showing_arrows(renderer, scene, view);
     legend += "\nat q = " + format_short_joint_values(robot, q);
+    for (const std::string& line : state_lines) legend += "\n" + line;
     if (view.camera.azimuth_deg != options.camera.azimuth_deg)
         legend += fmt::format(
             "\nseen from azimuth {:g}°: from the course's {:g}° an arrow "

@@ -51,15 +51,22 @@ struct TcpArrow {
     std::string colour_name = "red";
 };
 
-// The robot at q with each arrow from the TCP, each at its own round scale (arrow_scale.hpp: at
-// most 30% of the robot's bounding-box diagonal). The title's first line is `title`, the next
-// ones the legend: colour, quantity, magnitude and scale, q, and the azimuth when the course's
-// would hide an arrow (then the one from which the arrows show best). Returns the scales (m per
-// unit), one per arrow (0 for a zero vector, not drawn).
+// The robot at q with frame 0's triad (the directions the arrows are given in) and each arrow
+// from the TCP, each at its own round scale (arrow_scale.hpp: at most 30% of the robot's
+// bounding-box diagonal). The title's first line is `title`, the next ones the legend: colour,
+// quantity, magnitude and scale, q, the `state_lines` (the joint rates that give the arrows),
+// and the azimuth when the course's would hide an arrow (then the one from which the arrows
+// show best). Returns the scales (m per unit), one per arrow (0 for a zero vector, not drawn).
 std::vector<double> write_tcp_arrows_picture(const Robot& robot, const Eigen::VectorXd& q,
                                              const std::vector<TcpArrow>& arrows,
-                                             const std::string& title, const std::string& path,
+                                             const std::string& title,
+                                             const std::vector<std::string>& state_lines,
+                                             const std::string& path,
                                              const RenderOptions& options = {});
+
+// Joint rates for a picture's legend, in the course's units per second^order (the stroke font
+// has no dot accent): "(10.0°/s, 0.100 m/s, ...)" for order 1, "°/s²" and "m/s²" for order 2.
+std::string format_short_joint_rates(const Robot& robot, const Eigen::VectorXd& rates, int order);
 
 // Lesson 5: the robot at the first column of Q (n x samples, SI), drawn in colour, and at the
 // last, greyed, with the TCP's path through every column (forward kinematics) as a polyline,
