@@ -185,12 +185,33 @@ CourseRoute step_course_route(Chapter& chapter, const Robot& robot, const Lesson
     CourseRoute course{
         compute_motion_by_dh_derivatives(robot, now.poses, state.q, state.qd, state.qdd), 0.0};
     const DhDerivativeRoute& route = course.route;
-    std::vector<std::vector<std::string>> route_rows;
-    for (int i = 1; i <= robot.dof(); ++i) {
+    // Two examples teach the pattern: the first revolute and the first prismatic joint.
+    std::vector<int> examples;
+    for (const JointType type : {JointType::Revolute, JointType::Prismatic})
+        for (int i = 1; i <= robot.dof(); ++i)
+            if (robot.joints[i - 1].dh.type == type) {
+                examples.push_back(i);
+                break;
+            }
+    std::sort(examples.begin(), examples.end());
+    for (const int i : examples) {
+        std::cout << fmt::format(
+            "Joint {} ({}):\n", i,
+            robot.joints[i - 1].dh.type == JointType::Revolute ? "revolute" : "prismatic");
         print_matrix(fmt::format("Ṁ{}{}", i - 1, i), route.M_dot_im1_i[i]);
         std::cout << '\n';
         print_matrix(fmt::format("M̈{}{}", i - 1, i), route.M_ddot_im1_i[i]);
         std::cout << '\n';
+    }
+    print_paragraph(
+        "The other joints' matrices have the same form: a revolute joint's ∂M/∂q is the part of "
+        "M across the joint's axis, turned a further 90° about it (in the standard convention, "
+        "M's first two rows), so Ṁ = ∂M/∂q·q̇ and M̈ adds the second "
+        "derivative's q̇² term; a prismatic joint's ∂M/∂q is the joint's axis alone, in the fourth "
+        "column, so Ṁ holds q̇ times the axis and M̈ q̈ times it. The table carries every frame's "
+        "routes against each other:");
+    std::vector<std::vector<std::string>> route_rows;
+    for (int i = 1; i <= robot.dof(); ++i) {
         const double gap_W =
             max_abs(route.velocities.W_0[i].to_matrix() - now.velocities.W_0[i].to_matrix());
         const double gap_H =
