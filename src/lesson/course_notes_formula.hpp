@@ -24,6 +24,9 @@ struct SymbolicReadings {
     GiNaC::matrix printed, correct;     // of the same size (a scalar is 1x1)
     symbolic::ChainSymbols symbols;     // what they are written in (names and their definitions)
     std::vector<GiNaC::symbol> angles;  // the revolute variables, for Ci² + Si² = 1
+    // What the readings cover when it is less than the formula's numbers do ("the arm, links
+    // 1..3"); printed beside the difference. Empty: all of it.
+    std::string scope;
 };
 
 // Entry by entry, printed - correct with every named quantity replaced by its definition and
@@ -60,6 +63,7 @@ struct EvaluatedFormula {
     // The symbolic judgement, where the formula has one: it decides whether the slip shows.
     bool judged_symbolically = false;
     std::vector<std::string> symbolic_difference;  // compare_symbolically's; empty: identical
+    std::string symbolic_scope;                    // the readings' scope, empty: all of it
 };
 
 // The largest gap still read as round-off, relative to max(1, |correct value|).
@@ -75,7 +79,9 @@ EvaluatedFormula evaluate_course_notes_formula(const CourseNotesFormula<State>& 
     e.slip = f.slip;
     if (f.symbolic) {
         e.judged_symbolically = true;
-        e.symbolic_difference = compare_symbolically(f.symbolic());
+        const SymbolicReadings readings = f.symbolic();
+        e.symbolic_difference = compare_symbolically(readings);
+        e.symbolic_scope = readings.scope;
     }
     if (!f.printed_value) {
         e.agrees = e.judged_symbolically ? e.symbolic_difference.empty() : f.slip.empty();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "lesson/course_notes_part5.hpp"
 
+#include <fmt/format.h>
+
 #include "dynamics/energy.hpp"
 #include "dynamics/equivalent_inertia.hpp"
 #include "dynamics/inverse_dynamics.hpp"
@@ -120,6 +122,94 @@ SymbolicReadings f_vector_readings(const Robot& robot) {
     }
     readings.symbols = poses.symbols;
     readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    return readings;
+}
+
+// Gravity's acceleration matrix Hg (g in the fourth column, frame 0), as an expression.
+GiNaC::matrix make_symbolic_gravity_matrix(const Robot& robot) {
+    GiNaC::matrix Hg(4, 4);
+    for (unsigned r = 0; r < 3; ++r)
+        Hg(r, 3) = symbolic::make_exact_number(robot.gravity_in_0[static_cast<Eigen::Index>(r)]);
+    return Hg;
+}
+
+// skew{A} = A - Aᵀ of an expression matrix.
+GiNaC::matrix skew_symbolic(const GiNaC::matrix& A) { return A.sub(A.transpose()); }
+
+// Link k = min(2, n), the first link a joint lifts: where the next two readings are judged.
+int chosen_link(const Robot& robot) { return std::min(2, robot.dof()); }
+
+// The weight's term of link k's action: the summary's -skew(Hg·Ik(0)) against the equilibrium's
+// +skew{Hg Ik(0)}, Ik(0) = M0k Ik(k) M0kᵀ with Ik(k) named (m2, xG2, ...).
+SymbolicReadings weight_term_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int k = chosen_link(robot);
+    const GiNaC::matrix J_k = symbolic::make_named_pseudo_inertia(std::to_string(k)).J;
+    const GiNaC::matrix J_0_k = poses.M_0[k].mul(J_k).mul(poses.M_0[k].transpose());
+    const GiNaC::matrix weight = skew_symbolic(make_symbolic_gravity_matrix(robot).mul(J_0_k));
+    SymbolicReadings readings;
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.printed = weight.mul_scalar(-1);
+    readings.correct = weight;
+    readings.scope = fmt::format("link {}'s weight term", k);
+    return readings;
+}
+
+// Gravity seen from link k and carried back by the printed rule, M0k · Hg(k) · M0kᵀ with
+// Hg(k) = Mk0 Hg M0k, against Hg itself (an acceleration matrix turns back with M0k⁻¹).
+SymbolicReadings gravity_frame_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const GiNaC::matrix& M_0_k = poses.M_0[chosen_link(robot)];
+    const GiNaC::matrix Hg = make_symbolic_gravity_matrix(robot);
+    const GiNaC::matrix Hg_in_k = symbolic::invert_rigid(M_0_k).mul(Hg).mul(M_0_k);
+    SymbolicReadings readings;
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.printed = M_0_k.mul(Hg_in_k).mul(M_0_k.transpose());
+    readings.correct = Hg;
+    readings.scope = fmt::format("seen from link {}", chosen_link(robot));
+    return readings;
+}
+
+// The arm's mass matrix (joints and links 1..3, the robot's numbers) by the first printing,
+// trace{Li Îh Liᵀ}, and by the block diagram's trace{Li Îh Ljᵀ}, h = max(i, j); L0i the screw
+// of joint i in frame 0 (axis z(i-1) in the standard convention, z(i) in the modified one).
+SymbolicReadings mass_matrix_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int arm = std::min(3, robot.dof());
+    std::vector<GiNaC::matrix> L(arm + 1, GiNaC::matrix(4, 4)), J_hat(arm + 2, GiNaC::matrix(4, 4));
+    for (int i = 1; i <= arm; ++i) {
+        GiNaC::matrix local(4, 4);
+        if (robot.joints[i - 1].dh.type == JointType::Revolute) {
+            local(0, 1) = -1;
+            local(1, 0) = 1;
+        } else {
+            local(2, 3) = 1;
+        }
+        const GiNaC::matrix& M_axis =
+            poses.M_0[robot.convention == DhConvention::Standard ? i - 1 : i];
+        L[i] = M_axis.mul(local).mul(symbolic::invert_rigid(M_axis));
+    }
+    for (int i = arm; i >= 1; --i) {
+        const GiNaC::matrix J_i = symbolic::make_pseudo_inertia(make_link_inertia(robot, i));
+        J_hat[i] = J_hat[i + 1].add(poses.M_0[i].mul(J_i).mul(poses.M_0[i].transpose()));
+    }
+    SymbolicReadings readings;
+    readings.printed = GiNaC::matrix(arm, arm);
+    readings.correct = GiNaC::matrix(arm, arm);
+    for (int i = 1; i <= arm; ++i)
+        for (int j = 1; j <= arm; ++j) {
+            const GiNaC::matrix& I_h = J_hat[std::max(i, j)];
+            readings.printed(i - 1, j - 1) = L[i].mul(I_h).mul(L[i].transpose()).trace();
+            readings.correct(i - 1, j - 1) = L[i].mul(I_h).mul(L[j].transpose()).trace();
+        }
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.scope = fmt::format("the arm: joints and links 1..{}", arm);
     return readings;
 }
 
@@ -249,6 +339,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_mass_matrix(robot, s.screws, compute_composite_pseudo_inertias(s.J_0));
          }});
+    formulas.back().symbolic = [robot] { return mass_matrix_readings(robot); };
     formulas.push_back(
         {"mass matrix (block diagram)", "mij = trace{Li Îh Ljᵀ}, Îi = Σ_{j≥i} Ij", "the same", "",
          [n](const Part5State& s) -> Eigen::MatrixXd {
@@ -308,6 +399,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& r
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return stack(library_action_matrices(robot, s), 1);
          }});
+    formulas.back().symbolic = [robot] { return weight_term_readings(robot); };
     formulas.push_back(
         {"joint actions", "φi = -Φ*i • L(i-1,i), pseudo-scalar product", "φi = -Φ*i • L0i", "",
          [robot, n](const Part5State& s) -> Eigen::MatrixXd {
@@ -360,6 +452,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
          [robot](const Part5State&) -> Eigen::MatrixXd {
              return make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
          }});
+    formulas.back().symbolic = [robot] { return gravity_frame_readings(robot); };
     formulas.push_back(
         {"equivalent inertia", "prismatic: Σ_{j>i} Ixx(i,j) + Iyy(i,j); revolute: Σ_{j>i} m(i,j)",
          "revolute: Σ Ixx + Iyy (= Jzz about the axis); prismatic: Σ m",

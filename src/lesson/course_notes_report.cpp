@@ -40,14 +40,21 @@ nlohmann::json value_json(const EvaluatedFormula& f, const Eigen::MatrixXd& valu
     return to_json_rows(value);
 }
 
-// "  symbolically, printed - correct = ..." per differing entry, wrapped at 96 columns.
+// "  symbolically, printed - correct: ..." for a scalar; for a matrix the label once and one
+// line per differing entry ("    (1,2): ..."), each wrapped at 96 columns.
 std::string describe_symbolic_difference(const EvaluatedFormula& f) {
-    std::string text;
-    for (const std::string& entry : f.symbolic_difference) {
-        const std::string label = "  symbolically, printed - correct: ";
-        text +=
-            (text.empty() ? "" : "\n") + label + wrap_expression(entry, 96 - label.size(), 96, 6);
-    }
+    const std::string label = "  symbolically" +
+                              (f.symbolic_scope.empty() ? "" : " (" + f.symbolic_scope + ")") +
+                              ", printed - correct:";
+    const bool scalar =
+        f.symbolic_difference.size() == 1 && f.symbolic_difference.front().rfind("(", 0) != 0;
+    if (scalar)
+        return label + " " +
+               wrap_expression(f.symbolic_difference.front(), 96 - label.size() - 1, 96, 6);
+    std::string text = label;
+    const std::string indent = "    ";
+    for (const std::string& entry : f.symbolic_difference)
+        text += "\n" + indent + wrap_expression(entry, 96 - indent.size(), 96, 8);
     return text;
 }
 

@@ -129,7 +129,7 @@ TEST_CASE("At Qin, where h = w, the notes' M12 slip is reported symbolically",
     const std::string text = out.str();
     CAPTURE(text);
     CHECK_THAT(text, Contains("Course notes, Part 1, M12"));
-    CHECK_THAT(text, Contains("printed - correct: (3,4): -h + w"));
+    CHECK_THAT(text, Contains("printed - correct:\n    (3,4): -h + w"));
     bool listed = false;
     for (const nlohmann::json& entry : json)
         if (entry.at("name") == "M12") listed = entry.at("symbolic_difference").size() == 1;

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <map>
 
 #include "dynamics/energy.hpp"
+#include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
 #include "io/robot_file.hpp"
 #include "lesson/course_notes_report.hpp"
@@ -150,5 +152,81 @@ TEST_CASE("Course notes Part 5: the summary's kinetic energy is -E, so printed -
         CAPTURE(k);
         CHECK(symbolic::evaluate(gap, readings.symbols, q, values_by_name(gap, values)) ==
               Approx(-2.0 * E1).margin(kDynamicsTol * std::max(1.0, E1)));
+    }
+}
+
+namespace {
+
+// printed - correct of a reading, evaluated entry by entry at q with the named values.
+Eigen::MatrixXd evaluate_gap(const SymbolicReadings& readings, const Eigen::VectorXd& q,
+                             const std::map<std::string, double>& values) {
+    Eigen::MatrixXd gap(readings.printed.rows(), readings.printed.cols());
+    for (unsigned r = 0; r < readings.printed.rows(); ++r)
+        for (unsigned c = 0; c < readings.printed.cols(); ++c) {
+            const GiNaC::ex e = readings.printed(r, c) - readings.correct(r, c);
+            gap(r, c) = symbolic::evaluate(e, readings.symbols, q, values_by_name(e, values));
+        }
+    return gap;
+}
+
+// Link k's named inertia symbols (m2, xG2, ...) with the robot's numbers.
+std::map<std::string, double> named_inertia_values(const Robot& robot, int k) {
+    std::map<std::string, double> values;
+    const symbolic::NamedPseudoInertia named =
+        symbolic::make_named_pseudo_inertia(std::to_string(k));
+    for (const auto& [symbol, value] : named.values_of(make_link_inertia(robot, k)))
+        values[GiNaC::ex_to<GiNaC::symbol>(symbol).get_name()] =
+            GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(value)).to_double();
+    return values;
+}
+
+Eigen::Matrix4d skew_of(const Eigen::Matrix4d& A) { return A - A.transpose(); }
+
+}  // namespace
+
+TEST_CASE(
+    "Course notes Part 5: the weight's sign, gravity's frame change and the first mass "
+    "matrix, symbol by symbol and held to the numbers",
+    "[course_notes]") {
+    const Robot robot = load_default_robot();
+    const auto formulas = course_notes_part5_dynamics(robot);
+    const SymbolicReadings weight = formula_named(formulas, "the weight in the summary").symbolic();
+    const SymbolicReadings gravity =
+        formula_named(formulas, "gravity's acceleration matrix").symbolic();
+    const SymbolicReadings mass =
+        formula_named(formulas, "mass matrix (first printing)").symbolic();
+    CHECK_FALSE(compare_symbolically(weight).empty());
+    CHECK_FALSE(compare_symbolically(gravity).empty());
+    CHECK_FALSE(compare_symbolically(mass).empty());
+    const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
+    const std::map<std::string, double> link_2 = named_inertia_values(robot, 2);
+    test::RandomStates random(517);
+    for (int k = 0; k < 20; ++k) {
+        CAPTURE(k);
+        const Eigen::VectorXd q = random.configuration(robot);
+        const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.dof());
+        const Part5State s = make_part5_state(robot, q, rest, rest);
+        // -skew(Hg I2) - skew(Hg I2): twice the weight's term, with the wrong sign.
+        const Eigen::Matrix4d weight_gap = -2.0 * skew_of(Hg * s.J_in_0[2]);
+        CHECK((evaluate_gap(weight, q, link_2) - weight_gap).cwiseAbs().maxCoeff() <=
+              kDynamicsTol * std::max(1.0, weight_gap.cwiseAbs().maxCoeff()));
+        // M02 (M20 Hg M02) M02ᵀ - Hg.
+        const Eigen::Matrix4d M_0_2 = s.poses.M_0[2].to_matrix();
+        const Eigen::Matrix4d gravity_gap =
+            M_0_2 * (M_0_2.inverse() * Hg * M_0_2) * M_0_2.transpose() - Hg;
+        CHECK((evaluate_gap(gravity, q, {}) - gravity_gap).cwiseAbs().maxCoeff() <=
+              kDynamicsTol * std::max(1.0, gravity_gap.cwiseAbs().maxCoeff()));
+        // trace{Li Îh Liᵀ} - trace{Li Îh Ljᵀ} over the arm's links 1..3.
+        Eigen::Matrix3d mass_gap;
+        for (int i = 1; i <= 3; ++i)
+            for (int j = 1; j <= 3; ++j) {
+                Eigen::Matrix4d I_hat = Eigen::Matrix4d::Zero();
+                for (int h = std::max(i, j); h <= 3; ++h) I_hat += s.J_in_0[h];
+                const Eigen::Matrix4d L_i = s.screws.L_0[i].to_matrix();
+                const Eigen::Matrix4d L_j = s.screws.L_0[j].to_matrix();
+                mass_gap(i - 1, j - 1) = (L_i * I_hat * (L_i - L_j).transpose()).trace();
+            }
+        CHECK((evaluate_gap(mass, q, {}) - mass_gap).cwiseAbs().maxCoeff() <=
+              kDynamicsTol * std::max(1.0, mass_gap.cwiseAbs().maxCoeff()));
     }
 }
