@@ -213,6 +213,38 @@ SymbolicReadings mass_matrix_readings(const Robot& robot) {
     return readings;
 }
 
+// The arm's equivalent inertias (joints and links 1..3, the robot's numbers) with the notes'
+// labels, Ixx + Iyy for a prismatic joint and the mass for a revolute one, against the right
+// ones: each link k ≥ i in the frame of joint i's axis (frame i-1, standard DH), I(i-1,k) =
+// M(i-1,k) Ik M(i-1,k)ᵀ, summed.
+SymbolicReadings equivalent_inertia_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int arm = std::min(3, robot.dof());
+    SymbolicReadings readings;
+    readings.printed = GiNaC::matrix(static_cast<unsigned>(arm), 1);
+    readings.correct = GiNaC::matrix(static_cast<unsigned>(arm), 1);
+    for (int i = 1; i <= arm; ++i) {
+        const GiNaC::matrix M_i_0 = symbolic::invert_rigid(poses.M_0[i - 1]);
+        GiNaC::ex across = 0, mass = 0;  // Ixx + Iyy about the axis, and m
+        for (int k = i; k <= arm; ++k) {
+            const GiNaC::matrix M_ik = M_i_0.mul(poses.M_0[k]);
+            const GiNaC::matrix I_ik =
+                M_ik.mul(symbolic::make_pseudo_inertia(make_link_inertia(robot, k)))
+                    .mul(M_ik.transpose());
+            across += I_ik(0, 0) + I_ik(1, 1);
+            mass += I_ik(3, 3);
+        }
+        const bool revolute = robot.joints[i - 1].dh.type == JointType::Revolute;
+        readings.printed(static_cast<unsigned>(i - 1), 0) = revolute ? mass : across;
+        readings.correct(static_cast<unsigned>(i - 1), 0) = revolute ? across : mass;
+    }
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.scope = fmt::format("the arm: joints and links 1..{}", arm);
+    return readings;
+}
+
 // Ĵi = Σ_{j ≥ i} J0j, and H*j = H0j at q̈ = 0 (the velocity products alone).
 std::vector<Eigen::Matrix4d> velocity_product_accelerations(const Part5State& s) {
     const Eigen::VectorXd no_qdd = Eigen::VectorXd::Zero(s.q.size());
@@ -475,6 +507,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_equivalent_inertias(robot, s.poses, false);
          }});
+    formulas.back().symbolic = [robot] { return equivalent_inertia_readings(robot); };
     return formulas;
 }
 

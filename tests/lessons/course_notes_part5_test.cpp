@@ -198,6 +198,10 @@ TEST_CASE(
     CHECK_FALSE(compare_symbolically(weight).empty());
     CHECK_FALSE(compare_symbolically(gravity).empty());
     CHECK_FALSE(compare_symbolically(mass).empty());
+    // The equivalent inertias, labels swapped; the right ones are the arm's M's diagonal
+    // (checked at the random states below: each reading has symbols of its own).
+    const SymbolicReadings equivalent = formula_named(formulas, "equivalent inertia").symbolic();
+    CHECK(compare_symbolically(equivalent).size() == 3);
     const Eigen::Matrix4d Hg = make_gravity_acceleration_matrix(robot.gravity_in_0).to_matrix();
     const std::map<std::string, double> link_2 = named_inertia_values(robot, 2);
     test::RandomStates random(517);
@@ -228,5 +232,8 @@ TEST_CASE(
             }
         CHECK((evaluate_gap(mass, q, {}) - mass_gap).cwiseAbs().maxCoeff() <=
               kDynamicsTol * std::max(1.0, mass_gap.cwiseAbs().maxCoeff()));
+        const Eigen::MatrixXd arm_M = symbolic::evaluate(mass.correct, mass.symbols, q);
+        const Eigen::MatrixXd right = symbolic::evaluate(equivalent.correct, equivalent.symbols, q);
+        CHECK((right - arm_M.diagonal()).cwiseAbs().maxCoeff() <= kDynamicsTol * arm_M.norm());
     }
 }
