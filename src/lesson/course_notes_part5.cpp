@@ -174,15 +174,15 @@ SymbolicReadings gravity_frame_readings(const Robot& robot) {
     return readings;
 }
 
-// The arm's mass matrix (joints and links 1..3, the robot's numbers) by the first printing,
-// trace{Li Îh Liᵀ}, and by the block diagram's trace{Li Îh Ljᵀ}, h = max(i, j); L0i the screw
-// of joint i in frame 0 (axis z(i-1) in the standard convention, z(i) in the modified one).
-SymbolicReadings mass_matrix_readings(const Robot& robot) {
-    const symbolic::SymbolicChainPoses poses =
-        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
-    const int arm = std::min(3, robot.dof());
-    std::vector<GiNaC::matrix> L(arm + 1, GiNaC::matrix(4, 4)), J_hat(arm + 2, GiNaC::matrix(4, 4));
-    for (int i = 1; i <= arm; ++i) {
+// The notes' mass matrix in frame 0 for joints 1..3 with links 1..`last_link` (the robot's
+// numbers): mij = trace{L0i Îh L0jᵀ}, h = max(i, j), Îh = Σ_{h ≤ k ≤ last_link} I0k, or with
+// L0i twice (`first_printing`).
+// The screws L0i of joints 1..count in frame 0, L[0] zero: the joint's screw in the frame of
+// its axis (frame i-1 in the standard convention, i in the modified one) carried to frame 0.
+std::vector<GiNaC::matrix> make_screws_in_0(const Robot& robot,
+                                            const symbolic::SymbolicChainPoses& poses, int count) {
+    std::vector<GiNaC::matrix> L(count + 1, GiNaC::matrix(4, 4));
+    for (int i = 1; i <= count; ++i) {
         GiNaC::matrix local(4, 4);
         if (robot.joints[i - 1].dh.type == JointType::Revolute) {
             local(0, 1) = -1;
@@ -194,22 +194,86 @@ SymbolicReadings mass_matrix_readings(const Robot& robot) {
             poses.M_0[robot.convention == DhConvention::Standard ? i - 1 : i];
         L[i] = M_axis.mul(local).mul(symbolic::invert_rigid(M_axis));
     }
-    for (int i = arm; i >= 1; --i) {
-        const GiNaC::matrix J_i = symbolic::make_pseudo_inertia(make_link_inertia(robot, i));
-        J_hat[i] = J_hat[i + 1].add(poses.M_0[i].mul(J_i).mul(poses.M_0[i].transpose()));
+    return L;
+}
+
+GiNaC::matrix notes_mass_matrix(const Robot& robot, const symbolic::SymbolicChainPoses& poses,
+                                int last_link, bool first_printing) {
+    const int arm = std::min(3, robot.dof());
+    const std::vector<GiNaC::matrix> L = make_screws_in_0(robot, poses, arm);
+    std::vector<GiNaC::matrix> J_hat(last_link + 2, GiNaC::matrix(4, 4));
+    for (int k = last_link; k >= 1; --k) {
+        const GiNaC::matrix J_k = symbolic::make_pseudo_inertia(make_link_inertia(robot, k));
+        J_hat[k] = J_hat[k + 1].add(poses.M_0[k].mul(J_k).mul(poses.M_0[k].transpose()));
     }
-    SymbolicReadings readings;
-    readings.printed = GiNaC::matrix(arm, arm);
-    readings.correct = GiNaC::matrix(arm, arm);
+    GiNaC::matrix M(arm, arm);
     for (int i = 1; i <= arm; ++i)
-        for (int j = 1; j <= arm; ++j) {
-            const GiNaC::matrix& I_h = J_hat[std::max(i, j)];
-            readings.printed(i - 1, j - 1) = L[i].mul(I_h).mul(L[i].transpose()).trace();
-            readings.correct(i - 1, j - 1) = L[i].mul(I_h).mul(L[j].transpose()).trace();
-        }
+        for (int j = 1; j <= arm; ++j)
+            M(i - 1, j - 1) = L[i].mul(J_hat[std::max(i, j)])
+                                  .mul((first_printing ? L[i] : L[j]).transpose())
+                                  .trace();
+    return M;
+}
+
+// The first printing, trace{Li Îh Liᵀ}, against the block diagram's trace{Li Îh Ljᵀ}, for the
+// arm: joints and links 1..3.
+SymbolicReadings mass_matrix_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int arm = std::min(3, robot.dof());
+    SymbolicReadings readings;
+    readings.printed = notes_mass_matrix(robot, poses, arm, true);
+    readings.correct = notes_mass_matrix(robot, poses, arm, false);
     readings.symbols = poses.symbols;
     readings.angles = symbolic::revolute_variables(robot, poses.symbols);
     readings.scope = fmt::format("the arm: joints and links 1..{}", arm);
+    return readings;
+}
+
+// The block diagram's M in frame 0 (every link) against the symbolic dynamics' M, a second
+// route (screws and pseudo-inertias in each link's frame), for joints 1..3.
+SymbolicReadings block_diagram_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int arm = std::min(3, robot.dof());
+    const symbolic::SymbolicJointSpaceDynamics dynamics =
+        symbolic::compute_symbolic_joint_space_dynamics(robot, poses, false);
+    SymbolicReadings readings;
+    readings.printed = notes_mass_matrix(robot, poses, robot.dof(), false);
+    readings.correct = symbolic::leading_block(dynamics.M, arm, arm);
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.scope = fmt::format("joints 1..{}", arm);
+    return readings;
+}
+
+// Link 3's velocity-product acceleration (the arm's last) as the notes print it, Σ_{h≤3} L²h q̇h²
+// + 2 Σ_{r≤3} Σ_{s<r} Ls Lr q̇s q̇r, against its derivation at q̈ = 0: H = Ẇ + W² with
+// W = Σ Lh q̇h and each screw turning with the joints before it, L̇r = Σ_{s<r} (Ls Lr - Lr Ls) q̇s.
+SymbolicReadings velocity_product_readings(const Robot& robot) {
+    const symbolic::SymbolicChainPoses poses =
+        symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
+    const int arm = std::min(3, robot.dof());
+    const std::vector<GiNaC::matrix> L = make_screws_in_0(robot, poses, arm);
+    std::vector<GiNaC::symbol> qd;
+    for (int i = 1; i <= arm; ++i)
+        qd.emplace_back("qd" + std::to_string(i), "\\dot{q}_{" + std::to_string(i) + "}");
+    GiNaC::matrix printed(4, 4), W(4, 4), W_dot(4, 4);
+    for (int r = 1; r <= arm; ++r) {
+        printed = printed.add(L[r].mul(L[r]).mul_scalar(GiNaC::pow(qd[r - 1], 2)));
+        W = W.add(L[r].mul_scalar(qd[r - 1]));
+        for (int s = 1; s < r; ++s) {
+            const GiNaC::ex rates = qd[s - 1] * qd[r - 1];
+            printed = printed.add(L[s].mul(L[r]).mul_scalar(2 * rates));
+            W_dot = W_dot.add(L[s].mul(L[r]).sub(L[r].mul(L[s])).mul_scalar(rates));
+        }
+    }
+    SymbolicReadings readings;
+    readings.printed = printed;
+    readings.correct = W_dot.add(W.mul(W));
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.scope = fmt::format("H*{} of joints 1..{}", arm, arm);
     return readings;
 }
 
@@ -388,6 +452,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
          [robot](const Part5State& s) -> Eigen::MatrixXd {
              return compute_mass_matrix(robot, s.screws, compute_composite_pseudo_inertias(s.J_0));
          }});
+    formulas.back().symbolic = [robot] { return block_diagram_readings(robot); };
     return formulas;
 }
 
@@ -403,6 +468,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_action_formulas(const Robot& r
                         [](const Part5State& s) -> Eigen::MatrixXd {
                             return stack(velocity_product_accelerations(s), 1);
                         }});
+    formulas.back().symbolic = [robot] { return velocity_product_readings(robot); };
     formulas.push_back(
         {"the F vector", "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} + Σ_{j≥i} trace{Li Ij H*jᵀ}",
          "fi = φi + (Σ_{j≥i} Φ̃j)•Li + trace{Li Îi Hgᵀ} - Σ_{j≥i} trace{Li Ij H*jᵀ}",

@@ -237,3 +237,36 @@ TEST_CASE(
         CHECK((right - arm_M.diagonal()).cwiseAbs().maxCoeff() <= kDynamicsTol * arm_M.norm());
     }
 }
+
+TEST_CASE(
+    "Course notes Part 5: the block diagram's M and the printed H* are right in symbols, "
+    "and H*'s derivation is held to the numbers",
+    "[course_notes]") {
+    const Robot robot = load_default_robot();
+    const auto formulas = course_notes_part5_dynamics(robot);
+    CHECK(compare_symbolically(formula_named(formulas, "mass matrix (block diagram)").symbolic())
+              .empty());
+    const SymbolicReadings H_star =
+        formula_named(formulas, "velocity-product accelerations").symbolic();
+    CHECK(compare_symbolically(H_star).empty());
+    test::RandomStates random(518);
+    for (int k = 0; k < 20; ++k) {
+        CAPTURE(k);
+        const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
+        const Eigen::VectorXd rest = Eigen::VectorXd::Zero(robot.dof());
+        std::map<std::string, double> rates;
+        for (int i = 0; i < 3; ++i) rates["qd" + std::to_string(i + 1)] = qd[i];
+        // H03 at q̈ = 0 (the numeric W/H recursion) against the derivation, printed and right
+        // alike (their difference is zero above).
+        const Part5State s = make_part5_state(robot, q, qd, rest);
+        const Eigen::Matrix4d expected = s.accelerations.H_0[3].to_matrix();
+        Eigen::Matrix4d derived;
+        for (unsigned r = 0; r < 4; ++r)
+            for (unsigned c = 0; c < 4; ++c) {
+                const GiNaC::ex e = H_star.correct(r, c);
+                derived(r, c) = symbolic::evaluate(e, H_star.symbols, q, values_by_name(e, rates));
+            }
+        CHECK((derived - expected).cwiseAbs().maxCoeff() <=
+              kKinematicsTol * std::max(1.0, expected.cwiseAbs().maxCoeff()));
+    }
+}
