@@ -14,6 +14,7 @@
 #include "math/homogeneous.hpp"
 #include "math/matrix_operators.hpp"
 #include "math/matrix_views.hpp"
+#include "symbolic/symbolic_actions.hpp"
 #include "symbolic/symbolic_chain.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
 #include "symbolic/trig_simplify.hpp"
@@ -125,17 +126,6 @@ SymbolicReadings f_vector_readings(const Robot& robot) {
     return readings;
 }
 
-// Gravity's acceleration matrix Hg (g in the fourth column, frame 0), as an expression.
-GiNaC::matrix make_symbolic_gravity_matrix(const Robot& robot) {
-    GiNaC::matrix Hg(4, 4);
-    for (unsigned r = 0; r < 3; ++r)
-        Hg(r, 3) = symbolic::make_exact_number(robot.gravity_in_0[static_cast<Eigen::Index>(r)]);
-    return Hg;
-}
-
-// skew{A} = A - Aᵀ of an expression matrix.
-GiNaC::matrix skew_symbolic(const GiNaC::matrix& A) { return A.sub(A.transpose()); }
-
 // Link k = min(2, n), the first link a joint lifts: where the next two readings are judged.
 int chosen_link(const Robot& robot) { return std::min(2, robot.dof()); }
 
@@ -145,9 +135,8 @@ SymbolicReadings weight_term_readings(const Robot& robot) {
     const symbolic::SymbolicChainPoses poses =
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     const int k = chosen_link(robot);
-    const GiNaC::matrix J_k = symbolic::make_named_pseudo_inertia(std::to_string(k)).J;
-    const GiNaC::matrix J_0_k = poses.M_0[k].mul(J_k).mul(poses.M_0[k].transpose());
-    const GiNaC::matrix weight = skew_symbolic(make_symbolic_gravity_matrix(robot).mul(J_0_k));
+    const GiNaC::matrix weight = symbolic::compute_symbolic_gravity_action(
+        robot, poses, k, symbolic::make_named_pseudo_inertia(std::to_string(k)).J);
     SymbolicReadings readings;
     readings.symbols = poses.symbols;
     readings.angles = symbolic::revolute_variables(robot, poses.symbols);
@@ -163,7 +152,8 @@ SymbolicReadings gravity_frame_readings(const Robot& robot) {
     const symbolic::SymbolicChainPoses poses =
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     const GiNaC::matrix& M_0_k = poses.M_0[chosen_link(robot)];
-    const GiNaC::matrix Hg = make_symbolic_gravity_matrix(robot);
+    const GiNaC::matrix Hg =
+        symbolic::make_symbolic_gravity_acceleration_matrix(robot.gravity_in_0);
     const GiNaC::matrix Hg_in_k = symbolic::invert_rigid(M_0_k).mul(Hg).mul(M_0_k);
     SymbolicReadings readings;
     readings.symbols = poses.symbols;
