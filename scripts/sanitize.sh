@@ -6,6 +6,9 @@
 # our assertions kept on), builds everything and runs ctest. Every sanitizer report, also one from a lesson a test runs as a child process, is written
 # to build-asan/sanitizer-logs/ and fails the run. Leaks inside third-party libraries (Mesa's
 # llvmpipe, Simbody) are suppressed in scripts/lsan.supp, never one in robomech's own code.
+# The tests that build, install or read the sources rather than run robomech's code (architecture/,
+# install/, habits/) are left out: the first ctest run of scripts/test.sh has run them, and under
+# the sanitizer they would only rebuild the same things slower.
 # Usage: bash scripts/sanitize.sh [ctest arguments, e.g. -R lesson]
 set -euo pipefail
 
@@ -28,7 +31,8 @@ export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:strict_init_order=1:log_path
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan"
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
 status=0
-ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1500 "$@" || status=$?
+ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 1500 \
+    -E '^(architecture|install|habits)/' "$@" || status=$?
 finished=$(date +%s)
 
 if compgen -G "$logs/*" >/dev/null; then
