@@ -156,7 +156,7 @@ std::vector<std::string> read_y_ranges(const std::string& script) {
 
 }  // namespace
 
-TEST_CASE("Joints of one unit share a y range; a flat panel is drawn flat; levels and marks",
+TEST_CASE("Joints of one unit share a y range, a flat panel is drawn flat, levels and marks show",
           "[figures]") {
     const Robot robot = load_default_robot();
     const Samples s = make_samples(6);
