@@ -82,6 +82,19 @@ SymbolicReadings pseudo_inertia_readings() {
     return readings;
 }
 
+// The two readings in the chain's symbols, their angles for Ci² + Si² = 1, and their scope.
+SymbolicReadings make_readings(const Robot& robot, const symbolic::SymbolicChainPoses& poses,
+                               const GiNaC::matrix& printed, const GiNaC::matrix& correct,
+                               const std::string& scope = "") {
+    SymbolicReadings readings;
+    readings.printed = printed;
+    readings.correct = correct;
+    readings.symbols = poses.symbols;
+    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
+    readings.scope = scope;
+    return readings;
+}
+
 // Link 1's kinetic energy as the summary prints it (Wi0ᵀ = -W0iᵀ) and as the main text does:
 // W01 = L01 q̇1 (joint 1 turns about z0), I1(0) = M01 I1(1) M01ᵀ with I1(1) named (m1, xG1, ...).
 SymbolicReadings kinetic_energy_readings(const Robot& robot) {
@@ -96,12 +109,7 @@ SymbolicReadings kinetic_energy_readings(const Robot& robot) {
         return GiNaC::matrix(
             1, 1, GiNaC::lst{GiNaC::numeric(1, 2) * W.mul(J_0_1).mul(right.transpose()).trace()});
     };
-    SymbolicReadings readings;
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.printed = energy(W.mul_scalar(-1));
-    readings.correct = energy(W);
-    return readings;
+    return make_readings(robot, poses, energy(W.mul_scalar(-1)), energy(W));
 }
 
 // The first three joints' F with the velocity-product sum added, as printed, and taken away, as
@@ -114,16 +122,12 @@ SymbolicReadings f_vector_readings(const Robot& robot) {
     const symbolic::SymbolicJointSpaceDynamics dynamics =
         symbolic::compute_symbolic_joint_space_dynamics(robot, poses, false);
     const unsigned rows = static_cast<unsigned>(std::min(3, robot.dof()));
-    SymbolicReadings readings;
-    readings.printed = GiNaC::matrix(rows, 1);
-    readings.correct = GiNaC::matrix(rows, 1);
+    GiNaC::matrix printed(rows, 1), correct(rows, 1);
     for (unsigned r = 0; r < rows; ++r) {
-        readings.printed(r, 0) = dynamics.c(r, 0) - dynamics.g(r, 0);
-        readings.correct(r, 0) = dynamics.F(r, 0);
+        printed(r, 0) = dynamics.c(r, 0) - dynamics.g(r, 0);
+        correct(r, 0) = dynamics.F(r, 0);
     }
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    return readings;
+    return make_readings(robot, poses, printed, correct);
 }
 
 // Link k = min(2, n), the first link a joint lifts: where the next two readings are judged.
@@ -137,13 +141,8 @@ SymbolicReadings weight_term_readings(const Robot& robot) {
     const int k = chosen_link(robot);
     const GiNaC::matrix weight = symbolic::compute_symbolic_gravity_action(
         robot, poses, k, symbolic::make_named_pseudo_inertia(std::to_string(k)).J);
-    SymbolicReadings readings;
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.printed = weight.mul_scalar(-1);
-    readings.correct = weight;
-    readings.scope = fmt::format("link {}'s weight term", k);
-    return readings;
+    return make_readings(robot, poses, weight.mul_scalar(-1), weight,
+                         fmt::format("link {}'s weight term", k));
 }
 
 // Gravity seen from link k and carried back by the printed rule, M0k · Hg(k) · M0kᵀ with
@@ -155,13 +154,8 @@ SymbolicReadings gravity_frame_readings(const Robot& robot) {
     const GiNaC::matrix Hg =
         symbolic::make_symbolic_gravity_acceleration_matrix(robot.gravity_in_0);
     const GiNaC::matrix Hg_in_k = symbolic::invert_rigid(M_0_k).mul(Hg).mul(M_0_k);
-    SymbolicReadings readings;
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.printed = M_0_k.mul(Hg_in_k).mul(M_0_k.transpose());
-    readings.correct = Hg;
-    readings.scope = fmt::format("seen from link {}", chosen_link(robot));
-    return readings;
+    return make_readings(robot, poses, M_0_k.mul(Hg_in_k).mul(M_0_k.transpose()), Hg,
+                         fmt::format("seen from link {}", chosen_link(robot)));
 }
 
 // The notes' mass matrix in frame 0 for joints 1..3 with links 1..`last_link` (the robot's
@@ -211,13 +205,9 @@ SymbolicReadings mass_matrix_readings(const Robot& robot) {
     const symbolic::SymbolicChainPoses poses =
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     const int arm = std::min(3, robot.dof());
-    SymbolicReadings readings;
-    readings.printed = notes_mass_matrix(robot, poses, arm, true);
-    readings.correct = notes_mass_matrix(robot, poses, arm, false);
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.scope = fmt::format("the arm: joints and links 1..{}", arm);
-    return readings;
+    return make_readings(robot, poses, notes_mass_matrix(robot, poses, arm, true),
+                         notes_mass_matrix(robot, poses, arm, false),
+                         fmt::format("the arm: joints and links 1..{}", arm));
 }
 
 // The block diagram's M in frame 0 (every link) against the symbolic dynamics' M, a second
@@ -228,13 +218,9 @@ SymbolicReadings block_diagram_readings(const Robot& robot) {
     const int arm = std::min(3, robot.dof());
     const symbolic::SymbolicJointSpaceDynamics dynamics =
         symbolic::compute_symbolic_joint_space_dynamics(robot, poses, false);
-    SymbolicReadings readings;
-    readings.printed = notes_mass_matrix(robot, poses, robot.dof(), false);
-    readings.correct = symbolic::leading_block(dynamics.M, arm, arm);
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.scope = fmt::format("joints 1..{}", arm);
-    return readings;
+    return make_readings(robot, poses, notes_mass_matrix(robot, poses, robot.dof(), false),
+                         symbolic::leading_block(dynamics.M, arm, arm),
+                         fmt::format("joints 1..{}", arm));
 }
 
 // Link 3's velocity-product acceleration (the arm's last) as the notes print it, Σ_{h≤3} L²h q̇h²
@@ -258,13 +244,8 @@ SymbolicReadings velocity_product_readings(const Robot& robot) {
             W_dot = W_dot.add(L[s].mul(L[r]).sub(L[r].mul(L[s])).mul_scalar(rates));
         }
     }
-    SymbolicReadings readings;
-    readings.printed = printed;
-    readings.correct = W_dot.add(W.mul(W));
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.scope = fmt::format("H*{} of joints 1..{}", arm, arm);
-    return readings;
+    return make_readings(robot, poses, printed, W_dot.add(W.mul(W)),
+                         fmt::format("H*{} of joints 1..{}", arm, arm));
 }
 
 // The arm's equivalent inertias (joints and links 1..3, the robot's numbers) with the notes'
@@ -275,9 +256,7 @@ SymbolicReadings equivalent_inertia_readings(const Robot& robot) {
     const symbolic::SymbolicChainPoses poses =
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     const int arm = std::min(3, robot.dof());
-    SymbolicReadings readings;
-    readings.printed = GiNaC::matrix(static_cast<unsigned>(arm), 1);
-    readings.correct = GiNaC::matrix(static_cast<unsigned>(arm), 1);
+    GiNaC::matrix printed(static_cast<unsigned>(arm), 1), correct(static_cast<unsigned>(arm), 1);
     for (int i = 1; i <= arm; ++i) {
         const GiNaC::matrix M_i_0 = symbolic::invert_rigid(poses.M_0[i - 1]);
         GiNaC::ex across = 0, mass = 0;  // Ixx + Iyy about the axis, and m
@@ -290,13 +269,11 @@ SymbolicReadings equivalent_inertia_readings(const Robot& robot) {
             mass += I_ik(3, 3);
         }
         const bool revolute = robot.joints[i - 1].dh.type == JointType::Revolute;
-        readings.printed(static_cast<unsigned>(i - 1), 0) = revolute ? mass : across;
-        readings.correct(static_cast<unsigned>(i - 1), 0) = revolute ? across : mass;
+        printed(static_cast<unsigned>(i - 1), 0) = revolute ? mass : across;
+        correct(static_cast<unsigned>(i - 1), 0) = revolute ? across : mass;
     }
-    readings.symbols = poses.symbols;
-    readings.angles = symbolic::revolute_variables(robot, poses.symbols);
-    readings.scope = fmt::format("the arm: joints and links 1..{}", arm);
-    return readings;
+    return make_readings(robot, poses, printed, correct,
+                         fmt::format("the arm: joints and links 1..{}", arm));
 }
 
 // Ĵi = Σ_{j ≥ i} J0j, and H*j = H0j at q̈ = 0 (the velocity products alone).

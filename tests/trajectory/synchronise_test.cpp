@@ -19,22 +19,42 @@ using namespace robomech;
 using Catch::Matchers::Contains;
 using robomech::kTrajectoryLimitTol;
 
+namespace {
+
+// A random motion of n joints, each resting (its goal its start) with probability `resting`,
+// and its plan.
+struct RandomPlan {
+    Eigen::VectorXd q0, q1;
+    std::vector<JointLimits> limits;
+    SynchronisedPlan plan;
+};
+
+RandomPlan plan_random_motion(test::RandomStates& random, ProfileKind kind, int n, double resting) {
+    RandomPlan made{Eigen::VectorXd(n), Eigen::VectorXd(n), {}, {}};
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i) {
+        const test::RandomMotion m = test::random_motion(random);
+        made.q0[i] = m.q_initial;
+        made.q1[i] =
+            random.uniform(0.0, 1.0) < resting ? m.q_initial : m.q_initial + m.displacement;
+        made.limits.push_back(m.limits);
+        names.push_back("joint " + std::to_string(i + 1));
+    }
+    made.plan = plan_synchronised(kind, made.q0, made.q1, made.limits, names);
+    return made;
+}
+
+}  // namespace
+
 TEST_CASE("Synchronised joints all end at T within their limits", "[synchronise]") {
     test::RandomStates random(521);
     for (const ProfileKind kind : all_profile_kinds()) {
         for (int k = 0; k < 300; ++k) {
             const int n = static_cast<int>(random.uniform(1.0, 9.0));
-            Eigen::VectorXd q0(n), q1(n);
-            std::vector<JointLimits> limits;
-            std::vector<std::string> names;
-            for (int i = 0; i < n; ++i) {
-                const test::RandomMotion m = test::random_motion(random);
-                q0[i] = m.q_initial;
-                q1[i] = random.uniform(0.0, 1.0) < 0.1 ? m.q_initial : m.q_initial + m.displacement;
-                limits.push_back(m.limits);
-                names.push_back("joint " + std::to_string(i + 1));
-            }
-            const SynchronisedPlan plan = plan_synchronised(kind, q0, q1, limits, names);
+            const RandomPlan made = plan_random_motion(random, kind, n, 0.1);
+            const Eigen::VectorXd &q0 = made.q0, &q1 = made.q1;
+            const std::vector<JointLimits>& limits = made.limits;
+            const SynchronisedPlan& plan = made.plan;
             CAPTURE(profile_kind_name(kind), k, n, plan.T, plan.setting_joint);
             double largest = 0.0;
             for (const JointPlan& joint : plan.joints) largest = std::max(largest, joint.T_min);
@@ -79,17 +99,7 @@ TEST_CASE("The setting joint speeds up hardest at find_peak_acceleration_time", 
     for (const ProfileKind kind : all_profile_kinds()) {
         for (int k = 0; k < 200; ++k) {
             const int n = static_cast<int>(random.uniform(1.0, 7.0));
-            Eigen::VectorXd q0(n), q1(n);
-            std::vector<JointLimits> limits;
-            std::vector<std::string> names;
-            for (int i = 0; i < n; ++i) {
-                const test::RandomMotion m = test::random_motion(random);
-                q0[i] = m.q_initial;
-                q1[i] = m.q_initial + m.displacement;
-                limits.push_back(m.limits);
-                names.push_back("joint " + std::to_string(i + 1));
-            }
-            const SynchronisedPlan plan = plan_synchronised(kind, q0, q1, limits, names);
+            const SynchronisedPlan plan = plan_random_motion(random, kind, n, 0.0).plan;
             if (plan.setting_joint < 0) continue;
             const double t = find_peak_acceleration_time(plan);
             const JointPlan& slowest = plan.joints[plan.setting_joint];
