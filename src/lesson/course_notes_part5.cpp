@@ -17,6 +17,7 @@
 #include "symbolic/symbolic_actions.hpp"
 #include "symbolic/symbolic_chain.hpp"
 #include "symbolic/symbolic_dynamics.hpp"
+#include "symbolic/symbolic_velocity.hpp"
 #include "symbolic/trig_simplify.hpp"
 
 namespace robomech {
@@ -160,31 +161,11 @@ SymbolicReadings gravity_frame_readings(const Robot& robot) {
 
 // The notes' mass matrix in frame 0 for joints 1..3 with links 1..`last_link` (the robot's
 // numbers): mij = trace{L0i Îh L0jᵀ}, h = max(i, j), Îh = Σ_{h ≤ k ≤ last_link} I0k, or with
-// L0i twice (`first_printing`).
-// The screws L0i of joints 1..count in frame 0, L[0] zero: the joint's screw in the frame of
-// its axis (frame i-1 in the standard convention, i in the modified one) carried to frame 0.
-std::vector<GiNaC::matrix> make_screws_in_0(const Robot& robot,
-                                            const symbolic::SymbolicChainPoses& poses, int count) {
-    std::vector<GiNaC::matrix> L(count + 1, GiNaC::matrix(4, 4));
-    for (int i = 1; i <= count; ++i) {
-        GiNaC::matrix local(4, 4);
-        if (robot.joints[i - 1].dh.type == JointType::Revolute) {
-            local(0, 1) = -1;
-            local(1, 0) = 1;
-        } else {
-            local(2, 3) = 1;
-        }
-        const GiNaC::matrix& M_axis =
-            poses.M_0[robot.convention == DhConvention::Standard ? i - 1 : i];
-        L[i] = M_axis.mul(local).mul(symbolic::invert_rigid(M_axis));
-    }
-    return L;
-}
-
+// L0i twice (`first_printing`); L0i from the symbolic velocity layer (symbolic_velocity.hpp).
 GiNaC::matrix notes_mass_matrix(const Robot& robot, const symbolic::SymbolicChainPoses& poses,
                                 int last_link, bool first_printing) {
     const int arm = std::min(3, robot.dof());
-    const std::vector<GiNaC::matrix> L = make_screws_in_0(robot, poses, arm);
+    const std::vector<GiNaC::matrix> L = symbolic::compute_symbolic_velocities(robot, poses).L_0;
     std::vector<GiNaC::matrix> J_hat(last_link + 2, GiNaC::matrix(4, 4));
     for (int k = last_link; k >= 1; --k) {
         const GiNaC::matrix J_k = symbolic::make_pseudo_inertia(make_link_inertia(robot, k));
@@ -230,14 +211,14 @@ SymbolicReadings velocity_product_readings(const Robot& robot) {
     const symbolic::SymbolicChainPoses poses =
         symbolic::compute_symbolic_forward_kinematics(robot, make_lesson_symbol_style(robot));
     const int arm = std::min(3, robot.dof());
-    const std::vector<GiNaC::matrix> L = make_screws_in_0(robot, poses, arm);
-    std::vector<GiNaC::symbol> qd;
-    for (int i = 1; i <= arm; ++i)
-        qd.emplace_back("qd" + std::to_string(i), "\\dot{q}_{" + std::to_string(i) + "}");
-    GiNaC::matrix printed(4, 4), W(4, 4), W_dot(4, 4);
+    const symbolic::SymbolicChainVelocities velocities =
+        symbolic::compute_symbolic_velocities(robot, poses);
+    const std::vector<GiNaC::matrix>& L = velocities.L_0;
+    const std::vector<GiNaC::symbol>& qd = velocities.qd;
+    const GiNaC::matrix& W = velocities.W_0[arm];  // Σ_{h≤3} Lh q̇h
+    GiNaC::matrix printed(4, 4), W_dot(4, 4);
     for (int r = 1; r <= arm; ++r) {
         printed = printed.add(L[r].mul(L[r]).mul_scalar(GiNaC::pow(qd[r - 1], 2)));
-        W = W.add(L[r].mul_scalar(qd[r - 1]));
         for (int s = 1; s < r; ++s) {
             const GiNaC::ex rates = qd[s - 1] * qd[r - 1];
             printed = printed.add(L[s].mul(L[r]).mul_scalar(2 * rates));
