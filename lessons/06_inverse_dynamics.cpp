@@ -170,7 +170,7 @@ void step_pseudo_inertias(Chapter& chapter, const Robot& robot) {
         "Key: the upper-left 3x3 holds ∫ x xᵀ dm in kg m², the fourth column and row m·xG in "
         "kg m, the corner m in kg.");
     for (int i = 1; i <= robot.dof(); ++i)
-        print_matrix(fmt::format("J({})", i), to_pseudo_inertia(make_link_inertia(robot, i)));
+        print_matrix(fmt::format("J({})", i), make_link_pseudo_inertia(robot, i));
 }
 
 // Step 3's results the later steps use: the instant where the setting joint speeds up hardest

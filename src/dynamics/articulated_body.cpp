@@ -37,7 +37,6 @@ void compute_articulated_inertias(const Robot& robot, const Eigen::VectorXd& phi
     for (int i = n; i >= 1; --i) {
         const MotionMatrix& L_0_i = data.screws.L_0[i];
         I_A.add_rigid_body(data.J_0[i]);
-        data.I_A[i] = I_A;
         data.Phi_A[i] =
             Phi_A_beyond + compute_link_action(data.accelerations.H_0[i], H_g, data.J_0[i]);
         data.U[i] = I_A.apply(L_0_i);
@@ -65,7 +64,6 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     compute_velocities(data.screws, qd, data.velocities);
     data.zero.setZero(n);
     compute_accelerations(data.screws, data.velocities, data.zero, data.accelerations);
-    data.I_A.resize(n + 1);
     data.Phi_A.resize(n + 1);
     data.U.resize(n + 1);
     data.D.resize(n + 1);

@@ -35,7 +35,6 @@ struct ArticulatedBodyData {
     ChainVelocities velocities;
     ChainAccelerations accelerations;      // H̄0i: the accelerations at q̈ = 0
     std::vector<PseudoInertiaMatrix> J_0;  // J0i
-    std::vector<ArticulatedInertia> I_A;   // I^A_i of links i..n
     std::vector<ActionMatrix> Phi_A;       // Φ^A_i: Φ*i when Ai = 0 (N m, N)
     std::vector<ActionMatrix> U;           // I^A_i L0i
     std::vector<double> D;                 // L0i•U_i (+ armature_i): kg m² or kg

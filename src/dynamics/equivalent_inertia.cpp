@@ -14,8 +14,8 @@ Eigen::VectorXd compute_equivalent_inertias(const Robot& robot, const ChainPoses
         // The frame whose z axis is joint i's axis (i-1 standard, i modified).
         const int a = joint_axis_frame(robot.convention, i);
         for (int k = i; k <= n; ++k) {
-            const PseudoInertiaMatrix I_ak = to_frame(
-                compute_relative_pose(poses, a, k), to_pseudo_inertia(make_link_inertia(robot, k)));
+            const PseudoInertiaMatrix I_ak =
+                to_frame(compute_relative_pose(poses, a, k), make_link_pseudo_inertia(robot, k));
             inertia[i - 1] += robot.joints[i - 1].dh.type == JointType::Revolute
                                   ? I_ak.S(0, 0) + I_ak.S(1, 1)
                                   : I_ak.m;

@@ -52,7 +52,7 @@ void compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const Chai
     M.resize(n, n);
     PseudoInertiaMatrix J_hat;  // links i..n, in the frame of joint i's axis
     for (int i = n; i >= 1; --i) {
-        const PseudoInertiaMatrix J_i = to_pseudo_inertia(make_link_inertia(robot, i));
+        const PseudoInertiaMatrix J_i = make_link_pseudo_inertia(robot, i);
         if (standard)
             J_hat = step_down(i, J_hat + J_i);  // frame i, then i - 1
         else

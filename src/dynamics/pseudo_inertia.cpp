@@ -2,6 +2,7 @@
 #include "dynamics/pseudo_inertia.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace robomech {
 namespace {
@@ -12,22 +13,17 @@ Eigen::Matrix3d tensor_from_second_moments(const Eigen::Matrix3d& S) {
 
 }  // namespace
 
-PseudoInertiaMatrix to_pseudo_inertia(const LinkInertia& inertia) {
-    // S = ½ tr(I) 1 - I + m c cᵀ, about the link frame's origin; written entry by entry over the
-    // upper triangle and mirrored, so that J is exactly symmetric whatever round-off the tensor
-    // carries: J enters trace products whose symmetry the dynamics tests check bit for bit.
-    const Eigen::Matrix3d& I = inertia.inertia_about_com;
-    const Eigen::Vector3d& c = inertia.com_in_link;
-    PseudoInertiaMatrix J;
-    J.m = inertia.mass;
-    J.h = J.m * c;
-    const double half_trace = 0.5 * I.trace();
-    for (int r = 0; r < 3; ++r)
-        for (int k = r; k < 3; ++k) {
-            const double tensor = r == k ? I(r, r) - half_trace : 0.5 * (I(r, k) + I(k, r));
-            J.S(r, k) = J.S(k, r) = J.h[r] * c[k] - tensor;
-        }
-    return J;
+PseudoInertiaMatrix make_link_pseudo_inertia(const Robot& robot, int i) {
+    const int n = robot.dof();
+    if (i < 1 || i > n)
+        throw std::out_of_range("make_link_pseudo_inertia: link " + std::to_string(i) +
+                                " outside 1.." + std::to_string(n));
+    const PseudoInertiaMatrix J_link = to_pseudo_inertia(robot.links[i - 1].inertia);
+    if (i < n) return J_link;
+    const double ratio = robot.payload.ratio;
+    const PseudoInertiaMatrix J_payload = to_pseudo_inertia(robot.payload.full_load);
+    return {J_link.S + ratio * J_payload.S, J_link.h + ratio * J_payload.h,
+            J_link.m + ratio * J_payload.m};
 }
 
 LinkInertia from_pseudo_inertia(const PseudoInertiaMatrix& J) {
@@ -48,9 +44,8 @@ void compute_pseudo_inertias_in_0(const Robot& robot, const ChainPoses& poses,
         throw std::invalid_argument("compute_pseudo_inertias_in_0: poses of another chain");
     J_0.resize(n + 1);
     J_0[0] = PseudoInertiaMatrix();
-    for (int i = 1; i < n; ++i)
-        J_0[i] = to_frame(poses.M_0[i], to_pseudo_inertia(robot.links[i - 1].inertia));
-    J_0[n] = to_frame(poses.M_0[n], to_pseudo_inertia(make_last_link_with_payload(robot)));
+    for (int i = 1; i <= n; ++i)
+        J_0[i] = to_frame(poses.M_0[i], make_link_pseudo_inertia(robot, i));
 }
 
 std::vector<PseudoInertiaMatrix> compute_pseudo_inertias_in_0(const Robot& robot,

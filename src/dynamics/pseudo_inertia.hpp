@@ -18,7 +18,32 @@ namespace robomech {
 
 // J in the link's own frame from mass, centre of mass and the inertia tensor about the centre
 // of mass (parallel-axis shift to the frame origin included). Tests: pseudo_inertia_test.cpp.
-PseudoInertiaMatrix to_pseudo_inertia(const LinkInertia& inertia);
+// Inline: the dynamics converts every link on every call (the model keeps the mass properties
+// as the robot file gives them, so that editing a link cannot leave a stale J behind).
+inline PseudoInertiaMatrix to_pseudo_inertia(const LinkInertia& inertia) {
+    // S = ½ tr(I) 1 - I + m c cᵀ, about the link frame's origin; written entry by entry over the
+    // upper triangle and mirrored, so that J is exactly symmetric whatever round-off the tensor
+    // carries: J enters trace products whose symmetry the dynamics tests check bit for bit.
+    const Eigen::Matrix3d& I = inertia.inertia_about_com;
+    const Eigen::Vector3d& c = inertia.com_in_link;
+    PseudoInertiaMatrix J;
+    J.m = inertia.mass;
+    J.h = J.m * c;
+    const double half_trace = 0.5 * I.trace();
+    for (int r = 0; r < 3; ++r)
+        for (int k = r; k < 3; ++k) {
+            const double tensor = r == k ? I(r, r) - half_trace : 0.5 * (I(r, k) + I(k, r));
+            J.S(r, k) = J.S(k, r) = J.h[r] * c[k] - tensor;
+        }
+    return J;
+}
+
+// J(i) of link i (1..n) as the dynamics sees it: the last link carries the payload at the
+// robot's ratio. Pseudo-inertias of bodies given in one frame add (J = ∫ r̃ r̃ᵀ dm is linear in
+// the mass), so J(n) = J(link n) + ratio · J(full payload), without combining centres of mass:
+// the same matrix as make_link_pseudo_inertia(robot, n), in fewer products.
+// Throws std::out_of_range outside 1..n.
+PseudoInertiaMatrix make_link_pseudo_inertia(const Robot& robot, int i);
 
 // Mass, centre of mass and inertia tensor about the centre of mass from J. J.m must be > 0.
 LinkInertia from_pseudo_inertia(const PseudoInertiaMatrix& J);

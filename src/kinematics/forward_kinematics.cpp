@@ -23,11 +23,10 @@ void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, Ch
     for (int i = 1; i <= n; ++i) {
         const DhRow& row = robot.joints[i - 1].dh;
         const double theta = joint_theta(row, q[i - 1]), d = joint_d(row, q[i - 1]);
-        const double ct = std::cos(theta), st = std::sin(theta);  // once for both products
-        poses.dh_values[i] = {ct, st, d};
-        poses.M_im1_i[i] = make_dh_transform(robot.convention, row, ct, st, d);
-        poses.M_0[i] =
-            compose_with_dh_transform(poses.M_0[i - 1], robot.convention, row, ct, st, d);
+        const DhJointValues values{std::cos(theta), std::sin(theta), d};  // once for both
+        poses.dh_values[i] = values;
+        make_dh_transform(robot.convention, row, values, poses.M_im1_i[i]);
+        compose_with_dh_transform(poses.M_0[i - 1], robot.convention, row, values, poses.M_0[i]);
     }
     poses.M_0_t = poses.M_0[n] * robot.M_n_t;
 }

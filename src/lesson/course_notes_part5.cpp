@@ -343,7 +343,7 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
          [robot, n](const Part5State&) -> Eigen::MatrixXd {
              std::vector<Eigen::Matrix4d> library(n + 1, Eigen::Matrix4d::Zero());
              for (int i = 1; i <= n; ++i)
-                 library[i] = to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
+                 library[i] = make_link_pseudo_inertia(robot, i).to_matrix();
              return stack(library, 1);
          }});
     formulas.back().symbolic = pseudo_inertia_readings;
@@ -351,10 +351,9 @@ std::vector<CourseNotesFormula<Part5State>> part5_inertia_formulas(const Robot& 
                         [robot, n](const Part5State& s) -> Eigen::MatrixXd {
                             std::vector<Eigen::Matrix4d> printed(n + 1, Eigen::Matrix4d::Zero());
                             for (int i = 1; i <= n; ++i)
-                                printed[i] =
-                                    s.poses.M_0[i].to_matrix() *
-                                    to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
-                                    s.poses.M_0[i].to_matrix().transpose();
+                                printed[i] = s.poses.M_0[i].to_matrix() *
+                                             make_link_pseudo_inertia(robot, i).to_matrix() *
+                                             s.poses.M_0[i].to_matrix().transpose();
                             return stack(printed, 1);
                         },
                         [](const Part5State& s) -> Eigen::MatrixXd { return stack(s.J_in_0, 1); }});
@@ -508,10 +507,9 @@ std::vector<CourseNotesFormula<Part5State>> part5_energy_and_inertia_formulas(co
              Eigen::VectorXd inertia = Eigen::VectorXd::Zero(n);
              for (int i = 0; i < n; ++i)  // axis of joint i+1 is z of frame i (standard DH)
                  for (int k = i + 1; k <= n; ++k) {
-                     const Eigen::Matrix4d I_ik =
-                         to_frame(compute_relative_pose(s.poses, i, k),
-                                  to_pseudo_inertia(make_link_inertia(robot, k)))
-                             .to_matrix();
+                     const Eigen::Matrix4d I_ik = to_frame(compute_relative_pose(s.poses, i, k),
+                                                           make_link_pseudo_inertia(robot, k))
+                                                      .to_matrix();
                      inertia[i] += robot.joints[i].dh.type == JointType::Prismatic
                                        ? I_ik(0, 0) + I_ik(1, 1)
                                        : I_ik(3, 3);

@@ -23,29 +23,70 @@
 namespace robomech {
 
 // θi and di of a row at joint value q: the variable one is q plus the constant part.
-double joint_theta(const DhRow& row, double q);
-double joint_d(const DhRow& row, double q);
-
-// M(i-1,i) from cos θi, sin θi and di (rad, m): the closed form, used where θi's cosine and
-// sine are already known.
-RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double cos_theta,
-                                 double sin_theta, double d);
-// M(i-1,i) for the row at joint value q (rad or m).
-RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double q);
-
-// M0,i-1 · M(i-1,i), the same matrix multiplied on the left by a frame, written as the product
-// by its elementary rotations (standard: R0,i-1 Rz(θ) Rx(α), p + a x' + d z; modified:
-// R0,i-1 Rx(α) Rz(θ), p + a x + d z''), which takes half the products of a general one.
-// The forward-kinematics recursion's step; tests/model/dh_test.cpp checks it against the product.
-RigidTransform compose_with_dh_transform(const RigidTransform& M_0_im1, DhConvention convention,
-                                         const DhRow& row, double cos_theta, double sin_theta,
-                                         double d);
+inline double joint_theta(const DhRow& row, double q) {
+    return row.type == JointType::Revolute ? q + row.theta : row.theta;
+}
+inline double joint_d(const DhRow& row, double q) {
+    return row.type == JointType::Prismatic ? q + row.d : row.d;
+}
 
 // cos θi, sin θi and di of a joint at its value: the numbers its M(i-1,i) is built from, kept by
 // forward kinematics (ChainPoses::dh_values) for the recursions below.
 struct DhJointValues {
     double cos_theta = 1.0, sin_theta = 0.0, d = 0.0;  // d in m
 };
+
+// M(i-1,i) from cos θi, sin θi and di, written into M_im1_i: the closed form, used where θi's
+// cosine and sine are already known. This and the next are inline and write into the caller's
+// storage: forward kinematics runs them once per joint, and returning 12 numbers through a
+// temporary cost more than their products (measured: 170 -> 133 ns for the course robot).
+inline void make_dh_transform(DhConvention convention, const DhRow& row,
+                              const DhJointValues& values, RigidTransform& M_im1_i) {
+    const double ct = values.cos_theta, st = values.sin_theta, d = values.d;
+    const double ca = row.cos_alpha(), sa = row.sin_alpha(), a = row.a;
+    Eigen::Matrix3d& R = M_im1_i.R;
+    if (convention == DhConvention::Standard) {
+        R << ct, -st * ca, st * sa,  //
+            st, ct * ca, -ct * sa,   //
+            0.0, sa, ca;
+        M_im1_i.p << a * ct, a * st, d;
+    } else {
+        R << ct, -st, 0.0,          //
+            st * ca, ct * ca, -sa,  //
+            st * sa, ct * sa, ca;
+        M_im1_i.p << a, -d * sa, d * ca;
+    }
+}
+// M(i-1,i) for the row at joint value q (rad or m).
+RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double q);
+
+// M0,i = M0,i-1 · M(i-1,i), written into M_0_i (which must not be M_0_im1), as the product by
+// its elementary rotations (standard: R0,i-1 Rz(θ) Rx(α), p + a x' + d z; modified:
+// R0,i-1 Rx(α) Rz(θ), p + a x + d z''), which takes half the products of a general one.
+// The forward-kinematics recursion's step; tests/model/dh_test.cpp checks it against the product.
+inline void compose_with_dh_transform(const RigidTransform& M_0_im1, DhConvention convention,
+                                      const DhRow& row, const DhJointValues& values,
+                                      RigidTransform& M_0_i) {
+    const double ct = values.cos_theta, st = values.sin_theta, d = values.d;
+    const double ca = row.cos_alpha(), sa = row.sin_alpha();
+    const Eigen::Matrix3d& R = M_0_im1.R;
+    for (int r = 0; r < 3; ++r) {  // row by row: each row of R0,i is that row of R0,i-1 turned
+        const double x = R(r, 0), y = R(r, 1), z = R(r, 2);
+        if (convention == DhConvention::Standard) {
+            const double x1 = ct * x + st * y, y1 = ct * y - st * x;  // R Rz(θ)
+            M_0_i.R(r, 0) = x1;
+            M_0_i.R(r, 1) = ca * y1 + sa * z;  // · Rx(α)
+            M_0_i.R(r, 2) = ca * z - sa * y1;
+            M_0_i.p[r] = M_0_im1.p[r] + row.a * x1 + d * z;
+        } else {
+            const double y1 = ca * y + sa * z, z1 = ca * z - sa * y;  // R Rx(α)
+            M_0_i.R(r, 0) = ct * x + st * y1;                         // · Rz(θ)
+            M_0_i.R(r, 1) = ct * y1 - st * x;
+            M_0_i.R(r, 2) = z1;
+            M_0_i.p[r] = M_0_im1.p[r] + row.a * x + d * z1;
+        }
+    }
+}
 
 // X given in frame i, seen in frame i-1: M(i-1,i) X M(i-1,i)ᵀ for a pseudo-inertia (kg m², kg m,
 // kg) or an action matrix (N m, N), applied as the row's four elementary matrices one at a time

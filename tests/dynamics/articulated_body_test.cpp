@@ -66,7 +66,7 @@ TEST_CASE("Articulated body by hand: one prismatic joint with armature and a pus
     }
 }
 
-TEST_CASE("Articulated body: I(J) X is skew{X J} and the articulated inertia stays symmetric",
+TEST_CASE("Articulated body: I(J) X is skew{X J}, and a free joint passes no action along it",
           "[dynamics][articulated]") {
     test::RandomStates random(171);
     for (const Robot& robot : random.robots_under_test(load_default_robot())) {
@@ -74,17 +74,31 @@ TEST_CASE("Articulated body: I(J) X is skew{X J} and the articulated inertia sta
         const Eigen::VectorXd q = random.configuration(robot), qd = random.velocities(robot);
         compute_forward_dynamics_articulated(robot, q, qd, Eigen::VectorXd::Zero(robot.dof()), {},
                                              data);
-        for (int i = 1; i <= robot.dof(); ++i) {
+        ArticulatedInertia I_A;  // links i..n, built here as the recursion builds it
+        for (int i = robot.dof(); i >= 1; --i) {
             const MotionMatrix X{random.uniform_vector(3, -2, 2), random.uniform_vector(3, -2, 2)};
-            const ActionMatrix by_operator =
-                ArticulatedInertia::from_pseudo_inertia(data.J_0[i]).apply(X);
+            const ArticulatedInertia I_link = ArticulatedInertia::from_pseudo_inertia(data.J_0[i]);
+            const ActionMatrix by_operator = I_link.apply(X);
             const ActionMatrix by_skew = skew_product(X, data.J_0[i]);
-            const Eigen::Matrix<double, 6, 6>& I_A = data.I_A[i].I;
-            const double scale = I_A.cwiseAbs().maxCoeff();
+            const Eigen::Matrix<double, 6, 6> I_link_full = I_link.to_matrix();
+            const double scale = I_link_full.cwiseAbs().maxCoeff();
             CAPTURE(robot.name, i, q, qd);
             CHECK((by_operator.C - by_skew.C).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
             CHECK((by_operator.F - by_skew.F).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
-            CHECK((I_A - I_A.transpose()).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            CHECK(I_link_full == I_link_full.transpose());
+            // The recursion's U_i and D_i are I^A_i L0i and L0i•U_i; after the rank-one update
+            // the links i..n ask nothing of a motion along joint i's own screw: (I - U Uᵀ/D) L = 0.
+            I_A.add_rigid_body(data.J_0[i]);
+            const MotionMatrix& L = data.screws.L_0[i];
+            const ActionMatrix U = I_A.apply(L);
+            CHECK((U.C - data.U[i].C).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            CHECK((U.F - data.U[i].F).cwiseAbs().maxCoeff() <= kDynamicsTol * scale);
+            CHECK(std::abs(pseudo_scalar_product(U, L) - data.D[i]) <= kDynamicsTol * data.D[i]);
+            I_A.subtract_rank_one(U, data.D[i]);
+            const ActionMatrix passed = I_A.apply(L);
+            const double U_scale = std::max(U.C.cwiseAbs().maxCoeff(), U.F.cwiseAbs().maxCoeff());
+            CHECK(passed.C.cwiseAbs().maxCoeff() <= kDynamicsTol * U_scale);
+            CHECK(passed.F.cwiseAbs().maxCoeff() <= kDynamicsTol * U_scale);
         }
     }
 }

@@ -81,3 +81,30 @@ TEST_CASE("Mass properties <-> pseudo-inertia round-trip", "[pseudo_inertia]") {
 TEST_CASE("A pseudo-inertia without mass is refused", "[pseudo_inertia]") {
     CHECK_THROWS_AS(from_pseudo_inertia(PseudoInertiaMatrix()), std::invalid_argument);
 }
+
+TEST_CASE("A link's J with the payload is the sum of the two bodies' pseudo-inertias",
+          "[pseudo_inertia]") {
+    // make_link_pseudo_inertia adds J(payload) to the last link's J; make_link_inertia combines
+    // centres of mass and shifts both tensors to the common one. The same body, two ways.
+    test::RandomStates random(63);
+    for (int k = 0; k < 200; ++k) {
+        Robot robot = random.chain(1 + k % 6);
+        const int n = robot.dof();
+        robot.payload.full_load.mass = random.uniform(0.1, 20);
+        robot.payload.full_load.com_in_link = random.uniform_vector(3, -0.5, 0.5);
+        robot.payload.full_load.inertia_about_com =
+            random.inertia_about_com(robot.payload.full_load.mass);
+        robot.payload.ratio = k % 4 == 0 ? 0.0 : random.uniform(0, 1);
+        for (int i = 1; i <= n; ++i) {
+            const Eigen::Matrix4d J = make_link_pseudo_inertia(robot, i).to_matrix();
+            const Eigen::Matrix4d combined =
+                to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix();
+            CAPTURE(k, i, n, robot.payload.ratio);
+            CHECK((J - combined).cwiseAbs().maxCoeff() <
+                  kInertiaRoundTripTol * std::max(1.0, combined.cwiseAbs().maxCoeff()));
+            CHECK((J - J.transpose()).cwiseAbs().maxCoeff() == 0.0);
+        }
+        CHECK_THROWS_AS(make_link_pseudo_inertia(robot, 0), std::out_of_range);
+        CHECK_THROWS_AS(make_link_pseudo_inertia(robot, n + 1), std::out_of_range);
+    }
+}

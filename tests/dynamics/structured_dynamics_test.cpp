@@ -46,8 +46,7 @@ DenseCourse evaluate_densely(const Robot& robot, const Eigen::VectorXd& q,
     for (int i = 1; i <= n; ++i) {
         L[i] = to_frame(poses.M_0[joint_axis_frame(robot.convention, i)].to_matrix(),
                         make_screw_matrix_in_own_frame(robot.joints[i - 1].dh.type).to_matrix());
-        J[i] = poses.M_0[i].to_matrix() *
-               to_pseudo_inertia(make_link_inertia(robot, i)).to_matrix() *
+        J[i] = poses.M_0[i].to_matrix() * make_link_pseudo_inertia(robot, i).to_matrix() *
                poses.M_0[i].to_matrix().transpose();
         const Eigen::Matrix4d W_rel = L[i] * qd[i - 1];
         H[i] = H[i - 1] + L[i] * qdd[i - 1] + W_rel * W_rel + 2.0 * W[i - 1] * W_rel;

@@ -173,8 +173,8 @@ TEST_CASE("A DH step's elementary matrices change the frame of J and Φ as M(i-1
             const double theta = random.uniform(-kPi, kPi);
             const DhJointValues values{std::cos(theta), std::sin(theta),
                                        k % 7 == 0 ? 0.0 : random.uniform(-1, 1)};
-            const RigidTransform M =
-                make_dh_transform(convention, row, values.cos_theta, values.sin_theta, values.d);
+            RigidTransform M;
+            make_dh_transform(convention, row, values, M);
             const PseudoInertiaMatrix J = random_pseudo_inertia(random);
             const ActionMatrix Phi{random.uniform_vector(3, -5, 5),
                                    random.uniform_vector(3, -5, 5)};

@@ -90,8 +90,10 @@ TEST_CASE("compose_with_dh_transform is the product M · M(i-1,i) in both conven
                 const double theta = joint_theta(row, q);
                 const Eigen::Matrix4d product =
                     M.to_matrix() * make_dh_transform(convention, row, q).to_matrix();
-                const RigidTransform composed = compose_with_dh_transform(
-                    M, convention, row, std::cos(theta), std::sin(theta), joint_d(row, q));
+                RigidTransform composed;
+                compose_with_dh_transform(M, convention, row,
+                                          {std::cos(theta), std::sin(theta), joint_d(row, q)},
+                                          composed);
                 CAPTURE(to_string(convention), to_string(type), q);
                 CHECK((composed.to_matrix() - product).cwiseAbs().maxCoeff() < kKinematicsTol);
             }
