@@ -9,13 +9,6 @@
 namespace robomech {
 namespace {
 
-void check_size(const Eigen::VectorXd& x, int n, const char* name) {
-    if (x.size() != n)
-        throw std::invalid_argument(std::string("compute_forward_dynamics_articulated: ") + name +
-                                    " has " + std::to_string(x.size()) + " values, the robot has " +
-                                    std::to_string(n) + " joints");
-}
-
 // Out of the loop, so that building the message costs the loop nothing.
 [[noreturn]] void refuse_joint_without_inertia(int i) {
     throw std::runtime_error("compute_forward_dynamics_articulated: joint " + std::to_string(i) +
@@ -56,8 +49,8 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
     const Eigen::VectorXd& phi, const InverseDynamicsOptions& options, ArticulatedBodyData& data) {
     const int n = robot.dof();
-    check_size(qd, n, "qd");
-    check_size(phi, n, "phi");
+    check_joint_vector_size("compute_forward_dynamics_articulated", "qd", qd, n);
+    check_joint_vector_size("compute_forward_dynamics_articulated", "phi", phi, n);
     compute_forward_kinematics(robot, q, data.poses);
     compute_screws(robot, data.poses, data.screws);
     compute_pseudo_inertias_in_0(robot, data.poses, data.J_0);

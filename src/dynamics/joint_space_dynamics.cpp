@@ -11,13 +11,6 @@
 namespace robomech {
 namespace {
 
-void check_size(const Eigen::VectorXd& x, int n, const char* function, const char* name) {
-    if (x.size() != n)
-        throw std::invalid_argument(std::string(function) + ": " + name + " has " +
-                                    std::to_string(x.size()) + " values, the robot has " +
-                                    std::to_string(n) + " joints");
-}
-
 // Poses, screws and pseudo-inertias at q: what every quantity below starts from.
 void compute_chain(const Robot& robot, const Eigen::VectorXd& q, ChainDynamicsData& data) {
     compute_forward_kinematics(robot, q, data.poses);
@@ -40,8 +33,8 @@ const Eigen::VectorXd& compute_joint_actions(const Robot& robot, const Eigen::Ve
                                              const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                              const InverseDynamicsOptions& options,
                                              ChainDynamicsData& data) {
-    check_size(qd, robot.dof(), "compute_joint_actions", "qd");
-    check_size(qdd, robot.dof(), "compute_joint_actions", "qdd");
+    check_joint_vector_size("compute_joint_actions", "qd", qd, robot.dof());
+    check_joint_vector_size("compute_joint_actions", "qdd", qdd, robot.dof());
     compute_chain(robot, q, data);
     compute_actions(robot, qd, qdd, options, data);
     return data.actions.phi;
@@ -70,7 +63,7 @@ Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q
 
 double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd, ChainDynamicsData& data) {
-    check_size(qd, robot.dof(), "compute_kinetic_energy", "qd");
+    check_joint_vector_size("compute_kinetic_energy", "qd", qd, robot.dof());
     compute_chain(robot, q, data);
     compute_velocities(data.screws, qd, data.velocities);
     return compute_energy(robot, data.velocities, data.J_0).kinetic_total;
@@ -86,7 +79,7 @@ void compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
                                   const Eigen::VectorXd& qd, const InverseDynamicsOptions& options,
                                   ChainDynamicsData& data) {
     const int n = robot.dof();
-    check_size(qd, n, "compute_joint_space_dynamics", "qd");
+    check_joint_vector_size("compute_joint_space_dynamics", "qd", qd, n);
     compute_chain(robot, q, data);
     data.zero.setZero(n);
     compute_actions(robot, qd, data.zero, options, data);
@@ -104,7 +97,7 @@ JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen:
 
 ForceParts compute_force_parts(const Robot& robot, const Eigen::VectorXd& q,
                                const Eigen::VectorXd& qd, const InverseDynamicsOptions& options) {
-    check_size(qd, robot.dof(), "compute_force_parts", "qd");
+    check_joint_vector_size("compute_force_parts", "qd", qd, robot.dof());
     const Eigen::VectorXd at_rest = Eigen::VectorXd::Zero(robot.dof());
     InverseDynamicsOptions alone;  // no external action, no armature (q̈ = 0 anyway)
     alone.gravity = false;
@@ -123,7 +116,7 @@ Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::Vector
                                          const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
                                          const InverseDynamicsOptions& options,
                                          ChainDynamicsData& data) {
-    check_size(phi, robot.dof(), "compute_forward_dynamics", "phi");
+    check_joint_vector_size("compute_forward_dynamics", "phi", phi, robot.dof());
     compute_joint_space_dynamics(robot, q, qd, options, data);
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(data.M);
     if (cholesky.info() != Eigen::Success)

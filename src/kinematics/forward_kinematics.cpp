@@ -11,10 +11,7 @@ namespace robomech {
 
 void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, ChainPoses& poses) {
     const int n = robot.dof();
-    if (q.size() != n)
-        throw std::invalid_argument("compute_forward_kinematics: q has " +
-                                    std::to_string(q.size()) + " values, the robot has " +
-                                    std::to_string(n) + " joints");
+    check_joint_vector_size("compute_forward_kinematics", "q", q, n);
     poses.M_im1_i.resize(n + 1);
     poses.M_0.resize(n + 1);
     poses.dh_values.resize(n + 1);

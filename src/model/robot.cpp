@@ -60,4 +60,11 @@ LinkInertia make_link_inertia(const Robot& robot, int i) {
     return robot.links[i - 1].inertia;
 }
 
+void throw_joint_vector_size_error(const char* function, const char* name, Eigen::Index size,
+                                   int joints) {
+    throw std::invalid_argument(std::string(function) + ": " + name + " has " +
+                                std::to_string(size) + " values, the robot has " +
+                                std::to_string(joints) + " joints");
+}
+
 }  // namespace robomech

@@ -137,4 +137,15 @@ Robot with_payload_ratio(const Robot& robot, double ratio);
 // The mass properties of link i (1..n) as the dynamics sees them: the last link with payload.
 LinkInertia make_link_inertia(const Robot& robot, int i);
 
+// Every computation that starts from a joint vector (q, q̇, q̈, φ) checks it has one value per
+// joint, with this one message: "<function>: <name> has K values, the robot has N joints"
+// (std::invalid_argument). Inline, so the check costs the hot paths a comparison; the message is
+// built out of line, only when thrown.
+[[noreturn]] void throw_joint_vector_size_error(const char* function, const char* name,
+                                                Eigen::Index size, int joints);
+inline void check_joint_vector_size(const char* function, const char* name,
+                                    const Eigen::VectorXd& x, int joints) {
+    if (x.size() != joints) throw_joint_vector_size_error(function, name, x.size(), joints);
+}
+
 }  // namespace robomech

@@ -8,21 +8,11 @@
 #include "velocity/dh_derivatives.hpp"
 
 namespace robomech {
-namespace {
-
-void check_size(const Eigen::VectorXd& x, int n, const char* function, const char* name) {
-    if (x.size() != n)
-        throw std::invalid_argument(std::string(function) + ": " + name + " has " +
-                                    std::to_string(x.size()) + " values, the robot has " +
-                                    std::to_string(n) + " joints");
-}
-
-}  // namespace
 
 void compute_accelerations(const ChainScrews& screws, const ChainVelocities& velocities,
                            const Eigen::VectorXd& qdd, ChainAccelerations& accelerations) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
-    check_size(qdd, n, "compute_accelerations", "qdd");
+    check_joint_vector_size("compute_accelerations", "qdd", qdd, n);
     if (static_cast<int>(velocities.W_0.size()) != n + 1)
         throw std::invalid_argument("compute_accelerations: velocities of another chain");
     accelerations.H_im1_i_in_0.resize(n + 1);
@@ -53,9 +43,9 @@ DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const Cha
                                                    const Eigen::VectorXd& qdd) {
     const int n = robot.dof();
     const char* function = "compute_motion_by_dh_derivatives";
-    check_size(q, n, function, "q");
-    check_size(qd, n, function, "qd");
-    check_size(qdd, n, function, "qdd");
+    check_joint_vector_size(function, "q", q, n);
+    check_joint_vector_size(function, "qd", qd, n);
+    check_joint_vector_size(function, "qdd", qdd, n);
     DhDerivativeRoute route;
     route.M_dot_im1_i.assign(n + 1, Eigen::Matrix4d::Zero());
     route.M_ddot_im1_i.assign(n + 1, Eigen::Matrix4d::Zero());

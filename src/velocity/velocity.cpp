@@ -9,9 +9,7 @@ namespace robomech {
 void compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd,
                         ChainVelocities& velocities) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
-    if (qd.size() != n)
-        throw std::invalid_argument("compute_velocities: qd has " + std::to_string(qd.size()) +
-                                    " values, the robot has " + std::to_string(n) + " joints");
+    check_joint_vector_size("compute_velocities", "qd", qd, n);
     velocities.W_im1_i_in_0.resize(n + 1);
     velocities.W_0.resize(n + 1);
     velocities.W_im1_i_in_0[0] = MotionMatrix();
