@@ -50,7 +50,7 @@ std::vector<Target> evaluate_targets(const std::vector<RobotReport>& reports) {
                                                Operation::ToolJacobian,
                                                Operation::ForwardKinematics};
     for (const RobotReport& report : reports) {
-        if (report.n != 6 && report.n != 48) continue;
+        if (report.n != 6 && report.n != 12 && report.n != 48) continue;
         const std::string where =
             report.robot == "course" ? "course robot" : fmt::format("n = {}", report.n);
         const auto add = [&](Operation operation, const std::string& peer, double limit) {
@@ -60,9 +60,16 @@ std::vector<Target> evaluate_targets(const std::vector<RobotReport>& reports) {
                 {fmt::format("{}: {} <= {}x {}", where, operation_name(operation), limit, peer),
                  value, limit});
         };
+        // The mass matrix against MuJoCo's composite-rigid-body algorithm, tighter where n is
+        // small: there M is most of the cost of forward dynamics by M and a factorisation.
+        if (report.n == 12) {  // the one target at this size
+            add(Operation::MassMatrix, "mujoco", 0.45);
+            continue;
+        }
         for (const Operation operation : kinematic_and_dynamic) {
             add(operation, "kdl", 0.7);
-            add(operation, "mujoco", 0.7);
+            const bool small_mass_matrix = operation == Operation::MassMatrix && report.n == 6;
+            add(operation, "mujoco", small_mass_matrix ? 0.40 : 0.7);
         }
         // robomech's faster route at this n (O(n³) M and factor, or the O(n) recursion).
         add(Operation::ForwardDynamics, "mujoco", report.n == 48 ? 0.40 : 0.60);

@@ -36,10 +36,11 @@ void compute_articulated_inertias(const Robot& robot, const Eigen::VectorXd& phi
         data.D[i] = pseudo_scalar_product(data.U[i], L_0_i);
         if (options.armature) data.D[i] += robot.joints[i - 1].armature;
         if (!(data.D[i] > 0.0)) refuse_joint_without_inertia(i);
+        data.D_inverse[i] = 1.0 / data.D[i];
         data.u[i] = phi[i - 1] + pseudo_scalar_product(data.Phi_A[i], L_0_i);
         if (i == 1) break;  // the base takes what is left: nothing to pass on
         I_A.subtract_rank_one(data.U[i], data.D[i]);
-        Phi_A_beyond = data.Phi_A[i] - data.U[i] * (data.u[i] / data.D[i]);
+        Phi_A_beyond = data.Phi_A[i] - data.U[i] * (data.u[i] * data.D_inverse[i]);
     }
 }
 
@@ -60,6 +61,7 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     data.Phi_A.resize(n + 1);
     data.U.resize(n + 1);
     data.D.resize(n + 1);
+    data.D_inverse.resize(n + 1);
     data.u.resize(n + 1);
     data.A.resize(n + 1);
     compute_articulated_inertias(robot, phi, options, data);
@@ -68,7 +70,7 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     data.A[0] = MotionMatrix();
     for (int i = 1; i <= n; ++i) {
         const double qdd_i =
-            (data.u[i] - pseudo_scalar_product(data.U[i], data.A[i - 1])) / data.D[i];
+            (data.u[i] - pseudo_scalar_product(data.U[i], data.A[i - 1])) * data.D_inverse[i];
         data.qdd[i - 1] = qdd_i;
         data.A[i] = data.A[i - 1] + data.screws.L_0[i] * qdd_i;
     }

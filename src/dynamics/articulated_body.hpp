@@ -38,10 +38,13 @@ struct ArticulatedBodyData {
     std::vector<ActionMatrix> Phi_A;       // Φ^A_i: Φ*i when Ai = 0 (N m, N)
     std::vector<ActionMatrix> U;           // I^A_i L0i
     std::vector<double> D;                 // L0i•U_i (+ armature_i): kg m² or kg
-    std::vector<double> u;                 // φi + Φ^A_i•L0i: N m or N
-    std::vector<MotionMatrix> A;           // Ai = Σ_(k≤i) L0k q̈k (rad/s², m/s²)
-    Eigen::VectorXd zero;                  // q̈ = 0, for H̄0i
-    Eigen::VectorXd qdd;                   // the result
+    // 1/D_i, divided once in the pass down: the pass up is a chain of dependent steps, and a
+    // division there would hold up each joint's q̈ by its latency.
+    std::vector<double> D_inverse;
+    std::vector<double> u;        // φi + Φ^A_i•L0i: N m or N
+    std::vector<MotionMatrix> A;  // Ai = Σ_(k≤i) L0k q̈k (rad/s², m/s²)
+    Eigen::VectorXd zero;         // q̈ = 0, for H̄0i
+    Eigen::VectorXd qdd;          // the result
 };
 
 // q̈ (rad/s² or m/s²) from q, q̇ (rad, m; rad/s, m/s) and the motors' actions φ (N m or N), with

@@ -14,12 +14,6 @@ ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector
     return make_action_matrix(force, moment, poses.M_0_t.p);
 }
 
-ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i, const AccelerationMatrix& H_g,
-                                 const PseudoInertiaMatrix& J_0_i) {
-    // Gravity's term joins the inertia's: skew{Hg J} - skew{H J} = -skew{(H - Hg) J}.
-    return -skew_product(H_0_i - H_g, J_0_i);
-}
-
 void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                               const std::vector<PseudoInertiaMatrix>& J_0,
                               const ChainAccelerations& accelerations, const Eigen::VectorXd& qdd,

@@ -31,8 +31,13 @@ ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector
 
 // Link i's own action matrix, what its inertia and weight ask of the chain at its base:
 // Φi = -skew{H0i J0i} + skew{Hg J0i} = -skew{(H0i - Hg) J0i}; Φ*i = Φi + Φ*i+1.
-ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i, const AccelerationMatrix& H_g,
-                                 const PseudoInertiaMatrix& J_0_i);
+// Inline: the recursions call it once per link, and its result is six numbers.
+inline ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i,
+                                        const AccelerationMatrix& H_g,
+                                        const PseudoInertiaMatrix& J_0_i) {
+    // Gravity's term joins the inertia's: skew{Hg J} - skew{H J} = -skew{(H - Hg) J}.
+    return -skew_product(H_0_i - H_g, J_0_i);
+}
 
 struct InverseDynamicsOptions {
     bool gravity = true;

@@ -36,19 +36,21 @@ inline PseudoInertiaMatrix operator+(const PseudoInertiaMatrix& a, const PseudoI
     return {a.S + b.S, a.h + b.h, a.m + b.m};
 }
 
-// J_a = M_a_b J_b M_a_bᵀ, exactly symmetric.
+// J_a = M_a_b J_b M_a_bᵀ, exactly symmetric. With g = R h + ½ m p the four terms of S' above
+// fold into three, R S Rᵀ + g pᵀ + p gᵀ, and h' = g + ½ m p.
 inline PseudoInertiaMatrix to_frame(const RigidTransform& M_a_b, const PseudoInertiaMatrix& J_b) {
     const Eigen::Matrix3d& R = M_a_b.R;
+    const Eigen::Vector3d half_m_p = (0.5 * J_b.m) * M_a_b.p;
     const Eigen::Vector3d& p = M_a_b.p;
-    const Eigen::Vector3d Rh = R * J_b.h;
+    const Eigen::Vector3d g = R * J_b.h + half_m_p;
     const Eigen::Matrix3d RS = R * J_b.S;
     Eigen::Matrix3d S;
     for (int r = 0; r < 3; ++r)
         for (int c = r; c < 3; ++c) {
-            S(r, c) = RS.row(r).dot(R.row(c)) + Rh[r] * p[c] + p[r] * Rh[c] + J_b.m * p[r] * p[c];
+            S(r, c) = RS.row(r).dot(R.row(c)) + g[r] * p[c] + p[r] * g[c];
             S(c, r) = S(r, c);
         }
-    return {S, Rh + J_b.m * p, J_b.m};
+    return {S, g + half_m_p, J_b.m};
 }
 
 }  // namespace robomech
