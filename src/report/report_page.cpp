@@ -159,18 +159,19 @@ std::string verification_summary(const ReportContent& content, const Totals& tot
         if (!lesson_passed(lesson.run))
             failed_names += (failed_names.empty() ? "" : ", ") + lesson.run.program.name;
     std::string verdict;
+    const std::string lessons = format_lesson_count(static_cast<int>(content.lessons.size()));
     if (green) {
-        verdict = fmt::format("All {} cross-checks pass in {} lessons on robot '{}'.",
-                              totals.checks, content.lessons.size(), content.robot.name);
+        verdict = fmt::format("All {} cross-checks pass in {} on robot '{}'.", totals.checks,
+                              lessons, content.robot.name);
     } else if (totals.failed_checks == 0) {
         verdict = fmt::format(
-            "{} of {} lessons did not pass ({}); the {} cross-checks of the "
-            "others all pass.",
-            totals.failed_lessons, content.lessons.size(), failed_names, totals.checks);
+            "{} of {} did not pass ({}); the {} cross-checks of the others all "
+            "pass.",
+            totals.failed_lessons, lessons, failed_names, totals.checks);
     } else {
-        verdict = fmt::format("{} of {} cross-checks FAIL; {} of {} lessons did not pass ({}).",
-                              totals.failed_checks, totals.checks, totals.failed_lessons,
-                              content.lessons.size(), failed_names);
+        verdict = fmt::format("{} of {} cross-checks FAIL; {} of {} did not pass ({}).",
+                              totals.failed_checks, totals.checks, totals.failed_lessons, lessons,
+                              failed_names);
     }
     if (totals.against_adjusted_twin > 0)
         verdict += fmt::format(
@@ -295,6 +296,10 @@ std::string lesson_section(const ReportContent& content, const ReportLesson& les
 }
 
 }  // namespace
+
+std::string format_lesson_count(int lessons) {
+    return std::to_string(lessons) + (lessons == 1 ? " lesson" : " lessons");
+}
 
 bool lesson_passed(const LessonRun& run) {
     if (run.exit_code != 0 || !run.json || !run.json->is_object()) return false;

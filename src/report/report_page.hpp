@@ -35,6 +35,9 @@ struct ReportContent {
 // Every cross-check of a lesson run passed, and the lesson exited with 0.
 bool lesson_passed(const LessonRun& run);
 
+// "1 lesson", "7 lessons": the count the page's verdict and the program's last line print.
+std::string format_lesson_count(int lessons);
+
 // The chapter title a lesson printed first ("Lesson 2 — Inverse kinematics ..."), or its name.
 std::string lesson_title(const std::string& narration, const std::string& fallback);
 

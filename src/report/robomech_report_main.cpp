@@ -23,6 +23,7 @@
 #include "report/answers_file.hpp"
 #include "report/lesson_runner.hpp"
 #include "report/report_builder.hpp"
+#include "report/report_page.hpp"
 
 namespace {
 
@@ -48,11 +49,11 @@ int run_report(const ReportOptions& options) {
     std::cout << fmt::format(
         "robomech_report: {} -> {}\n",
         summary.all_passed()
-            ? fmt::format("all {} cross-checks pass in {} lessons", summary.checks, summary.lessons)
-            : fmt::format("{} of {} lessons did not pass, {} of {} cross-checks "
-                          "failed",
-                          summary.lessons_failed, summary.lessons, summary.checks_failed,
-                          summary.checks),
+            ? fmt::format("all {} cross-checks pass in {}", summary.checks,
+                          format_lesson_count(summary.lessons))
+            : fmt::format("{} of {} did not pass, {} of {} cross-checks failed",
+                          summary.lessons_failed, format_lesson_count(summary.lessons),
+                          summary.checks_failed, summary.checks),
         summary.index_path);
     return summary.all_passed() ? 0 : kExitCrossCheckFailed;
 }

@@ -15,6 +15,7 @@
 #include "io/robot_file.hpp"
 #include "math/units.hpp"
 #include "report/html.hpp"
+#include "report/report_page.hpp"
 #include "support/run_program.hpp"
 
 using namespace robomech;
@@ -106,4 +107,22 @@ TEST_CASE(
     nlohmann::json broken = full;
     broken["dh_table"][1].erase("alpha");
     CHECK(make_dh_table(broken).empty());
+}
+
+TEST_CASE("report page: the verdict counts lessons in the singular and the plural") {
+    CHECK(format_lesson_count(0) == "0 lessons");
+    CHECK(format_lesson_count(1) == "1 lesson");
+    CHECK(format_lesson_count(7) == "7 lessons");
+    // A report of one lesson (robomech_report --lessons on a folder holding one) says so.
+    const Robot robot = load_default_robot();
+    ReportContent content{robot};
+    ReportLesson lesson;
+    lesson.run.program.name = "lesson03_velocity";
+    lesson.run.exit_code = 0;
+    lesson.run.json =
+        nlohmann::json{{"all_passed", true}, {"cross_checks", nlohmann::json::array()}};
+    content.lessons.push_back(lesson);
+    const std::string html = make_report_html(content);
+    CHECK_THAT(html, Contains("pass in 1 lesson on robot"));
+    CHECK_THAT(html, !Contains("1 lessons"));
 }
