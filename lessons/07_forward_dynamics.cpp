@@ -253,7 +253,42 @@ MovingForce step_force_while_moving(const MotionRun& run, CrossCheckTable& check
 struct Tracked {
     IntegratedMotion integrated;
     Eigen::VectorXd error;  // each joint's largest |q_integrated - q_planned|
+    // Set when the error exceeds kOpenLoopTrackingTol with an adaptive solver: the motion is
+    // then integrated again at a 100 times looser tolerance, whose error this is.
+    bool unstable = false;
+    Eigen::VectorXd error_at_looser_tolerance;
 };
+
+// An open-loop motion has nothing holding it on the plan: where it is unstable, the integrator's
+// own error grows along it past kOpenLoopTrackingTol. That error is the integrator's, not a
+// disagreement between inverse and forward dynamics, if it shrinks with the tolerance (a
+// disagreement would not): judged on a second run at a 100 times looser tolerance.
+void judge_unstable_open_loop(const MotionRun& run, Tracked& open_loop, CrossCheckTable& checks) {
+    IntegrationOptions looser = run.options;
+    looser.absolute_tolerance *= 100.0;
+    looser.relative_tolerance *= 100.0;
+    looser.on_progress = {};
+    const IntegratedMotion again =
+        integrate_forward_dynamics(run.robot, run.motion.q_initial, run.at_rest(),
+                                   make_open_loop_actions(run.robot, run.planned, run.dynamics),
+                                   run.T(), looser, run.dynamics);
+    if (!again.completed) throw InputError("the open-loop integration failed: " + again.failure);
+    open_loop.unstable = true;
+    open_loop.error_at_looser_tolerance = compute_tracking_error(run.motion.plan, again);
+    const double error = open_loop.error.maxCoeff();
+    const double looser_error = open_loop.error_at_looser_tolerance.maxCoeff();
+    print_paragraph(fmt::format(
+        "The largest error, {:.3e}, is above {:g}: this motion is unstable open loop, nothing "
+        "holds the robot on the plan, and the integrator's own error grows along it. An "
+        "integration error shrinks with the solver's tolerance; a disagreement between the "
+        "inverse and the forward dynamics would not. At a 100 times looser tolerance ({:g}) the "
+        "error is {:.3e}: {:.3g} times this run's.",
+        error, kOpenLoopTrackingTol, looser.relative_tolerance, looser_error,
+        looser_error / error));
+    checks.add("open-loop tracking error over the error at a 100x looser tolerance",
+               "an integration error (shrinks with the tolerance)", error / looser_error,
+               kIntegrationErrorShrinkRatio);
+}
 
 Tracked step_open_loop(const MotionRun& run, CrossCheckTable& checks) {
     Tracked open_loop;
@@ -267,7 +302,10 @@ Tracked step_open_loop(const MotionRun& run, CrossCheckTable& checks) {
     std::cout << fmt::format("{} steps. Tracking error of the integrated motion:\n",
                              open_loop.integrated.steps);
     print_tracking(run.robot, open_loop.error);
-    if (run.adaptive())
+    if (!run.adaptive()) return open_loop;
+    if (open_loop.error.maxCoeff() > kOpenLoopTrackingTol)
+        judge_unstable_open_loop(run, open_loop, checks);
+    else
         checks.add("open-loop tracking, every joint", "the planned motion",
                    open_loop.error.maxCoeff(), kOpenLoopTrackingTol);
     return open_loop;
@@ -325,27 +363,42 @@ double step_free_motion_energy(const MotionRun& run, CrossCheckTable& checks) {
 
 // ---- Step 7: Simbody integrates the same run -------------------------------------------------
 
-double step_simbody_integrator(const MotionRun& run, CrossCheckTable& checks) {
-    print_paragraph(
-        "The twin has no rotor model, so both runs leave the armature out here: the "
-        "same open-loop actions drive the twin through a Force::Custom element, "
-        "integrated by Simbody's Runge-Kutta-Merson integrator at accuracy 1e-10.");
+double step_simbody_integrator(const MotionRun& run, bool open_loop_unstable,
+                               CrossCheckTable& checks) {
+    if (open_loop_unstable)
+        print_paragraph(fmt::format(
+            "This motion is unstable open loop (step 4): two integrators on it would compare how "
+            "each amplifies its own error. Both integrate instead the motion held on the plan by "
+            "the computed-torque loop φ = ID(q, q̇, q̈_d + Kd (q̇_d - q̇) + Kp (q_d - q)), Kp = "
+            "{0:g}², Kd = 2·{0:g}, which is stable: the actions still come from the inverse "
+            "dynamics, at the state each integrator reached.",
+            kFeedbackFrequency));
+    print_paragraph(fmt::format(
+        "The twin has no rotor model, so both runs leave the armature out here: the same {} "
+        "drive the twin through a Force::Custom element, integrated by Simbody's "
+        "Runge-Kutta-Merson integrator at accuracy 1e-10.",
+        open_loop_unstable ? "computed-torque actions" : "open-loop actions"));
     // A published model kept as published: both runs move the twin's nearest physical links.
     const TwinSide side = make_twin_side(run.robot);
     InverseDynamicsOptions links_only;
-    const ActionLaw open_loop_links = make_open_loop_actions(side.robot, run.planned, links_only);
+    const ActionLaw actions_on_links =
+        open_loop_unstable ? make_computed_torque_actions(side.robot, run.planned,
+                                                          kFeedbackFrequency, 1.0, links_only)
+                           : make_open_loop_actions(side.robot, run.planned, links_only);
     IntegrationOptions compare_options = run.options;
     compare_options.solver = OdeSolver::DormandPrince45;
     compare_options.frames = std::min(run.options.frames, 201);
     const IntegratedMotion ours =
-        integrate_forward_dynamics(side.robot, run.motion.q_initial, run.at_rest(), open_loop_links,
-                                   run.T(), compare_options, links_only);
+        integrate_forward_dynamics(side.robot, run.motion.q_initial, run.at_rest(),
+                                   actions_on_links, run.T(), compare_options, links_only);
     const SimbodyTwin twin(run.robot);
     const Eigen::MatrixXd Q_simbody =
-        twin.simulate(run.motion.q_initial, run.at_rest(), open_loop_links, ours.t, 1e-10);
+        twin.simulate(run.motion.q_initial, run.at_rest(), actions_on_links, ours.t, 1e-10);
     const double simbody_gap = (ours.Q - Q_simbody).cwiseAbs().maxCoeff();
-    checks.add("integrated motion (dopri5, ours)", "Simbody RungeKuttaMerson on the twin",
-               simbody_gap, kIntegrationAgreementTol, side.adjusted);
+    checks.add(open_loop_unstable ? "integrated motion, computed torque (dopri5, ours)"
+                                  : "integrated motion (dopri5, ours)",
+               "Simbody RungeKuttaMerson on the twin", simbody_gap, kIntegrationAgreementTol,
+               side.adjusted);
     return simbody_gap;
 }
 
@@ -443,6 +496,8 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"lesson", "lesson07_forward_dynamics"},
         {"robot", run.robot.name},
         {"units", "SI: rad, m, s, N m, N, J"},
+        {"payload", typed.payload},
+        {"motors", typed.motors},
         {"solver", to_string(run.options.solver)},
         {"step_ratio", run.options.step_ratio},
         {"frames", run.options.frames},
@@ -455,6 +510,10 @@ nlohmann::json make_lesson_json(const MotionRun& run, const MotionValues& typed,
         {"T", run.T()},
         {"steps", found.open_loop.integrated.steps},
         {"tracking_error_max", to_json_array(found.open_loop.error)},
+        {"open_loop_unstable", found.open_loop.unstable},
+        {"tracking_error_max_at_looser_tolerance",
+         found.open_loop.unstable ? to_json_array(found.open_loop.error_at_looser_tolerance)
+                                  : nlohmann::json(nullptr)},
         {"free_motion_energy_drift", found.relative_drift},
         {"simbody_motion_max_abs_diff", found.simbody_gap},
         {"mass_matrix_start", to_json_rows(found.at_start.M)},
@@ -503,8 +562,10 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
 
     Chapter chapter(
         "Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
-        fmt::format("Robot '{}' ({} joints), solver {}{}, max step {:g}·T, {} samples", robot.name,
-                    robot.dof(), to_string(options.solver),
+        fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}, solver "
+                    "{}{}, max step {:g}·T, {} samples",
+                    robot.name, robot.dof(), typed.payload, typed.motors ? "included" : "left out",
+                    to_string(options.solver),
                     options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
                     step_ratio, typed.frames));
     Findings found;
@@ -526,7 +587,7 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
     chapter.step("Free motion without gravity or actions keeps its energy");
     found.relative_drift = step_free_motion_energy(lesson, checks);
     chapter.step("Simbody's own integrator on the twin");
-    found.simbody_gap = step_simbody_integrator(lesson, checks);
+    found.simbody_gap = step_simbody_integrator(lesson, found.open_loop.unstable, checks);
     checks.print("");
     if (cli.figures_enabled()) {
         chapter.step("Figures and the animation");

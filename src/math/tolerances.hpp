@@ -64,6 +64,11 @@ constexpr double kTrajectoryQuadratureTol = 1e-10;
 // Open-loop tracking of the planned motion, largest joint error (rad or m): the integrator's
 // own error, accumulated over the motion.
 constexpr double kOpenLoopTrackingTol = 1e-5;
+// Where an open-loop motion is unstable its tracking error exceeds kOpenLoopTrackingTol by the
+// integrator's error, amplified; that error must shrink at least to this ratio when the solver's
+// tolerance is tightened 100 times (lesson 7), as an integration error does and a disagreement
+// between inverse and forward dynamics does not.
+constexpr double kIntegrationErrorShrinkRatio = 0.1;
 // Tracking with the computed-torque loop, which pulls the error back: largest joint error.
 constexpr double kFeedbackTrackingTol = 1e-6;
 // Free motion without gravity or actions keeps its energy: largest drift relative to E(0).

@@ -53,6 +53,51 @@ TEST_CASE("Lesson 7 with dopri5 meets the acceptance tolerances", "[lesson07]") 
     CHECK(json.at("mass_matrix_start").size() == 6);
     CHECK(json.at("F_start").size() == 6);
     CHECK(json.at("steps").get<long>() > 10);
+    CHECK(json.at("payload").get<double>() == 1.0);
+    CHECK(json.at("motors").get<bool>());
+    CHECK_FALSE(json.at("open_loop_unstable").get<bool>());
+    CHECK(json.at("tracking_error_max_at_looser_tolerance").is_null());
+    CHECK(json.at("all_passed").get<bool>());
+}
+
+TEST_CASE("Lesson 7 says which payload and motors it ran with, in its header and JSON",
+          "[lesson07]") {
+    const std::string folder = robomech::test::make_temporary_folder("lesson07-payload");
+    const auto result = robomech::test::run_program(
+        kLesson07, {"--payload", "0.25", "--no-motors", "--frames", "400", "--no-figures", "--json",
+                    folder + "/out.json", "--output", folder + "/output"});
+    INFO(result.out << result.err);
+    REQUIRE(result.exit_code == 0);
+    CHECK_THAT(result.out, Contains("payload ratio p = 0.25, motors' armature left out"));
+    std::ifstream in(folder + "/out.json");
+    const nlohmann::json json = nlohmann::json::parse(in);
+    CHECK(json.at("payload").get<double>() == 0.25);
+    CHECK_FALSE(json.at("motors").get<bool>());
+    std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("Lesson 7 on a goal whose open-loop motion is unstable judges the integrator's error",
+          "[lesson07]") {
+    using namespace robomech;
+    // This goal's open-loop motion drifts from the plan by far more than kOpenLoopTrackingTol:
+    // nothing holds it, and the integrator's error grows along it. The lesson shows the error
+    // shrinks with the solver's tolerance, and compares with Simbody on the computed-torque loop.
+    const nlohmann::json json =
+        run_and_read({"--pose", "0.2", "1.2", "1.3", "170", "10", "20", "--euler", "ZXZ"});
+    REQUIRE(json.at("open_loop_unstable").get<bool>());
+    const double error = to_vector(json.at("tracking_error_max")).maxCoeff();
+    const double looser = to_vector(json.at("tracking_error_max_at_looser_tolerance")).maxCoeff();
+    CHECK(error > kOpenLoopTrackingTol);
+    CHECK(error <= kIntegrationErrorShrinkRatio * looser);
+    CHECK(json.at("simbody_motion_max_abs_diff").get<double>() <= kIntegrationAgreementTol);
+    bool judged = false, on_computed_torque = false;
+    for (const auto& check : json.at("cross_checks")) {
+        const std::string quantity = check.at("quantity");
+        judged |= quantity.find("over the error at a 100x looser tolerance") != std::string::npos;
+        on_computed_torque |= quantity.find("computed torque") != std::string::npos;
+    }
+    CHECK(judged);
+    CHECK(on_computed_torque);
     CHECK(json.at("all_passed").get<bool>());
 }
 
