@@ -565,6 +565,16 @@ std::string lesson07_body(const SectionContext& context, const json& j) {
         facts.push_back({"integration steps", html::number(steps->get<double>())});
     if (const auto drift = read_number(member(j, "free_motion_energy_drift")))
         facts.push_back({"energy drift of the free motion (relative)", html::scientific(*drift)});
+    if (const auto payload = read_number(member(j, "payload")))
+        facts.push_back({"payload ratio p", html::number(*payload)});
+    if (const json* motors = member(j, "motors"); motors && motors->is_boolean())
+        facts.push_back({"motors' armature", motors->get<bool>() ? "included" : "left out"});
+    if (const json* unstable = member(j, "open_loop_unstable");
+        unstable && unstable->is_boolean() && unstable->get<bool>())
+        facts.push_back({"open-loop motion",
+                         "unstable: its tracking error is the integrator's, shown to shrink with "
+                         "the solver's tolerance; Simbody's integrator compared on the "
+                         "computed-torque loop"});
     out += key_values(facts);
     if (const auto error = read_vector(member(j, "tracking_error_max"));
         error && error->size() == robot.dof()) {
