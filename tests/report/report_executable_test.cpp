@@ -203,6 +203,9 @@ TEST_CASE("report executable: the report builds from an empty output folder, all
     CHECK_THAT(html, Contains("The DH table") && Contains("The four solutions") &&
                          Contains("The Jacobian at q") && Contains("minimum time T_i") &&
                          Contains("The joint actions along the motion"));
+    // Lesson 7's section says what it integrated: full payload, the motors' armature in.
+    CHECK_THAT(html, Contains("<dt>payload ratio p</dt>") &&
+                         Contains("<dt>motors&#39; armature</dt><dd>included</dd>"));
     for (const std::string& link : local_links(html)) {
         CAPTURE(link);
         CHECK(fs::exists(index.parent_path() / link));
