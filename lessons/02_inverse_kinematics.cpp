@@ -23,6 +23,7 @@
 
 #include "io/course_units.hpp"
 #include "io/pose_input.hpp"
+#include "kinematics/arm_configuration.hpp"
 #include "kinematics/closed_form_inverse_kinematics.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/joint_distance.hpp"
@@ -55,13 +56,44 @@ std::string show_value(const Robot& robot, int i, double value) {
     return fmt::format("{:.4f}{}", to_course_units(type, value), course_unit(type));
 }
 
-void print_solution_table(const Robot& robot, const std::vector<IkSolution>& solutions,
-                          int nearest) {
-    std::vector<std::string> header = {""};
-    for (std::size_t k = 0; k < solutions.size(); ++k)
-        header.push_back(
-            fmt::format("NS{}{}", k + 1, static_cast<int>(k) == nearest ? " (chosen)" : ""));
+std::string describe_admissibility(const IkSolution& solution) {
+    std::string text = solution.admissible ? "yes" : "no: q";
+    for (std::size_t v = 0; v < solution.violations.size(); ++v)
+        text += (v ? ", q" : "") + std::to_string(solution.violations[v].joint);
+    return text;
+}
+
+// Up to four solutions side by side, as the notes print NS1..NS4; more, one row each, the units
+// in the header and the chosen one starred, so that eight rows of six joints fit 96 columns.
+// `labels`: a name per solution (the toolbox's letters), or none.
+void print_solution_table(const Robot& robot, const std::vector<IkSolution>& solutions, int nearest,
+                          const std::vector<std::string>& labels = {}) {
+    const auto name = [&](std::size_t k) {
+        return fmt::format("NS{}{}", k + 1, static_cast<int>(k) == nearest ? " (chosen)" : "");
+    };
     std::vector<std::vector<std::string>> rows;
+    if (solutions.size() > 4) {
+        std::vector<std::string> header = {""};
+        for (int i = 0; i < robot.dof(); ++i)
+            header.push_back(fmt::format("q{} ({})", i + 1, course_unit(robot.joints[i].dh.type)));
+        header.insert(header.end(), {"admissible", "pose error"});
+        for (std::size_t k = 0; k < solutions.size(); ++k) {
+            std::vector<std::string> row = {fmt::format("NS{}{}{}", k + 1,
+                                                        labels.empty() ? "" : " " + labels[k],
+                                                        static_cast<int>(k) == nearest ? "*" : "")};
+            for (int i = 0; i < robot.dof(); ++i)
+                row.push_back(fmt::format(
+                    "{:.4f}", to_course_units(robot.joints[i].dh.type, solutions[k].q[i])));
+            row.insert(row.end(), {describe_admissibility(solutions[k]),
+                                   fmt::format("{:.1e}", solutions[k].pose_error)});
+            rows.push_back(row);
+        }
+        print_table(header, rows);
+        if (nearest >= 0) std::cout << fmt::format("* NS{}, chosen\n", nearest + 1);
+        return;
+    }
+    std::vector<std::string> header = {""};
+    for (std::size_t k = 0; k < solutions.size(); ++k) header.push_back(name(k));
     for (int i = 0; i < robot.dof(); ++i) {
         std::vector<std::string> row = {fmt::format("q{}", i + 1)};
         for (const auto& solution : solutions) row.push_back(show_value(robot, i, solution.q[i]));
@@ -69,15 +101,33 @@ void print_solution_table(const Robot& robot, const std::vector<IkSolution>& sol
     }
     std::vector<std::string> admissible = {"admissible"}, error = {"pose error"};
     for (const auto& solution : solutions) {
-        std::string text = solution.admissible ? "yes" : "no: q";
-        for (std::size_t v = 0; v < solution.violations.size(); ++v)
-            text += (v ? ", q" : "") + std::to_string(solution.violations[v].joint);
-        admissible.push_back(text);
+        admissible.push_back(describe_admissibility(solution));
         error.push_back(fmt::format("{:.1e}", solution.pose_error));
     }
     rows.push_back(admissible);
     rows.push_back(error);
+    if (!labels.empty())
+        rows.push_back([&] {
+            std::vector<std::string> row = {"toolbox"};
+            row.insert(row.end(), labels.begin(), labels.end());
+            return row;
+        }());
     print_table(header, rows);
+}
+
+// The Robotics Toolbox's letters (l/r, u/d, n/f, as its ikine_a takes them) for each solution of
+// a PUMA-type arm found by the spherical-wrist closed form; none for any other robot.
+std::vector<std::string> toolbox_configuration_labels(const Robot& robot,
+                                                      const ClosedFormIkResult& result) {
+    if (result.family.family != IkFamily::SphericalWrist) return {};
+    std::vector<std::string> labels;
+    try {
+        for (const IkSolution& solution : result.solutions)
+            labels.push_back(to_arm_configuration(robot, solution.q).to_string());
+    } catch (const InputError&) {
+        return {};  // not six revolute joints in the standard convention
+    }
+    return labels;
 }
 
 // The tool pose the solution reaches on the Simbody twin, against the goal: max abs difference.
@@ -662,9 +712,15 @@ int step_family_solutions(Chapter& chapter, const Robot& robot, const ClosedForm
                           const Eigen::VectorXd& q_current) {
     chapter.step(fmt::format("All {} solutions", result.solutions.size()));
     const int nearest = choose_nearest_admissible(robot, result.solutions, q_current);
-    print_solution_table(robot, result.solutions, nearest);
+    const std::vector<std::string> labels = toolbox_configuration_labels(robot, result);
+    print_solution_table(robot, result.solutions, nearest, labels);
     for (std::size_t k = 0; k < result.branches.size(); ++k)
         std::cout << fmt::format("NS{}: {}\n", k + 1, result.branches[k]);
+    if (!labels.empty())
+        print_paragraph(
+            "The letters after NS1..NS8 are the Robotics Toolbox's names for a PUMA-type arm's "
+            "solutions (the config string its ikine_a takes): l/r the arm left or right of the "
+            "shoulder, u/d the elbow up or down, n/f the wrist not flipped or flipped.");
     if (nearest >= 0)
         print_paragraph(fmt::format(
             "\nThe motion of lesson 5 goes to NS{}: of the admissible solutions, the one the "
@@ -706,6 +762,9 @@ void write_family_json(const LessonCli& cli, const Robot& robot, const Eigen::Ma
                              {"singular", solution.singular},
                              {"branch", result.branches[k]}});
     }
+    const std::vector<std::string> labels = toolbox_configuration_labels(robot, result);
+    for (std::size_t k = 0; k < labels.size(); ++k)
+        solutions[k]["toolbox_configuration"] = labels[k];
     nlohmann::json document = {{"lesson", "lesson02_inverse_kinematics"},
                                {"robot", robot.name},
                                {"units", "SI: rad, m"},

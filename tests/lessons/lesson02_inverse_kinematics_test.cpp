@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "io/robot_file.hpp"
+#include "kinematics/arm_configuration.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "lesson/symbolic_forms.hpp"
 #include "lessons/lesson_test_support.hpp"
@@ -489,4 +491,20 @@ TEST_CASE("Lesson 2 on the PUMA 560 at the pose of qn: the spherical-wrist close
     }
     CHECK(json.at("all_passed").get<bool>());
     CHECK(json.at("nearest").get<int>() >= 0);
+    // The toolbox's letters for each solution, the library's, eight different ones; the table
+    // of eight rows fits the terminal.
+    const Robot puma = load_robot(ROBOMECH_SOURCE_DIR "/robots/puma560.yaml");
+    std::set<std::string> letters;
+    for (const auto& solution : json.at("solutions")) {
+        const std::string label = solution.at("toolbox_configuration");
+        CHECK(label == to_arm_configuration(puma, to_vector(solution.at("q"))).to_string());
+        CHECK_THAT(result.out, Contains(" " + label));
+        letters.insert(label);
+    }
+    CHECK(letters.size() == 8);
+    std::istringstream lines(result.out);
+    for (std::string line; std::getline(lines, line);) {
+        CAPTURE(line);
+        CHECK(count_columns(line) <= 96);
+    }
 }
