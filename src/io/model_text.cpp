@@ -58,7 +58,7 @@ std::string escape(const std::string& text) {
                 out += "&quot;";
                 break;
             case '\'':
-                out += "&apos;";
+                out += "&#39;";  // not &apos;: HTML before HTML5 lacks it, XML reads both
                 break;
             default:
                 out += c;

@@ -31,7 +31,7 @@ private:
     std::set<std::string> used_;
 };
 
-// & < > " ' as XML entities.
+// & < > " ' as entities XML and HTML both read (the report's html::escape is this one).
 std::string escape(const std::string& text);
 
 }  // namespace robomech::model_text

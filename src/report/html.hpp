@@ -9,7 +9,8 @@
 
 namespace robomech::html {
 
-// Text with &, <, >, " and ' escaped, safe inside elements and attribute values.
+// Text with &, <, >, " and ' escaped, safe inside elements and attribute values: the model
+// writers' XML escape (io/model_text.hpp), whose entities HTML reads too.
 std::string escape(const std::string& text);
 
 // A number as the tables show it: `digits` significant digits, -0 shown as 0.
