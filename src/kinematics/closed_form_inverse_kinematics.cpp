@@ -5,11 +5,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "kinematics/forward_kinematics.hpp"
 #include "kinematics/ik_subproblems.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/input_error.hpp"
 #include "math/units.hpp"
 #include "model/dh.hpp"
+#include "model/dh_convention_change.hpp"
 
 namespace robomech {
 namespace {
@@ -200,6 +202,45 @@ bool keep_distinct_solution(const Robot& robot, const Eigen::VectorXd& q_raw,
     return true;
 }
 
+namespace {
+
+// A modified-DH arm of the UR family, solved as the same robot in standard DH (the closed form
+// is written for that): the joint values are the same in both tables, so the solutions are the
+// standard table's q, each checked again on the robot as written; the goal goes to the standard
+// table's frame 0 and the arm's frames 3 come back from the robot as written.
+void solve_three_parallel_axes_in_standard_dh(const Robot& robot, const Eigen::VectorXd& q_current,
+                                              ClosedFormIkResult* result) {
+    const ConventionChange change = change_dh_convention(robot, DhConvention::Standard);
+    ClosedFormIkResult in_standard;
+    in_standard.family = result->family;
+    in_standard.steps.M_0_t = change.M_old_0_new_0.inverse().to_matrix() * result->steps.M_0_t;
+    in_standard.steps.M_0_n = in_standard.steps.M_0_t * change.robot.M_n_t.inverse().to_matrix();
+    solve_three_parallel_axes(change.robot, in_standard.steps.M_0_t, q_current, &in_standard);
+    for (std::size_t k = 0; k < in_standard.solutions.size(); ++k) {
+        const IkSolution& solution = in_standard.solutions[k];
+        keep_distinct_solution(robot, solution.q, result->steps.M_0_t, solution.singular,
+                               in_standard.branches[k], result);
+    }
+    ClosedFormSteps& steps = result->steps;
+    steps.wrist_centre = change.M_old_0_new_0.apply(in_standard.steps.wrist_centre);
+    steps.wrist_centre_in_n = in_standard.steps.wrist_centre_in_n;  // frame n is the same
+    const Eigen::Matrix3d R_0_6 = steps.M_0_n.topLeftCorner<3, 3>();
+    for (ClosedFormArmBranch branch : in_standard.steps.arm) {
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.dof());
+        q.head<3>() = branch.q_arm;
+        branch.R_0_3 = compute_forward_kinematics(robot, q).M_0[3].R;
+        branch.R_3_6 = branch.R_0_3.transpose() * R_0_6;
+        steps.arm.push_back(branch);
+    }
+    result->wrist_singular = in_standard.wrist_singular;
+    result->shoulder_singular = in_standard.shoulder_singular;
+    result->full_stretch = in_standard.full_stretch;
+    result->failure = in_standard.failure;
+    result->family.reason += " (solved in the same robot's standard DH table, the same q)";
+}
+
+}  // namespace
+
 ClosedFormIkResult solve_closed_form_inverse_kinematics(const Robot& robot,
                                                         const Eigen::Matrix4d& M_0_t_goal,
                                                         const Eigen::VectorXd& q_current) {
@@ -222,7 +263,10 @@ ClosedFormIkResult solve_closed_form_inverse_kinematics(const Robot& robot,
             solve_spherical_wrist(robot, q_current, &result);
             break;
         case IkFamily::ThreeParallelAxes:
-            solve_three_parallel_axes(robot, M_0_t_goal, q_current, &result);
+            if (robot.convention == DhConvention::Standard)
+                solve_three_parallel_axes(robot, M_0_t_goal, q_current, &result);
+            else
+                solve_three_parallel_axes_in_standard_dh(robot, q_current, &result);
             break;
         case IkFamily::Scara:
             solve_scara(robot, q_current, &result);

@@ -9,6 +9,7 @@
 #include "kinematics/arm_position_inverse_kinematics.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "kinematics/paul_inverse_kinematics.hpp"
+#include "model/dh_convention_change.hpp"
 
 namespace robomech {
 namespace {
@@ -97,7 +98,7 @@ std::string describe_spherical_wrist_mismatch(const Robot& robot) {
     return "";
 }
 
-// Empty when the robot is a 6R arm with axes 2, 3, 4 parallel, written in standard DH, with
+// Empty when the robot is a 6R arm with axes 2, 3, 4 parallel (in either convention), with
 // what the UR solution needs: axis 1 across them, a2, a3 ≠ 0, axes 5 and 6 meeting and neither
 // parallel to its neighbour.
 std::string describe_three_parallel_mismatch(const Robot& robot) {
@@ -106,8 +107,10 @@ std::string describe_three_parallel_mismatch(const Robot& robot) {
     const std::vector<JointAxis> axes = compute_joint_axes(robot, Eigen::VectorXd::Zero(6));
     if (!are_parallel(axes[1], axes[2]) || !are_parallel(axes[2], axes[3]))
         return "joints 2-4 are not parallel";
+    // The closed form is written for standard DH; a modified table is the same robot in it.
     if (robot.convention != DhConvention::Standard)
-        return "joints 2-4 are parallel, but that closed form is written for standard DH";
+        return describe_three_parallel_mismatch(
+            change_dh_convention(robot, DhConvention::Standard).robot);
     if (are_parallel(axes[0], axes[1])) return "joint 1 is parallel to joints 2-4";
     if (are_parallel(axes[3], axes[4])) return "joint 5 is parallel to joints 2-4";
     if (are_parallel(axes[4], axes[5])) return "joints 5 and 6 are parallel";

@@ -10,6 +10,7 @@
 #include "kinematics/closed_form_inverse_kinematics.hpp"
 #include "kinematics/ik_test_robots.hpp"
 #include "math/tolerances.hpp"
+#include "model/dh_convention_change.hpp"
 
 using namespace robomech;
 using Catch::Matchers::Contains;
@@ -62,6 +63,42 @@ TEST_CASE("Parallel-axes IK: random arms of the family", "[ik][closed_form][ur]"
         const IkFamilyMatch family = detect_ik_family(robot);
         CAPTURE(r, family.reason);
         REQUIRE(family.family == IkFamily::ThreeParallelAxes);
+        for (const auto& [count, goals] : check_round_trips(robot, random, 50).counts)
+            CHECK(count <= 8);
+    }
+}
+
+TEST_CASE("Parallel-axes IK: arms of the family written in modified DH, in closed form too",
+          "[ik][closed_form][ur]") {
+    // The UR5 and random arms of the family, each rewritten in Craig's convention (the same
+    // robot: model/dh_convention_change.hpp): still the family, every round trip comes back,
+    // and the UR5's solutions are the standard table's, joint for joint.
+    test::RandomStates random(78);
+    const Robot ur5 = test::make_ur5();
+    const Robot ur5_modified = change_dh_convention(ur5, DhConvention::Modified).robot;
+    REQUIRE(ur5_modified.convention == DhConvention::Modified);
+    const IkFamilyMatch family = detect_ik_family(ur5_modified);
+    CAPTURE(family.reason);
+    REQUIRE(family.family == IkFamily::ThreeParallelAxes);
+    for (int k = 0; k < 100; ++k) {
+        const Eigen::VectorXd q = random.configuration(ur5);
+        const Eigen::Matrix4d goal = test::tool_pose(ur5, q);
+        const ClosedFormIkResult standard = solve_closed_form_inverse_kinematics(ur5, goal, q);
+        const ClosedFormIkResult modified =
+            solve_closed_form_inverse_kinematics(ur5_modified, goal, q);
+        CAPTURE(k, q);
+        REQUIRE(modified.solutions.size() == standard.solutions.size());
+        for (std::size_t s = 0; s < standard.solutions.size(); ++s)
+            CHECK((modified.solutions[s].q - standard.solutions[s].q).cwiseAbs().maxCoeff() <=
+                  kKinematicsTol);
+    }
+    for (int r = 0; r < 20; ++r) {
+        const Robot robot =
+            change_dh_convention(make_random_parallel_axes_arm(random), DhConvention::Modified)
+                .robot;
+        const IkFamilyMatch match = detect_ik_family(robot);
+        CAPTURE(r, match.reason);
+        REQUIRE(match.family == IkFamily::ThreeParallelAxes);
         for (const auto& [count, goals] : check_round_trips(robot, random, 50).counts)
             CHECK(count <= 8);
     }
