@@ -562,8 +562,8 @@ int run(LessonCli& cli, const Robot& robot_file, const MotionValues& typed,
 
     Chapter chapter(
         "Lesson 7 — Forward dynamics: M(q) q̈ = F + φ integrated in time",
-        fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}, solver "
-                    "{}{}, max step {:g}·T, {} samples",
+        fmt::format("Robot '{}' ({} joints), payload ratio p = {:g}, motors' armature {}\n"
+                    "solver {}{}, max step {:g}·T, {} samples",
                     robot.name, robot.dof(), typed.payload, typed.motors ? "included" : "left out",
                     to_string(options.solver),
                     options.solver == OdeSolver::Euler ? " (not reliable, as the course says)" : "",
