@@ -10,20 +10,19 @@
 // functions give the part the motors add.
 #pragma once
 
-#include <Eigen/Core>
-
+#include "math/real.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
 
 // armature_i for i = 1..n (stored at [i-1]).
-Eigen::VectorXd compute_armature_diagonal(const Robot& robot);
+VectorX compute_armature_diagonal(const Robot& robot);
 
 // diag(armature_1 .. armature_n), n x n: what the motors add to M(q).
-Eigen::MatrixXd compute_armature_matrix(const Robot& robot);
+MatrixX compute_armature_matrix(const Robot& robot);
 
 // armature_i · q̈i (N m or N): what the motors add to φ. qdd in rad/s² or m/s².
 // Tests: tests/dynamics/armature_test.cpp.
-Eigen::VectorXd compute_armature_actions(const Robot& robot, const Eigen::VectorXd& qdd);
+VectorX compute_armature_actions(const Robot& robot, const VectorX& qdd);
 
 }  // namespace robomech

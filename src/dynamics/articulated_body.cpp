@@ -17,12 +17,12 @@ namespace {
 
 // From link n down: I^A_i, Φ^A_i and joint i's U_i, D_i, u_i. What links i..n pass across joint
 // i to link i-1 is I^A_i and Φ^A_i with joint i set free: the rank-one updates.
-void compute_articulated_inertias(const Robot& robot, const Eigen::VectorXd& phi,
+void compute_articulated_inertias(const Robot& robot, const VectorX& phi,
                                   const InverseDynamicsOptions& options,
                                   ArticulatedBodyData& data) {
     const int n = robot.dof();
-    const AccelerationMatrix H_g = make_gravity_acceleration_matrix(
-        options.gravity ? robot.gravity_in_0 : Eigen::Vector3d::Zero());
+    const AccelerationMatrix H_g =
+        make_gravity_acceleration_matrix(options.gravity ? robot.gravity_in_0 : Vector3::Zero());
     // One carried inertia: I^A_i once link i is added, links i..n with joint i free after the
     // rank-one update (what link i-1 is then given).
     ArticulatedInertia I_A;
@@ -45,9 +45,10 @@ void compute_articulated_inertias(const Robot& robot, const Eigen::VectorXd& phi
 
 }  // namespace
 
-const Eigen::VectorXd& compute_forward_dynamics_articulated(
-    const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-    const Eigen::VectorXd& phi, const InverseDynamicsOptions& options, ArticulatedBodyData& data) {
+const VectorX& compute_forward_dynamics_articulated(const Robot& robot, const VectorX& q,
+                                                    const VectorX& qd, const VectorX& phi,
+                                                    const InverseDynamicsOptions& options,
+                                                    ArticulatedBodyData& data) {
     const int n = robot.dof();
     check_joint_vector_size("compute_forward_dynamics_articulated", "qd", qd, n);
     check_joint_vector_size("compute_forward_dynamics_articulated", "phi", phi, n);
@@ -67,7 +68,7 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     data.qdd.resize(n);
     data.A[0] = MotionMatrix();
     for (int i = 1; i <= n; ++i) {
-        const double qdd_i =
+        const Real qdd_i =
             (data.u[i] - pseudo_scalar_product(data.U[i], data.A[i - 1])) / data.D[i];
         data.qdd[i - 1] = qdd_i;
         data.A[i] = data.A[i - 1] + data.screws.L_0[i] * qdd_i;
@@ -75,10 +76,9 @@ const Eigen::VectorXd& compute_forward_dynamics_articulated(
     return data.qdd;
 }
 
-Eigen::VectorXd compute_forward_dynamics_articulated(const Robot& robot, const Eigen::VectorXd& q,
-                                                     const Eigen::VectorXd& qd,
-                                                     const Eigen::VectorXd& phi,
-                                                     const InverseDynamicsOptions& options) {
+VectorX compute_forward_dynamics_articulated(const Robot& robot, const VectorX& q,
+                                             const VectorX& qd, const VectorX& phi,
+                                             const InverseDynamicsOptions& options) {
     ArticulatedBodyData data;
     return compute_forward_dynamics_articulated(robot, q, qd, phi, options, data);
 }

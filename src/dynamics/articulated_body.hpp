@@ -7,7 +7,6 @@
 // symmetric operator (ω, v) -> (C, F), not a pseudo-inertia (math/articulated_inertia.hpp).
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "dynamics/inverse_dynamics.hpp"
@@ -16,6 +15,7 @@
 #include "math/articulated_inertia.hpp"
 #include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
@@ -37,11 +37,11 @@ struct ArticulatedBodyData {
     std::vector<PseudoInertiaMatrix> J_0;  // J0i
     std::vector<ActionMatrix> Phi_A;       // Φ^A_i: Φ*i when Ai = 0 (N m, N)
     std::vector<ActionMatrix> U;           // I^A_i L0i
-    std::vector<double> D;                 // L0i•U_i (+ armature_i): kg m² or kg
-    std::vector<double> u;                 // φi + Φ^A_i•L0i: N m or N
+    std::vector<Real> D;                   // L0i•U_i (+ armature_i): kg m² or kg
+    std::vector<Real> u;                   // φi + Φ^A_i•L0i: N m or N
     std::vector<MotionMatrix> A;           // Ai = Σ_(k≤i) L0k q̈k (rad/s², m/s²)
-    Eigen::VectorXd zero;                  // q̈ = 0, for H̄0i
-    Eigen::VectorXd qdd;                   // the result
+    VectorX zero;                          // q̈ = 0, for H̄0i
+    VectorX qdd;                           // the result
 };
 
 // q̈ (rad/s² or m/s²) from q, q̇ (rad, m; rad/s, m/s) and the motors' actions φ (N m or N), with
@@ -49,12 +49,12 @@ struct ArticulatedBodyData {
 // compute_forward_dynamics (joint_space_dynamics.hpp) without building M. Returns data.qdd.
 // Throws std::invalid_argument on a wrong size and std::runtime_error if a D_i is not positive.
 // Tests: tests/dynamics/articulated_body_test.cpp.
-const Eigen::VectorXd& compute_forward_dynamics_articulated(
-    const Robot& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-    const Eigen::VectorXd& phi, const InverseDynamicsOptions& options, ArticulatedBodyData& data);
-Eigen::VectorXd compute_forward_dynamics_articulated(const Robot& robot, const Eigen::VectorXd& q,
-                                                     const Eigen::VectorXd& qd,
-                                                     const Eigen::VectorXd& phi,
-                                                     const InverseDynamicsOptions& options = {});
+const VectorX& compute_forward_dynamics_articulated(const Robot& robot, const VectorX& q,
+                                                    const VectorX& qd, const VectorX& phi,
+                                                    const InverseDynamicsOptions& options,
+                                                    ArticulatedBodyData& data);
+VectorX compute_forward_dynamics_articulated(const Robot& robot, const VectorX& q,
+                                             const VectorX& qd, const VectorX& phi,
+                                             const InverseDynamicsOptions& options = {});
 
 }  // namespace robomech

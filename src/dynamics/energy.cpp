@@ -26,8 +26,8 @@ ChainEnergy compute_energy(const Robot& robot, const ChainVelocities& velocities
     return energy;
 }
 
-double compute_rotor_kinetic_energy(const Robot& robot, const Eigen::VectorXd& qd) {
-    double energy = 0.0;
+Real compute_rotor_kinetic_energy(const Robot& robot, const VectorX& qd) {
+    Real energy = 0.0;
     for (int i = 0; i < robot.dof(); ++i) energy += 0.5 * robot.joints[i].armature * qd[i] * qd[i];
     return energy;
 }

@@ -6,20 +6,20 @@
 // J, m: kg; W: 1/s and m/s; energies in J.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/velocity.hpp"
 
 namespace robomech {
 
 struct ChainEnergy {
-    Eigen::VectorXd kinetic;    // Ei, i = 1..n stored at [i-1]
-    Eigen::VectorXd potential;  // Ui
-    double kinetic_total = 0.0;
-    double potential_total = 0.0;
+    VectorX kinetic;    // Ei, i = 1..n stored at [i-1]
+    VectorX potential;  // Ui
+    Real kinetic_total = 0.0;
+    Real potential_total = 0.0;
 };
 
 // From the chain's velocities (compute_velocities) and pseudo-inertias in frame 0
@@ -30,6 +30,6 @@ ChainEnergy compute_energy(const Robot& robot, const ChainVelocities& velocities
                            const std::vector<PseudoInertiaMatrix>& J_0);
 
 // The motors' rotors: ½ Σ armature_i q̇i² (J), the kinetic energy the armature adds to M(q).
-double compute_rotor_kinetic_energy(const Robot& robot, const Eigen::VectorXd& qd);
+Real compute_rotor_kinetic_energy(const Robot& robot, const VectorX& qd);
 
 }  // namespace robomech

@@ -5,12 +5,12 @@
 
 namespace robomech {
 
-AccelerationMatrix make_gravity_acceleration_matrix(const Eigen::Vector3d& gravity_in_0) {
-    return {Eigen::Matrix3d::Zero(), gravity_in_0};
+AccelerationMatrix make_gravity_acceleration_matrix(const Vector3& gravity_in_0) {
+    return {Matrix3::Zero(), gravity_in_0};
 }
 
-ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector3d& force,
-                                    const Eigen::Vector3d& moment) {
+ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Vector3& force,
+                                    const Vector3& moment) {
     return make_action_matrix(force, moment, poses.M_0_t.p);
 }
 
@@ -22,15 +22,15 @@ ActionMatrix compute_link_action(const AccelerationMatrix& H_0_i, const Accelera
 
 void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                               const std::vector<PseudoInertiaMatrix>& J_0,
-                              const ChainAccelerations& accelerations, const Eigen::VectorXd& qdd,
+                              const ChainAccelerations& accelerations, const VectorX& qdd,
                               const InverseDynamicsOptions& options, JointActions& actions) {
     const int n = robot.dof();
     if (static_cast<int>(J_0.size()) != n + 1 ||
         static_cast<int>(accelerations.H_0.size()) != n + 1 ||
         static_cast<int>(screws.L_0.size()) != n + 1 || qdd.size() != n)
         throw std::invalid_argument("compute_inverse_dynamics: arguments sized for another robot");
-    const AccelerationMatrix H_g = make_gravity_acceleration_matrix(
-        options.gravity ? robot.gravity_in_0 : Eigen::Vector3d::Zero());
+    const AccelerationMatrix H_g =
+        make_gravity_acceleration_matrix(options.gravity ? robot.gravity_in_0 : Vector3::Zero());
     actions.phi.resize(n);
     actions.Phi_star_0.resize(n + 1);
     actions.Phi_star_0[0] = ActionMatrix();
@@ -45,8 +45,7 @@ void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
 
 JointActions compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                                       const std::vector<PseudoInertiaMatrix>& J_0,
-                                      const ChainAccelerations& accelerations,
-                                      const Eigen::VectorXd& qdd,
+                                      const ChainAccelerations& accelerations, const VectorX& qdd,
                                       const InverseDynamicsOptions& options) {
     JointActions actions;
     compute_inverse_dynamics(robot, screws, J_0, accelerations, qdd, options, actions);

@@ -7,13 +7,13 @@
 // prismatic one. Hg = [0 g; 0 0] is gravity's acceleration matrix. All matrices in frame 0.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/action_matrix.hpp"
 #include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
@@ -21,13 +21,13 @@
 namespace robomech {
 
 // Hg = [0 0 0 gx; 0 0 0 gy; 0 0 0 gz; 0 0 0 0], g in frame 0 (m/s²).
-AccelerationMatrix make_gravity_acceleration_matrix(const Eigen::Vector3d& gravity_in_0);
+AccelerationMatrix make_gravity_acceleration_matrix(const Vector3& gravity_in_0);
 
 // The action matrix of a wrench the environment applies on the tool (a contact, a push): the
 // force F (N) at the TCP, P = the origin of M0t, and the moment C (N m), both in frame 0.
 // In the joints it costs φ_F = -J_tᵀ [C; F] (J_t the tool Jacobian, angular rows first).
-ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Eigen::Vector3d& force,
-                                    const Eigen::Vector3d& moment);
+ActionMatrix make_tcp_action_matrix(const ChainPoses& poses, const Vector3& force,
+                                    const Vector3& moment);
 
 // Link i's own action matrix, what its inertia and weight ask of the chain at its base:
 // Φi = -skew{H0i J0i} + skew{Hg J0i} = -skew{(H0i - Hg) J0i}; Φ*i = Φi + Φ*i+1.
@@ -43,7 +43,7 @@ struct InverseDynamicsOptions {
 };
 
 struct JointActions {
-    Eigen::VectorXd phi;                   // φ1..φn (N m or N)
+    VectorX phi;                           // φ1..φn (N m or N)
     std::vector<ActionMatrix> Phi_star_0;  // Φ*i for i = 1..n in frame 0 (index 0 unused)
 };
 
@@ -53,12 +53,11 @@ struct JointActions {
 // Simbody cross-checks in tests/dynamics/joint_space_dynamics_test.cpp.
 JointActions compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                                       const std::vector<PseudoInertiaMatrix>& J_0,
-                                      const ChainAccelerations& accelerations,
-                                      const Eigen::VectorXd& qdd,
+                                      const ChainAccelerations& accelerations, const VectorX& qdd,
                                       const InverseDynamicsOptions& options = {});
 void compute_inverse_dynamics(const Robot& robot, const ChainScrews& screws,
                               const std::vector<PseudoInertiaMatrix>& J_0,
-                              const ChainAccelerations& accelerations, const Eigen::VectorXd& qdd,
+                              const ChainAccelerations& accelerations, const VectorX& qdd,
                               const InverseDynamicsOptions& options, JointActions& actions);
 
 }  // namespace robomech

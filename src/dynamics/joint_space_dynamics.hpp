@@ -15,7 +15,6 @@
 // without a ChainDynamicsData make a fresh one.
 #pragma once
 
-#include <Eigen/Core>
 #include <functional>
 #include <vector>
 
@@ -23,6 +22,7 @@
 #include "dynamics/inverse_dynamics.hpp"
 #include "dynamics/mass_matrix.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/acceleration.hpp"
 #include "velocity/screw.hpp"
@@ -32,8 +32,7 @@ namespace robomech {
 
 // The motors' actions as a function of time and state (N m or N per joint): what a forward
 // dynamics simulation is driven by.
-using ActionLaw =
-    std::function<Eigen::VectorXd(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+using ActionLaw = std::function<VectorX(Real t, const VectorX& q, const VectorX& qd)>;
 
 // Every intermediate result of the last computation, in the storage the caller owns.
 struct ChainDynamicsData {
@@ -43,43 +42,38 @@ struct ChainDynamicsData {
     ChainAccelerations accelerations;
     std::vector<PseudoInertiaMatrix> J_0;  // J0i
     JointActions actions;
-    Eigen::MatrixXd M;
-    Eigen::VectorXd F;
-    Eigen::VectorXd zero;  // q̈ = 0, for F
+    MatrixX M;
+    VectorX F;
+    VectorX zero;  // q̈ = 0, for F
 };
 
 // φ for a motion (q, q̇, q̈): rad, rad/s, rad/s² or m, m/s, m/s²; N m or N.
-const Eigen::VectorXd& compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
-                                             const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                             const InverseDynamicsOptions& options,
-                                             ChainDynamicsData& data);
-Eigen::VectorXd compute_joint_actions(const Robot& robot, const Eigen::VectorXd& q,
-                                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                                      const InverseDynamicsOptions& options = {});
+const VectorX& compute_joint_actions(const Robot& robot, const VectorX& q, const VectorX& qd,
+                                     const VectorX& qdd, const InverseDynamicsOptions& options,
+                                     ChainDynamicsData& data);
+VectorX compute_joint_actions(const Robot& robot, const VectorX& q, const VectorX& qd,
+                              const VectorX& qdd, const InverseDynamicsOptions& options = {});
 
 // M(q) (with armature when asked), from the joint values alone.
-const Eigen::MatrixXd& compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
-                                           bool with_armature, ChainDynamicsData& data);
-Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const Eigen::VectorXd& q,
-                                    bool with_armature = false);
+const MatrixX& compute_mass_matrix(const Robot& robot, const VectorX& q, bool with_armature,
+                                   ChainDynamicsData& data);
+MatrixX compute_mass_matrix(const Robot& robot, const VectorX& q, bool with_armature = false);
 
 // Σ Ei of the links (J) from the joint values and rates; no rotor energy.
-double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& qd, ChainDynamicsData& data);
-double compute_kinetic_energy(const Robot& robot, const Eigen::VectorXd& q,
-                              const Eigen::VectorXd& qd);
+Real compute_kinetic_energy(const Robot& robot, const VectorX& q, const VectorX& qd,
+                            ChainDynamicsData& data);
+Real compute_kinetic_energy(const Robot& robot, const VectorX& q, const VectorX& qd);
 
 struct JointSpaceDynamics {
-    Eigen::MatrixXd M;  // mass matrix (with armature when options.armature)
-    Eigen::VectorXd F;  // the course's F: -φ(q, q̇, 0)
+    MatrixX M;  // mass matrix (with armature when options.armature)
+    VectorX F;  // the course's F: -φ(q, q̇, 0)
 };
 
 // M and F into data.M and data.F.
-void compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
-                                  const Eigen::VectorXd& qd, const InverseDynamicsOptions& options,
-                                  ChainDynamicsData& data);
-JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen::VectorXd& q,
-                                                const Eigen::VectorXd& qd,
+void compute_joint_space_dynamics(const Robot& robot, const VectorX& q, const VectorX& qd,
+                                  const InverseDynamicsOptions& options, ChainDynamicsData& data);
+JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const VectorX& q,
+                                                const VectorX& qd,
                                                 const InverseDynamicsOptions& options = {});
 
 // The course's F split by its causes, each the -φ of that cause alone at q̈ = 0 (φ is linear in
@@ -89,21 +83,18 @@ JointSpaceDynamics compute_joint_space_dynamics(const Robot& robot, const Eigen:
 // off); velocity_products: -φ(q, q̇, 0) without gravity or external action, the centrifugal and
 // Coriolis terms the H0i* carry (-c); external: the share of options.external_on_last_link.
 struct ForceParts {
-    Eigen::VectorXd weight, velocity_products, external;
-    Eigen::VectorXd total() const { return weight + velocity_products + external; }
+    VectorX weight, velocity_products, external;
+    VectorX total() const { return weight + velocity_products + external; }
 };
-ForceParts compute_force_parts(const Robot& robot, const Eigen::VectorXd& q,
-                               const Eigen::VectorXd& qd,
+ForceParts compute_force_parts(const Robot& robot, const VectorX& q, const VectorX& qd,
                                const InverseDynamicsOptions& options = {});
 
 // q̈ = M⁻¹ (F + φ). Throws std::runtime_error if M is not positive definite. The factorisation
 // runs in place on data.M.
-Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
-                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
-                                         const InverseDynamicsOptions& options,
-                                         ChainDynamicsData& data);
-Eigen::VectorXd compute_forward_dynamics(const Robot& robot, const Eigen::VectorXd& q,
-                                         const Eigen::VectorXd& qd, const Eigen::VectorXd& phi,
-                                         const InverseDynamicsOptions& options = {});
+VectorX compute_forward_dynamics(const Robot& robot, const VectorX& q, const VectorX& qd,
+                                 const VectorX& phi, const InverseDynamicsOptions& options,
+                                 ChainDynamicsData& data);
+VectorX compute_forward_dynamics(const Robot& robot, const VectorX& q, const VectorX& qd,
+                                 const VectorX& phi, const InverseDynamicsOptions& options = {});
 
 }  // namespace robomech

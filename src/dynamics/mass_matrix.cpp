@@ -14,13 +14,13 @@ namespace {
 // skew_product(make_screw_matrix_in_own_frame(type), J) with its zero products left out.
 ActionMatrix compute_column_action(JointType type, const PseudoInertiaMatrix& J) {
     if (type == JointType::Revolute)  // C = tr(S) z - S z, F = z × h
-        return {Eigen::Vector3d(-J.S(0, 2), -J.S(1, 2), J.S(0, 0) + J.S(1, 1)),
-                Eigen::Vector3d(-J.h[1], J.h[0], 0.0)};
-    return {Eigen::Vector3d(J.h[1], -J.h[0], 0.0), Eigen::Vector3d(0.0, 0.0, J.m)};  // h × z, m z
+        return {Vector3(-J.S(0, 2), -J.S(1, 2), J.S(0, 0) + J.S(1, 1)),
+                Vector3(-J.h[1], J.h[0], 0.0)};
+    return {Vector3(J.h[1], -J.h[0], 0.0), Vector3(0.0, 0.0, J.m)};  // h × z, m z
 }
 
 // Φ • L for the screw along z: C·z (revolute) or F·z (prismatic).
-double pseudo_scalar_product_with_z_screw(const ActionMatrix& Phi, JointType type) {
+Real pseudo_scalar_product_with_z_screw(const ActionMatrix& Phi, JointType type) {
     return type == JointType::Revolute ? Phi.C[2] : Phi.F[2];
 }
 
@@ -36,7 +36,7 @@ CompositePseudoInertias compute_composite_pseudo_inertias(
 }
 
 void compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const ChainScrews& screws,
-                         bool with_armature, Eigen::MatrixXd& M) {
+                         bool with_armature, MatrixX& M) {
     const int n = robot.dof();
     if (static_cast<int>(poses.dh_values.size()) != n + 1 ||
         static_cast<int>(screws.L_0.size()) != n + 1)
@@ -63,7 +63,7 @@ void compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const Chai
         // The column in frame 0, where every L0k is at hand: six products per entry.
         const ActionMatrix Phi_i_in_0 = to_frame(poses.M_0[joint_axis_frame(convention, i)], Phi_i);
         for (int k = 1; k < i; ++k) {
-            const double m_ki = pseudo_scalar_product(Phi_i_in_0, screws.L_0[k]);
+            const Real m_ki = pseudo_scalar_product(Phi_i_in_0, screws.L_0[k]);
             M(k - 1, i - 1) = m_ki;
             M(i - 1, k - 1) = m_ki;
         }
@@ -71,9 +71,9 @@ void compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const Chai
     }
 }
 
-Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const ChainPoses& poses,
-                                    const ChainScrews& screws, bool with_armature) {
-    Eigen::MatrixXd M;
+MatrixX compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const ChainScrews& screws,
+                            bool with_armature) {
+    MatrixX M;
     compute_mass_matrix(robot, poses, screws, with_armature, M);
     return M;
 }

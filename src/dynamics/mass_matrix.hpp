@@ -13,12 +13,12 @@
 // notation.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/action_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/screw.hpp"
 
@@ -38,10 +38,10 @@ CompositePseudoInertias compute_composite_pseudo_inertias(
 // chain's frames and DH values (compute_forward_kinematics), its screws L0i (compute_screws)
 // and the robot's links. The one mass-matrix loop of the library.
 // Tests: tests/dynamics/mass_matrix_test.cpp.
-Eigen::MatrixXd compute_mass_matrix(const Robot& robot, const ChainPoses& poses,
-                                    const ChainScrews& screws, bool with_armature = false);
+MatrixX compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const ChainScrews& screws,
+                            bool with_armature = false);
 // The same into M (resized to n x n; no allocation once it has that size).
 void compute_mass_matrix(const Robot& robot, const ChainPoses& poses, const ChainScrews& screws,
-                         bool with_armature, Eigen::MatrixXd& M);
+                         bool with_armature, MatrixX& M);
 
 }  // namespace robomech

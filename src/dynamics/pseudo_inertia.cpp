@@ -7,9 +7,7 @@
 namespace robomech {
 namespace {
 
-Eigen::Matrix3d tensor_from_second_moments(const Eigen::Matrix3d& S) {
-    return S.trace() * Eigen::Matrix3d::Identity() - S;
-}
+Matrix3 tensor_from_second_moments(const Matrix3& S) { return S.trace() * Matrix3::Identity() - S; }
 
 }  // namespace
 
@@ -20,7 +18,7 @@ PseudoInertiaMatrix make_link_pseudo_inertia(const Robot& robot, int i) {
                                 " outside 1.." + std::to_string(n));
     const PseudoInertiaMatrix J_link = to_pseudo_inertia(robot.links[i - 1].inertia);
     if (i < n) return J_link;
-    const double ratio = robot.payload.ratio;
+    const Real ratio = robot.payload.ratio;
     const PseudoInertiaMatrix J_payload = to_pseudo_inertia(robot.payload.full_load);
     return {J_link.S + ratio * J_payload.S, J_link.h + ratio * J_payload.h,
             J_link.m + ratio * J_payload.m};
@@ -32,7 +30,7 @@ LinkInertia from_pseudo_inertia(const PseudoInertiaMatrix& J) {
     if (!(inertia.mass > 0.0))
         throw std::invalid_argument("from_pseudo_inertia: the mass J(4,4) must be > 0");
     inertia.com_in_link = J.h / inertia.mass;
-    const Eigen::Vector3d& c = inertia.com_in_link;
+    const Vector3& c = inertia.com_in_link;
     inertia.inertia_about_com = tensor_from_second_moments(J.S - inertia.mass * c * c.transpose());
     return inertia;
 }

@@ -7,11 +7,11 @@
 // J is held as a PseudoInertiaMatrix (math/pseudo_inertia_matrix.hpp); to_matrix() prints it.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -24,15 +24,15 @@ inline PseudoInertiaMatrix to_pseudo_inertia(const LinkInertia& inertia) {
     // S = ½ tr(I) 1 - I + m c cᵀ, about the link frame's origin; written entry by entry over the
     // upper triangle and mirrored, so that J is exactly symmetric whatever round-off the tensor
     // carries: J enters trace products whose symmetry the dynamics tests check bit for bit.
-    const Eigen::Matrix3d& I = inertia.inertia_about_com;
-    const Eigen::Vector3d& c = inertia.com_in_link;
+    const Matrix3& I = inertia.inertia_about_com;
+    const Vector3& c = inertia.com_in_link;
     PseudoInertiaMatrix J;
     J.m = inertia.mass;
     J.h = J.m * c;
-    const double half_trace = 0.5 * I.trace();
+    const Real half_trace = 0.5 * I.trace();
     for (int r = 0; r < 3; ++r)
         for (int k = r; k < 3; ++k) {
-            const double tensor = r == k ? I(r, r) - half_trace : 0.5 * (I(r, k) + I(k, r));
+            const Real tensor = r == k ? I(r, r) - half_trace : 0.5 * (I(r, k) + I(k, r));
             J.S(r, k) = J.S(k, r) = J.h[r] * c[k] - tensor;
         }
     return J;

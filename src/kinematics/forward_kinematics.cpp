@@ -9,7 +9,7 @@
 
 namespace robomech {
 
-void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, ChainPoses& poses) {
+void compute_forward_kinematics(const Robot& robot, const VectorX& q, ChainPoses& poses) {
     const int n = robot.dof();
     check_joint_vector_size("compute_forward_kinematics", "q", q, n);
     poses.M_im1_i.resize(n + 1);
@@ -19,8 +19,8 @@ void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, Ch
     poses.M_0[0] = RigidTransform();
     for (int i = 1; i <= n; ++i) {
         const DhRow& row = robot.joints[i - 1].dh;
-        const double theta = joint_theta(row, q[i - 1]), d = joint_d(row, q[i - 1]);
-        const DhJointValues values{std::cos(theta), std::sin(theta), d};  // once for both
+        const Real theta = joint_theta(row, q[i - 1]), d = joint_d(row, q[i - 1]);
+        const DhJointValues values{cos(theta), sin(theta), d};  // once for both
         poses.dh_values[i] = values;
         make_dh_transform(robot.convention, row, values, poses.M_im1_i[i]);
         compose_with_dh_transform(poses.M_0[i - 1], robot.convention, row, values, poses.M_0[i]);
@@ -28,7 +28,7 @@ void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, Ch
     poses.M_0_t = poses.M_0[n] * robot.M_n_t;
 }
 
-ChainPoses compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q) {
+ChainPoses compute_forward_kinematics(const Robot& robot, const VectorX& q) {
     ChainPoses poses;
     compute_forward_kinematics(robot, q, poses);
     return poses;

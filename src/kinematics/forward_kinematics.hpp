@@ -7,9 +7,9 @@
 // the lessons print and the benchmark times this function.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 #include "model/dh.hpp"
 #include "model/robot.hpp"
@@ -28,9 +28,9 @@ struct ChainPoses {
 
 // q: joint values, rad (revolute) or m (prismatic), size n. Throws std::invalid_argument on a
 // wrong size. Tests: tests/kinematics/forward_kinematics_test.cpp.
-ChainPoses compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q);
+ChainPoses compute_forward_kinematics(const Robot& robot, const VectorX& q);
 // The same into `poses`, reusing its storage (no allocation once it has held this chain).
-void compute_forward_kinematics(const Robot& robot, const Eigen::VectorXd& q, ChainPoses& poses);
+void compute_forward_kinematics(const Robot& robot, const VectorX& q, ChainPoses& poses);
 
 // M_ij = M0i⁻¹ M0j: frame j seen from frame i (0 <= i, j <= n).
 RigidTransform compute_relative_pose(const ChainPoses& poses, int i, int j);

@@ -8,25 +8,25 @@
 // to_matrix() is the 4x4 view. Tests: tests/math/structured_matrices_test.cpp.
 #pragma once
 
-#include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "math/cross_product.hpp"
 #include "math/motion_matrix.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 
 namespace robomech {
 
 struct ActionMatrix {
-    Eigen::Vector3d C = Eigen::Vector3d::Zero();  // N m, about the frame's origin
-    Eigen::Vector3d F = Eigen::Vector3d::Zero();  // N
+    Vector3 C = Vector3::Zero();  // N m, about the frame's origin
+    Vector3 F = Vector3::Zero();  // N
 
-    static ActionMatrix from_matrix(const Eigen::Matrix4d& Phi) {
+    static ActionMatrix from_matrix(const Matrix4& Phi) {
         return {make_axial_vector(Phi.topLeftCorner<3, 3>()), Phi.topRightCorner<3, 1>()};
     }
-    Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d Phi = Eigen::Matrix4d::Zero();
+    Matrix4 to_matrix() const {
+        Matrix4 Phi = Matrix4::Zero();
         Phi.topLeftCorner<3, 3>() = make_cross_product_matrix(C);
         Phi.topRightCorner<3, 1>() = F;
         Phi.bottomLeftCorner<1, 3>() = -F.transpose();
@@ -41,19 +41,19 @@ inline ActionMatrix operator-(const ActionMatrix& a, const ActionMatrix& b) {
     return {a.C - b.C, a.F - b.F};
 }
 inline ActionMatrix operator-(const ActionMatrix& a) { return {-a.C, -a.F}; }
-inline ActionMatrix operator*(const ActionMatrix& a, double s) { return {a.C * s, a.F * s}; }
+inline ActionMatrix operator*(const ActionMatrix& a, Real s) { return {a.C * s, a.F * s}; }
 
 // The action of a force F (N) applied at the point P (m) with a moment C (N m), all in one frame:
 // Φ = [[C + P × F]× F; -Fᵀ 0] (the moment taken about the frame's origin).
-inline ActionMatrix make_action_matrix(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
-                                       const Eigen::Vector3d& point) {
+inline ActionMatrix make_action_matrix(const Vector3& force, const Vector3& moment,
+                                       const Vector3& point) {
     return {moment + point.cross(force), force};
 }
 
 // Φ_a = M_a_b Φ_b M_a_bᵀ: the same action seen in frame a, F_a = R F_b, C_a = R C_b + p × F_a
 // (the moment moved to frame a's origin).
 inline ActionMatrix to_frame(const RigidTransform& M_a_b, const ActionMatrix& Phi_b) {
-    const Eigen::Vector3d F = M_a_b.R * Phi_b.F;
+    const Vector3 F = M_a_b.R * Phi_b.F;
     return {M_a_b.R * Phi_b.C + M_a_b.p.cross(F), F};
 }
 
@@ -61,7 +61,7 @@ inline ActionMatrix to_frame(const RigidTransform& M_a_b, const ActionMatrix& Ph
 inline ActionMatrix skew_product(const AccelerationMatrix& H, const PseudoInertiaMatrix& J) {
     // Only the off-diagonal entries of X = A S + a hᵀ enter its antisymmetric part.
     const auto x = [&](int r, int c) { return H.A.row(r).dot(J.S.col(c)) + H.a[r] * J.h[c]; };
-    return {Eigen::Vector3d(x(2, 1) - x(1, 2), x(0, 2) - x(2, 0), x(1, 0) - x(0, 1)),
+    return {Vector3(x(2, 1) - x(1, 2), x(0, 2) - x(2, 0), x(1, 0) - x(0, 1)),
             H.A * J.h + J.m * H.a};
 }
 
@@ -73,7 +73,7 @@ inline ActionMatrix skew_product(const MotionMatrix& W, const PseudoInertiaMatri
 }
 
 // Φ•L, the course's pseudo-scalar product with a velocity-type matrix.
-inline double pseudo_scalar_product(const ActionMatrix& Phi, const MotionMatrix& L) {
+inline Real pseudo_scalar_product(const ActionMatrix& Phi, const MotionMatrix& L) {
     return Phi.C.dot(L.omega) + Phi.F.dot(L.v);
 }
 

@@ -6,12 +6,12 @@
 // written; tests/math/cross_product_test.cpp checks both against the cross product.
 #pragma once
 
-#include <Eigen/Core>
+#include "math/real.hpp"
 
 namespace robomech {
 
-inline Eigen::Matrix3d make_cross_product_matrix(const Eigen::Vector3d& u) {
-    Eigen::Matrix3d A;
+inline Matrix3 make_cross_product_matrix(const Vector3& u) {
+    Matrix3 A;
     A << 0.0, -u.z(), u.y(),  //
         u.z(), 0.0, -u.x(),   //
         -u.y(), u.x(), 0.0;
@@ -19,8 +19,8 @@ inline Eigen::Matrix3d make_cross_product_matrix(const Eigen::Vector3d& u) {
 }
 
 template <typename Derived>
-Eigen::Vector3d make_axial_vector(const Eigen::MatrixBase<Derived>& A) {
-    return 0.5 * Eigen::Vector3d(A(2, 1) - A(1, 2), A(0, 2) - A(2, 0), A(1, 0) - A(0, 1));
+Vector3 make_axial_vector(const Eigen::MatrixBase<Derived>& A) {
+    return 0.5 * Vector3(A(2, 1) - A(1, 2), A(0, 2) - A(2, 0), A(1, 0) - A(0, 1));
 }
 
 }  // namespace robomech

@@ -12,7 +12,7 @@
 namespace robomech {
 namespace {
 
-Eigen::Matrix3d rotation_about(char axis, double angle) {
+Matrix3 rotation_about(char axis, Real angle) {
     switch (axis) {
         case 'X':
             return make_Rx(angle).topLeftCorner<3, 3>();
@@ -34,45 +34,44 @@ std::array<char, 3> axes_of(EulerConvention convention) {
     }
 }
 
-Eigen::Vector3d unit_axis(char axis) {
+Vector3 unit_axis(char axis) {
     switch (axis) {
         case 'X':
-            return Eigen::Vector3d::UnitX();
+            return Vector3::UnitX();
         case 'Y':
-            return Eigen::Vector3d::UnitY();
+            return Vector3::UnitY();
         default:
-            return Eigen::Vector3d::UnitZ();
+            return Vector3::UnitZ();
     }
 }
 
-double wrap_to_pi(double angle) {
-    double wrapped = std::remainder(angle, 2.0 * kPi);
+Real wrap_to_pi(Real angle) {
+    Real wrapped = remainder(angle, 2.0 * kPi);
     if (wrapped <= -kPi) wrapped += 2.0 * kPi;
     return wrapped;
 }
 
 }  // namespace
 
-Eigen::Vector3d make_euler_axis(EulerConvention convention, int k) {
+Vector3 make_euler_axis(EulerConvention convention, int k) {
     return unit_axis(axes_of(convention)[k]);
 }
 
 // Given φ, the rest R' = R1(φ)ᵀ R = R2(θ) R3(ψ) determines θ and ψ exactly.
-Eigen::Vector3d complete_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
-                                      double phi) {
+Vector3 complete_euler_angles(EulerConvention convention, const Matrix3& R, Real phi) {
     const auto axes = axes_of(convention);
-    const Eigen::Matrix3d rest = rotation_about(axes[0], phi).transpose() * R;
-    double theta = 0.0, psi = 0.0;
+    const Matrix3 rest = rotation_about(axes[0], phi).transpose() * R;
+    Real theta = 0.0, psi = 0.0;
     if (axes[1] == 'Y') {
         // Ry(θ) Rz(ψ) = [cθcψ -cθsψ sθ; sψ cψ 0; -sθcψ sθsψ cθ]
-        theta = std::atan2(rest(0, 2), rest(2, 2));
-        psi = std::atan2(rest(1, 0), rest(1, 1));
+        theta = atan2(rest(0, 2), rest(2, 2));
+        psi = atan2(rest(1, 0), rest(1, 1));
     } else {
         // Rx(θ) Rz(ψ) = [cψ -sψ 0; cθsψ cθcψ -sθ; sθsψ sθcψ cθ]
-        theta = std::atan2(-rest(1, 2), rest(2, 2));
-        psi = std::atan2(-rest(0, 1), rest(0, 0));
+        theta = atan2(-rest(1, 2), rest(2, 2));
+        psi = atan2(-rest(0, 1), rest(0, 0));
     }
-    return Eigen::Vector3d(wrap_to_pi(phi), theta, wrap_to_pi(psi));
+    return Vector3(wrap_to_pi(phi), theta, wrap_to_pi(psi));
 }
 
 std::string to_string(EulerConvention convention) {
@@ -89,35 +88,34 @@ EulerConvention parse_euler_convention(const std::string& name) {
     throw InputError("unknown Euler convention '" + name + "': expected XYZ, ZXZ or ZYZ");
 }
 
-Eigen::Matrix3d make_rotation_from_euler(EulerConvention convention,
-                                         const Eigen::Vector3d& angles) {
+Matrix3 make_rotation_from_euler(EulerConvention convention, const Vector3& angles) {
     const auto axes = axes_of(convention);
     return rotation_about(axes[0], angles[0]) * rotation_about(axes[1], angles[1]) *
            rotation_about(axes[2], angles[2]);
 }
 
-EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
+EulerAngles to_euler_angles(EulerConvention convention, const Matrix3& R,
                             double singular_tolerance) {
     EulerAngles result;
-    double phi = 0.0;
+    Real phi = 0.0;
     switch (convention) {
         case EulerConvention::XYZ:
             // r23 = -sφ cθ, r33 = cφ cθ; singular: R = Rx(φ) Ry(±90°), r22 = cφ, r32 = sφ.
-            result.singularity_distance = std::hypot(R(1, 2), R(2, 2));
+            result.singularity_distance = hypot(R(1, 2), R(2, 2));
             result.singular = result.singularity_distance < singular_tolerance;
-            phi = result.singular ? std::atan2(R(2, 1), R(1, 1)) : std::atan2(-R(1, 2), R(2, 2));
+            phi = result.singular ? atan2(R(2, 1), R(1, 1)) : atan2(-R(1, 2), R(2, 2));
             break;
         case EulerConvention::ZXZ:
             // r13 = sφ sθ, r23 = -cφ sθ; singular: R = Rz(φ) Rx(0 or 180°), r11 = cφ, r21 = sφ.
-            result.singularity_distance = std::hypot(R(0, 2), R(1, 2));
+            result.singularity_distance = hypot(R(0, 2), R(1, 2));
             result.singular = result.singularity_distance < singular_tolerance;
-            phi = result.singular ? std::atan2(R(1, 0), R(0, 0)) : std::atan2(R(0, 2), -R(1, 2));
+            phi = result.singular ? atan2(R(1, 0), R(0, 0)) : atan2(R(0, 2), -R(1, 2));
             break;
         case EulerConvention::ZYZ:
             // r13 = cφ sθ, r23 = sφ sθ; singular: R = Rz(φ) Ry(0 or 180°), r22 = cφ, r12 = -sφ.
-            result.singularity_distance = std::hypot(R(0, 2), R(1, 2));
+            result.singularity_distance = hypot(R(0, 2), R(1, 2));
             result.singular = result.singularity_distance < singular_tolerance;
-            phi = result.singular ? std::atan2(-R(0, 1), R(1, 1)) : std::atan2(R(1, 2), R(0, 2));
+            phi = result.singular ? atan2(-R(0, 1), R(1, 1)) : atan2(R(1, 2), R(0, 2));
             break;
     }
     result.branch_1 = complete_euler_angles(convention, R, phi);
@@ -125,11 +123,11 @@ EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R
     return result;
 }
 
-Eigen::Matrix3d make_rotation_from_rpy(const Eigen::Vector3d& rpy) {
+Matrix3 make_rotation_from_rpy(const Vector3& rpy) {
     return make_rotation_from_euler(EulerConvention::XYZ, -rpy).transpose();
 }
 
-Eigen::Vector3d to_roll_pitch_yaw(const Eigen::Matrix3d& R) {
+Vector3 to_roll_pitch_yaw(const Matrix3& R) {
     return -to_euler_angles(EulerConvention::XYZ, R.transpose()).branch_1;
 }
 

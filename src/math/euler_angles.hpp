@@ -7,9 +7,10 @@
 // defined; we report it in φ and set ψ = 0, and raise `singular`.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <string>
+
+#include "math/real.hpp"
 
 namespace robomech {
 
@@ -25,16 +26,16 @@ EulerConvention parse_euler_convention(const std::string& name);
 
 // The unit axis of the k-th rotation (k = 0, 1, 2) of the convention, in its own frame:
 // XYZ gives x, y, z; ZXZ z, x, z; ZYZ z, y, z.
-Eigen::Vector3d make_euler_axis(EulerConvention convention, int k);
+Vector3 make_euler_axis(EulerConvention convention, int k);
 
 // The rotation R for angles (φ, θ, ψ) in rad.
-Eigen::Matrix3d make_rotation_from_euler(EulerConvention convention, const Eigen::Vector3d& angles);
+Matrix3 make_rotation_from_euler(EulerConvention convention, const Vector3& angles);
 
 struct EulerAngles {
-    Eigen::Vector3d branch_1;  // (φ, θ, ψ), rad, each in (-π, π]
-    Eigen::Vector3d branch_2;
-    bool singular = false;              // θ at the convention's singularity (within the tolerance)
-    double singularity_distance = 0.0;  // |cos θ| (XYZ) or |sin θ| (ZXZ, ZYZ)
+    Vector3 branch_1;  // (φ, θ, ψ), rad, each in (-π, π]
+    Vector3 branch_2;
+    bool singular = false;            // θ at the convention's singularity (within the tolerance)
+    Real singularity_distance = 0.0;  // |cos θ| (XYZ) or |sin θ| (ZXZ, ZYZ)
 };
 
 // Default distance from the singularity below which it is flagged: |cos θ| or |sin θ| < 1e-9.
@@ -43,19 +44,18 @@ constexpr double kEulerSingularTolerance = 1e-9;
 // Both angle sets of a rotation matrix. R must be a rotation (orthonormal, det +1).
 // Every set returned rebuilds R to round-off, also at and near the singularity, because ψ is
 // recovered from R after φ has been taken out (so an ill-defined φ never spoils R).
-EulerAngles to_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
+EulerAngles to_euler_angles(EulerConvention convention, const Matrix3& R,
                             double singular_tolerance = kEulerSingularTolerance);
 
 // Given the first angle φ, the other two follow exactly from R1(φ)ᵀ R = R2(θ) R3(ψ): the set
 // (φ, θ, ψ) rebuilds R whenever such a θ, ψ exist (always, if φ came from to_euler_angles or
 // R is at the singularity). Used where φ is chosen, e.g. to keep a wrist joint still.
-Eigen::Vector3d complete_euler_angles(EulerConvention convention, const Eigen::Matrix3d& R,
-                                      double phi);
+Vector3 complete_euler_angles(EulerConvention convention, const Matrix3& R, Real phi);
 
 // URDF's roll-pitch-yaw (fixed axes x, y, z): R = Rz(yaw) Ry(pitch) Rx(roll), angles (roll,
 // pitch, yaw) in rad. Read as the XYZ set of Rᵀ = Rx(-roll) Ry(-pitch) Rz(-yaw), so the
 // singularity (pitch = ±90°) is handled as to_euler_angles handles it: the set rebuilds R.
-Eigen::Matrix3d make_rotation_from_rpy(const Eigen::Vector3d& rpy);
-Eigen::Vector3d to_roll_pitch_yaw(const Eigen::Matrix3d& R);
+Matrix3 make_rotation_from_rpy(const Vector3& rpy);
+Vector3 to_roll_pitch_yaw(const Matrix3& R);
 
 }  // namespace robomech

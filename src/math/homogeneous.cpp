@@ -9,62 +9,61 @@
 
 namespace robomech {
 
-Eigen::Matrix4d make_Rx(double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Eigen::Matrix4d M;
+Matrix4 make_Rx(Real angle) {
+    const Real c = cos(angle), s = sin(angle);
+    Matrix4 M;
     M << 1, 0, 0, 0, 0, c, -s, 0, 0, s, c, 0, 0, 0, 0, 1;
     return M;
 }
 
-Eigen::Matrix4d make_Ry(double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Eigen::Matrix4d M;
+Matrix4 make_Ry(Real angle) {
+    const Real c = cos(angle), s = sin(angle);
+    Matrix4 M;
     M << c, 0, s, 0, 0, 1, 0, 0, -s, 0, c, 0, 0, 0, 0, 1;
     return M;
 }
 
-Eigen::Matrix4d make_Rz(double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    Eigen::Matrix4d M;
+Matrix4 make_Rz(Real angle) {
+    const Real c = cos(angle), s = sin(angle);
+    Matrix4 M;
     M << c, -s, 0, 0, s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
     return M;
 }
 
-Eigen::Matrix4d make_Tx(double distance) {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+Matrix4 make_Tx(Real distance) {
+    Matrix4 M = Matrix4::Identity();
     M(0, 3) = distance;
     return M;
 }
 
-Eigen::Matrix4d make_Ty(double distance) {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+Matrix4 make_Ty(Real distance) {
+    Matrix4 M = Matrix4::Identity();
     M(1, 3) = distance;
     return M;
 }
 
-Eigen::Matrix4d make_Tz(double distance) {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+Matrix4 make_Tz(Real distance) {
+    Matrix4 M = Matrix4::Identity();
     M(2, 3) = distance;
     return M;
 }
 
-Eigen::Matrix4d make_homogeneous(const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+Matrix4 make_homogeneous(const Matrix3& R, const Vector3& p) {
+    Matrix4 M = Matrix4::Identity();
     M.topLeftCorner<3, 3>() = R;
     M.topRightCorner<3, 1>() = p;
     return M;
 }
 
-Eigen::Matrix4d invert_homogeneous(const Eigen::Matrix4d& M) {
+Matrix4 invert_homogeneous(const Matrix4& M) {
     return RigidTransform::from_matrix(M).inverse().to_matrix();
 }
 
-double measure_rigidity_error(const Eigen::Matrix4d& M) {
-    const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-    const double orthonormality =
-        (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    const double determinant = std::abs(R.determinant() - 1.0);
-    const double bottom_row = (M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
+Real measure_rigidity_error(const Matrix4& M) {
+    const Matrix3 R = M.topLeftCorner<3, 3>();
+    const Real orthonormality = (R.transpose() * R - Matrix3::Identity()).cwiseAbs().maxCoeff();
+    const Real determinant = abs(R.determinant() - 1.0);
+    const Real bottom_row = (M.row(3) - RowVector4(0, 0, 0, 1)).cwiseAbs().maxCoeff();
     return std::max({orthonormality, determinant, bottom_row});
 }
 

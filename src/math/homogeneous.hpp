@@ -4,25 +4,25 @@
 // M⁻¹ = [Rᵀ -Rᵀp; 0 1] is the course's M_rec: cheaper and exactly rigid, unlike a general inverse.
 #pragma once
 
-#include <Eigen/Core>
+#include "math/real.hpp"
 
 namespace robomech {
 
-Eigen::Matrix4d make_Rx(double angle);  // rad
-Eigen::Matrix4d make_Ry(double angle);
-Eigen::Matrix4d make_Rz(double angle);
-Eigen::Matrix4d make_Tx(double distance);  // m
-Eigen::Matrix4d make_Ty(double distance);
-Eigen::Matrix4d make_Tz(double distance);
+Matrix4 make_Rx(Real angle);  // rad
+Matrix4 make_Ry(Real angle);
+Matrix4 make_Rz(Real angle);
+Matrix4 make_Tx(Real distance);  // m
+Matrix4 make_Ty(Real distance);
+Matrix4 make_Tz(Real distance);
 
 // [R p; 0 1] from a rotation and a translation.
-Eigen::Matrix4d make_homogeneous(const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
+Matrix4 make_homogeneous(const Matrix3& R, const Vector3& p);
 
 // The course's M_rec: the inverse of a rigid transform, [Rᵀ -Rᵀp; 0 1], for a matrix met as a
 // 4x4 (a goal pose, a printed matrix of the notes): RigidTransform::inverse on its blocks.
-Eigen::Matrix4d invert_homogeneous(const Eigen::Matrix4d& M);
+Matrix4 invert_homogeneous(const Matrix4& M);
 
 // Largest deviation from rigidity: max(|RᵀR - I|max, |det R - 1|, |bottom row - [0 0 0 1]|max).
-double measure_rigidity_error(const Eigen::Matrix4d& M);
+Real measure_rigidity_error(const Matrix4& M);
 
 }  // namespace robomech

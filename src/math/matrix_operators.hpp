@@ -8,14 +8,14 @@
 // joint action: the torque (revolute) or force (prismatic) that Φ exerts along L.
 #pragma once
 
-#include <Eigen/Core>
+#include "math/real.hpp"
 
 namespace robomech {
 
-Eigen::Matrix4d skew(const Eigen::Matrix4d& A);
+Matrix4 skew(const Matrix4& A);
 
-double trace(const Eigen::Matrix4d& A);
+Real trace(const Matrix4& A);
 
-double pseudo_scalar_product(const Eigen::Matrix4d& A, const Eigen::Matrix4d& B);
+Real pseudo_scalar_product(const Matrix4& A, const Matrix4& B);
 
 }  // namespace robomech

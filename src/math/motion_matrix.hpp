@@ -8,30 +8,30 @@
 // to_matrix() is the 4x4 view. Course notes Part 3. Tests: tests/math/structured_matrices_test.cpp.
 #pragma once
 
-#include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "math/cross_product.hpp"
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 
 namespace robomech {
 
 struct MotionMatrix {
-    Eigen::Vector3d omega = Eigen::Vector3d::Zero();  // the skew 3x3 block [ω]×
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();      // the last column
+    Vector3 omega = Vector3::Zero();  // the skew 3x3 block [ω]×
+    Vector3 v = Vector3::Zero();      // the last column
 
     // The antisymmetric part of the 3x3 block (so round-off in a symmetric part is ignored).
-    static MotionMatrix from_matrix(const Eigen::Matrix4d& X) {
+    static MotionMatrix from_matrix(const Matrix4& X) {
         return {make_axial_vector(X.topLeftCorner<3, 3>()), X.topRightCorner<3, 1>()};
     }
-    Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d X = Eigen::Matrix4d::Zero();
+    Matrix4 to_matrix() const {
+        Matrix4 X = Matrix4::Zero();
         X.topLeftCorner<3, 3>() = make_cross_product_matrix(omega);
         X.topRightCorner<3, 1>() = v;
         return X;
     }
     // X · [x; 1] = ω × x + v: the velocity of the body point at x.
-    Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return omega.cross(x) + v; }
+    Vector3 apply(const Vector3& x) const { return omega.cross(x) + v; }
 };
 
 inline MotionMatrix operator+(const MotionMatrix& a, const MotionMatrix& b) {
@@ -40,12 +40,12 @@ inline MotionMatrix operator+(const MotionMatrix& a, const MotionMatrix& b) {
 inline MotionMatrix operator-(const MotionMatrix& a, const MotionMatrix& b) {
     return {a.omega - b.omega, a.v - b.v};
 }
-inline MotionMatrix operator*(const MotionMatrix& a, double s) { return {a.omega * s, a.v * s}; }
+inline MotionMatrix operator*(const MotionMatrix& a, Real s) { return {a.omega * s, a.v * s}; }
 
 // M X M⁻¹: a motion matrix given in frame b, expressed in frame a (M = M_a_b):
 // ω' = R ω, v' = R v - ω' × p.
 inline MotionMatrix to_frame(const RigidTransform& M_a_b, const MotionMatrix& X_in_b) {
-    const Eigen::Vector3d omega = M_a_b.R * X_in_b.omega;
+    const Vector3 omega = M_a_b.R * X_in_b.omega;
     return {omega, M_a_b.R * X_in_b.v - omega.cross(M_a_b.p)};
 }
 
@@ -56,22 +56,22 @@ inline MotionMatrix commutator(const MotionMatrix& x, const MotionMatrix& y) {
 }
 
 struct AccelerationMatrix {
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();  // [α]× + [ω]×² for a body's H
-    Eigen::Vector3d a = Eigen::Vector3d::Zero();  // the last column
+    Matrix3 A = Matrix3::Zero();  // [α]× + [ω]×² for a body's H
+    Vector3 a = Vector3::Zero();  // the last column
 
-    static AccelerationMatrix from_matrix(const Eigen::Matrix4d& H) {
+    static AccelerationMatrix from_matrix(const Matrix4& H) {
         return {H.topLeftCorner<3, 3>(), H.topRightCorner<3, 1>()};
     }
     static AccelerationMatrix from_motion(const MotionMatrix& X) {
         return {make_cross_product_matrix(X.omega), X.v};
     }
-    Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d H = Eigen::Matrix4d::Zero();
+    Matrix4 to_matrix() const {
+        Matrix4 H = Matrix4::Zero();
         H.topLeftCorner<3, 3>() = A;
         H.topRightCorner<3, 1>() = a;
         return H;
     }
-    Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return A * x + a; }
+    Vector3 apply(const Vector3& x) const { return A * x + a; }
 };
 
 inline AccelerationMatrix operator+(const AccelerationMatrix& x, const AccelerationMatrix& y) {
@@ -93,7 +93,7 @@ inline AccelerationMatrix operator*(const MotionMatrix& w1, const MotionMatrix& 
 // M H M⁻¹: an acceleration matrix given in frame b, expressed in frame a (M = M_a_b):
 // A' = R A Rᵀ, a' = R a - A' p.
 inline AccelerationMatrix to_frame(const RigidTransform& M_a_b, const AccelerationMatrix& H_in_b) {
-    const Eigen::Matrix3d A = M_a_b.R * H_in_b.A * M_a_b.R.transpose();
+    const Matrix3 A = M_a_b.R * H_in_b.A * M_a_b.R.transpose();
     return {A, M_a_b.R * H_in_b.a - A * M_a_b.p};
 }
 

@@ -6,24 +6,23 @@
 // to_matrix() is the 4x4 view. Tests: tests/math/structured_matrices_test.cpp.
 #pragma once
 
-#include <Eigen/Core>
-
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 
 namespace robomech {
 
 struct PseudoInertiaMatrix {
-    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();  // kg m², symmetric
-    Eigen::Vector3d h = Eigen::Vector3d::Zero();  // kg m
-    double m = 0.0;                               // kg
+    Matrix3 S = Matrix3::Zero();  // kg m², symmetric
+    Vector3 h = Vector3::Zero();  // kg m
+    Real m = 0.0;                 // kg
 
     // S is taken as the symmetric part of the top-left block.
-    static PseudoInertiaMatrix from_matrix(const Eigen::Matrix4d& J) {
-        const Eigen::Matrix3d S = J.topLeftCorner<3, 3>();
+    static PseudoInertiaMatrix from_matrix(const Matrix4& J) {
+        const Matrix3 S = J.topLeftCorner<3, 3>();
         return {0.5 * (S + S.transpose()), J.topRightCorner<3, 1>(), J(3, 3)};
     }
-    Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d J;
+    Matrix4 to_matrix() const {
+        Matrix4 J;
         J.topLeftCorner<3, 3>() = S;
         J.topRightCorner<3, 1>() = h;
         J.bottomLeftCorner<1, 3>() = h.transpose();
@@ -38,11 +37,11 @@ inline PseudoInertiaMatrix operator+(const PseudoInertiaMatrix& a, const PseudoI
 
 // J_a = M_a_b J_b M_a_bᵀ, exactly symmetric.
 inline PseudoInertiaMatrix to_frame(const RigidTransform& M_a_b, const PseudoInertiaMatrix& J_b) {
-    const Eigen::Matrix3d& R = M_a_b.R;
-    const Eigen::Vector3d& p = M_a_b.p;
-    const Eigen::Vector3d Rh = R * J_b.h;
-    const Eigen::Matrix3d RS = R * J_b.S;
-    Eigen::Matrix3d S;
+    const Matrix3& R = M_a_b.R;
+    const Vector3& p = M_a_b.p;
+    const Vector3 Rh = R * J_b.h;
+    const Matrix3 RS = R * J_b.S;
+    Matrix3 S;
     for (int r = 0; r < 3; ++r)
         for (int c = r; c < 3; ++c) {
             S(r, c) = RS.row(r).dot(R.row(c)) + Rh[r] * p[c] + p[r] * Rh[c] + J_b.m * p[r] * p[c];

@@ -6,30 +6,30 @@
 // 4x4 products by tests/math/structured_matrices_test.cpp.
 #pragma once
 
-#include <Eigen/Core>
+#include "math/real.hpp"
 
 namespace robomech {
 
 struct RigidTransform {
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();  // m
+    Matrix3 R = Matrix3::Identity();
+    Vector3 p = Vector3::Zero();  // m
 
-    static RigidTransform from_matrix(const Eigen::Matrix4d& M) {
+    static RigidTransform from_matrix(const Matrix4& M) {
         return {M.topLeftCorner<3, 3>(), M.topRightCorner<3, 1>()};
     }
-    Eigen::Matrix4d to_matrix() const {
-        Eigen::Matrix4d M;
+    Matrix4 to_matrix() const {
+        Matrix4 M;
         M.topLeftCorner<3, 3>() = R;
         M.topRightCorner<3, 1>() = p;
         M.row(3) << 0.0, 0.0, 0.0, 1.0;
         return M;
     }
     RigidTransform inverse() const {
-        const Eigen::Matrix3d Rt = R.transpose();
+        const Matrix3 Rt = R.transpose();
         return {Rt, -(Rt * p)};
     }
     // M · [x; 1]: a point given in the frame M maps from, in the frame it maps to.
-    Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return R * x + p; }
+    Vector3 apply(const Vector3& x) const { return R * x + p; }
 };
 
 inline RigidTransform operator*(const RigidTransform& a, const RigidTransform& b) {

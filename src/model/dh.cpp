@@ -5,11 +5,10 @@
 
 namespace robomech {
 
-RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double q) {
-    const double theta = joint_theta(row, q);
+RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, Real q) {
+    const Real theta = joint_theta(row, q);
     RigidTransform M_im1_i;
-    make_dh_transform(convention, row, {std::cos(theta), std::sin(theta), joint_d(row, q)},
-                      M_im1_i);
+    make_dh_transform(convention, row, {cos(theta), sin(theta), joint_d(row, q)}, M_im1_i);
     return M_im1_i;
 }
 

@@ -11,29 +11,29 @@
 // against the product of the elementary matrices (tests/model/dh_test.cpp).
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 
 #include "math/action_matrix.hpp"
 #include "math/elementary_frame_change.hpp"
 #include "math/pseudo_inertia_matrix.hpp"
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
 
 // θi and di of a row at joint value q: the variable one is q plus the constant part.
-inline double joint_theta(const DhRow& row, double q) {
+inline Real joint_theta(const DhRow& row, Real q) {
     return row.type == JointType::Revolute ? q + row.theta : row.theta;
 }
-inline double joint_d(const DhRow& row, double q) {
+inline Real joint_d(const DhRow& row, Real q) {
     return row.type == JointType::Prismatic ? q + row.d : row.d;
 }
 
 // cos θi, sin θi and di of a joint at its value: the numbers its M(i-1,i) is built from, kept by
 // forward kinematics (ChainPoses::dh_values) for the recursions below.
 struct DhJointValues {
-    double cos_theta = 1.0, sin_theta = 0.0, d = 0.0;  // d in m
+    Real cos_theta = 1.0, sin_theta = 0.0, d = 0.0;  // d in m
 };
 
 // M(i-1,i) from cos θi, sin θi and di, written into M_im1_i: the closed form, used where θi's
@@ -42,9 +42,9 @@ struct DhJointValues {
 // temporary cost more than their products (measured: 170 -> 133 ns for the course robot).
 inline void make_dh_transform(DhConvention convention, const DhRow& row,
                               const DhJointValues& values, RigidTransform& M_im1_i) {
-    const double ct = values.cos_theta, st = values.sin_theta, d = values.d;
-    const double ca = row.cos_alpha(), sa = row.sin_alpha(), a = row.a;
-    Eigen::Matrix3d& R = M_im1_i.R;
+    const Real ct = values.cos_theta, st = values.sin_theta, d = values.d;
+    const Real ca = row.cos_alpha(), sa = row.sin_alpha(), a = row.a;
+    Matrix3& R = M_im1_i.R;
     if (convention == DhConvention::Standard) {
         R << ct, -st * ca, st * sa,  //
             st, ct * ca, -ct * sa,   //
@@ -58,7 +58,7 @@ inline void make_dh_transform(DhConvention convention, const DhRow& row,
     }
 }
 // M(i-1,i) for the row at joint value q (rad or m).
-RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, double q);
+RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, Real q);
 
 // M0,i = M0,i-1 · M(i-1,i), written into M_0_i (which must not be M_0_im1), as the product by
 // its elementary rotations (standard: R0,i-1 Rz(θ) Rx(α), p + a x' + d z; modified:
@@ -67,20 +67,20 @@ RigidTransform make_dh_transform(DhConvention convention, const DhRow& row, doub
 inline void compose_with_dh_transform(const RigidTransform& M_0_im1, DhConvention convention,
                                       const DhRow& row, const DhJointValues& values,
                                       RigidTransform& M_0_i) {
-    const double ct = values.cos_theta, st = values.sin_theta, d = values.d;
-    const double ca = row.cos_alpha(), sa = row.sin_alpha();
-    const Eigen::Matrix3d& R = M_0_im1.R;
+    const Real ct = values.cos_theta, st = values.sin_theta, d = values.d;
+    const Real ca = row.cos_alpha(), sa = row.sin_alpha();
+    const Matrix3& R = M_0_im1.R;
     for (int r = 0; r < 3; ++r) {  // row by row: each row of R0,i is that row of R0,i-1 turned
-        const double x = R(r, 0), y = R(r, 1), z = R(r, 2);
+        const Real x = R(r, 0), y = R(r, 1), z = R(r, 2);
         if (convention == DhConvention::Standard) {
-            const double x1 = ct * x + st * y, y1 = ct * y - st * x;  // R Rz(θ)
+            const Real x1 = ct * x + st * y, y1 = ct * y - st * x;  // R Rz(θ)
             M_0_i.R(r, 0) = x1;
             M_0_i.R(r, 1) = ca * y1 + sa * z;  // · Rx(α)
             M_0_i.R(r, 2) = ca * z - sa * y1;
             M_0_i.p[r] = M_0_im1.p[r] + row.a * x1 + d * z;
         } else {
-            const double y1 = ca * y + sa * z, z1 = ca * z - sa * y;  // R Rx(α)
-            M_0_i.R(r, 0) = ct * x + st * y1;                         // · Rz(θ)
+            const Real y1 = ca * y + sa * z, z1 = ca * z - sa * y;  // R Rx(α)
+            M_0_i.R(r, 0) = ct * x + st * y1;                       // · Rz(θ)
             M_0_i.R(r, 1) = ct * y1 - st * x;
             M_0_i.R(r, 2) = z1;
             M_0_i.p[r] = M_0_im1.p[r] + row.a * x + d * z1;

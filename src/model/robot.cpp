@@ -8,16 +8,15 @@
 namespace robomech {
 
 LinkInertia combine_link_inertias(const LinkInertia& a, const LinkInertia& b) {
-    const double mass = a.mass + b.mass;
+    const Real mass = a.mass + b.mass;
     if (mass <= 0.0) return a;
     LinkInertia sum;
     sum.mass = mass;
     sum.com_in_link = (a.mass * a.com_in_link + b.mass * b.com_in_link) / mass;
     const auto shifted = [&](const LinkInertia& part) {
-        const Eigen::Vector3d r = part.com_in_link - sum.com_in_link;
-        return Eigen::Matrix3d(
-            part.inertia_about_com +
-            part.mass * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose()));
+        const Vector3 r = part.com_in_link - sum.com_in_link;
+        return Matrix3(part.inertia_about_com +
+                       part.mass * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose()));
     };
     sum.inertia_about_com = shifted(a) + shifted(b);
     return sum;
@@ -30,10 +29,10 @@ LinkInertia express_link_inertia(const LinkInertia& inertia, const RigidTransfor
     return moved;
 }
 
-void DhRow::set_alpha(double alpha) {
+void DhRow::set_alpha(Real alpha) {
     alpha_ = alpha;
-    cos_alpha_ = std::cos(alpha);
-    sin_alpha_ = std::sin(alpha);
+    cos_alpha_ = cos(alpha);
+    sin_alpha_ = sin(alpha);
 }
 
 LinkInertia make_last_link_with_payload(const Robot& robot) {
@@ -43,10 +42,10 @@ LinkInertia make_last_link_with_payload(const Robot& robot) {
     return combine_link_inertias(robot.links.back().inertia, payload);
 }
 
-Robot with_payload_ratio(const Robot& robot, double ratio) {
+Robot with_payload_ratio(const Robot& robot, Real ratio) {
     if (!(ratio >= 0.0 && ratio <= 1.0))
         throw std::invalid_argument("payload ratio must be in [0, 1], got " +
-                                    std::to_string(ratio));
+                                    std::to_string(static_cast<double>(ratio)));
     Robot copy = robot;
     copy.payload.ratio = ratio;
     return copy;

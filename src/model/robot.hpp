@@ -5,10 +5,10 @@
 // Everything here is SI: metres, radians, kilograms, seconds.
 #pragma once
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 
 namespace robomech {
@@ -28,57 +28,57 @@ enum class DhConvention { Standard, Modified };
 // reached through alpha() and set_alpha() so the three can never disagree).
 struct DhRow {
     JointType type = JointType::Revolute;
-    double theta = 0.0;
-    double d = 0.0;
-    double a = 0.0;
+    Real theta = 0.0;
+    Real d = 0.0;
+    Real a = 0.0;
 
     DhRow() = default;
-    DhRow(JointType type_, double theta_, double d_, double a_, double alpha_)
+    DhRow(JointType type_, Real theta_, Real d_, Real a_, Real alpha_)
         : type(type_), theta(theta_), d(d_), a(a_) {
         set_alpha(alpha_);
     }
-    double alpha() const { return alpha_; }
-    double cos_alpha() const { return cos_alpha_; }
-    double sin_alpha() const { return sin_alpha_; }
-    void set_alpha(double alpha);
+    Real alpha() const { return alpha_; }
+    Real cos_alpha() const { return cos_alpha_; }
+    Real sin_alpha() const { return sin_alpha_; }
+    void set_alpha(Real alpha);
 
 private:
-    double alpha_ = 0.0;
-    double cos_alpha_ = 1.0;
-    double sin_alpha_ = 0.0;
+    Real alpha_ = 0.0;
+    Real cos_alpha_ = 1.0;
+    Real sin_alpha_ = 0.0;
 };
 
 // Joint-space limits: rad, rad/s, rad/s^2 for revolute joints; m, m/s, m/s^2 for prismatic.
 struct JointLimits {
-    double q_min = 0.0;
-    double q_max = 0.0;
-    double v_max = 0.0;
-    double a_max = 0.0;       // acceleration limit
-    double d_max = 0.0;       // deceleration limit
-    double effort_max = 0.0;  // N m or N; 0: not given (a URDF's <limit effort>, kept for it)
+    Real q_min = 0.0;
+    Real q_max = 0.0;
+    Real v_max = 0.0;
+    Real a_max = 0.0;       // acceleration limit
+    Real d_max = 0.0;       // deceleration limit
+    Real effort_max = 0.0;  // N m or N; 0: not given (a URDF's <limit effort>, kept for it)
 };
 
 struct Joint {
     std::string name;
     DhRow dh;
     JointLimits limits;
-    double armature = 0.0;  // reflected rotor inertia: kg m^2 (revolute) or kg (prismatic)
+    Real armature = 0.0;  // reflected rotor inertia: kg m^2 (revolute) or kg (prismatic)
 };
 
 // Mass properties of a rigid body in the frame of its link.
 struct LinkInertia {
-    double mass = 0.0;                                            // kg
-    Eigen::Vector3d com_in_link = Eigen::Vector3d::Zero();        // m, in the link frame
-    Eigen::Matrix3d inertia_about_com = Eigen::Matrix3d::Zero();  // kg m^2, axes of the link
-                                                                  // frame; off-diagonals are the
-                                                                  // tensor's (Ixy = -∫xy dm)
+    Real mass = 0.0;                              // kg
+    Vector3 com_in_link = Vector3::Zero();        // m, in the link frame
+    Matrix3 inertia_about_com = Matrix3::Zero();  // kg m^2, axes of the link
+                                                  // frame; off-diagonals are the
+                                                  // tensor's (Ixy = -∫xy dm)
 };
 
 struct VisualMesh {
-    std::string file;  // absolute path, checked to exist
-    Eigen::Matrix4d placement_in_link = Eigen::Matrix4d::Identity();  // mesh -> link frame
-    Eigen::Vector3d scale = Eigen::Vector3d::Ones();
-    Eigen::Vector4d colour = Eigen::Vector4d(0.7, 0.7, 0.7, 1.0);  // RGBA in [0, 1]
+    std::string file;                                 // absolute path, checked to exist
+    Matrix4 placement_in_link = Matrix4::Identity();  // mesh -> link frame
+    Vector3 scale = Vector3::Ones();
+    Vector4 colour = Vector4(0.7, 0.7, 0.7, 1.0);  // RGBA in [0, 1]
     // Where the robot file names it ("robots/arm.yaml:16: field 'joints[0].link.visual[0].mesh'"),
     // for a message about the mesh's content, which is read only when the robot is drawn; empty
     // for a robot built in code.
@@ -95,7 +95,7 @@ struct Link {
 // (1 = full load, 0 = none); the full-load values stay as given in the file.
 struct Payload {
     LinkInertia full_load;
-    double ratio = 1.0;
+    Real ratio = 1.0;
 };
 
 struct Robot {
@@ -112,7 +112,7 @@ struct Robot {
     RigidTransform M_b_0;
     RigidTransform M_n_t;  // tool frame t in the last frame n
     Payload payload;
-    Eigen::Vector3d gravity_in_0 = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s^2, frame 0
+    Vector3 gravity_in_0 = Vector3(0.0, 0.0, -9.81);  // m/s^2, frame 0
     // The file declared its mass properties a published model's, kept as published even where
     // no rigid body has them (model/physical_consistency.hpp says what and where).
     bool mass_properties_as_published = false;
@@ -132,7 +132,7 @@ LinkInertia express_link_inertia(const LinkInertia& inertia, const RigidTransfor
 LinkInertia make_last_link_with_payload(const Robot& robot);
 
 // A copy of the robot carrying the payload at `ratio` in [0, 1].
-Robot with_payload_ratio(const Robot& robot, double ratio);
+Robot with_payload_ratio(const Robot& robot, Real ratio);
 
 // The mass properties of link i (1..n) as the dynamics sees them: the last link with payload.
 LinkInertia make_link_inertia(const Robot& robot, int i);
@@ -143,8 +143,8 @@ LinkInertia make_link_inertia(const Robot& robot, int i);
 // built out of line, only when thrown.
 [[noreturn]] void throw_joint_vector_size_error(const char* function, const char* name,
                                                 Eigen::Index size, int joints);
-inline void check_joint_vector_size(const char* function, const char* name,
-                                    const Eigen::VectorXd& x, int joints) {
+inline void check_joint_vector_size(const char* function, const char* name, const VectorX& x,
+                                    int joints) {
     if (x.size() != joints) throw_joint_vector_size_error(function, name, x.size(), joints);
 }
 

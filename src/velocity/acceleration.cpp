@@ -10,7 +10,7 @@
 namespace robomech {
 
 void compute_accelerations(const ChainScrews& screws, const ChainVelocities& velocities,
-                           const Eigen::VectorXd& qdd, ChainAccelerations& accelerations) {
+                           const VectorX& qdd, ChainAccelerations& accelerations) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
     check_joint_vector_size("compute_accelerations", "qdd", qdd, n);
     if (static_cast<int>(velocities.W_0.size()) != n + 1)
@@ -30,26 +30,24 @@ void compute_accelerations(const ChainScrews& screws, const ChainVelocities& vel
 }
 
 ChainAccelerations compute_accelerations(const ChainScrews& screws,
-                                         const ChainVelocities& velocities,
-                                         const Eigen::VectorXd& qdd) {
+                                         const ChainVelocities& velocities, const VectorX& qdd) {
     ChainAccelerations accelerations;
     compute_accelerations(screws, velocities, qdd, accelerations);
     return accelerations;
 }
 
 DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const ChainPoses& poses,
-                                                   const Eigen::VectorXd& q,
-                                                   const Eigen::VectorXd& qd,
-                                                   const Eigen::VectorXd& qdd) {
+                                                   const VectorX& q, const VectorX& qd,
+                                                   const VectorX& qdd) {
     const int n = robot.dof();
     const char* function = "compute_motion_by_dh_derivatives";
     check_joint_vector_size(function, "q", q, n);
     check_joint_vector_size(function, "qd", qd, n);
     check_joint_vector_size(function, "qdd", qdd, n);
     DhDerivativeRoute route;
-    route.M_dot_im1_i.assign(n + 1, Eigen::Matrix4d::Zero());
-    route.M_ddot_im1_i.assign(n + 1, Eigen::Matrix4d::Zero());
-    std::vector<Eigen::Matrix4d> W_0(n + 1, Eigen::Matrix4d::Zero()), H_0 = W_0;
+    route.M_dot_im1_i.assign(n + 1, Matrix4::Zero());
+    route.M_ddot_im1_i.assign(n + 1, Matrix4::Zero());
+    std::vector<Matrix4> W_0(n + 1, Matrix4::Zero()), H_0 = W_0;
     ChainVelocities& v = route.velocities;
     ChainAccelerations& a = route.accelerations;
     v.W_im1_i_in_0.assign(n + 1, MotionMatrix());
@@ -58,15 +56,14 @@ DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const Cha
     a.H_0.assign(n + 1, AccelerationMatrix());
     for (int i = 1; i <= n; ++i) {
         const DhRow& row = robot.joints[i - 1].dh;
-        const Eigen::Matrix4d dM = make_dh_transform_derivative(robot.convention, row, q[i - 1]);
-        const Eigen::Matrix4d d2M =
-            make_dh_transform_second_derivative(robot.convention, row, q[i - 1]);
+        const Matrix4 dM = make_dh_transform_derivative(robot.convention, row, q[i - 1]);
+        const Matrix4 d2M = make_dh_transform_second_derivative(robot.convention, row, q[i - 1]);
         route.M_dot_im1_i[i] = dM * qd[i - 1];
         route.M_ddot_im1_i[i] = d2M * qd[i - 1] * qd[i - 1] + dM * qdd[i - 1];
-        const Eigen::Matrix4d M_0_im1 = poses.M_0[i - 1].to_matrix();
-        const Eigen::Matrix4d M_i_0 = poses.M_0[i].inverse().to_matrix();
-        const Eigen::Matrix4d W_im1_i = M_0_im1 * route.M_dot_im1_i[i] * M_i_0;
-        const Eigen::Matrix4d H_im1_i = M_0_im1 * route.M_ddot_im1_i[i] * M_i_0;
+        const Matrix4 M_0_im1 = poses.M_0[i - 1].to_matrix();
+        const Matrix4 M_i_0 = poses.M_0[i].inverse().to_matrix();
+        const Matrix4 W_im1_i = M_0_im1 * route.M_dot_im1_i[i] * M_i_0;
+        const Matrix4 H_im1_i = M_0_im1 * route.M_ddot_im1_i[i] * M_i_0;
         W_0[i] = W_0[i - 1] + W_im1_i;
         H_0[i] = H_0[i - 1] + H_im1_i + 2.0 * W_0[i - 1] * W_im1_i;
         v.W_im1_i_in_0[i] = MotionMatrix::from_matrix(W_im1_i);
@@ -77,15 +74,12 @@ DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const Cha
     return route;
 }
 
-Eigen::Vector3d make_angular_acceleration(const AccelerationMatrix& H) {
-    return make_axial_vector(H.A);
-}
+Vector3 make_angular_acceleration(const AccelerationMatrix& H) { return make_axial_vector(H.A); }
 
-AccelerationMatrix make_acceleration_matrix(const Eigen::Vector3d& alpha,
-                                            const Eigen::Vector3d& omega,
-                                            const Eigen::Vector3d& a_P, const Eigen::Vector3d& P) {
-    const Eigen::Matrix3d Omega = make_cross_product_matrix(omega);
-    const Eigen::Matrix3d rotation_block = make_cross_product_matrix(alpha) + Omega * Omega;
+AccelerationMatrix make_acceleration_matrix(const Vector3& alpha, const Vector3& omega,
+                                            const Vector3& a_P, const Vector3& P) {
+    const Matrix3 Omega = make_cross_product_matrix(omega);
+    const Matrix3 rotation_block = make_cross_product_matrix(alpha) + Omega * Omega;
     return {rotation_block, a_P - rotation_block * P};
 }
 

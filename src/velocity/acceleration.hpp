@@ -8,11 +8,11 @@
 // P̈ = H P (AccelerationMatrix::apply).
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/motion_matrix.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
@@ -30,10 +30,9 @@ struct ChainAccelerations {
 // with the same screws. Throws std::invalid_argument on a wrong size. The one W/H recursion of
 // the library. Tests: tests/velocity/acceleration_test.cpp.
 ChainAccelerations compute_accelerations(const ChainScrews& screws,
-                                         const ChainVelocities& velocities,
-                                         const Eigen::VectorXd& qdd);
+                                         const ChainVelocities& velocities, const VectorX& qdd);
 void compute_accelerations(const ChainScrews& screws, const ChainVelocities& velocities,
-                           const Eigen::VectorXd& qdd, ChainAccelerations& accelerations);
+                           const VectorX& qdd, ChainAccelerations& accelerations);
 
 // The course's route, from the joint values and rates alone (no screw matrix), kept because it
 // teaches and checks the recursion above:
@@ -41,24 +40,22 @@ void compute_accelerations(const ChainScrews& screws, const ChainVelocities& vel
 //   H0i = H0,i-1 + M0,i-1 M̈(i-1,i) M(i,0) + 2 W0,i-1 W(i-1,i).
 // Ṁ and M̈ are general 4x4 matrices (not rigid), so this route multiplies 4x4s.
 struct DhDerivativeRoute {
-    std::vector<Eigen::Matrix4d> M_dot_im1_i;   // Ṁ(i-1,i), in frame i-1 (m/s, rad/s)
-    std::vector<Eigen::Matrix4d> M_ddot_im1_i;  // M̈(i-1,i), in frame i-1
+    std::vector<Matrix4> M_dot_im1_i;   // Ṁ(i-1,i), in frame i-1 (m/s, rad/s)
+    std::vector<Matrix4> M_ddot_im1_i;  // M̈(i-1,i), in frame i-1
     ChainVelocities velocities;
     ChainAccelerations accelerations;
 };
 // poses = compute_forward_kinematics(robot, q). SI joint vectors of size n.
 DhDerivativeRoute compute_motion_by_dh_derivatives(const Robot& robot, const ChainPoses& poses,
-                                                   const Eigen::VectorXd& q,
-                                                   const Eigen::VectorXd& qd,
-                                                   const Eigen::VectorXd& qdd);
+                                                   const VectorX& q, const VectorX& qd,
+                                                   const VectorX& qdd);
 
 // α of a link (rad/s², in the frame H is expressed in): the axial vector of H's rotation block,
 // whose [ω]×² part is symmetric — the course's "H0i - W0i²".
-Eigen::Vector3d make_angular_acceleration(const AccelerationMatrix& H);
+Vector3 make_angular_acceleration(const AccelerationMatrix& H);
 // H from α, ω and the acceleration a_P of one point P of the link (frame 0):
 // ([α]× + [ω]×², a_P - ([α]× + [ω]×²) P).
-AccelerationMatrix make_acceleration_matrix(const Eigen::Vector3d& alpha,
-                                            const Eigen::Vector3d& omega,
-                                            const Eigen::Vector3d& a_P, const Eigen::Vector3d& P);
+AccelerationMatrix make_acceleration_matrix(const Vector3& alpha, const Vector3& omega,
+                                            const Vector3& a_P, const Vector3& P);
 
 }  // namespace robomech

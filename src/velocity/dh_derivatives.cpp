@@ -11,11 +11,11 @@ namespace {
 
 // ∂M/∂θ of the closed forms in model/dh.cpp. Every entry is A cos θ + B sin θ, whose derivative
 // is the same expression taken at θ + 90°: so ∂²M/∂θ² is this function at θ + 90°.
-Eigen::Matrix4d d_by_dtheta(DhConvention convention, const DhRow& row, double theta) {
-    const double ct = std::cos(theta), st = std::sin(theta);
-    const double ca = row.cos_alpha(), sa = row.sin_alpha();
-    const double a = row.a;
-    Eigen::Matrix4d D;
+Matrix4 d_by_dtheta(DhConvention convention, const DhRow& row, Real theta) {
+    const Real ct = cos(theta), st = sin(theta);
+    const Real ca = row.cos_alpha(), sa = row.sin_alpha();
+    const Real a = row.a;
+    Matrix4 D;
     if (convention == DhConvention::Standard) {
         // clang-format off
         D << -st, -ct * ca, ct * sa, -a * st,
@@ -34,8 +34,8 @@ Eigen::Matrix4d d_by_dtheta(DhConvention convention, const DhRow& row, double th
     return D;
 }
 
-Eigen::Matrix4d d_by_dd(DhConvention convention, const DhRow& row) {
-    Eigen::Matrix4d D = Eigen::Matrix4d::Zero();
+Matrix4 d_by_dd(DhConvention convention, const DhRow& row) {
+    Matrix4 D = Matrix4::Zero();
     if (convention == DhConvention::Standard) {
         D(2, 3) = 1.0;
     } else {
@@ -47,14 +47,13 @@ Eigen::Matrix4d d_by_dd(DhConvention convention, const DhRow& row) {
 
 }  // namespace
 
-Eigen::Matrix4d make_dh_transform_derivative(DhConvention convention, const DhRow& row, double q) {
+Matrix4 make_dh_transform_derivative(DhConvention convention, const DhRow& row, Real q) {
     if (row.type == JointType::Prismatic) return d_by_dd(convention, row);
     return d_by_dtheta(convention, row, joint_theta(row, q));
 }
 
-Eigen::Matrix4d make_dh_transform_second_derivative(DhConvention convention, const DhRow& row,
-                                                    double q) {
-    if (row.type == JointType::Prismatic) return Eigen::Matrix4d::Zero();
+Matrix4 make_dh_transform_second_derivative(DhConvention convention, const DhRow& row, Real q) {
+    if (row.type == JointType::Prismatic) return Matrix4::Zero();
     return d_by_dtheta(convention, row, joint_theta(row, q) + kPi / 2);
 }
 

@@ -7,17 +7,15 @@
 // screw matrix, so the two routes check each other.
 #pragma once
 
-#include <Eigen/Core>
-
+#include "math/real.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
 
 // ∂M(i-1,i)/∂q at joint value q (rad or m): per rad for a revolute joint, per m for a prismatic
 // one. Tests: tests/velocity/dh_derivatives_test.cpp (against finite differences).
-Eigen::Matrix4d make_dh_transform_derivative(DhConvention convention, const DhRow& row, double q);
+Matrix4 make_dh_transform_derivative(DhConvention convention, const DhRow& row, Real q);
 // ∂²M(i-1,i)/∂q² (zero for a prismatic joint).
-Eigen::Matrix4d make_dh_transform_second_derivative(DhConvention convention, const DhRow& row,
-                                                    double q);
+Matrix4 make_dh_transform_second_derivative(DhConvention convention, const DhRow& row, Real q);
 
 }  // namespace robomech

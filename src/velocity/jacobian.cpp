@@ -19,40 +19,39 @@ void check_frame(const ChainScrews& screws, int frame) {
 }
 
 // The column [ω; X P] of a screw-like matrix X = (ω, v) at the point P.
-Eigen::Matrix<double, 6, 1> column_at(const MotionMatrix& X, const Eigen::Vector3d& P) {
-    Eigen::Matrix<double, 6, 1> column;
+Vector6 column_at(const MotionMatrix& X, const Vector3& P) {
+    Vector6 column;
     column << X.omega, X.apply(P);
     return column;
 }
 
 }  // namespace
 
-Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
-                                       const Eigen::Vector3d& P_0) {
+MatrixX compute_frame_jacobian(const ChainScrews& screws, int frame, const Vector3& P_0) {
     check_frame(screws, frame);
     const int n = static_cast<int>(screws.L_0.size()) - 1;
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(6, n);
+    MatrixX J = MatrixX::Zero(6, n);
     for (int i = 1; i <= frame; ++i) J.col(i - 1) = column_at(screws.L_0[i], P_0);
     return J;
 }
 
-Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws) {
+MatrixX compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
     return compute_frame_jacobian(screws, n, poses.M_0_t.p);
 }
 
-Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q) {
+MatrixX compute_tool_jacobian(const Robot& robot, const VectorX& q) {
     const ChainPoses poses = compute_forward_kinematics(robot, q);
     return compute_tool_jacobian(poses, compute_screws(robot, poses));
 }
 
-Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,
-                                                  const ChainVelocities& velocities, int frame,
-                                                  const Eigen::Vector3d& P_0) {
+MatrixX compute_frame_jacobian_derivative(const ChainScrews& screws,
+                                          const ChainVelocities& velocities, int frame,
+                                          const Vector3& P_0) {
     check_frame(screws, frame);
     const int n = static_cast<int>(screws.L_0.size()) - 1;
-    const Eigen::Vector3d P_dot_0 = velocities.W_0[frame].apply(P_0);
-    Eigen::MatrixXd J_dot = Eigen::MatrixXd::Zero(6, n);
+    const Vector3 P_dot_0 = velocities.W_0[frame].apply(P_0);
+    MatrixX J_dot = MatrixX::Zero(6, n);
     for (int i = 1; i <= frame; ++i) {
         const MotionMatrix& L = screws.L_0[i];
         // The axis of joint i moves with link i-1 (standard) or link i (modified): both give
@@ -63,42 +62,40 @@ Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,
     return J_dot;
 }
 
-Eigen::MatrixXd compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
-                                                 const ChainVelocities& velocities) {
+MatrixX compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
+                                         const ChainVelocities& velocities) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
     return compute_frame_jacobian_derivative(screws, velocities, n, poses.M_0_t.p);
 }
 
-JacobianProperties compute_jacobian_properties(const Eigen::MatrixXd& J) {
+JacobianProperties compute_jacobian_properties(const MatrixX& J) {
     JacobianProperties properties;
     if (J.rows() == J.cols()) properties.determinant = J.partialPivLu().determinant();
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::JacobiSVD<MatrixX> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
     properties.singular_values = svd.singularValues();
     const Eigen::Index r = properties.singular_values.size();
-    const double largest = properties.singular_values[0];
-    const double smallest = properties.singular_values[r - 1];
+    const Real largest = properties.singular_values[0];
+    const Real smallest = properties.singular_values[r - 1];
     properties.condition_number =
-        smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+        smallest > 0.0 ? largest / smallest : std::numeric_limits<Real>::infinity();
     properties.manipulability = properties.singular_values.prod();
     properties.weakest_joint_motion = svd.matrixV().col(r - 1);
     properties.weakest_twist = svd.matrixU().col(r - 1);
     return properties;
 }
 
-Eigen::Matrix3d make_euler_rate_matrix(EulerConvention convention, const Eigen::Vector3d& angles) {
+Matrix3 make_euler_rate_matrix(EulerConvention convention, const Vector3& angles) {
     // R1(φ) and R1(φ) R2(θ) are make_rotation_from_euler with the later angles set to zero.
-    const Eigen::Matrix3d R_1 =
-        make_rotation_from_euler(convention, Eigen::Vector3d(angles[0], 0.0, 0.0));
-    const Eigen::Matrix3d R_12 =
-        make_rotation_from_euler(convention, Eigen::Vector3d(angles[0], angles[1], 0.0));
-    Eigen::Matrix3d E;
+    const Matrix3 R_1 = make_rotation_from_euler(convention, Vector3(angles[0], 0.0, 0.0));
+    const Matrix3 R_12 = make_rotation_from_euler(convention, Vector3(angles[0], angles[1], 0.0));
+    Matrix3 E;
     E.col(0) = make_euler_axis(convention, 0);
     E.col(1) = R_1 * make_euler_axis(convention, 1);
     E.col(2) = R_12 * make_euler_axis(convention, 2);
     return E;
 }
 
-AnalyticJacobian compute_analytic_jacobian(const Eigen::MatrixXd& J, const Eigen::Matrix3d& R_0_t,
+AnalyticJacobian compute_analytic_jacobian(const MatrixX& J, const Matrix3& R_0_t,
                                            EulerConvention convention, double singular_tolerance) {
     if (J.rows() != 6) throw std::invalid_argument("compute_analytic_jacobian: J must have 6 rows");
     const EulerAngles euler = to_euler_angles(convention, R_0_t, singular_tolerance);
@@ -112,10 +109,10 @@ AnalyticJacobian compute_analytic_jacobian(const Eigen::MatrixXd& J, const Eigen
     if (!analytic.singular) {
         analytic.J_A.topRows<3>() = analytic.E.partialPivLu().solve(J.topRows<3>());
     } else {
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(analytic.E),
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::JacobiSVD<MatrixX> svd(MatrixX(analytic.E),
+                                      Eigen::ComputeFullU | Eigen::ComputeFullV);
         svd.setThreshold(singular_tolerance);
-        analytic.J_A.topRows<3>() = svd.solve(Eigen::MatrixXd(J.topRows<3>()));
+        analytic.J_A.topRows<3>() = svd.solve(MatrixX(J.topRows<3>()));
     }
     return analytic;
 }

@@ -6,11 +6,11 @@
 // so that (ω̇, P̈) = J q̈ + J̇ q̇. The analytic Jacobian replaces ω by the rates of Euler angles.
 #pragma once
 
-#include <Eigen/Core>
 #include <optional>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/euler_angles.hpp"
+#include "math/real.hpp"
 #include "velocity/screw.hpp"
 #include "velocity/velocity.hpp"
 
@@ -20,42 +20,41 @@ namespace robomech {
 // of joints after `frame` are zero. Same layout as SimbodyTwin::calc_frame_jacobian: rows 0-2
 // rad/s and rows 3-5 m/s per unit joint rate. Throws std::out_of_range for a frame outside 1..n.
 // The one Jacobian loop of the library. Tests: tests/velocity/jacobian_test.cpp.
-Eigen::MatrixXd compute_frame_jacobian(const ChainScrews& screws, int frame,
-                                       const Eigen::Vector3d& P_0);
+MatrixX compute_frame_jacobian(const ChainScrews& screws, int frame, const Vector3& P_0);
 // The Jacobian of the tool at the TCP (frame 0).
-Eigen::MatrixXd compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws);
+MatrixX compute_tool_jacobian(const ChainPoses& poses, const ChainScrews& screws);
 // The same from the joint values alone (rad or m): the chain's poses and screws first.
-Eigen::MatrixXd compute_tool_jacobian(const Robot& robot, const Eigen::VectorXd& q);
+MatrixX compute_tool_jacobian(const Robot& robot, const VectorX& q);
 
 // J̇ of link `frame` at the point P moving with it, for the joint rates in `velocities`
 // (rad/s² and m/s² per unit joint rate). J̇ q̇ is the part of (ω̇, P̈) that exists with q̈ = 0.
-Eigen::MatrixXd compute_frame_jacobian_derivative(const ChainScrews& screws,
-                                                  const ChainVelocities& velocities, int frame,
-                                                  const Eigen::Vector3d& P_0);
-Eigen::MatrixXd compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
-                                                 const ChainVelocities& velocities);
+MatrixX compute_frame_jacobian_derivative(const ChainScrews& screws,
+                                          const ChainVelocities& velocities, int frame,
+                                          const Vector3& P_0);
+MatrixX compute_tool_jacobian_derivative(const ChainPoses& poses, const ChainScrews& screws,
+                                         const ChainVelocities& velocities);
 
 // How far J is from a singularity. Units are mixed (rad and m), so the numbers depend on the
 // choice of metres and on the point the Jacobian is taken at; compare them for one robot only.
 struct JacobianProperties {
-    std::optional<double> determinant;  // det J, for a square J only
-    Eigen::VectorXd singular_values;    // σ1 ≥ ... ≥ σr, r = min(6, n)
-    double condition_number = 0.0;      // σ1 / σr (infinite when σr = 0)
+    std::optional<Real> determinant;  // det J, for a square J only
+    VectorX singular_values;          // σ1 ≥ ... ≥ σr, r = min(6, n)
+    Real condition_number = 0.0;      // σ1 / σr (infinite when σr = 0)
     // Yoshikawa's manipulability √det(J Jᵀ) for n ≥ 6, √det(Jᵀ J) for n ≤ 6: the product of the
     // singular values, |det J| for a square J.
-    double manipulability = 0.0;
+    Real manipulability = 0.0;
     // The unit joint-rate vector J moves least (right singular vector of σr) and the unit tool
     // twist it then gives (left singular vector): at a singularity, a motion that moves nothing
     // and a twist no joint rate can give.
-    Eigen::VectorXd weakest_joint_motion;
-    Eigen::VectorXd weakest_twist;
+    VectorX weakest_joint_motion;
+    VectorX weakest_twist;
 };
-JacobianProperties compute_jacobian_properties(const Eigen::MatrixXd& J);
+JacobianProperties compute_jacobian_properties(const MatrixX& J);
 
 // ω = E(φ, θ, ψ) (φ̇, θ̇, ψ̇)ᵀ for the angles of R = R1(φ) R2(θ) R3(ψ) (about the moving axes):
 // the columns of E are axis 1, R1(φ) axis 2 and R1(φ) R2(θ) axis 3 (frame 0). det E = cos θ
 // (XYZ) or -sin θ (ZXZ, ZYZ): zero at the convention's singularity.
-Eigen::Matrix3d make_euler_rate_matrix(EulerConvention convention, const Eigen::Vector3d& angles);
+Matrix3 make_euler_rate_matrix(EulerConvention convention, const Vector3& angles);
 
 // The analytic Jacobian: rows 0-2 the Euler angle rates (φ̇, θ̇, ψ̇) per unit joint rate, rows 3-5
 // the TCP velocity as in J. The angles are branch 1 of R0t (to_euler_angles). At the
@@ -64,13 +63,13 @@ Eigen::Matrix3d make_euler_rate_matrix(EulerConvention convention, const Eigen::
 // dropped), so nothing is divided by ~0.
 struct AnalyticJacobian {
     EulerConvention convention = EulerConvention::XYZ;
-    Eigen::Vector3d angles = Eigen::Vector3d::Zero();  // (φ, θ, ψ), rad
-    Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
-    double E_determinant = 1.0;
+    Vector3 angles = Vector3::Zero();  // (φ, θ, ψ), rad
+    Matrix3 E = Matrix3::Identity();
+    Real E_determinant = 1.0;
     bool singular = false;
-    Eigen::MatrixXd J_A;
+    MatrixX J_A;
 };
-AnalyticJacobian compute_analytic_jacobian(const Eigen::MatrixXd& J, const Eigen::Matrix3d& R_0_t,
+AnalyticJacobian compute_analytic_jacobian(const MatrixX& J, const Matrix3& R_0_t,
                                            EulerConvention convention,
                                            double singular_tolerance = kEulerSingularTolerance);
 

@@ -6,14 +6,14 @@
 
 namespace robomech {
 
-MotionMatrix make_screw_matrix(JointType type, const Eigen::Vector3d& u, const Eigen::Vector3d& P) {
+MotionMatrix make_screw_matrix(JointType type, const Vector3& u, const Vector3& P) {
     // A body turning about the axis moves its point at the origin with ω × (0 - P) = P × ω.
     if (type == JointType::Revolute) return {u, P.cross(u)};
-    return {Eigen::Vector3d::Zero(), u};
+    return {Vector3::Zero(), u};
 }
 
 MotionMatrix make_screw_matrix_in_own_frame(JointType type) {
-    return make_screw_matrix(type, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
+    return make_screw_matrix(type, Vector3::UnitZ(), Vector3::Zero());
 }
 
 ScrewAxis to_screw_axis(const MotionMatrix& L) {

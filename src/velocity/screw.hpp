@@ -6,11 +6,11 @@
 //   revolute (ω, v) = (z_k, p_k × z_k),   prismatic (0, z_k),   z_k the third column of R0k.
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "kinematics/forward_kinematics.hpp"
 #include "math/motion_matrix.hpp"
+#include "math/real.hpp"
 #include "math/rigid_transform.hpp"
 #include "model/robot.hpp"
 
@@ -19,7 +19,7 @@ namespace robomech {
 // L of a joint whose axis has unit direction u and passes through the point P, both in the
 // frame L is expressed in (m): revolute (u, P × u), prismatic (0, u).
 // Tests: tests/velocity/screw_test.cpp ("by hand").
-MotionMatrix make_screw_matrix(JointType type, const Eigen::Vector3d& u, const Eigen::Vector3d& P);
+MotionMatrix make_screw_matrix(JointType type, const Vector3& u, const Vector3& P);
 
 // L(i) of a joint in the frame whose z axis is the joint axis, through that frame's origin.
 MotionMatrix make_screw_matrix_in_own_frame(JointType type);
@@ -28,8 +28,8 @@ MotionMatrix make_screw_matrix_in_own_frame(JointType type);
 // for a revolute joint, the point of the axis nearest to the origin (m; zero for prismatic).
 struct ScrewAxis {
     JointType type = JointType::Revolute;
-    Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    Vector3 direction = Vector3::UnitZ();
+    Vector3 point = Vector3::Zero();
 };
 ScrewAxis to_screw_axis(const MotionMatrix& L);
 

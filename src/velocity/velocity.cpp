@@ -6,8 +6,7 @@
 
 namespace robomech {
 
-void compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd,
-                        ChainVelocities& velocities) {
+void compute_velocities(const ChainScrews& screws, const VectorX& qd, ChainVelocities& velocities) {
     const int n = static_cast<int>(screws.L_0.size()) - 1;
     check_joint_vector_size("compute_velocities", "qd", qd, n);
     velocities.W_im1_i_in_0.resize(n + 1);
@@ -20,14 +19,13 @@ void compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd,
     }
 }
 
-ChainVelocities compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd) {
+ChainVelocities compute_velocities(const ChainScrews& screws, const VectorX& qd) {
     ChainVelocities velocities;
     compute_velocities(screws, qd, velocities);
     return velocities;
 }
 
-MotionMatrix make_velocity_matrix(const Eigen::Vector3d& omega, const Eigen::Vector3d& v_P,
-                                  const Eigen::Vector3d& P) {
+MotionMatrix make_velocity_matrix(const Vector3& omega, const Vector3& v_P, const Vector3& P) {
     return {omega, v_P - omega.cross(P)};
 }
 

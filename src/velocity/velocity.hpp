@@ -6,10 +6,10 @@
 // velocity is W0i · O_i). A point P of the link moves with Ṗ = W0i P (MotionMatrix::apply).
 #pragma once
 
-#include <Eigen/Core>
 #include <vector>
 
 #include "math/motion_matrix.hpp"
+#include "math/real.hpp"
 #include "velocity/screw.hpp"
 
 namespace robomech {
@@ -24,13 +24,11 @@ struct ChainVelocities {
 // qd: joint velocities, rad/s (revolute) or m/s (prismatic), one per joint. Throws
 // std::invalid_argument on a wrong size. The second form reuses `velocities`' storage.
 // Tests: tests/velocity/velocity_test.cpp.
-ChainVelocities compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd);
-void compute_velocities(const ChainScrews& screws, const Eigen::VectorXd& qd,
-                        ChainVelocities& velocities);
+ChainVelocities compute_velocities(const ChainScrews& screws, const VectorX& qd);
+void compute_velocities(const ChainScrews& screws, const VectorX& qd, ChainVelocities& velocities);
 
 // W from the angular velocity ω and the velocity v_P of one point P of the link (frame 0):
 // (ω, v_P - ω × P). How a body velocity from another engine becomes a W.
-MotionMatrix make_velocity_matrix(const Eigen::Vector3d& omega, const Eigen::Vector3d& v_P,
-                                  const Eigen::Vector3d& P);
+MotionMatrix make_velocity_matrix(const Vector3& omega, const Vector3& v_P, const Vector3& P);
 
 }  // namespace robomech
