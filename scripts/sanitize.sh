@@ -16,6 +16,9 @@
 # course robot's symbolic tests, on more and larger chains), the width of every lesson's default
 # output (the lesson tests run every lesson), and the interrupted report (the interrupted
 # lesson 7 runs the same signal handling and staging).
+# The benchmark's counting build (-DROBOMECH_BENCH_COUNTING=OFF: src/bench/counting/, the core
+# compiled a second time with a counting scalar) is left out as well: about two minutes of
+# compiling at -j2 for code the Release run's tests have already checked against the library.
 # Usage: bash scripts/sanitize.sh [ctest arguments, e.g. -R lesson]
 set -euo pipefail
 
@@ -27,7 +30,8 @@ start=$(date +%s)
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DROBOMECH_SANITIZE=ON "${launcher[@]}" >/dev/null
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DROBOMECH_SANITIZE=ON \
+    -DROBOMECH_BENCH_COUNTING=OFF "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)
 

@@ -9,6 +9,14 @@ find_library(MUJOCO_LIBRARY mujoco)
 
 set(sources engine.cpp bench_robots.cpp agreement.cpp measurement.cpp report.cpp
   robomech_engine.cpp simbody_engine.cpp)
+# The count of floating-point operations per operation (operation_counts.hpp): the core's files
+# compiled a second time with a counting scalar (counting/CMakeLists.txt). scripts/sanitize.sh
+# turns it off: the counts are the same under the sanitizers, and its build would add minutes.
+option(ROBOMECH_BENCH_COUNTING "Count the benchmark's floating-point operations" ON)
+if(ROBOMECH_BENCH_COUNTING)
+  add_subdirectory(counting)
+  list(APPEND sources operation_counts.cpp)
+endif()
 if(orocos_kdl_FOUND)
   list(APPEND sources kdl_chain.cpp kdl_engine.cpp)
 endif()
@@ -24,6 +32,10 @@ target_link_libraries(robomech_bench_engines PUBLIC robomech_core robomech_io ro
 # The Simbody engine reads the twin's SimTK state: Simbody headers, so -UNDEBUG (docs/platform.md).
 set_source_files_properties(simbody_engine.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 target_include_directories(robomech_bench_engines SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+if(ROBOMECH_BENCH_COUNTING)
+  target_compile_definitions(robomech_bench_engines PUBLIC ROBOMECH_BENCH_HAVE_COUNTING)
+  target_link_libraries(robomech_bench_engines PUBLIC robomech_counting)
+endif()
 if(orocos_kdl_FOUND)
   target_compile_definitions(robomech_bench_engines PUBLIC ROBOMECH_BENCH_HAVE_KDL)
   target_include_directories(robomech_bench_engines SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})

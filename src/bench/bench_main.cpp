@@ -13,6 +13,9 @@
 #include "bench/engine.hpp"
 #include "bench/measurement.hpp"
 #include "bench/report.hpp"
+#ifdef ROBOMECH_BENCH_HAVE_COUNTING
+#include "bench/operation_counts.hpp"
+#endif
 #include "io/atomic_file.hpp"
 #include "io/cli_numbers.hpp"
 #include "io/robot_file.hpp"
@@ -147,17 +150,25 @@ int run(int argc, char** argv) {
             std::cout << format_agreement(reports.back()) << format_table(reports.back())
                       << std::endl;
         };
-        add("course", load_default_robot(), 1);
+        const Robot course = load_default_robot();
+        add("course", course, 1);
         for (const int n : sizes) add("random", make_random_revolute_chain(n, 1000 + n), 2 + n);
         const std::vector<Target> targets = evaluate_targets(reports);
         std::cout << format_targets(targets);
+        nlohmann::json json = to_json(reports, targets);
+#ifdef ROBOMECH_BENCH_HAVE_COUNTING
+        // One state of the course robot's pool, the first of those benchmark_robot timed.
+        const CountReport counts = count_operations(
+            course, make_state_pool(course, kPoolSize, 1).front(), reports.front());
+        std::cout << "\n" << format_counts(counts) << "\n";
+        json["counts"] = counts_to_json(counts);
+#endif
         double checksum = 0.0;
         for (const RobotReport& report : reports)
             for (const OperationTimings& op : report.operations)
                 for (const Timing& timing : op.timings) checksum += timing.checksum;
         std::cout << "checksum of every result: " << checksum << "\n";
-        if (!json_path.empty())
-            write_file_atomically(json_path, to_json(reports, targets).dump(2) + "\n", "--json");
+        if (!json_path.empty()) write_file_atomically(json_path, json.dump(2) + "\n", "--json");
         for (const RobotReport& report : reports)
             if (!report.refused.empty()) return 1;
         return 0;
