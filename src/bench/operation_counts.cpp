@@ -16,7 +16,6 @@ robomech_count::BodyDescription describe_body(const LinkInertia& inertia) {
 std::optional<std::string> counted_name(Operation operation, Operation forward_dynamics_route) {
     switch (operation) {
         case Operation::InverseKinematics:  // not in the counting build (docs/performance.md)
-        case Operation::TrajectoryPoint:
             return std::nullopt;
         case Operation::ForwardDynamics:
             return operation_name(forward_dynamics_route);
@@ -40,7 +39,9 @@ robomech_count::ChainDescription describe_chain(const Robot& robot) {
     chain.modified_convention = robot.convention == DhConvention::Modified;
     for (const Joint& joint : robot.joints)
         chain.joints.push_back({joint.dh.type == JointType::Prismatic, joint.dh.theta, joint.dh.d,
-                                joint.dh.a, joint.dh.alpha(), joint.armature});
+                                joint.dh.a, joint.dh.alpha(), joint.armature, joint.limits.q_min,
+                                joint.limits.q_max, joint.limits.v_max, joint.limits.a_max,
+                                joint.limits.d_max});
     for (const Link& link : robot.links) chain.links.push_back(describe_body(link.inertia));
     chain.payload = describe_body(robot.payload.full_load);
     chain.payload_ratio = robot.payload.ratio;
@@ -50,7 +51,7 @@ robomech_count::ChainDescription describe_chain(const Robot& robot) {
 }
 
 robomech_count::StateDescription describe_state(const BenchState& state) {
-    return {state.q, state.qd, state.qdd, state.phi};
+    return {state.q, state.qd, state.qdd, state.phi, state.t};
 }
 
 double CountRow::ns_per_multiply_add() const {

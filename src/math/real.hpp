@@ -30,6 +30,8 @@ using std::asin;
 using std::atan2;
 using std::cos;
 using std::hypot;
+using std::isfinite;
+using std::isnan;
 using std::remainder;
 using std::sin;
 using std::sqrt;

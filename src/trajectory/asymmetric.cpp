@@ -5,9 +5,9 @@
 
 namespace robomech {
 
-ShapeState evaluate_asymmetric_shape(double tau) {
-    const double r = std::sqrt(tau);
-    const double one_minus_r = 1.0 - r;
+ShapeState evaluate_asymmetric_shape(Real tau) {
+    const Real r = sqrt(tau);
+    const Real one_minus_r = 1.0 - r;
     ShapeState shape;
     shape.s = tau * tau * tau * (28.0 - 48.0 * r + 21.0 * tau);
     shape.ds = 84.0 * tau * tau * one_minus_r * one_minus_r;
@@ -17,9 +17,9 @@ ShapeState evaluate_asymmetric_shape(double tau) {
 }
 
 ShapeExtrema make_asymmetric_extrema() {
-    const double root33 = std::sqrt(33.0);
-    const double r_a = (15.0 - root33) / 24.0;
-    const double r_d = (15.0 + root33) / 24.0;
+    const Real root33 = sqrt(33.0);
+    const Real r_a = (15.0 - root33) / 24.0;
+    const Real r_d = (15.0 + root33) / 24.0;
     ShapeExtrema extrema;
     extrema.tau_velocity = 4.0 / 9.0;
     extrema.velocity = 1344.0 / 729.0;

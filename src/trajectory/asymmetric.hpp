@@ -11,7 +11,7 @@
 namespace robomech {
 
 // τ in [0, 1].
-ShapeState evaluate_asymmetric_shape(double tau);
+ShapeState evaluate_asymmetric_shape(Real tau);
 
 // c_v = 1344/729 at τ = 4/9 (√τ = 2/3);
 // c_a = 84r²(1 − r)(2 − 3r) ≈ 6.47046 at √τ = r = (15 − √33)/24,

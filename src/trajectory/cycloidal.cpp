@@ -7,18 +7,18 @@ namespace robomech {
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 
-ShapeState first_half(double tau) {
-    const double angle = kTwoPi * tau;
+ShapeState first_half(Real tau) {
+    const Real angle = kTwoPi * tau;
     ShapeState shape;
-    shape.s = tau - std::sin(angle) / kTwoPi;
-    shape.ds = 1.0 - std::cos(angle);
-    shape.dds = kTwoPi * std::sin(angle);
-    shape.ddds = kTwoPi * kTwoPi * std::cos(angle);
+    shape.s = tau - sin(angle) / kTwoPi;
+    shape.ds = 1.0 - cos(angle);
+    shape.dds = kTwoPi * sin(angle);
+    shape.ddds = kTwoPi * kTwoPi * cos(angle);
     return shape;
 }
 }  // namespace
 
-ShapeState evaluate_cycloidal_shape(double tau) {
+ShapeState evaluate_cycloidal_shape(Real tau) {
     if (tau <= 0.5) return first_half(tau);
     // s(τ) = 1 − s(1 − τ): s' and s''' are even about 1/2, s'' is odd.
     ShapeState mirrored = first_half(1.0 - tau);

@@ -10,7 +10,7 @@
 namespace robomech {
 
 // τ in [0, 1].
-ShapeState evaluate_cycloidal_shape(double tau);
+ShapeState evaluate_cycloidal_shape(Real tau);
 
 // c_v = 2 at τ = 1/2; c_a = c_d = 2π at τ = 1/4 and 3/4.
 ShapeExtrema make_cycloidal_extrema();

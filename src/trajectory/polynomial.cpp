@@ -5,8 +5,8 @@
 
 namespace robomech {
 
-ShapeState evaluate_quintic_shape(double tau) {
-    const double u = tau * (1.0 - tau);
+ShapeState evaluate_quintic_shape(Real tau) {
+    const Real u = tau * (1.0 - tau);
     ShapeState shape;
     shape.s = tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau));
     shape.ds = 30.0 * u * u;
@@ -15,7 +15,7 @@ ShapeState evaluate_quintic_shape(double tau) {
     return shape;
 }
 
-ShapeState evaluate_cubic_shape(double tau) {
+ShapeState evaluate_cubic_shape(Real tau) {
     ShapeState shape;
     shape.s = tau * tau * (3.0 - 2.0 * tau);
     shape.ds = 6.0 * tau * (1.0 - tau);
@@ -24,8 +24,8 @@ ShapeState evaluate_cubic_shape(double tau) {
     return shape;
 }
 
-ShapeState evaluate_septic_shape(double tau) {
-    const double u = tau * (1.0 - tau);
+ShapeState evaluate_septic_shape(Real tau) {
+    const Real u = tau * (1.0 - tau);
     ShapeState shape;
     shape.s = tau * tau * tau * tau * (35.0 + tau * (-84.0 + tau * (70.0 - 20.0 * tau)));
     shape.ds = 140.0 * u * u * u;
@@ -35,7 +35,7 @@ ShapeState evaluate_septic_shape(double tau) {
 }
 
 ShapeExtrema make_quintic_extrema() {
-    const double root3 = std::sqrt(3.0);
+    const Real root3 = sqrt(3.0);
     ShapeExtrema extrema;
     extrema.tau_velocity = 0.5;
     extrema.velocity = 15.0 / 8.0;
@@ -58,7 +58,7 @@ ShapeExtrema make_cubic_extrema() {
 }
 
 ShapeExtrema make_septic_extrema() {
-    const double root5 = std::sqrt(5.0);
+    const Real root5 = sqrt(5.0);
     ShapeExtrema extrema;
     extrema.tau_velocity = 0.5;
     extrema.velocity = 35.0 / 16.0;

@@ -11,9 +11,9 @@
 namespace robomech {
 
 // τ in [0, 1]. The factored forms make q̇ and q̈ exactly zero where they vanish at the ends.
-ShapeState evaluate_quintic_shape(double tau);
-ShapeState evaluate_cubic_shape(double tau);
-ShapeState evaluate_septic_shape(double tau);
+ShapeState evaluate_quintic_shape(Real tau);
+ShapeState evaluate_cubic_shape(Real tau);
+ShapeState evaluate_septic_shape(Real tau);
 
 // Quintic: c_v = 15/8 at τ = 1/2; c_a = c_d = 10/√3 at τ = (3 ∓ √3)/6.
 ShapeExtrema make_quintic_extrema();

@@ -13,21 +13,21 @@
 namespace robomech {
 namespace {
 
-std::string number(double value) {
+std::string number(Real value) {
     std::ostringstream text;
     text.precision(10);
-    text << value;
+    text << static_cast<double>(value);  // a message, not a computation
     return text.str();
 }
 
-void check_positive(double value, const std::string& joint, const char* field, const char* unit) {
-    if (!(std::isfinite(value) && value > 0.0))
+void check_positive(Real value, const std::string& joint, const char* field, const char* unit) {
+    if (!(isfinite(value) && value > 0.0))
         throw InputError("joint '" + joint + "': " + field + " must be a finite number > 0 (" +
                          unit + "), got " + number(value));
 }
 
-void check_finite(double value, const std::string& joint, const char* field) {
-    if (!std::isfinite(value))
+void check_finite(Real value, const std::string& joint, const char* field) {
+    if (!isfinite(value))
         throw InputError("joint '" + joint + "': " + field + " must be a finite number, got " +
                          number(value));
 }
@@ -44,7 +44,7 @@ TimingCase to_timing_case(TrapezoidCase trapezoid_case) {
     return TimingCase::Rest;
 }
 
-Profile make_profile(ProfileKind kind, double q_initial, double q_final, double T) {
+Profile make_profile(ProfileKind kind, Real q_initial, Real q_final, Real T) {
     Profile profile;
     profile.kind = kind;
     profile.q_initial = q_initial;
@@ -116,7 +116,7 @@ void check_joint_limits(const JointLimits& limits, const std::string& joint) {
     check_positive(limits.d_max, joint, "d_max", "rad/s² or m/s²");
 }
 
-ShapeState evaluate_shape(ProfileKind kind, double tau) {
+ShapeState evaluate_shape(ProfileKind kind, Real tau) {
     switch (kind) {
         case ProfileKind::Quintic:
             return evaluate_quintic_shape(tau);
@@ -152,11 +152,11 @@ ShapeExtrema make_shape_extrema(ProfileKind kind) {
     throw std::invalid_argument("make_shape_extrema: the trapezoid is not a normalised shape");
 }
 
-MinimumTime make_minimum_time(ProfileKind kind, double displacement, const JointLimits& limits,
+MinimumTime make_minimum_time(ProfileKind kind, Real displacement, const JointLimits& limits,
                               const std::string& joint) {
     check_joint_limits(limits, joint);
     check_finite(displacement, joint, "displacement DQ");
-    const double S = std::abs(displacement);
+    const Real S = abs(displacement);
     MinimumTime minimum;
     if (S == 0.0) return minimum;
     if (kind == ProfileKind::Trapezoidal) {
@@ -172,35 +172,35 @@ MinimumTime make_minimum_time(ProfileKind kind, double displacement, const Joint
     return minimum;
 }
 
-Profile plan_minimum_time(ProfileKind kind, double q_initial, double q_final,
-                          const JointLimits& limits, const std::string& joint) {
+Profile plan_minimum_time(ProfileKind kind, Real q_initial, Real q_final, const JointLimits& limits,
+                          const std::string& joint) {
     check_finite(q_initial, joint, "initial value Qin");
     check_finite(q_final, joint, "final value Qfin");
     const MinimumTime minimum = make_minimum_time(kind, q_final - q_initial, limits, joint);
     Profile profile = make_profile(kind, q_initial, q_final, minimum.T);
     if (kind == ProfileKind::Trapezoidal)
-        profile.ramps = plan_trapezoid_minimum_time(std::abs(profile.displacement), limits);
+        profile.ramps = plan_trapezoid_minimum_time(abs(profile.displacement), limits);
     return profile;
 }
 
-Profile plan_with_duration(ProfileKind kind, double q_initial, double q_final,
-                           const JointLimits& limits, double T, const std::string& joint) {
+Profile plan_with_duration(ProfileKind kind, Real q_initial, Real q_final,
+                           const JointLimits& limits, Real T, const std::string& joint) {
     check_finite(q_initial, joint, "initial value Qin");
     check_finite(q_final, joint, "final value Qfin");
     const MinimumTime minimum = make_minimum_time(kind, q_final - q_initial, limits, joint);
-    if (!std::isfinite(T) || T < 0.0 || T < minimum.T * (1.0 - kDurationRelativeTol))
+    if (!isfinite(T) || T < 0.0 || T < minimum.T * (1.0 - kDurationRelativeTol))
         throw InputError("joint '" + joint + "': duration T = " + number(T) +
                          " s is not a finite time >= the joint's minimum time " +
                          number(minimum.T) + " s (" + profile_kind_name(kind) + ")");
     Profile profile = make_profile(kind, q_initial, q_final, T);
     if (kind == ProfileKind::Trapezoidal)
-        profile.ramps = plan_trapezoid_with_duration(std::abs(profile.displacement), limits, T);
+        profile.ramps = plan_trapezoid_with_duration(abs(profile.displacement), limits, T);
     return profile;
 }
 
-ProfileState evaluate_profile(const Profile& profile, double t) {
-    if (std::isnan(t)) throw InputError("trajectory: time t is not a number");
-    const double T = profile.duration;
+ProfileState evaluate_profile(const Profile& profile, Real t) {
+    if (isnan(t)) throw InputError("trajectory: time t is not a number");
+    const Real T = profile.duration;
     ProfileState state;
     if (t < 0.0) {
         state.q = profile.q_initial;
@@ -210,10 +210,10 @@ ProfileState evaluate_profile(const Profile& profile, double t) {
         state.q = profile.q_final;
         return state;
     }
-    const double DQ = profile.displacement;
+    const Real DQ = profile.displacement;
     if (profile.kind == ProfileKind::Trapezoidal) {
         const TrapezoidState motion = evaluate_trapezoid(profile.ramps, t);
-        const double sign = DQ < 0.0 ? -1.0 : 1.0;
+        const Real sign = DQ < 0.0 ? -1.0 : 1.0;
         state.q = profile.q_initial + sign * motion.s;
         state.qd = sign * motion.v;
         state.qdd = sign * motion.a;
@@ -230,7 +230,7 @@ ProfileState evaluate_profile(const Profile& profile, double t) {
 
 ProfilePeaks make_profile_peaks(const Profile& profile) {
     ProfilePeaks peaks;
-    const double T = profile.duration;
+    const Real T = profile.duration;
     if (T == 0.0) return peaks;
     if (profile.kind == ProfileKind::Trapezoidal) {
         peaks.velocity = profile.ramps.V;
@@ -238,7 +238,7 @@ ProfilePeaks make_profile_peaks(const Profile& profile) {
         peaks.deceleration = profile.ramps.D;
         return peaks;
     }
-    const double S = std::abs(profile.displacement);
+    const Real S = abs(profile.displacement);
     const ShapeExtrema extrema = make_shape_extrema(profile.kind);
     peaks.velocity = extrema.velocity * S / T;
     peaks.acceleration = extrema.acceleration * S / (T * T);

@@ -44,31 +44,31 @@ constexpr double kDurationRelativeTol = 1e-12;
 // One joint's motion. Build it with plan_minimum_time or plan_with_duration.
 struct Profile {
     ProfileKind kind = ProfileKind::Quintic;
-    double q_initial = 0.0;     // Qin: rad (revolute) or m (prismatic)
-    double q_final = 0.0;       // Qin + DQ, returned exactly from t = T on
-    double displacement = 0.0;  // DQ = q_final − q_initial, signed
-    double duration = 0.0;      // T, s
-    TrapezoidRamps ramps;       // kind == Trapezoidal only: the unsigned ramps for S = |DQ|
+    Real q_initial = 0.0;     // Qin: rad (revolute) or m (prismatic)
+    Real q_final = 0.0;       // Qin + DQ, returned exactly from t = T on
+    Real displacement = 0.0;  // DQ = q_final − q_initial, signed
+    Real duration = 0.0;      // T, s
+    TrapezoidRamps ramps;     // kind == Trapezoidal only: the unsigned ramps for S = |DQ|
 };
 
 // q, q̇, q̈ and jerk: rad, rad/s, rad/s², rad/s³ (m... for a prismatic joint).
 struct ProfileState {
-    double q = 0.0;
-    double qd = 0.0;
-    double qdd = 0.0;
-    double qddd = 0.0;
+    Real q = 0.0;
+    Real qd = 0.0;
+    Real qdd = 0.0;
+    Real qddd = 0.0;
 };
 
 // Peak |q̇|, peak |q̈| while speeding up and while slowing down (magnitudes, SI): the reached
 // V_r, A_r and D_r of the course.
 struct ProfilePeaks {
-    double velocity = 0.0;
-    double acceleration = 0.0;
-    double deceleration = 0.0;
+    Real velocity = 0.0;
+    Real acceleration = 0.0;
+    Real deceleration = 0.0;
 };
 
 struct MinimumTime {
-    double T = 0.0;  // s
+    Real T = 0.0;  // s
     TimingCase timing_case = TimingCase::Rest;
 };
 
@@ -77,31 +77,31 @@ struct MinimumTime {
 void check_joint_limits(const JointLimits& limits, const std::string& joint);
 
 // The joint's own minimum time T_i for |DQ| under its limits (checked).
-MinimumTime make_minimum_time(ProfileKind kind, double displacement, const JointLimits& limits,
+MinimumTime make_minimum_time(ProfileKind kind, Real displacement, const JointLimits& limits,
                               const std::string& joint);
 
 // The fastest motion: duration T_i, one limit reached (the trapezoid reaches a_max, d_max and,
 // in case 1 and 3, v_max).
-Profile plan_minimum_time(ProfileKind kind, double q_initial, double q_final,
-                          const JointLimits& limits, const std::string& joint);
+Profile plan_minimum_time(ProfileKind kind, Real q_initial, Real q_final, const JointLimits& limits,
+                          const std::string& joint);
 
 // The same law stretched to a given T >= T_i (for synchronisation): a shape is scaled in time,
 // the trapezoid gets the minimum-power ramps (plan_trapezoid_with_duration). Throws InputError
 // naming the joint when T is not finite or is shorter than T_i, or Qin, Qfin are not finite.
-Profile plan_with_duration(ProfileKind kind, double q_initial, double q_final,
-                           const JointLimits& limits, double T, const std::string& joint);
+Profile plan_with_duration(ProfileKind kind, Real q_initial, Real q_final,
+                           const JointLimits& limits, Real T, const std::string& joint);
 
 // The state at time t (s). t < 0: rest at Qin; t > T: rest at Qfin; q(T) = Qfin exactly. At
 // t = 0 and t = T, q̇ and q̈ are the limits from inside the motion (so the trapezoid and the cubic
 // show their acceleration jumps there). The trapezoid's jerk is zero between its switches (it is
 // an impulse at them, not represented). Throws InputError when t is NaN.
-ProfileState evaluate_profile(const Profile& profile, double t);
+ProfileState evaluate_profile(const Profile& profile, Real t);
 
 // Exact peaks from the law (no sampling).
 ProfilePeaks make_profile_peaks(const Profile& profile);
 
 // The normalised law s(τ) of a shape kind (not Trapezoidal: throws std::invalid_argument).
-ShapeState evaluate_shape(ProfileKind kind, double tau);
+ShapeState evaluate_shape(ProfileKind kind, Real tau);
 ShapeExtrema make_shape_extrema(ProfileKind kind);
 
 }  // namespace robomech

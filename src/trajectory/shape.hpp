@@ -12,34 +12,34 @@ namespace robomech {
 
 // s(τ) and its derivatives with respect to τ (dimensionless).
 struct ShapeState {
-    double s = 0.0;
-    double ds = 0.0;
-    double dds = 0.0;
-    double ddds = 0.0;
+    Real s = 0.0;
+    Real ds = 0.0;
+    Real dds = 0.0;
+    Real ddds = 0.0;
 };
 
 // Where a shape's velocity and acceleration peak, and how high (dimensionless): c_v = max s',
 // c_a = max s'' (speeding up), c_d = max -s'' (slowing down). Proved by tests/trajectory/
 // shape_test.cpp, which searches every shape numerically.
 struct ShapeExtrema {
-    double tau_velocity = 0.0;
-    double velocity = 0.0;  // c_v
-    double tau_acceleration = 0.0;
-    double acceleration = 0.0;  // c_a
-    double tau_deceleration = 0.0;
-    double deceleration = 0.0;  // c_d
+    Real tau_velocity = 0.0;
+    Real velocity = 0.0;  // c_v
+    Real tau_acceleration = 0.0;
+    Real acceleration = 0.0;  // c_a
+    Real tau_deceleration = 0.0;
+    Real deceleration = 0.0;  // c_d
 };
 
 // The three candidate minimum times of a shape for a displacement S = |DQ| >= 0 (rad or m) and
 // the joint's limits (assumed checked: finite and > 0), in s.
 struct ShapeMinimumTimes {
-    double T_v = 0.0;  // the velocity peak reaches v_max
-    double T_a = 0.0;  // the acceleration peak reaches a_max
-    double T_d = 0.0;  // the deceleration peak reaches d_max
-    double T = 0.0;    // max of the three
+    Real T_v = 0.0;  // the velocity peak reaches v_max
+    Real T_a = 0.0;  // the acceleration peak reaches a_max
+    Real T_d = 0.0;  // the deceleration peak reaches d_max
+    Real T = 0.0;    // max of the three
 };
 
-ShapeMinimumTimes make_shape_minimum_times(const ShapeExtrema& extrema, double S,
+ShapeMinimumTimes make_shape_minimum_times(const ShapeExtrema& extrema, Real S,
                                            const JointLimits& limits);
 
 }  // namespace robomech

@@ -7,9 +7,8 @@
 
 namespace robomech {
 
-SynchronisedPlan plan_synchronised(ProfileKind kind, const Eigen::VectorXd& q_initial,
-                                   const Eigen::VectorXd& q_final,
-                                   const std::vector<JointLimits>& limits,
+SynchronisedPlan plan_synchronised(ProfileKind kind, const VectorX& q_initial,
+                                   const VectorX& q_final, const std::vector<JointLimits>& limits,
                                    const std::vector<std::string>& joint_names) {
     const int n = static_cast<int>(q_initial.size());
     if (n == 0 || q_final.size() != n || static_cast<int>(limits.size()) != n ||
@@ -54,9 +53,8 @@ SynchronisedPlan plan_synchronised(ProfileKind kind, const Eigen::VectorXd& q_in
     return plan;
 }
 
-SynchronisedPlan plan_synchronised(const Robot& robot, ProfileKind kind,
-                                   const Eigen::VectorXd& q_initial,
-                                   const Eigen::VectorXd& q_final) {
+SynchronisedPlan plan_synchronised(const Robot& robot, ProfileKind kind, const VectorX& q_initial,
+                                   const VectorX& q_final) {
     std::vector<JointLimits> limits;
     std::vector<std::string> names;
     for (int i = 0; i < robot.dof(); ++i) {
@@ -66,7 +64,7 @@ SynchronisedPlan plan_synchronised(const Robot& robot, ProfileKind kind,
     return plan_synchronised(kind, q_initial, q_final, limits, names);
 }
 
-double find_peak_acceleration_time(const SynchronisedPlan& plan) {
+Real find_peak_acceleration_time(const SynchronisedPlan& plan) {
     if (plan.setting_joint < 0) return 0.0;
     const Profile& profile = plan.joints[plan.setting_joint].profile;
     if (profile.kind == ProfileKind::Trapezoidal) return 0.5 * profile.ramps.t_a;

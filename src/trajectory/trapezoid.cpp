@@ -6,30 +6,30 @@
 
 namespace robomech {
 
-double make_limiting_displacement(const JointLimits& limits) {
+Real make_limiting_displacement(const JointLimits& limits) {
     return 0.5 * limits.v_max * limits.v_max * (1.0 / limits.a_max + 1.0 / limits.d_max);
 }
 
-TrapezoidCase classify_trapezoid(double S, const JointLimits& limits) {
-    const double S_lim = make_limiting_displacement(limits);
-    if (std::abs(S - S_lim) <= kBorderlineRelativeTol * S_lim) return TrapezoidCase::Borderline;
+TrapezoidCase classify_trapezoid(Real S, const JointLimits& limits) {
+    const Real S_lim = make_limiting_displacement(limits);
+    if (abs(S - S_lim) <= kBorderlineRelativeTol * S_lim) return TrapezoidCase::Borderline;
     return S > S_lim ? TrapezoidCase::CruiseReached : TrapezoidCase::Triangular;
 }
 
-double make_trapezoid_minimum_time(double S, const JointLimits& limits) {
+Real make_trapezoid_minimum_time(Real S, const JointLimits& limits) {
     return plan_trapezoid_minimum_time(S, limits).T;
 }
 
-TrapezoidRamps plan_trapezoid_minimum_time(double S, const JointLimits& limits) {
+TrapezoidRamps plan_trapezoid_minimum_time(Real S, const JointLimits& limits) {
     TrapezoidRamps ramps;
     ramps.S = S;
     ramps.choice = RampChoice::MinimumTime;
     if (S == 0.0) return ramps;  // a rest of zero length
-    const double rates = 1.0 / limits.a_max + 1.0 / limits.d_max;
-    const double S_lim = make_limiting_displacement(limits);
+    const Real rates = 1.0 / limits.a_max + 1.0 / limits.d_max;
+    const Real S_lim = make_limiting_displacement(limits);
     // The borderline case is computed by whichever formula fits the actual S, so the motion
     // covers S exactly; both give T = v_max·(1/a + 1/d) at S = S_lim.
-    ramps.V = S >= S_lim ? limits.v_max : std::sqrt(2.0 * S / rates);
+    ramps.V = S >= S_lim ? limits.v_max : sqrt(2.0 * S / rates);
     ramps.A = limits.a_max;
     ramps.D = limits.d_max;
     ramps.t_a = ramps.V / limits.a_max;
@@ -39,7 +39,7 @@ TrapezoidRamps plan_trapezoid_minimum_time(double S, const JointLimits& limits) 
     return ramps;
 }
 
-TrapezoidRamps plan_trapezoid_with_duration(double S, const JointLimits& limits, double T) {
+TrapezoidRamps plan_trapezoid_with_duration(Real S, const JointLimits& limits, Real T) {
     // The ramps take ρ = t_a + t_d, split t_a = ρ·d/(a + d), t_d = ρ·a/(a + d), so A/a = D/d:
     //   V = S/(T − ρ/2),   A/a = D/d = c/(ρ(T − ρ/2)),   c = S(1/a + 1/d),
     //   A·V ∝ 1/(ρ(T − ρ/2)²), smallest at ρ = 2T/3,
@@ -49,11 +49,11 @@ TrapezoidRamps plan_trapezoid_with_duration(double S, const JointLimits& limits,
     TrapezoidRamps ramps;
     ramps.S = S;
     ramps.T = T;
-    const double c = S * (1.0 / limits.a_max + 1.0 / limits.d_max);
-    const double rho_power = 2.0 * T / 3.0;
-    const double rho_a = 2.0 * c / (T + std::sqrt(std::max(0.0, T * T - 2.0 * c)));
-    const double rho_v = std::min(T, 2.0 * (T - S / limits.v_max));
-    double rho = rho_power;
+    const Real c = S * (1.0 / limits.a_max + 1.0 / limits.d_max);
+    const Real rho_power = 2.0 * T / 3.0;
+    const Real rho_a = 2.0 * c / (T + sqrt(std::max(Real(0.0), T * T - 2.0 * c)));
+    const Real rho_v = std::min(T, 2.0 * (T - S / limits.v_max));
+    Real rho = rho_power;
     ramps.choice = RampChoice::MinimumPower;
     if (rho < rho_a) {
         rho = rho_a;
@@ -63,7 +63,7 @@ TrapezoidRamps plan_trapezoid_with_duration(double S, const JointLimits& limits,
         rho = rho_v;
         ramps.choice = RampChoice::VelocityLimit;
     }
-    const double share_a = limits.d_max / (limits.a_max + limits.d_max);
+    const Real share_a = limits.d_max / (limits.a_max + limits.d_max);
     ramps.t_a = rho * share_a;
     ramps.t_d = rho - ramps.t_a;
     ramps.t_c = T - rho;
@@ -73,7 +73,7 @@ TrapezoidRamps plan_trapezoid_with_duration(double S, const JointLimits& limits,
     return ramps;
 }
 
-TrapezoidState evaluate_trapezoid(const TrapezoidRamps& ramps, double t) {
+TrapezoidState evaluate_trapezoid(const TrapezoidRamps& ramps, Real t) {
     TrapezoidState state;
     if (t <= ramps.t_a) {
         state.s = 0.5 * ramps.A * t * t;
@@ -84,7 +84,7 @@ TrapezoidState evaluate_trapezoid(const TrapezoidRamps& ramps, double t) {
         state.v = ramps.V;
         state.a = 0.0;
     } else {
-        const double left = std::max(0.0, ramps.T - t);
+        const Real left = std::max(Real(0.0), ramps.T - t);
         state.s = ramps.S - 0.5 * ramps.D * left * left;
         state.v = ramps.D * left;
         state.a = -ramps.D;

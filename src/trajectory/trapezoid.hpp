@@ -31,14 +31,14 @@ constexpr double kBorderlineRelativeTol = 1e-12;
 // One trapezoid: rad or m, s, rad/s (m/s), rad/s² (m/s²). t_a + t_c + t_d = T and
 // S = V·(t_a/2 + t_c + t_d/2), A = V/t_a, D = V/t_d.
 struct TrapezoidRamps {
-    double S = 0.0;
-    double T = 0.0;
-    double t_a = 0.0;
-    double t_c = 0.0;
-    double t_d = 0.0;
-    double V = 0.0;  // V_r, the cruise (peak) velocity
-    double A = 0.0;  // A_r, the acceleration
-    double D = 0.0;  // D_r, the deceleration (a magnitude)
+    Real S = 0.0;
+    Real T = 0.0;
+    Real t_a = 0.0;
+    Real t_c = 0.0;
+    Real t_d = 0.0;
+    Real V = 0.0;  // V_r, the cruise (peak) velocity
+    Real A = 0.0;  // A_r, the acceleration
+    Real D = 0.0;  // D_r, the deceleration (a magnitude)
     RampChoice choice = RampChoice::MinimumTime;
 };
 
@@ -46,25 +46,25 @@ struct TrapezoidRamps {
 // between ramps the value is the one of the ramp that ends there; at t = 0 and t = T the
 // acceleration is the ramp's (A and −D), the one-sided limit from inside the motion.
 struct TrapezoidState {
-    double s = 0.0;
-    double v = 0.0;
-    double a = 0.0;
+    Real s = 0.0;
+    Real v = 0.0;
+    Real a = 0.0;
 };
 
 // The limits must be checked (finite, > 0) by the caller: trajectory/profile does it.
-double make_limiting_displacement(const JointLimits& limits);
-TrapezoidCase classify_trapezoid(double S, const JointLimits& limits);
-double make_trapezoid_minimum_time(double S, const JointLimits& limits);
+Real make_limiting_displacement(const JointLimits& limits);
+TrapezoidCase classify_trapezoid(Real S, const JointLimits& limits);
+Real make_trapezoid_minimum_time(Real S, const JointLimits& limits);
 
 // Fastest motion over S: A = a_max, D = d_max, V = v_max in case 1 and 3.
-TrapezoidRamps plan_trapezoid_minimum_time(double S, const JointLimits& limits);
+TrapezoidRamps plan_trapezoid_minimum_time(Real S, const JointLimits& limits);
 
 // The minimum-power trapezoid over S lasting T (T >= the minimum time; a T below it by rounding
 // only is accepted, and the ramps then sit on the limits). The ramps keep A/a = D/d, so t_a : t_d
 // = d : a; their total ρ is 2T/3 clamped into the feasible [ρ_a, ρ_v] (docs/trajectory.md).
-TrapezoidRamps plan_trapezoid_with_duration(double S, const JointLimits& limits, double T);
+TrapezoidRamps plan_trapezoid_with_duration(Real S, const JointLimits& limits, Real T);
 
-TrapezoidState evaluate_trapezoid(const TrapezoidRamps& ramps, double t);
+TrapezoidState evaluate_trapezoid(const TrapezoidRamps& ramps, Real t);
 
 const char* trapezoid_case_name(TrapezoidCase trapezoid_case);  // "case 1 (v_max reached)" ...
 const char* ramp_choice_name(RampChoice choice);

@@ -18,6 +18,7 @@
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "support/random_states.hpp"
+#include "trajectory/synchronise.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 
@@ -29,7 +30,7 @@ using robomech_count::OperationCount;
 robomech_count::StateDescription draw_counting_state(test::RandomStates& random,
                                                      const Robot& robot) {
     return {random.configuration(robot), random.velocities(robot), random.accelerations(robot),
-            random.uniform_vector(robot.dof(), -5.0, 5.0)};
+            random.uniform_vector(robot.dof(), -5.0, 5.0), random.uniform(0.0, 1.0)};
 }
 
 // A random chain of revolute joints only, in one convention.
@@ -65,6 +66,23 @@ bool agrees_relatively(const Eigen::MatrixXd& counted, const Eigen::MatrixXd& ex
     return (counted - expected).cwiseAbs().maxCoeff() <= tolerance * scale;
 }
 
+// robomech_engine.cpp's synchronised plan and its point at the fraction t of the plan's T.
+Eigen::MatrixXd evaluate_bench_trajectory_point(const Robot& robot, double t) {
+    Eigen::VectorXd q_a(robot.dof()), q_b(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) {
+        const JointLimits& limits = robot.joints[i].limits;
+        q_a[i] = 0.75 * limits.q_min + 0.25 * limits.q_max;
+        q_b[i] = 0.25 * limits.q_min + 0.75 * limits.q_max;
+    }
+    const SynchronisedPlan plan = plan_synchronised(robot, ProfileKind::Quintic, q_a, q_b);
+    Eigen::MatrixXd point(robot.dof(), 3);
+    for (int i = 0; i < robot.dof(); ++i) {
+        const ProfileState state = evaluate_profile(plan.joints[i].profile, t * plan.T);
+        point.row(i) << state.q, state.qd, state.qdd;
+    }
+    return point;
+}
+
 void check_counted_results_match(const Robot& robot, const robomech_count::StateDescription& s) {
     const robomech_count::CountedResults r =
         robomech_count::count_operations(bench::describe_chain(robot), s).results;
@@ -82,6 +100,8 @@ void check_counted_results_match(const Robot& robot, const robomech_count::State
                             kDynamicsTol));
     const double energy = compute_kinetic_energy(robot, s.q, s.qd);
     CHECK(std::abs(r.kinetic_energy - energy) <= kDynamicsTol * std::max(1.0, std::abs(energy)));
+    CHECK(agrees_relatively(r.trajectory_point, evaluate_bench_trajectory_point(robot, s.t),
+                            kKinematicsTol));
 }
 
 }  // namespace
@@ -165,7 +185,7 @@ TEST_CASE("The counts are the same on every run and at every state", "[bench][co
     const robomech_count::CountedRun again = robomech_count::count_operations(chain, state);
     const robomech_count::CountedRun elsewhere =
         robomech_count::count_operations(chain, draw_counting_state(random, course));
-    REQUIRE(first.counts.size() == 7);
+    REQUIRE(first.counts.size() == 8);
     for (std::size_t k = 0; k < first.counts.size(); ++k)
         for (const robomech_count::CountedRun* other : {&again, &elsewhere}) {
             const OperationCount& a = first.counts[k];

@@ -9,6 +9,7 @@
 #include "dynamics/joint_space_dynamics.hpp"
 #include "kinematics/forward_kinematics.hpp"
 #include "math/real.hpp"
+#include "trajectory/synchronise.hpp"
 #include "velocity/jacobian.hpp"
 #include "velocity/screw.hpp"
 
@@ -38,6 +39,7 @@ Robot make_counted_robot(const ChainDescription& chain) {
         joint.dh = DhRow(j.prismatic ? JointType::Prismatic : JointType::Revolute, j.theta, j.d,
                          j.a, j.alpha);
         joint.armature = j.armature;
+        joint.limits = {j.q_min, j.q_max, j.v_max, j.a_max, j.d_max};
         robot.joints.push_back(joint);
     }
     for (const BodyDescription& body : chain.links) {
@@ -58,6 +60,17 @@ OperationCount count(const std::string& name, const std::function<void()>& opera
     operation();
     const OperationCounts used = counted_operations - before;
     return {name, used.multiplications, used.additions, used.divisions, used.calls};
+}
+
+// robomech_engine.cpp's plan: from a quarter to three quarters of each joint's range.
+SynchronisedPlan make_counted_plan(const Robot& robot) {
+    VectorX q_a(robot.dof()), q_b(robot.dof());
+    for (int i = 0; i < robot.dof(); ++i) {
+        const JointLimits& limits = robot.joints[i].limits;
+        q_a[i] = 0.75 * limits.q_min + 0.25 * limits.q_max;
+        q_b[i] = 0.25 * limits.q_min + 0.75 * limits.q_max;
+    }
+    return plan_synchronised(robot, ProfileKind::Quintic, q_a, q_b);
 }
 
 template <typename Derived>
@@ -101,6 +114,15 @@ CountedRun count_operations(const ChainDescription& chain, const StateDescriptio
     }));
     run.counts.push_back(count("kinetic_energy", [&] {
         r.kinetic_energy = static_cast<double>(compute_kinetic_energy(robot, q, qd, data));
+    }));
+    const SynchronisedPlan plan = make_counted_plan(robot);
+    r.trajectory_point.resize(robot.dof(), 3);
+    run.counts.push_back(count("trajectory_point", [&] {
+        for (int i = 0; i < robot.dof(); ++i) {
+            const ProfileState point = evaluate_profile(plan.joints[i].profile, state.t * plan.T);
+            r.trajectory_point.row(i) << static_cast<double>(point.q),
+                static_cast<double>(point.qd), static_cast<double>(point.qdd);
+        }
     }));
     return run;
 }

@@ -17,6 +17,8 @@ struct JointDescription {
     bool prismatic = false;
     double theta = 0.0, d = 0.0, a = 0.0, alpha = 0.0;  // the DH row's constants, rad and m
     double armature = 0.0;
+    // The joint's limits (JointLimits), which the synchronised plan of trajectory_point needs.
+    double q_min = 0.0, q_max = 0.0, v_max = 0.0, a_max = 0.0, d_max = 0.0;
 };
 
 struct BodyDescription {
@@ -37,6 +39,7 @@ struct ChainDescription {
 
 struct StateDescription {
     Eigen::VectorXd q, qd, qdd, phi;  // SI, one per joint
+    double t = 0.0;                   // trajectory_point's time, a fraction of the plan's T
 };
 
 // One operation's arithmetic: "multiply-adds" = (multiplications + additions) / 2, the pairs an
@@ -59,12 +62,13 @@ struct CountedResults {
     Eigen::VectorXd qdd_composite;    // forward dynamics at (q, q̇, φ), M and Cholesky
     Eigen::VectorXd qdd_articulated;  // the same by the articulated-body recursion
     double kinetic_energy = 0.0;
+    Eigen::MatrixXd trajectory_point;  // n x 3: q, q̇, q̈ of each joint at t
 };
 
 struct CountedRun {
     std::vector<OperationCount> counts;  // fk, jacobian, inverse_dynamics, mass_matrix,
                                          // forward_dynamics_crb, forward_dynamics_aba,
-                                         // kinetic_energy
+                                         // kinetic_energy, trajectory_point
     CountedResults results;
 };
 
