@@ -185,8 +185,8 @@ StartAcceleration step_two_routes(const MotionRun& run, CrossCheckTable& checks)
     const bool recursion_cheaper = robot.dof() >= kArticulatedBodyCrossoverJoints;
     print_paragraph(fmt::format(
         "With {} joints {}: M costs O(n²) to build and O(n³) to factor, the recursion O(n), and "
-        "robomech_bench measured the recursion faster from n = {} joints on, the two within the "
-        "machine's noise of each other below (docs/performance.md).",
+        "robomech_bench measured the recursion faster at every size from n = {} joints on "
+        "(docs/performance.md).",
         robot.dof(),
         recursion_cheaper ? "the articulated-body recursion is the cheaper route"
                           : "the two routes cost about the same",

@@ -24,8 +24,9 @@
 namespace robomech {
 
 // From this many joints on, robomech_bench measured the recursion faster than building M and
-// factoring it (docs/performance.md, "The articulated-body recursion"): O(n) against O(n³).
-constexpr int kArticulatedBodyCrossoverJoints = 12;
+// factoring it (docs/performance.md, "The articulated-body recursion"): O(n) against O(n³), and
+// since 2026-12-24 faster at every size measured, n = 2 to 16 (0.73-0.85 of the M route's time).
+constexpr int kArticulatedBodyCrossoverJoints = 2;
 
 // Every intermediate result of the last call, in the storage the caller owns; reusing it across
 // calls allocates nothing. Indexed by joint number (1..n, index 0 unused), all in frame 0.
