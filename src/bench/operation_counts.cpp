@@ -15,8 +15,6 @@ robomech_count::BodyDescription describe_body(const LinkInertia& inertia) {
 // The counting build's name of the operation robomech runs for `operation`, or none.
 std::optional<std::string> counted_name(Operation operation, Operation forward_dynamics_route) {
     switch (operation) {
-        case Operation::InverseKinematics:  // not in the counting build (docs/performance.md)
-            return std::nullopt;
         case Operation::ForwardDynamics:
             return operation_name(forward_dynamics_route);
         default:
@@ -51,7 +49,7 @@ robomech_count::ChainDescription describe_chain(const Robot& robot) {
 }
 
 robomech_count::StateDescription describe_state(const BenchState& state) {
-    return {state.q, state.qd, state.qdd, state.phi, state.t};
+    return {state.q, state.qd, state.qdd, state.phi, state.t, state.M_0_t};
 }
 
 double CountRow::ns_per_multiply_add() const {

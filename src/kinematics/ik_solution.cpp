@@ -29,13 +29,13 @@ std::string format_value(JointType type, double value) {
 
 }  // namespace
 
-Eigen::VectorXd wrap_into_ranges(const Robot& robot, const Eigen::VectorXd& q) {
-    Eigen::VectorXd wrapped = q;
+VectorX wrap_into_ranges(const Robot& robot, const VectorX& q) {
+    VectorX wrapped = q;
     for (int i = 0; i < robot.dof(); ++i) {
         if (robot.joints[i].dh.type != JointType::Revolute) continue;
         const JointLimits& limits = robot.joints[i].limits;
         for (const double shift : {0.0, 2 * kPi, -2 * kPi, 4 * kPi, -4 * kPi}) {
-            const double candidate = q[i] + shift;
+            const Real candidate = q[i] + shift;
             if (candidate >= limits.q_min - kRangeMargin &&
                 candidate <= limits.q_max + kRangeMargin) {
                 wrapped[i] = candidate;
@@ -46,14 +46,14 @@ Eigen::VectorXd wrap_into_ranges(const Robot& robot, const Eigen::VectorXd& q) {
     return wrapped;
 }
 
-IkSolution make_ik_solution(const Robot& robot, const Eigen::VectorXd& q,
-                            const Eigen::Matrix4d& M_0_t_goal, bool singular) {
+IkSolution make_ik_solution(const Robot& robot, const VectorX& q, const Matrix4& M_0_t_goal,
+                            bool singular) {
     IkSolution solution;
     solution.q = q;
     solution.singular = singular;
     for (int i = 0; i < robot.dof(); ++i) {
         const JointLimits& limits = robot.joints[i].limits;
-        const double below = limits.q_min - q[i], above = q[i] - limits.q_max;
+        const Real below = limits.q_min - q[i], above = q[i] - limits.q_max;
         if (below > kRangeMargin) solution.violations.push_back({i + 1, q[i], below});
         if (above > kRangeMargin) solution.violations.push_back({i + 1, q[i], above});
     }
@@ -64,19 +64,19 @@ IkSolution make_ik_solution(const Robot& robot, const Eigen::VectorXd& q,
 }
 
 int choose_nearest_admissible(const Robot& robot, const std::vector<IkSolution>& solutions,
-                              const Eigen::VectorXd& q_from) {
+                              const VectorX& q_from) {
     int best = -1;
-    double best_time = std::numeric_limits<double>::infinity();
-    double best_distance = std::numeric_limits<double>::infinity();
+    Real best_time = std::numeric_limits<double>::infinity();
+    Real best_distance = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < solutions.size(); ++k) {
         if (!solutions[k].admissible) continue;
-        const Eigen::VectorXd delta = solutions[k].q - q_from;
-        double time = 0.0;
+        const VectorX delta = solutions[k].q - q_from;
+        Real time = 0.0;
         for (int i = 0; i < robot.dof(); ++i)
-            time = std::max(time, std::abs(delta[i]) / robot.joints[i].limits.v_max);
-        const double distance = delta.norm();
+            time = std::max(time, abs(delta[i]) / robot.joints[i].limits.v_max);
+        const Real distance = delta.norm();
         if (time < best_time - 1e-12 ||
-            (std::abs(time - best_time) <= 1e-12 && distance < best_distance)) {
+            (abs(time - best_time) <= 1e-12 && distance < best_distance)) {
             best = static_cast<int>(k);
             best_time = time;
             best_distance = distance;
@@ -90,19 +90,20 @@ std::string describe_violation(const Robot& robot, const JointViolation& violati
     const JointType type = joint.dh.type;
     return "joint " + std::to_string(violation.joint) + " (" +
            (type == JointType::Revolute ? "revolute" : "prismatic") + ") would need q" +
-           std::to_string(violation.joint) + " = " + format_value(type, violation.value) + ", " +
-           format_value(type, violation.excess) + " beyond its range [" +
-           format_value(type, joint.limits.q_min) + ", " + format_value(type, joint.limits.q_max) +
-           "]";
+           std::to_string(violation.joint) + " = " +
+           format_value(type, static_cast<double>(violation.value)) + ", " +
+           format_value(type, static_cast<double>(violation.excess)) + " beyond its range [" +
+           format_value(type, static_cast<double>(joint.limits.q_min)) + ", " +
+           format_value(type, static_cast<double>(joint.limits.q_max)) + "]";
 }
 
-void check_goal_pose(const Eigen::Matrix4d& M, const std::string& what) {
+void check_goal_pose(const Matrix4& M, const std::string& what) {
     if (!M.allFinite()) throw InputError(what + ": the pose has a non-finite entry");
-    const double error = measure_rigidity_error(M);
+    const Real error = measure_rigidity_error(M);
     if (error > kRigidityLimit) {
         std::ostringstream text;
-        text << what << ": the rotation is not orthonormal with det +1 (largest deviation " << error
-             << ", allowed " << kRigidityLimit << ")";
+        text << what << ": the rotation is not orthonormal with det +1 (largest deviation "
+             << static_cast<double>(error) << ", allowed " << kRigidityLimit << ")";
         throw InputError(text.str());
     }
 }

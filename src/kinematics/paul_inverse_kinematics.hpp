@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "kinematics/ik_solution.hpp"
+#include "math/real.hpp"
 #include "model/robot.hpp"
 
 namespace robomech {
@@ -24,18 +25,18 @@ std::string describe_paul_family_mismatch(const Robot& robot);
 
 // The intermediate results of the method, for a lesson to print.
 struct PaulArmBranch {
-    double radius_sign = 1.0;  // +1: d3 = +r; -1: d3 = -r, base turned by 180°
-    Eigen::Vector3d q_arm;     // q1 (rad), q2 (m), q3 (m)
-    Eigen::Matrix3d R_0_3;     // from the solved q1..q3
-    Eigen::Matrix3d R_3_6;     // R03⁻¹ R06 = R03ᵀ R06
+    Real radius_sign = 1.0;  // +1: d3 = +r; -1: d3 = -r, base turned by 180°
+    Vector3 q_arm;           // q1 (rad), q2 (m), q3 (m)
+    Matrix3 R_0_3;           // from the solved q1..q3
+    Matrix3 R_3_6;           // R03⁻¹ R06 = R03ᵀ R06
 };
 
 struct PaulSteps {
-    Eigen::Matrix4d M_0_t;         // the goal
-    Eigen::Matrix4d M_0_n;         // the goal of the last frame: M0t · Mnt⁻¹
-    Eigen::Vector3d wrist_centre;  // in frame 0, m
-    double radius = 0.0;           // horizontal distance of the wrist centre from Z0, m
-    double height = 0.0;           // its height, m
+    Matrix4 M_0_t;         // the goal
+    Matrix4 M_0_n;         // the goal of the last frame: M0t · Mnt⁻¹
+    Vector3 wrist_centre;  // in frame 0, m
+    Real radius = 0.0;     // horizontal distance of the wrist centre from Z0, m
+    Real height = 0.0;     // its height, m
     std::array<PaulArmBranch, 2> arm;
 };
 
@@ -56,7 +57,7 @@ constexpr double kBaseAxisTolerance = 1e-9;
 // singularity q4 keeps its current value (q6 takes the rest of the rotation); on the base axis
 // q1 keeps its current value. Revolute angles are wrapped into their ranges where a 2π shift
 // allows. Throws InputError when the robot is not of the family, or the goal is not rigid.
-PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Eigen::Matrix4d& M_0_t_goal,
-                                           const Eigen::VectorXd& q_current);
+PaulIkResult solve_paul_inverse_kinematics(const Robot& robot, const Matrix4& M_0_t_goal,
+                                           const VectorX& q_current);
 
 }  // namespace robomech

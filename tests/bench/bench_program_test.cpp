@@ -41,8 +41,7 @@ TEST_CASE("robomech_bench writes every engine's times and agreement to JSON", "[
     CHECK(operations.count("forward_dynamics_aba") == 1);
     for (const auto& entry : document["agreement"]) CHECK(entry["agrees"].get<bool>());
 #ifdef ROBOMECH_BENCH_HAVE_COUNTING
-    // The course robot's counted operations: every timed operation, inverse_kinematics without
-    // a count (not in the counting build).
+    // The course robot's counted operations: every timed operation, each with its count.
     CHECK(result.out.find("multiply-adds = (multiplications + additions) / 2") !=
           std::string::npos);
     REQUIRE(document["counts"].size() == 10);
@@ -50,11 +49,6 @@ TEST_CASE("robomech_bench writes every engine's times and agreement to JSON", "[
         INFO(entry.dump());
         CHECK(entry["robot"] == "course");
         CHECK(entry["n"].get<int>() == 6);
-        const std::string operation = entry["operation"].get<std::string>();
-        if (operation == "inverse_kinematics") {
-            CHECK(entry["multiply_adds"].is_null());
-            continue;
-        }
         const double multiply_adds = entry["multiply_adds"].get<double>();
         CHECK(multiply_adds ==
               0.5 * (entry["multiplications"].get<double>() + entry["additions"].get<double>()));

@@ -15,6 +15,7 @@
 #include "dynamics/joint_space_dynamics.hpp"
 #include "io/robot_file.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/tolerances.hpp"
 #include "math/units.hpp"
 #include "support/random_states.hpp"
@@ -29,8 +30,13 @@ using robomech_count::OperationCount;
 
 robomech_count::StateDescription draw_counting_state(test::RandomStates& random,
                                                      const Robot& robot) {
-    return {random.configuration(robot), random.velocities(robot), random.accelerations(robot),
-            random.uniform_vector(robot.dof(), -5.0, 5.0), random.uniform(0.0, 1.0)};
+    const Eigen::VectorXd q = random.configuration(robot);
+    return {q,
+            random.velocities(robot),
+            random.accelerations(robot),
+            random.uniform_vector(robot.dof(), -5.0, 5.0),
+            random.uniform(0.0, 1.0),
+            compute_forward_kinematics(robot, q).M_0_t.to_matrix()};
 }
 
 // A random chain of revolute joints only, in one convention.
@@ -102,6 +108,16 @@ void check_counted_results_match(const Robot& robot, const robomech_count::State
     CHECK(std::abs(r.kinetic_energy - energy) <= kDynamicsTol * std::max(1.0, std::abs(energy)));
     CHECK(agrees_relatively(r.trajectory_point, evaluate_bench_trajectory_point(robot, s.t),
                             kKinematicsTol));
+    // Paul's solutions, for a robot of the course robot's family only.
+    if (!describe_paul_family_mismatch(robot).empty()) {
+        CHECK(r.ik_solutions.size() == 0);
+        return;
+    }
+    const PaulIkResult ik = solve_paul_inverse_kinematics(robot, s.M_0_t, s.q);
+    REQUIRE(r.ik_solutions.cols() == static_cast<int>(ik.solutions.size()));
+    for (std::size_t k = 0; k < ik.solutions.size(); ++k)
+        CHECK(agrees_relatively(r.ik_solutions.col(static_cast<int>(k)), ik.solutions[k].q,
+                                kKinematicsTol));
 }
 
 }  // namespace
@@ -185,7 +201,7 @@ TEST_CASE("The counts are the same on every run and at every state", "[bench][co
     const robomech_count::CountedRun again = robomech_count::count_operations(chain, state);
     const robomech_count::CountedRun elsewhere =
         robomech_count::count_operations(chain, draw_counting_state(random, course));
-    REQUIRE(first.counts.size() == 8);
+    REQUIRE(first.counts.size() == 9);  // with inverse_kinematics: the course robot is Paul's
     for (std::size_t k = 0; k < first.counts.size(); ++k)
         for (const robomech_count::CountedRun* other : {&again, &elsewhere}) {
             const OperationCount& a = first.counts[k];

@@ -4,7 +4,8 @@
 # robomech_counted, so that its symbols never meet the normal core's in robomech_bench.
 # count_operations (counted_chain.hpp) is its only entry point, in plain doubles.
 set(counted_core_sources math/euler_angles.cpp math/homogeneous.cpp model/robot.cpp model/dh.cpp
-  kinematics/forward_kinematics.cpp velocity/screw.cpp velocity/velocity.cpp
+  kinematics/forward_kinematics.cpp kinematics/ik_solution.cpp
+  kinematics/paul_inverse_kinematics.cpp velocity/screw.cpp velocity/velocity.cpp
   velocity/jacobian.cpp velocity/acceleration.cpp velocity/dh_derivatives.cpp
   dynamics/inverse_dynamics.cpp dynamics/mass_matrix.cpp dynamics/joint_space_dynamics.cpp
   dynamics/articulated_body.cpp dynamics/energy.cpp dynamics/pseudo_inertia.cpp

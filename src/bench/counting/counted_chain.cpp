@@ -8,6 +8,7 @@
 #include "dynamics/articulated_body.hpp"
 #include "dynamics/joint_space_dynamics.hpp"
 #include "kinematics/forward_kinematics.hpp"
+#include "kinematics/paul_inverse_kinematics.hpp"
 #include "math/real.hpp"
 #include "trajectory/synchronise.hpp"
 #include "velocity/jacobian.hpp"
@@ -124,6 +125,15 @@ CountedRun count_operations(const ChainDescription& chain, const StateDescriptio
                 static_cast<double>(point.qd), static_cast<double>(point.qdd);
         }
     }));
+    if (describe_paul_family_mismatch(robot).empty()) {
+        const Matrix4 goal = state.M_0_t.cast<Real>();
+        run.counts.push_back(count("inverse_kinematics", [&] {
+            const PaulIkResult ik = solve_paul_inverse_kinematics(robot, goal, q);
+            r.ik_solutions.resize(robot.dof(), static_cast<int>(ik.solutions.size()));
+            for (std::size_t k = 0; k < ik.solutions.size(); ++k)
+                r.ik_solutions.col(static_cast<int>(k)) = to_double(ik.solutions[k].q);
+        }));
+    }
     return run;
 }
 

@@ -40,6 +40,8 @@ struct ChainDescription {
 struct StateDescription {
     Eigen::VectorXd q, qd, qdd, phi;  // SI, one per joint
     double t = 0.0;                   // trajectory_point's time, a fraction of the plan's T
+    // inverse_kinematics' goal, a pose the robot reaches (counted for Paul's family only).
+    Eigen::Matrix4d M_0_t = Eigen::Matrix4d::Identity();
 };
 
 // One operation's arithmetic: "multiply-adds" = (multiplications + additions) / 2, the pairs an
@@ -63,12 +65,15 @@ struct CountedResults {
     Eigen::VectorXd qdd_articulated;  // the same by the articulated-body recursion
     double kinetic_energy = 0.0;
     Eigen::MatrixXd trajectory_point;  // n x 3: q, q̇, q̈ of each joint at t
+    // Paul's solutions for the goal M_0_t, one column each; empty outside the family.
+    Eigen::MatrixXd ik_solutions;
 };
 
 struct CountedRun {
     std::vector<OperationCount> counts;  // fk, jacobian, inverse_dynamics, mass_matrix,
                                          // forward_dynamics_crb, forward_dynamics_aba,
-                                         // kinetic_energy, trajectory_point
+                                         // kinetic_energy, trajectory_point, and
+                                         // inverse_kinematics for Paul's family
     CountedResults results;
 };
 
